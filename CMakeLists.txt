@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.20)
+project(guardspeed VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(GUARDSPEED_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GUARDSPEED_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+
+# Shared polygon instances used by tests and benchmarks (read-only, outside the repo).
+set(GUARDSPEED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data/polygons"
+    CACHE PATH "Directory holding the shared polygon instances")
+
+include(cmake/dependencies.cmake)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)
+add_subdirectory(roadmap)
+add_subdirectory(solvers)
+
+if(GUARDSPEED_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GUARDSPEED_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,49 @@
+# Every third-party dependency is found here, once, so a missing package fails at
+# configure time with a message naming the Debian package that provides it.
+
+macro(guardspeed_require found pkg what)
+  if(NOT ${found})
+    message(FATAL_ERROR "guardspeed: ${what} not found; install the Debian package '${pkg}' "
+                        "(or run: bash .ci/setup)")
+  endif()
+endmacro()
+
+find_package(CGAL QUIET)
+guardspeed_require(CGAL_FOUND libcgal-dev "CGAL")
+find_package(Eigen3 3.3 QUIET NO_MODULE)
+guardspeed_require(Eigen3_FOUND libeigen3-dev "Eigen3")
+find_package(nlohmann_json 3.10 QUIET)
+guardspeed_require(nlohmann_json_FOUND nlohmann-json3-dev "nlohmann_json")
+find_package(CLI11 QUIET)
+guardspeed_require(CLI11_FOUND libcli11-dev "CLI11")
+find_package(LibLZMA QUIET)
+guardspeed_require(LIBLZMA_FOUND liblzma-dev "liblzma (for .graphml.xz)")
+find_package(NLopt QUIET)
+guardspeed_require(NLopt_FOUND libnlopt-cxx-dev "NLopt")
+find_package(ompl QUIET)
+guardspeed_require(OMPL_FOUND libompl-dev "OMPL")
+find_package(PkgConfig QUIET)
+guardspeed_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
+# Ipopt 3.11 ships no CMake config; its pkg-config flags carry -DHAVE_CSTDDEF.
+pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+guardspeed_require(IPOPT_FOUND coinor-libipopt-dev "Ipopt")
+
+if(GUARDSPEED_BUILD_TESTS)
+  find_package(GTest QUIET)
+  guardspeed_require(GTest_FOUND libgtest-dev "GoogleTest")
+endif()
+if(GUARDSPEED_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  guardspeed_require(benchmark_FOUND libbenchmark-dev "Google Benchmark")
+endif()
+
+# OMPL 1.5 exports variables, not targets: wrap them in one imported target.
+if(NOT TARGET guardspeed_ompl)
+  add_library(guardspeed_ompl INTERFACE)
+  target_include_directories(guardspeed_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(guardspeed_ompl INTERFACE ${OMPL_LIBRARIES})
+endif()
+
+# GMP's C++ interface (gmpxx) holds the exact coordinates in plain stage data.
+find_library(GMPXX_LIBRARY gmpxx)
+guardspeed_require(GMPXX_LIBRARY libgmp-dev "gmpxx")

@@ -1,0 +1,29 @@
+# Geometry core, I/O, planning and reports. CGAL appears only in triangulate.cpp and
+# star_region.cpp; everything else uses the plain data of types.h.
+add_library(guardspeed_core
+  exact_geometry.cpp
+  io/parse_number.cpp
+  io/read_csv.cpp
+  io/read_geojson.cpp
+  io/read_graphml.cpp
+  io/read_pol.cpp
+  io/read_polygon.cpp
+  io/read_wkt.cpp
+  partition.cpp
+  pipeline.cpp
+  plan_guards.cpp
+  star_region.cpp
+  triangulate.cpp
+  validate_polygon.cpp
+  write_json.cpp
+  write_svg.cpp
+)
+add_library(guardspeed::core ALIAS guardspeed_core)
+target_include_directories(guardspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(guardspeed_core
+  PUBLIC ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json
+  PRIVATE CGAL::CGAL LibLZMA::LibLZMA)
+
+add_executable(guardspeed cli/main.cpp)
+target_link_libraries(guardspeed PRIVATE guardspeed_core CLI11::CLI11)
+set_target_properties(guardspeed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,123 @@
+#include "exact_geometry.h"
+
+#include <algorithm>
+
+namespace guardspeed {
+
+namespace {
+
+int sign(const Rational& v) { return sgn(v); }
+
+Rational cross(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) {
+  return ax * by - ay * bx;
+}
+
+/// Parameter t of point x on the line p + t (q - p); x must lie on that line.
+Rational parameter_on(const Point& p, const Point& q, const Point& x) {
+  Rational dx = q.x - p.x, dy = q.y - p.y;
+  return ((x.x - p.x) * dx + (x.y - p.y) * dy) / (dx * dx + dy * dy);
+}
+
+}  // namespace
+
+int orientation(const Point& a, const Point& b, const Point& c) {
+  return sign(cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y));
+}
+
+Rational twice_signed_area(const std::vector<Point>& ring) {
+  Rational s = 0;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = ring[i];
+    const Point& b = ring[(i + 1) % n];
+    s += a.x * b.y - a.y * b.x;
+  }
+  return s;
+}
+
+Rational twice_signed_area(const std::vector<Point>& pts, const std::vector<int>& cycle) {
+  Rational s = 0;
+  const std::size_t n = cycle.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = pts[cycle[i]];
+    const Point& b = pts[cycle[(i + 1) % n]];
+    s += a.x * b.y - a.y * b.x;
+  }
+  return s;
+}
+
+bool on_segment(const Point& a, const Point& b, const Point& p) {
+  if (orientation(a, b, p) != 0) return false;
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d) {
+  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
+  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
+         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
+}
+
+int locate_in_polygon(const std::vector<Point>& ring, const Point& p) {
+  const std::size_t n = ring.size();
+  bool inside = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = ring[i];
+    const Point& b = ring[(i + 1) % n];
+    if (on_segment(a, b, p)) return 0;
+    // Half-open rule on y: count edges that straddle the horizontal line through p.
+    if ((a.y > p.y) != (b.y > p.y)) {
+      // x-coordinate of the crossing compared with p.x, without division.
+      const int o = orientation(a, b, p);
+      const bool upward = b.y > a.y;
+      if ((upward && o > 0) || (!upward && o < 0)) inside = !inside;
+    }
+  }
+  return inside ? 1 : -1;
+}
+
+bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q) {
+  if (p == q) return locate_in_polygon(ring, p) >= 0;
+  std::vector<Rational> ts{Rational(0), Rational(1)};
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Point& a = ring[i];
+    const Point& b = ring[(i + 1) % n];
+    const int oa = orientation(p, q, a), ob = orientation(p, q, b);
+    if (oa == 0 && ob == 0) {  // collinear: the overlap's ends split the segment
+      for (const Point* x : {&a, &b}) {
+        Rational t = parameter_on(p, q, *x);
+        if (t > 0 && t < 1) ts.push_back(t);
+      }
+      continue;
+    }
+    if (oa * ob > 0) continue;
+    const Rational dx = q.x - p.x, dy = q.y - p.y;
+    const Rational ex = b.x - a.x, ey = b.y - a.y;
+    const Rational den = cross(dx, dy, ex, ey);
+    if (den == 0) continue;
+    const Rational t = cross(a.x - p.x, a.y - p.y, ex, ey) / den;
+    const Rational u = cross(a.x - p.x, a.y - p.y, dx, dy) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  if (locate_in_polygon(ring, p) < 0 || locate_in_polygon(ring, q) < 0) return false;
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    const Rational tm = (ts[k] + ts[k + 1]) / 2;
+    Point m{p.x + tm * (q.x - p.x), p.y + tm * (q.y - p.y)};
+    if (locate_in_polygon(ring, m) < 0) return false;
+  }
+  return true;
+}
+
+std::vector<Point> cycle_points(const std::vector<Point>& pts, const std::vector<int>& cycle) {
+  std::vector<Point> out;
+  out.reserve(cycle.size());
+  for (int i : cycle) out.push_back(pts[i]);
+  return out;
+}
+
+}  // namespace guardspeed

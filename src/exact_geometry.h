@@ -1,0 +1,36 @@
+#pragma once
+/// @file exact_geometry.h
+/// Small exact predicates on rational points, for validation, diagonal tests and checks.
+/// Heavy constructions (star regions, kernels) live in star_region.cpp with CGAL Epeck.
+#include <vector>
+
+#include "types.h"
+
+namespace guardspeed {
+
+/// Sign of the cross product (b - a) x (c - a): +1 left turn, -1 right turn, 0 collinear.
+int orientation(const Point& a, const Point& b, const Point& c);
+
+/// Twice the signed area of a ring (positive when counter-clockwise).
+Rational twice_signed_area(const std::vector<Point>& ring);
+
+/// Twice the signed area of the sub-polygon `cycle` (indices into `pts`).
+Rational twice_signed_area(const std::vector<Point>& pts, const std::vector<int>& cycle);
+
+/// True when p lies on the closed segment [a, b].
+bool on_segment(const Point& a, const Point& b, const Point& p);
+
+/// True when the closed segments [a, b] and [c, d] share a point.
+bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d);
+
+/// Where p lies with respect to the closed polygon `ring`: +1 inside, 0 on the boundary, -1 outside.
+int locate_in_polygon(const std::vector<Point>& ring, const Point& p);
+
+/// True when the closed segment [p, q] lies in the closed polygon `ring` (any orientation).
+/// The segment may run along edges and through vertices (closed-set visibility, MODEL 2).
+bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
+
+/// The vertices of `cycle` (indices into `pts`) as points.
+std::vector<Point> cycle_points(const std::vector<Point>& pts, const std::vector<int>& cycle);
+
+}  // namespace guardspeed

@@ -1,0 +1,131 @@
+#include "io/read_polygon.h"
+
+#include <lzma.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "error.h"
+#include "io/readers.h"
+
+namespace guardspeed {
+
+namespace {
+
+constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;  // 512 MiB
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) == b;
+         });
+}
+
+std::string read_file_bytes(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw Error(path + ": cannot open (no such file)");
+  if (std::filesystem::is_directory(status)) throw Error(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes) throw Error(path + ": file is larger than 512 MiB");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw Error(path + ": read error");
+  return buffer.str();
+}
+
+std::string xz_decompress(const std::string& data, const std::string& where) {
+  lzma_stream strm = LZMA_STREAM_INIT;
+  if (lzma_stream_decoder(&strm, UINT64_MAX, LZMA_CONCATENATED) != LZMA_OK)
+    throw Error(where + ": cannot start the xz decoder");
+  std::string out;
+  std::vector<uint8_t> chunk(1 << 16);
+  strm.next_in = reinterpret_cast<const uint8_t*>(data.data());
+  strm.avail_in = data.size();
+  lzma_ret ret = LZMA_OK;
+  while (ret == LZMA_OK) {
+    strm.next_out = chunk.data();
+    strm.avail_out = chunk.size();
+    ret = lzma_code(&strm, LZMA_FINISH);
+    out.append(reinterpret_cast<const char*>(chunk.data()), chunk.size() - strm.avail_out);
+    if (out.size() > kMaxFileBytes) {
+      lzma_end(&strm);
+      throw Error(where + ": decompressed data is larger than 512 MiB");
+    }
+  }
+  lzma_end(&strm);
+  if (ret != LZMA_STREAM_END) throw Error(where + ": not a valid xz file (corrupt or truncated)");
+  return out;
+}
+
+}  // namespace
+
+InputFormat parse_format_name(const std::string& name) {
+  if (name == "pol") return InputFormat::kPol;
+  if (name == "poly") return InputFormat::kPoly;
+  if (name == "wkt") return InputFormat::kWkt;
+  if (name == "geojson" || name == "json") return InputFormat::kGeoJson;
+  if (name == "csv") return InputFormat::kCsv;
+  if (name == "graphml") return InputFormat::kGraphml;
+  throw Error("unknown format '" + name + "' (expected pol, poly, wkt, geojson, csv or graphml)");
+}
+
+std::string format_name(InputFormat format) {
+  switch (format) {
+    case InputFormat::kPol: return "pol";
+    case InputFormat::kPoly: return "poly";
+    case InputFormat::kWkt: return "wkt";
+    case InputFormat::kGeoJson: return "geojson";
+    case InputFormat::kCsv: return "csv";
+    case InputFormat::kGraphml: return "graphml";
+  }
+  return "?";
+}
+
+std::optional<InputFormat> format_from_extension(const std::string& path) {
+  std::string p = path;
+  if (ends_with(p, ".xz")) p.resize(p.size() - 3);
+  if (ends_with(p, ".pol")) return InputFormat::kPol;
+  if (ends_with(p, ".poly")) return InputFormat::kPoly;
+  if (ends_with(p, ".wkt")) return InputFormat::kWkt;
+  if (ends_with(p, ".geojson") || ends_with(p, ".json")) return InputFormat::kGeoJson;
+  if (ends_with(p, ".csv")) return InputFormat::kCsv;
+  if (ends_with(p, ".graphml")) return InputFormat::kGraphml;
+  return std::nullopt;
+}
+
+RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const std::string& where) {
+  RawPolygon raw;
+  raw.source = where;
+  raw.format = format;
+  switch (format) {
+    case InputFormat::kPol: raw.ring = parse_pol(text, where); break;
+    case InputFormat::kPoly: raw.ring = parse_cgal_poly(text, where); break;
+    case InputFormat::kWkt: raw.ring = parse_wkt(text, where); break;
+    case InputFormat::kGeoJson: raw.ring = parse_geojson(text, where); break;
+    case InputFormat::kCsv: raw.ring = parse_csv(text, where); break;
+    case InputFormat::kGraphml: raw.ring = parse_graphml(text, where); break;
+  }
+  return raw;
+}
+
+RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> format) {
+  if (!format) format = format_from_extension(path);
+  if (!format)
+    throw Error(path + ": unknown format (extension not one of .pol .poly .wkt .geojson .json "
+                       ".csv .graphml[.xz]; use --format)");
+  std::string text = read_file_bytes(path);
+  if (text.empty()) throw Error(path + ": empty file");
+  if (ends_with(path, ".xz")) text = xz_decompress(text, path);
+  if (text.find('\0') != std::string::npos) throw Error(path + ": binary data, not a text floor plan");
+  return parse_polygon_text(text, *format, path);
+}
+
+}  // namespace guardspeed

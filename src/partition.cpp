@@ -1,0 +1,304 @@
+#include "partition.h"
+
+#include <algorithm>
+#include <tuple>
+#include <unordered_map>
+
+#include "error.h"
+
+namespace guardspeed {
+
+namespace {
+
+/// The dual tree of a triangulation: neighbour of triangle t across its edge k
+/// (edge k joins corners k and k+1), or -1 across a polygon edge.
+struct DualTree {
+  std::vector<std::array<int, 3>> neighbour;
+};
+
+DualTree build_dual_tree(int n, const Triangulation& tri) {
+  const int t_count = static_cast<int>(tri.triangles.size());
+  if (n < 3 || t_count != n - 2)
+    throw Error("not a triangulation: " + std::to_string(t_count) + " triangles for " +
+                std::to_string(n) + " vertices (expected n - 2)");
+  DualTree dual;
+  dual.neighbour.assign(t_count, {-1, -1, -1});
+  std::unordered_map<long long, std::pair<int, int>> first_seen;  // edge -> (triangle, k)
+  first_seen.reserve(static_cast<std::size_t>(3 * t_count));
+  for (int t = 0; t < t_count; ++t) {
+    for (int k = 0; k < 3; ++k) {
+      int a = tri.triangles[t][k], b = tri.triangles[t][(k + 1) % 3];
+      if (a < 0 || a >= n || b < 0 || b >= n || a == b)
+        throw Error("not a triangulation: triangle " + std::to_string(t) + " has a bad vertex");
+      if (a > b) std::swap(a, b);
+      const long long key = static_cast<long long>(a) * n + b;
+      auto [it, inserted] = first_seen.emplace(key, std::make_pair(t, k));
+      if (inserted) continue;
+      const auto [u, ku] = it->second;
+      if (u < 0) throw Error("not a triangulation: edge " + std::to_string(a) + "-" +
+                             std::to_string(b) + " is shared by more than two triangles");
+      dual.neighbour[t][k] = u;
+      dual.neighbour[u][ku] = t;
+      it->second = {-1, -1};
+    }
+  }
+  for (const auto& [key, owner] : first_seen) {
+    if (owner.first < 0) continue;  // diagonal, seen twice
+    const int a = static_cast<int>(key / n), b = static_cast<int>(key % n);
+    if (!(b == a + 1 || (a == 0 && b == n - 1)))
+      throw Error("not a triangulation: " + std::to_string(a) + "-" + std::to_string(b) +
+                  " is neither a polygon edge nor shared by two triangles");
+  }
+  return dual;
+}
+
+/// Cuts on the dual tree. `alive[t]` says the triangle is still in the remainder.
+class Cutter {
+ public:
+  Cutter(int n, const Triangulation& tri)
+      : n_(n), tri_(tri), dual_(build_dual_tree(n, tri)), alive_(tri.triangles.size(), true),
+        remaining_(static_cast<int>(tri.triangles.size())) {}
+
+  int remaining() const { return remaining_; }
+
+  /// Post-order rule from a leaf root: cut a subtree as soon as it holds >= 4 triangles
+  /// (>= 5 arcs), while the remainder has at least `min_triangles` triangles before the cut.
+  /// With `stop_below`, stops as soon as the remainder falls below `min_triangles`.
+  void post_order_cuts(int min_triangles, bool stop_below) {
+    const int t_count = static_cast<int>(tri_.triangles.size());
+    int root = 0;
+    for (int t = 0; t < t_count; ++t)
+      if (degree(t) <= 1) {
+        root = t;
+        break;
+      }
+    std::vector<int> parent(t_count, -1), order;
+    order.reserve(t_count);
+    std::vector<int> stack{root};
+    parent[root] = root;
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      order.push_back(t);
+      for (int u : dual_.neighbour[t])
+        if (u >= 0 && parent[u] == -1) {
+          parent[u] = t;
+          stack.push_back(u);
+        }
+    }
+    std::vector<int> size(t_count, 1);
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      const int t = *it;
+      if (t == root) break;
+      if (remaining_ < min_triangles) {
+        if (stop_below) return;
+        size[parent[t]] += size[t];
+        continue;
+      }
+      if (size[t] >= 4) {
+        cut_side(t, parent[t]);
+      } else {
+        size[parent[t]] += size[t];
+      }
+    }
+  }
+
+  /// O'Rourke's rule: while the remainder has >= 10 edges, cut the side with the fewest arcs
+  /// >= 5. Ties go to the smaller diagonal, then to the side holding the smaller triangle.
+  void fewest_arcs_cuts() {
+    while (remaining_ + 2 >= 10) {
+      const auto [t, u] = fewest_arcs_side();
+      cut_side(t, u);
+    }
+  }
+
+  /// Builds the partition: cut pieces in cutting order, then the remainder.
+  Partition finish() {
+    if (remaining_ > 0) {
+      int any = -1;
+      for (int t = 0; t < static_cast<int>(alive_.size()); ++t)
+        if (alive_[t]) {
+          any = t;
+          break;
+        }
+      std::vector<int> triangles = collect(any, -1);
+      add_piece(std::move(triangles));
+    }
+    return std::move(partition_);
+  }
+
+ private:
+  int degree(int t) const {
+    int d = 0;
+    for (int u : dual_.neighbour[t]) d += u >= 0 && alive_[u];
+    return d;
+  }
+
+  /// Alive triangles reachable from t without stepping to `blocked`.
+  std::vector<int> collect(int t, int blocked) const {
+    std::vector<int> out;
+    std::vector<std::pair<int, int>> todo{{t, blocked}};  // (triangle, the one we came from)
+    while (!todo.empty()) {
+      const auto [v, p] = todo.back();
+      todo.pop_back();
+      out.push_back(v);
+      for (int u : dual_.neighbour[v])
+        if (u >= 0 && u != p && alive_[u]) todo.emplace_back(u, v);
+    }
+    return out;
+  }
+
+  /// Cuts the diagonal between t and its neighbour u; the piece is t's side.
+  void cut_side(int t, int u) {
+    int k = 0;
+    while (dual_.neighbour[t][k] != u) ++k;
+    int a = tri_.triangles[t][k], b = tri_.triangles[t][(k + 1) % 3];
+    if (a > b) std::swap(a, b);
+    partition_.cuts.push_back({a, b});
+    std::vector<int> piece = collect(t, u);
+    for (int v : piece) alive_[v] = false;
+    remaining_ -= static_cast<int>(piece.size());
+    add_piece(std::move(piece));
+  }
+
+  std::pair<int, int> fewest_arcs_side() const {
+    int root = -1;
+    for (int t = 0; t < static_cast<int>(alive_.size()); ++t)
+      if (alive_[t]) {
+        root = t;
+        break;
+      }
+    // Subtree sizes and smallest triangle index of each subtree, by an explicit DFS.
+    const int t_count = static_cast<int>(alive_.size());
+    std::vector<int> parent(t_count, -2), order, size(t_count, 1), low(t_count);
+    std::vector<int> stack{root};
+    parent[root] = -1;
+    while (!stack.empty()) {
+      const int t = stack.back();
+      stack.pop_back();
+      order.push_back(t);
+      for (int u : dual_.neighbour[t])
+        if (u >= 0 && alive_[u] && parent[u] == -2) {
+          parent[u] = t;
+          stack.push_back(u);
+        }
+    }
+    for (int t : order) low[t] = t;
+    int global_low = t_count;
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      const int t = *it;
+      global_low = std::min(global_low, t);
+      if (parent[t] >= 0) {
+        size[parent[t]] += size[t];
+        low[parent[t]] = std::min(low[parent[t]], low[t]);
+      }
+    }
+    // Candidates: (side size, diagonal, side's smallest triangle) -> (t, u) with t on the side.
+    std::tuple<int, int, int, int> best{1 << 30, 0, 0, 0};
+    std::pair<int, int> best_side{-1, -1};
+    for (int t : order) {
+      const int p = parent[t];
+      if (p < 0) continue;
+      int k = 0;
+      while (dual_.neighbour[t][k] != p) ++k;
+      int a = tri_.triangles[t][k], b = tri_.triangles[t][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      const int below = size[t], above = remaining_ - size[t];
+      // Ties between the two sides of one diagonal: the side holding triangle global_low wins.
+      const int above_low = low[t] == global_low ? t_count : global_low;
+      const std::tuple<int, int, int, int> sides[2] = {{below, a, b, low[t]},
+                                                       {above, a, b, above_low}};
+      for (int s = 0; s < 2; ++s) {
+        if (std::get<0>(sides[s]) < 4) continue;
+        if (sides[s] < best) {
+          best = sides[s];
+          best_side = s == 0 ? std::make_pair(t, p) : std::make_pair(p, t);
+        }
+      }
+    }
+    if (best_side.first < 0) throw Error("partition: no diagonal cuts off 5 or more arcs");
+    return best_side;
+  }
+
+  void add_piece(std::vector<int> triangles) {
+    std::sort(triangles.begin(), triangles.end());
+    std::vector<char> in(tri_.triangles.size(), 0);
+    for (int t : triangles) in[t] = 1;
+    // Boundary edges of the triangle set, directed counter-clockwise.
+    std::vector<std::pair<int, int>> next;
+    for (int t : triangles)
+      for (int k = 0; k < 3; ++k) {
+        const int u = dual_.neighbour[t][k];
+        if (u < 0 || !in[u]) next.emplace_back(tri_.triangles[t][k], tri_.triangles[t][(k + 1) % 3]);
+      }
+    std::sort(next.begin(), next.end());
+    Piece piece;
+    const int start = next.front().first;
+    int v = start;
+    do {
+      piece.vertices.push_back(v);
+      auto it = std::lower_bound(next.begin(), next.end(), std::make_pair(v, -1));
+      v = it->second;
+    } while (v != start && piece.vertices.size() <= next.size());
+    piece.triangles = std::move(triangles);
+    piece.leftover = piece.vertices.size() <= 5;
+    partition_.pieces.push_back(std::move(piece));
+  }
+
+  int n_;
+  const Triangulation& tri_;
+  DualTree dual_;
+  std::vector<bool> alive_;
+  int remaining_;
+  Partition partition_;
+};
+
+}  // namespace
+
+Partition partition_polygon(int n, const Triangulation& triangulation, PartitionRule rule) {
+  Cutter cutter(n, triangulation);
+  if (n <= 9) return cutter.finish();
+  switch (rule) {
+    case PartitionRule::kHybrid:
+      // Any cut of a polygon with >= 12 edges keeps the bound; only 10-gon -> 9 + 3 and
+      // 11-gon -> 9 + 4 break it, and the fewest-arcs rule never makes them.
+      cutter.post_order_cuts(10, /*stop_below=*/true);
+      cutter.fewest_arcs_cuts();
+      break;
+    case PartitionRule::kFewestArcs:
+      if (n > kMaxFewestArcsVertices)
+        throw Error("the fewest-arcs partition rule is quadratic; use it for at most " +
+                    std::to_string(kMaxFewestArcsVertices) + " vertices (this polygon has " +
+                    std::to_string(n) + "); the hybrid rule has the same guarantee");
+      cutter.fewest_arcs_cuts();
+      break;
+    case PartitionRule::kLeafRooted:
+      cutter.post_order_cuts(8, /*stop_below=*/false);
+      break;
+  }
+  return cutter.finish();
+}
+
+int combinatorial_guard_count(const Partition& partition) {
+  int count = 0;
+  for (const Piece& p : partition.pieces) count += p.vertices.size() == 9 ? 2 : 1;
+  return count;
+}
+
+PartitionRule parse_partition_rule(const std::string& name) {
+  if (name == "hybrid") return PartitionRule::kHybrid;
+  if (name == "fewest-arcs") return PartitionRule::kFewestArcs;
+  if (name == "leaf-rooted") return PartitionRule::kLeafRooted;
+  throw Error("unknown partition rule '" + name + "' (expected hybrid, fewest-arcs or leaf-rooted)");
+}
+
+std::string partition_rule_name(PartitionRule rule) {
+  switch (rule) {
+    case PartitionRule::kHybrid: return "hybrid";
+    case PartitionRule::kFewestArcs: return "fewest-arcs";
+    case PartitionRule::kLeafRooted: return "leaf-rooted";
+  }
+  return "?";
+}
+
+}  // namespace guardspeed

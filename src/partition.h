@@ -1,0 +1,33 @@
+#pragma once
+/// @file partition.h
+/// Stage 4, partition: cuts a triangulated polygon along diagonals into pieces of 6-9 edges
+/// plus at most one leftover of 3-5 edges (MODEL 1).
+#include <string>
+
+#include "types.h"
+
+namespace guardspeed {
+
+/// Largest polygon for the quadratic fewest-arcs rule (it is for study; the hybrid rule is linear).
+constexpr int kMaxFewestArcsVertices = 20000;
+
+/// The minimal partition of an n-vertex polygon given any triangulation of it.
+/// `kHybrid` (default) is linear: the post-order rule while the remainder has >= 12 edges, then
+/// the fewest-arcs rule; it keeps n_g < floor(n/3) for every n >= 6 (see README).
+/// @param n vertex count of the polygon; triangles index its vertices 0..n-1.
+/// @throws Error when `triangulation` is not a triangulation of an n-gon by diagonals, or when
+///         the fewest-arcs rule is asked for more than kMaxFewestArcsVertices vertices.
+/// \post pieces tile the polygon; every piece but the leftover has 6-9 edges; cuts stop once
+///       the remainder has at most 9 edges.
+Partition partition_polygon(int n, const Triangulation& triangulation,
+                            PartitionRule rule = PartitionRule::kHybrid);
+
+/// The guard count of MODEL 3 counted from edge counts alone: one per 6-8-gon and per
+/// leftover, two per 9-gon (the upper bound before kernels are looked at).
+int combinatorial_guard_count(const Partition& partition);
+
+/// `hybrid`, `fewest-arcs`, `leaf-rooted`.
+PartitionRule parse_partition_rule(const std::string& name);
+std::string partition_rule_name(PartitionRule rule);
+
+}  // namespace guardspeed

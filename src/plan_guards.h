@@ -1,0 +1,28 @@
+#pragma once
+/// @file plan_guards.h
+/// Stage 5b, plan: static, mobile or split, for each piece (MODEL 3).
+#include <vector>
+
+#include "types.h"
+
+namespace guardspeed {
+
+/// Plans one piece: `static` (kernel non-empty: one guard at the kernel's centroid; always for
+/// the leftover), `split` (9 edges, empty kernel: cut along a diagonal, small side static, big side
+/// planned like any piece), `mobile` otherwise (its roadmap is a later stage).
+/// Split diagonals, in order of preference: one whose big side has a non-empty kernel (two
+/// static guards, no speed needed); then hexagon + pentagon, quadrilateral + septagon, ear +
+/// octagon; then the lexicographically smallest diagonal.
+PiecePlan plan_piece(const std::vector<Point>& points, const std::vector<int>& cycle);
+
+/// The diagonals of the sub-polygon `cycle`: pairs of positions (i, j), i < j, not adjacent,
+/// whose open segment lies in the interior. Exact; O(m^3).
+std::vector<std::pair<int, int>> piece_diagonals(const std::vector<Point>& points,
+                                                 const std::vector<int>& cycle);
+
+/// Number of guards a plan uses.
+int guard_count(const PiecePlan& plan);
+
+std::string plan_kind_name(PlanKind kind);
+
+}  // namespace guardspeed

@@ -1,0 +1,130 @@
+#pragma once
+/// @file types.h
+/// Plain data handed from one stage to the next (MODEL.md sections 1-3).
+/// Coordinates are exact rationals (GMP); no CGAL type appears here.
+#include <gmpxx.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace guardspeed {
+
+using Rational = mpq_class;
+
+/// An exact point of the plane.
+struct Point {
+  Rational x, y;
+};
+inline bool operator==(const Point& a, const Point& b) { return a.x == b.x && a.y == b.y; }
+inline bool operator!=(const Point& a, const Point& b) { return !(a == b); }
+/// Lexicographic order (x, then y).
+inline bool operator<(const Point& a, const Point& b) {
+  return a.x < b.x || (a.x == b.x && a.y < b.y);
+}
+
+/// A floating-point point, for output only.
+struct PointD {
+  double x = 0, y = 0;
+};
+inline PointD to_double(const Point& p) { return {p.x.get_d(), p.y.get_d()}; }
+
+/// The floor-plan formats guardspeed reads.
+enum class InputFormat { kPol, kPoly, kWkt, kGeoJson, kCsv, kGraphml };
+
+/// A ring exactly as read from a file: any orientation, possibly invalid.
+struct RawPolygon {
+  std::vector<Point> ring;
+  std::string source;  ///< file name, used in error messages
+  InputFormat format = InputFormat::kPol;
+};
+
+/// A validated simple polygon: >= 3 vertices, no duplicates, non-zero area, counter-clockwise.
+/// Collinear vertices are kept: they are vertices of the floor plan.
+struct Polygon {
+  std::vector<Point> vertices;  ///< counter-clockwise, closing vertex not repeated
+  std::string source;           ///< file name, for messages
+  bool reversed = false;        ///< true when the input ring was clockwise
+  /// The index this vertex had in the input ring (before any reversal).
+  int input_index(int i) const {
+    return reversed ? static_cast<int>(vertices.size()) - 1 - i : i;
+  }
+  int size() const { return static_cast<int>(vertices.size()); }
+};
+
+/// A triangulation of a polygon using its vertices only (diagonals, no Steiner points).
+struct Triangulation {
+  std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise vertex indices
+};
+
+/// A diagonal between two polygon vertices, `a < b`.
+struct Diagonal {
+  int a = 0, b = 0;
+};
+inline bool operator==(const Diagonal& l, const Diagonal& r) { return l.a == r.a && l.b == r.b; }
+
+/// A piece of the minimal partition (MODEL 1).
+struct Piece {
+  std::vector<int> vertices;   ///< counter-clockwise polygon-vertex indices, smallest first
+  std::vector<int> triangles;  ///< indices into Triangulation::triangles
+  bool leftover = false;       ///< the one piece of 3-5 edges, if any
+};
+
+/// How the partition chooses the next diagonal to cut (MODEL 1).
+enum class PartitionRule {
+  kHybrid,      ///< post-order rule while >= 12 edges remain, fewest-arcs rule for 10-11 (default)
+  kFewestArcs,  ///< O'Rourke: always the side with the fewest arcs >= 5 (quadratic; for study)
+  kLeafRooted,  ///< post-order from a leaf root only (can reach floor(n/3); for study)
+};
+
+/// Pieces plus the diagonals cut between them.
+struct Partition {
+  std::vector<Piece> pieces;
+  std::vector<Diagonal> cuts;
+};
+
+/// The star region S(O) of a reflex vertex O of a piece (MODEL 2), as the closure of its
+/// interior: a polygon star-shaped from O, not convex in general.
+struct StarRegion {
+  int reflex = -1;              ///< polygon-vertex index of O
+  std::vector<Point> boundary;  ///< counter-clockwise, starts at O
+  Rational area;
+};
+
+/// Reflex vertices, star regions and kernel of one sub-polygon (MODEL 2).
+struct PieceGeometry {
+  std::vector<int> reflex;                ///< polygon-vertex indices, reflex in the piece
+  std::vector<StarRegion> star_regions;   ///< one per reflex vertex, same order
+  std::vector<Point> kernel;              ///< convex, counter-clockwise; empty when the kernel is
+  Rational kernel_area;                   ///< 0 for an empty or degenerate kernel
+  bool kernel_empty() const { return kernel.empty(); }
+};
+
+enum class PlanKind { kStatic, kMobile, kSplit };
+enum class GuardKind { kStatic, kMobile };
+
+/// A guard of a piece. Static guards have a position; a mobile guard's roadmap is a later stage.
+struct Guard {
+  GuardKind kind = GuardKind::kStatic;
+  std::optional<Point> position;  ///< static guards only
+  int part = 0;                   ///< which part of a split piece it serves (0 otherwise)
+};
+
+/// One side of a split 9-gon, planned on its own.
+struct PiecePart {
+  std::vector<int> vertices;  ///< counter-clockwise polygon-vertex indices
+  PieceGeometry geometry;
+  PlanKind plan = PlanKind::kStatic;  ///< kStatic or kMobile
+};
+
+/// The guard plan of one piece (MODEL 3).
+struct PiecePlan {
+  PlanKind plan = PlanKind::kStatic;
+  PieceGeometry geometry;                ///< of the whole piece
+  std::optional<Diagonal> split;         ///< kSplit only
+  std::vector<PiecePart> parts;          ///< kSplit only: small side first
+  std::vector<Guard> guards;
+};
+
+}  // namespace guardspeed

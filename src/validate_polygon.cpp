@@ -1,0 +1,89 @@
+#include "validate_polygon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "error.h"
+#include "exact_geometry.h"
+
+namespace guardspeed {
+
+namespace {
+
+std::string coords(const Point& p) {
+  std::ostringstream s;
+  s << "(" << p.x.get_d() << ", " << p.y.get_d() << ")";
+  return s.str();
+}
+
+}  // namespace
+
+std::string describe_vertex(const Polygon& polygon, int i) {
+  return "vertex " + std::to_string(polygon.input_index(i)) + " " + coords(polygon.vertices[i]);
+}
+
+std::string describe_edge(const Polygon& polygon, int i) {
+  const int n = polygon.size();
+  int a = polygon.input_index(i), b = polygon.input_index((i + 1) % n);
+  if (a > b && !(a == n - 1 && b == 0)) std::swap(a, b);
+  return "edge " + std::to_string(a) + "-" + std::to_string(b);
+}
+
+Polygon validate_polygon(const RawPolygon& raw) {
+  const std::string& src = raw.source;
+  std::vector<Point> ring = raw.ring;
+  if (ring.size() >= 2 && ring.front() == ring.back()) ring.pop_back();  // closing vertex
+  const int n = static_cast<int>(ring.size());
+  if (n < 3) throw Error(src + ": fewer than 3 vertices (" + std::to_string(n) + ")");
+
+  for (int i = 0; i < n; ++i)
+    for (const Rational* c : {&ring[i].x, &ring[i].y})
+      if (abs(*c) > kMaxCoordinateMagnitude)
+        throw Error(src + ": vertex " + std::to_string(i) + " has an absurd coordinate " +
+                    coords(ring[i]) + " (limit 1e15)");
+
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return ring[a] < ring[b] || (ring[a] == ring[b] && a < b);
+  });
+  int distinct = 1;
+  for (int k = 1; k < n; ++k) distinct += ring[order[k]] != ring[order[k - 1]];
+  if (distinct < 3)
+    throw Error(src + ": fewer than 3 distinct vertices (" + std::to_string(distinct) + ")");
+  for (int i = 0; i < n; ++i)
+    if (ring[i] == ring[(i + 1) % n])
+      throw Error(src + ": consecutive duplicate vertices " + std::to_string(i) + " and " +
+                  std::to_string((i + 1) % n) + " at " + coords(ring[i]));
+  for (int k = 1; k < n; ++k)
+    if (ring[order[k]] == ring[order[k - 1]])
+      throw Error(src + ": vertex " + std::to_string(order[k]) + " duplicates vertex " +
+                  std::to_string(order[k - 1]) + " at " + coords(ring[order[k]]) +
+                  ": the boundary touches itself");
+
+  for (int i = 0; i < n; ++i) {
+    const Point& a = ring[(i + n - 1) % n];
+    const Point& b = ring[i];
+    const Point& c = ring[(i + 1) % n];
+    if (orientation(a, b, c) == 0 &&
+        (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0)
+      throw Error(src + ": self-touching boundary: edges " + std::to_string((i + n - 1) % n) +
+                  "-" + std::to_string(i) + " and " + std::to_string(i) + "-" +
+                  std::to_string((i + 1) % n) + " overlap (the boundary doubles back at vertex " +
+                  std::to_string(i) + ")");
+  }
+
+  const Rational area2 = twice_signed_area(ring);
+  if (area2 == 0) throw Error(src + ": zero area (the vertices enclose no region)");
+
+  Polygon polygon;
+  polygon.source = src;
+  polygon.reversed = area2 < 0;
+  if (polygon.reversed) std::reverse(ring.begin(), ring.end());
+  polygon.vertices = std::move(ring);
+  return polygon;
+}
+
+}  // namespace guardspeed

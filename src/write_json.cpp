@@ -1,0 +1,95 @@
+#include "write_json.h"
+
+#include "io/read_polygon.h"
+#include "partition.h"
+#include "plan_guards.h"
+
+namespace guardspeed {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json point_json(const Point& p) { return json::array({p.x.get_d(), p.y.get_d()}); }
+
+json ring_json(const std::vector<Point>& ring) {
+  json out = json::array();
+  for (const Point& p : ring) out.push_back(point_json(p));
+  return out;
+}
+
+json geometry_fields(const PieceGeometry& g, json& into) {
+  into["reflex"] = g.reflex;
+  json regions = json::array();
+  for (const StarRegion& s : g.star_regions)
+    regions.push_back({{"reflex", s.reflex}, {"polygon", ring_json(s.boundary)}, {"area", s.area.get_d()}});
+  into["star_regions"] = regions;
+  into["kernel"] = ring_json(g.kernel);
+  into["kernel_area"] = g.kernel_area.get_d();
+  return into;
+}
+
+json guard_json(const Guard& guard, bool split) {
+  json g;
+  g["kind"] = guard.kind == GuardKind::kStatic ? "static" : "mobile";
+  if (guard.position) g["position"] = point_json(*guard.position);
+  if (split) g["part"] = guard.part;
+  return g;
+}
+
+}  // namespace
+
+json report_to_json(const Report& r) {
+  json out;
+  out["schema"] = "guardspeed-report/1";
+  out["input"] = {{"path", r.path}, {"format", format_name(r.format)}, {"n", r.polygon.size()}};
+  out["polygon"] = ring_json(r.polygon.vertices);
+  out["evader_speed"] = r.evader_speed;
+  out["partition_rule"] = partition_rule_name(r.rule);
+  json pieces = json::array();
+  int counts[3] = {0, 0, 0};
+  for (std::size_t k = 0; k < r.plans.size(); ++k) {
+    const Piece& piece = r.partition.pieces[k];
+    const PiecePlan& plan = r.plans[k];
+    ++counts[static_cast<int>(plan.plan)];
+    json p;
+    p["id"] = static_cast<int>(k);
+    p["vertices"] = piece.vertices;
+    p["edges"] = static_cast<int>(piece.vertices.size());
+    p["leftover"] = piece.leftover;
+    geometry_fields(plan.geometry, p);
+    p["plan"] = plan_kind_name(plan.plan);
+    if (plan.split) {
+      p["split_diagonal"] = {plan.split->a, plan.split->b};
+      json parts = json::array();
+      for (const PiecePart& part : plan.parts) {
+        json q;
+        q["vertices"] = part.vertices;
+        geometry_fields(part.geometry, q);
+        q["plan"] = plan_kind_name(part.plan);
+        parts.push_back(q);
+      }
+      p["parts"] = parts;
+    }
+    json guards = json::array();
+    for (const Guard& g : plan.guards) guards.push_back(guard_json(g, plan.split.has_value()));
+    p["guards"] = guards;
+    pieces.push_back(p);
+  }
+  out["pieces"] = pieces;
+  json cuts = json::array();
+  for (const Diagonal& d : r.partition.cuts) cuts.push_back({d.a, d.b});
+  out["cut_diagonals"] = cuts;
+  out["plans"] = {{"static", counts[0]}, {"mobile", counts[1]}, {"split", counts[2]}};
+  out["guards_total"] = r.guards_total;
+  out["bounds"] = {{"chvatal", r.chvatal_bound}};
+  out["timings_ms"] = {{"read", r.timings.read_ms},
+                       {"triangulate", r.timings.triangulate_ms},
+                       {"partition", r.timings.partition_ms},
+                       {"analyse", r.timings.analyse_ms}};
+  return out;
+}
+
+void write_json(const Report& report, std::ostream& out) { out << report_to_json(report).dump(1) << '\n'; }
+
+}  // namespace guardspeed

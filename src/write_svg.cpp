@@ -1,0 +1,228 @@
+#include "write_svg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "plan_guards.h"
+
+namespace guardspeed {
+
+namespace {
+
+constexpr double kDrawing = 1000;  // drawing area, px (longest side)
+constexpr double kMargin = 20;
+constexpr double kLegend = 250;
+
+struct Frame {
+  double minx, maxy, scale;
+  PointD map(const Point& p) const {
+    const PointD d = to_double(p);
+    return {kMargin + (d.x - minx) * scale, kMargin + (maxy - d.y) * scale};
+  }
+};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+std::string points_attr(const Frame& f, const std::vector<Point>& ring) {
+  std::string s;
+  for (const Point& p : ring) {
+    const PointD d = f.map(p);
+    s += fmt(d.x) + "," + fmt(d.y) + " ";
+  }
+  if (!s.empty()) s.pop_back();
+  return s;
+}
+
+/// A colour per piece: hues spaced by the golden angle, so neighbours differ.
+std::string piece_colour(int k) {
+  const double hue = std::fmod(k * 137.508, 360.0);
+  return "hsl(" + fmt(hue) + ",65%,62%)";
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
+void draw_ring(std::ostream& out, const Frame& f, const std::vector<Point>& ring,
+               const std::string& style) {
+  if (ring.size() >= 3)
+    out << "<polygon points=\"" << points_attr(f, ring) << "\" " << style << "/>\n";
+  else if (ring.size() == 2)
+    out << "<polyline points=\"" << points_attr(f, ring) << "\" " << style << "/>\n";
+  else if (ring.size() == 1) {
+    const PointD d = f.map(ring[0]);
+    out << "<circle cx=\"" << fmt(d.x) << "\" cy=\"" << fmt(d.y) << "\" r=\"2\" " << style << "/>\n";
+  }
+}
+
+void draw_segment(std::ostream& out, const Frame& f, const Point& a, const Point& b,
+                  const std::string& style) {
+  const PointD p = f.map(a), q = f.map(b);
+  out << "<line x1=\"" << fmt(p.x) << "\" y1=\"" << fmt(p.y) << "\" x2=\"" << fmt(q.x)
+      << "\" y2=\"" << fmt(q.y) << "\" " << style << "/>\n";
+}
+
+}  // namespace
+
+void write_svg(const Report& r, std::ostream& out) {
+  const auto& v = r.polygon.vertices;
+  double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
+  for (const Point& p : v) {
+    const PointD d = to_double(p);
+    minx = std::min(minx, d.x);
+    maxx = std::max(maxx, d.x);
+    miny = std::min(miny, d.y);
+    maxy = std::max(maxy, d.y);
+  }
+  const double span = std::max(maxx - minx, maxy - miny);
+  const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
+  const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;
+  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 330.0);
+  const int n = r.polygon.size();
+  // Marks shrink a little on very large plans so they do not cover the pieces.
+  const double mark = n > 1000 ? 1.6 : n > 200 ? 2.4 : 3.5;
+
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\""
+      << fmt(height) << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height)
+      << "\" font-family=\"sans-serif\">\n";
+  out << "<title>guardspeed: " << escape(r.path) << "</title>\n";
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+
+  out << "<g id=\"pieces\">\n";
+  for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
+    const std::vector<Point> ring = [&] {
+      std::vector<Point> pts;
+      for (int i : r.partition.pieces[k].vertices) pts.push_back(v[i]);
+      return pts;
+    }();
+    const bool mobile = std::any_of(r.plans[k].guards.begin(), r.plans[k].guards.end(),
+                                    [](const Guard& g) { return g.kind == GuardKind::kMobile; });
+    draw_ring(out, f, ring,
+              "fill=\"" + piece_colour(static_cast<int>(k)) + "\" fill-opacity=\"0.45\" stroke=\"" +
+                  (mobile ? std::string("#c00000") : std::string("#555")) + "\" stroke-width=\"" +
+                  (mobile ? "1.6" : "0.5") + "\"" + (mobile ? " stroke-dasharray=\"5,2\"" : ""));
+  }
+  out << "</g>\n<g id=\"star-regions\">\n";
+  for (const PiecePlan& plan : r.plans)
+    for (const StarRegion& s : plan.geometry.star_regions)
+      draw_ring(out, f, s.boundary,
+                "fill=\"#ff9900\" fill-opacity=\"0.12\" stroke=\"#ff9900\" stroke-opacity=\"0.6\" "
+                "stroke-width=\"0.4\"");
+  out << "</g>\n<g id=\"kernels\">\n";
+  for (const PiecePlan& plan : r.plans) {
+    if (plan.plan == PlanKind::kSplit) {
+      for (const PiecePart& part : plan.parts)
+        draw_ring(out, f, part.geometry.kernel,
+                  "fill=\"#2e9e44\" fill-opacity=\"0.55\" stroke=\"#1b6b2c\" stroke-width=\"0.5\"");
+    } else {
+      draw_ring(out, f, plan.geometry.kernel,
+                "fill=\"#2e9e44\" fill-opacity=\"0.55\" stroke=\"#1b6b2c\" stroke-width=\"0.5\"");
+    }
+  }
+  out << "</g>\n<g id=\"boundary\">\n";
+  draw_ring(out, f, v, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
+  out << "</g>\n<g id=\"cut-diagonals\">\n";
+  for (const Diagonal& d : r.partition.cuts)
+    draw_segment(out, f, v[d.a], v[d.b], "stroke=\"#1f3fbf\" stroke-width=\"1\" stroke-dasharray=\"4,3\"");
+  for (const PiecePlan& plan : r.plans)
+    if (plan.split)
+      draw_segment(out, f, v[plan.split->a], v[plan.split->b],
+                   "stroke=\"#8e24aa\" stroke-width=\"1.4\" stroke-dasharray=\"2,2\"");
+  out << "</g>\n<g id=\"reflex-vertices\" fill=\"#d01010\">\n";
+  for (const PiecePlan& plan : r.plans)
+    for (int i : plan.geometry.reflex) {
+      const PointD d = f.map(v[i]);
+      out << "<circle cx=\"" << fmt(d.x) << "\" cy=\"" << fmt(d.y) << "\" r=\"" << fmt(mark * 0.6)
+          << "\"/>\n";
+    }
+  out << "</g>\n<g id=\"static-guards\" fill=\"#0d47a1\" stroke=\"white\" stroke-width=\"0.8\">\n";
+  for (const PiecePlan& plan : r.plans)
+    for (const Guard& g : plan.guards)
+      if (g.position) {
+        const PointD d = f.map(*g.position);
+        out << "<rect x=\"" << fmt(d.x - mark) << "\" y=\"" << fmt(d.y - mark) << "\" width=\""
+            << fmt(2 * mark) << "\" height=\"" << fmt(2 * mark) << "\"/>\n";
+      }
+  out << "</g>\n<g id=\"piece-ids\" fill=\"#222\" text-anchor=\"middle\" dominant-baseline=\"central\">\n";
+  for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
+    double cx = 0, cy = 0, xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+    const auto& idx = r.partition.pieces[k].vertices;
+    for (int i : idx) {
+      const PointD d = f.map(v[i]);
+      cx += d.x;
+      cy += d.y;
+      xmin = std::min(xmin, d.x);
+      xmax = std::max(xmax, d.x);
+      ymin = std::min(ymin, d.y);
+      ymax = std::max(ymax, d.y);
+    }
+    cx /= idx.size();
+    cy /= idx.size();
+    const double size = std::clamp(std::min(xmax - xmin, ymax - ymin) / 2.5, 4.0, 14.0);
+    out << "<text x=\"" << fmt(cx) << "\" y=\"" << fmt(cy) << "\" font-size=\"" << fmt(size)
+        << "\">" << k << "</text>\n";
+  }
+  out << "</g>\n";
+
+  // Legend, to the right of the drawing.
+  const double lx = width - kLegend + 10;
+  double ly = kMargin + 10;
+  out << "<g id=\"legend\" font-size=\"12\">\n";
+  out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
+      << escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
+  ly += 18;
+  int mobile_pieces = 0, split_pieces = 0;
+  for (const PiecePlan& p : r.plans) {
+    mobile_pieces += p.plan == PlanKind::kMobile;
+    split_pieces += p.plan == PlanKind::kSplit;
+  }
+  const std::string facts[] = {
+      "n = " + std::to_string(n) + ", pieces = " + std::to_string(r.plans.size()),
+      "guards = " + std::to_string(r.guards_total) + ", floor(n/3) = " + std::to_string(r.chvatal_bound),
+      "mobile " + std::to_string(mobile_pieces) + ", split " + std::to_string(split_pieces)};
+  for (const std::string& line : facts) {
+    out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << line << "</text>\n";
+    ly += 16;
+  }
+  ly += 8;
+  auto entry = [&](const std::string& swatch, const std::string& label) {
+    out << "<g transform=\"translate(" << fmt(lx) << "," << fmt(ly) << ")\">" << swatch
+        << "<text x=\"26\" y=\"5\">" << label << "</text></g>\n";
+    ly += 20;
+  };
+  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(1) +
+            "\" fill-opacity=\"0.45\" stroke=\"#555\"/>",
+        "piece (id at its centre)");
+  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(2) +
+            "\" fill-opacity=\"0.45\" stroke=\"#c00000\" stroke-width=\"1.6\" stroke-dasharray=\"5,2\"/>",
+        "needs a mobile guard");
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#1f3fbf\" stroke-dasharray=\"4,3\"/>",
+        "cut diagonal");
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#8e24aa\" stroke-width=\"1.4\" "
+        "stroke-dasharray=\"2,2\"/>",
+        "9-gon split diagonal");
+  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#ff9900\" fill-opacity=\"0.25\" "
+        "stroke=\"#ff9900\"/>",
+        "star region");
+  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#2e9e44\" fill-opacity=\"0.55\"/>",
+        "kernel");
+  entry("<circle cx=\"9\" cy=\"1\" r=\"3\" fill=\"#d01010\"/>", "reflex vertex (of its piece)");
+  entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
+  out << "</g>\n</svg>\n";
+}
+
+}  // namespace guardspeed
