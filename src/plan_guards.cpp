@@ -13,7 +13,7 @@ namespace {
 Guard static_guard(const PieceGeometry& g, int part) {
   Guard guard;
   guard.kind = GuardKind::kStatic;
-  guard.position = convex_centroid(g.kernel);
+  guard.position = g.kernel_point;
   guard.part = part;
   return guard;
 }

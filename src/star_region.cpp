@@ -1,10 +1,9 @@
 // The sole translation unit with exact geometric constructions (CGAL Epeck).
 #include "star_region.h"
 
-#include "cgal_exact.h"
-
 #include <algorithm>
 
+#include "cgal_exact.h"
 #include "exact_geometry.h"
 
 namespace guardspeed {
@@ -13,199 +12,329 @@ namespace {
 
 using K = CGAL::Epeck;
 using P2 = K::Point_2;
-using V2 = K::Vector_2;
 using FT = K::FT;
 
-using cgal::to_exact;
-using cgal::to_rational;
-P2 to_cgal(const Point& p) { return cgal::to_point(p); }
-
-FT cross(const V2& a, const V2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-/// A direction from the apex O, kept as `sign * (target - O)` so that comparisons are
-/// orientation predicates on input points.
-struct Direction {
-  P2 target;
-  int sign;
+/// A piece prepared once: exact CGAL points and their double rendering.
+struct Frame {
+  std::vector<P2> q;
+  std::vector<PointD> d;
+  std::vector<Point> exact;
+  int size() const { return static_cast<int>(q.size()); }
 };
 
-int turn(const P2& o, const Direction& a, const Direction& b) {
-  return a.sign * b.sign * static_cast<int>(CGAL::orientation(o, a.target, b.target));
+K::FT to_ft_fast(const Rational& r) {
+  const double v = r.get_d();
+  if (Rational(v) == r) return FT(v);  // exact double: no multiprecision interval needed
+  return cgal::to_ft(r);
 }
 
-V2 vec(const P2& o, const Direction& d) { return d.sign > 0 ? d.target - o : o - d.target; }
-
-/// Removes repeated points and vertices in the middle of a straight run (cyclically).
-std::vector<P2> clean_ring(std::vector<P2> ring) {
-  bool changed = true;
-  while (changed && ring.size() >= 2) {
-    changed = false;
-    std::vector<P2> out;
-    for (std::size_t k = 0; k < ring.size(); ++k)
-      if (ring[k] != ring[(k + 1) % ring.size()]) out.push_back(ring[k]);
-    if (out.empty()) out.push_back(ring.front());
-    changed |= out.size() != ring.size();
-    ring.swap(out);
-    if (ring.size() < 3) break;
-    out.clear();
-    for (std::size_t k = 0; k < ring.size(); ++k) {
-      const P2& a = ring[(k + ring.size() - 1) % ring.size()];
-      const P2& b = ring[k];
-      const P2& c = ring[(k + 1) % ring.size()];
-      if (CGAL::collinear(a, b, c) && CGAL::collinear_are_ordered_along_line(a, b, c)) {
-        changed = true;
-        continue;
-      }
-      out.push_back(b);
-    }
-    ring.swap(out);
+Frame make_frame(const std::vector<Point>& points, const std::vector<int>& cycle) {
+  Frame f;
+  for (int v : cycle) {
+    const Point& p = points[v];
+    f.q.emplace_back(to_ft_fast(p.x), to_ft_fast(p.y));
+    f.d.push_back(to_double(p));
+    f.exact.push_back(p);
   }
-  return ring;
+  return f;
 }
 
-FT twice_area(const std::vector<P2>& ring) {
-  FT s = 0;
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    const P2& a = ring[k];
-    const P2& b = ring[(k + 1) % ring.size()];
-    s += a.x() * b.y() - a.y() * b.x();
+int orient(const P2& a, const P2& b, const P2& c) {
+  return static_cast<int>(CGAL::orientation(a, b, c));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Star regions
+// ---------------------------------------------------------------------------------------------
+
+/// A ray from the apex O with direction sign * (q[target] - O); `on_ray` lists the piece
+/// positions that lie exactly on it.
+struct Ray {
+  int target;
+  int sign;
+  std::vector<int> on_ray;
+};
+
+/// A boundary vertex of a star region: a piece vertex (`vertex` >= 0), or the intersection of
+/// ray `ray` with the line of edge `edge` (edge k joins positions k and k+1).
+struct RingVertex {
+  int vertex = -1, ray = -1, edge = -1;
+  bool operator==(const RingVertex& o) const {
+    return vertex == o.vertex && ray == o.ray && edge == o.edge;
   }
-  return s;
+};
+
+struct SymbolicRing {
+  int apex;
+  std::vector<Ray> rays;
+  std::vector<RingVertex> vertices;
+};
+
+/// Turn from direction a to direction b, both seen from o (+1 counter-clockwise).
+int turn(const Frame& f, int o, const Ray& a, const Ray& b) {
+  return a.sign * b.sign * orient(f.q[o], f.q[a.target], f.q[b.target]);
 }
 
-std::vector<Point> to_exact(const std::vector<P2>& ring) {
-  std::vector<Point> out;
-  out.reserve(ring.size());
-  for (const P2& p : ring) out.push_back(to_exact(p));
-  return out;
+/// A point on the ray at distance |q[target] - O| from O.
+P2 point_on(const Frame& f, int o, const Ray& r) {
+  if (r.sign > 0) return f.q[r.target];
+  return f.q[o] + (f.q[o] - f.q[r.target]);
 }
 
-/// Angular sweep of the cone at reflex vertex q[i] between the extensions of its edges.
-std::vector<P2> star_region_ring(const std::vector<P2>& q, int i) {
-  const int m = static_cast<int>(q.size());
-  const P2& o = q[i];
-  const Direction start{q[(i + m - 1) % m], -1};  // extension of e-: away from prev
-  const Direction end{q[(i + 1) % m], -1};        // extension of e+: away from next
-  std::vector<Direction> inner;
+RingVertex hit(const SymbolicRing& ring, int ray, int edge, int m) {
+  const auto& on = ring.rays[ray].on_ray;
+  for (int end : {edge, (edge + 1) % m})
+    if (std::find(on.begin(), on.end(), end) != on.end()) return {end, -1, -1};
+  return {-1, ray, edge};
+}
+
+SymbolicRing symbolic_star_region(const Frame& f, int i) {
+  const int m = f.size();
+  const int prev = (i + m - 1) % m, next = (i + 1) % m;
+  const P2& o = f.q[i];
+  SymbolicRing ring{i, {}, {}};
+  Ray start{prev, -1, {}}, end{next, -1, {}};
+  std::vector<Ray> inner;
   for (int j = 0; j < m; ++j) {
     if (j == i) continue;
-    const Direction d{q[j], +1};
-    if (turn(o, start, d) > 0 && turn(o, d, end) > 0) inner.push_back(d);
+    if (j != prev && orient(f.q[prev], o, f.q[j]) == 0 &&
+        CGAL::collinear_are_strictly_ordered_along_line(f.q[prev], o, f.q[j]))
+      start.on_ray.push_back(j);
+    if (j != next && orient(f.q[next], o, f.q[j]) == 0 &&
+        CGAL::collinear_are_strictly_ordered_along_line(f.q[next], o, f.q[j]))
+      end.on_ray.push_back(j);
+    const Ray d{j, +1, {j}};
+    if (turn(f, i, start, d) > 0 && turn(f, i, d, end) > 0) inner.push_back(d);
   }
   std::sort(inner.begin(), inner.end(),
-            [&](const Direction& a, const Direction& b) { return turn(o, a, b) > 0; });
-  std::vector<Direction> rays{start};
-  for (const Direction& d : inner)
-    if (turn(o, rays.back(), d) != 0) rays.push_back(d);
-  rays.push_back(end);
+            [&](const Ray& a, const Ray& b) { return turn(f, i, a, b) > 0; });
+  ring.rays.push_back(start);
+  for (const Ray& d : inner) {
+    if (ring.rays.size() > 1 && turn(f, i, ring.rays.back(), d) == 0)
+      ring.rays.back().on_ray.push_back(d.target);  // same direction: one ray
+    else
+      ring.rays.push_back(d);
+  }
+  ring.rays.push_back(end);
 
-  std::vector<P2> ring{o};
-  for (std::size_t r = 0; r + 1 < rays.size(); ++r) {
-    const V2 da = vec(o, rays[r]), db = vec(o, rays[r + 1]);
-    const V2 mid = da + db;  // strictly between: the cone is narrower than pi
+  // For each angular interval, the nearest edge along a ray strictly inside it. No vertex lies
+  // strictly inside, so that edge spans the whole interval and bounds the visible region there.
+  std::vector<RingVertex> pts{{i, -1, -1}};
+  std::vector<std::pair<int, int>> edges_at{{-1, -1}};  // edges on which each point lies
+  for (std::size_t r = 0; r + 1 < ring.rays.size(); ++r) {
+    const P2 mid = CGAL::midpoint(point_on(f, i, ring.rays[r]), point_on(f, i, ring.rays[r + 1]));
     int nearest = -1;
     FT best_t = 0;
     for (int j = 0; j < m; ++j) {
       const int j1 = (j + 1) % m;
       if (j == i || j1 == i) continue;
-      const V2 e = q[j1] - q[j];
-      const FT den = cross(mid, e);
-      if (CGAL::is_zero(den)) continue;
-      const V2 w = q[j] - o;
-      const FT t = cross(w, e) / den;
-      if (!CGAL::is_positive(t)) continue;
-      const FT u = cross(w, mid) / den;
-      if (CGAL::is_negative(u) || u > 1) continue;
+      const int oa = orient(o, mid, f.q[j]), ob = orient(o, mid, f.q[j1]);
+      if (oa * ob >= 0) continue;                      // does not cross the ray's line
+      if (orient(o, f.q[j], f.q[j1]) * ob <= 0) continue;  // crosses behind O
+      const K::Vector_2 e = f.q[j1] - f.q[j], w = f.q[j] - o, dm = mid - o;
+      const FT t = (w.x() * e.y() - w.y() * e.x()) / (dm.x() * e.y() - dm.y() * e.x());
       if (nearest < 0 || t < best_t) {
         nearest = j;
         best_t = t;
       }
     }
-    // A closed polygon always blocks a ray from inside it.
-    const P2& a = q[nearest];
-    const V2 e = q[(nearest + 1) % m] - a;
-    const V2 w = a - o;
-    ring.push_back(o + da * (cross(w, e) / cross(da, e)));
-    ring.push_back(o + db * (cross(w, e) / cross(db, e)));
-  }
-  return clean_ring(std::move(ring));
-}
-
-std::vector<P2> kernel_ring(const std::vector<P2>& q) {
-  FT xmin = q[0].x(), xmax = xmin, ymin = q[0].y(), ymax = ymin;
-  for (const P2& p : q) {
-    xmin = CGAL::min(xmin, p.x());
-    xmax = CGAL::max(xmax, p.x());
-    ymin = CGAL::min(ymin, p.y());
-    ymax = CGAL::max(ymax, p.y());
-  }
-  std::vector<P2> poly{{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};
-  const std::size_t m = q.size();
-  for (std::size_t j = 0; j < m && !poly.empty(); ++j) {
-    const P2& a = q[j];
-    const P2& b = q[(j + 1) % m];
-    std::vector<P2> out;
-    for (std::size_t k = 0; k < poly.size(); ++k) {
-      const P2& p = poly[k];
-      const P2& r = poly[(k + 1) % poly.size()];
-      const auto op = CGAL::orientation(a, b, p), orr = CGAL::orientation(a, b, r);
-      if (op != CGAL::RIGHT_TURN) out.push_back(p);
-      if ((op == CGAL::LEFT_TURN && orr == CGAL::RIGHT_TURN) ||
-          (op == CGAL::RIGHT_TURN && orr == CGAL::LEFT_TURN)) {
-        const V2 ab = b - a;
-        const FT fp = cross(ab, p - a), fr = cross(ab, r - a);
-        out.push_back(p + (r - p) * (fp / (fp - fr)));
+    for (int ray : {static_cast<int>(r), static_cast<int>(r + 1)}) {
+      const RingVertex v = hit(ring, ray, nearest, m);
+      if (v == pts.back()) {
+        edges_at.back().second = nearest;
+      } else {
+        pts.push_back(v);
+        edges_at.emplace_back(nearest, -1);
       }
     }
-    poly = out.size() >= 1 ? clean_ring(std::move(out)) : std::move(out);
+  }
+  // Drop points in the middle of a straight run: the same edge on both sides, or a piece vertex
+  // whose two edges are collinear.
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const auto [e1, e2] = edges_at[k];
+    if (e2 >= 0) {
+      if (e1 == e2) continue;
+      const int v = pts[k].vertex;
+      if (v >= 0 && orient(f.q[(v + m - 1) % m], f.q[v], f.q[(v + 1) % m]) == 0) continue;
+    }
+    ring.vertices.push_back(pts[k]);
+  }
+  return ring;
+}
+
+PointD render(const Frame& f, const SymbolicRing& ring, const RingVertex& v) {
+  if (v.vertex >= 0) return f.d[v.vertex];
+  const int m = f.size();
+  const Ray& r = ring.rays[v.ray];
+  const PointD o = f.d[ring.apex], t = f.d[r.target];
+  const double dx = r.sign * (t.x - o.x), dy = r.sign * (t.y - o.y);
+  const PointD a = f.d[v.edge], b = f.d[(v.edge + 1) % m];
+  const double ex = b.x - a.x, ey = b.y - a.y;
+  const double s = ((a.x - o.x) * ey - (a.y - o.y) * ex) / (dx * ey - dy * ex);
+  return {o.x + s * dx, o.y + s * dy};
+}
+
+Point exact_point(const Frame& f, const SymbolicRing& ring, const RingVertex& v) {
+  if (v.vertex >= 0) return f.exact[v.vertex];
+  const int m = f.size();
+  const Ray& r = ring.rays[v.ray];
+  const Point& o = f.exact[ring.apex];
+  const Point& t = f.exact[r.target];
+  const Rational dx = r.sign * (t.x - o.x), dy = r.sign * (t.y - o.y);
+  const Point& a = f.exact[v.edge];
+  const Point& b = f.exact[(v.edge + 1) % m];
+  const Rational ex = b.x - a.x, ey = b.y - a.y;
+  const Rational s = ((a.x - o.x) * ey - (a.y - o.y) * ex) / (dx * ey - dy * ex);
+  return {o.x + s * dx, o.y + s * dy};
+}
+
+double area_of(const std::vector<PointD>& ring) {
+  double s = 0;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const PointD& a = ring[k];
+    const PointD& b = ring[(k + 1) % ring.size()];
+    s += a.x * b.y - a.y * b.x;
+  }
+  return s / 2;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Kernel
+// ---------------------------------------------------------------------------------------------
+
+/// Intersection of the closed inner half-planes of all edges, by clipping the bounding box.
+/// Straight runs are removed using the clip's own signs, never by testing constructed points.
+std::vector<P2> kernel_ring(const Frame& f) {
+  const int m = f.size();
+  FT xmin = f.q[0].x(), xmax = xmin, ymin = f.q[0].y(), ymax = ymin;
+  for (const P2& p : f.q) {
+    if (p.x() < xmin) xmin = p.x();
+    if (p.x() > xmax) xmax = p.x();
+    if (p.y() < ymin) ymin = p.y();
+    if (p.y() > ymax) ymax = p.y();
+  }
+  std::vector<P2> poly{{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};
+  std::vector<P2> out;
+  std::vector<char> on_line;
+  std::vector<int> side;
+  for (int j = 0; j < m && !poly.empty(); ++j) {
+    const P2& a = f.q[j];
+    const P2& b = f.q[(j + 1) % m];
+    side.resize(poly.size());
+    for (std::size_t k = 0; k < poly.size(); ++k) side[k] = orient(a, b, poly[k]);
+    out.clear();
+    on_line.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const std::size_t k1 = (k + 1) % poly.size();
+      if (side[k] >= 0) {
+        out.push_back(poly[k]);
+        on_line.push_back(side[k] == 0);
+      }
+      if (side[k] * side[k1] < 0) {
+        const auto x = CGAL::intersection(K::Line_2(a, b), K::Segment_2(poly[k], poly[k1]));
+        out.push_back(boost::get<P2>(*x));
+        on_line.push_back(1);
+      }
+    }
+    poly.clear();
+    const std::size_t s = out.size();
+    for (std::size_t k = 0; k < s; ++k) {
+      const bool middle = s >= 3 && on_line[k] && on_line[(k + s - 1) % s] && on_line[(k + 1) % s];
+      if (!middle) poly.push_back(out[k]);
+    }
   }
   return poly;
 }
 
-std::vector<P2> to_cgal_cycle(const std::vector<Point>& points, const std::vector<int>& cycle) {
-  std::vector<P2> q;
-  q.reserve(cycle.size());
-  for (int v : cycle) q.push_back(to_cgal(points[v]));
-  return q;
+std::vector<PointD> render(const std::vector<P2>& ring) {
+  std::vector<PointD> out;
+  for (const P2& p : ring) out.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+  return out;
 }
 
-bool is_reflex(const std::vector<P2>& q, int i) {
-  const int m = static_cast<int>(q.size());
-  return CGAL::orientation(q[(i + m - 1) % m], q[i], q[(i + 1) % m]) == CGAL::RIGHT_TURN;
+/// True when g lies in every closed inner half-plane (strictly inside all when `strict`).
+bool in_kernel(const Frame& f, const P2& g, bool strict) {
+  const int m = f.size();
+  for (int j = 0; j < m; ++j) {
+    const int o = orient(f.q[j], f.q[(j + 1) % m], g);
+    if (o < 0 || (strict && o == 0)) return false;
+  }
+  return true;
 }
 
-StarRegion make_star_region(const std::vector<P2>& q, const std::vector<int>& cycle, int i) {
-  const std::vector<P2> ring = star_region_ring(q, i);
-  StarRegion s;
-  s.reflex = cycle[i];
-  s.boundary = to_exact(ring);
-  s.area = to_rational(twice_area(ring)) / 2;
-  return s;
+/// An exact kernel point: the floating-point centroid when it is provably strictly inside,
+/// otherwise the exact centroid of the exact kernel.
+Point kernel_point(const Frame& f, const std::vector<P2>& kernel, const std::vector<PointD>& drawn) {
+  double a = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    const PointD& p = drawn[k];
+    const PointD& r = drawn[(k + 1) % drawn.size()];
+    const double c = p.x * r.y - r.x * p.y;
+    a += c;
+    cx += (p.x + r.x) * c;
+    cy += (p.y + r.y) * c;
+  }
+  if (drawn.size() >= 3 && a > 0) {
+    const P2 g(cx / (3 * a), cy / (3 * a));
+    if (std::isfinite(cx / (3 * a)) && std::isfinite(cy / (3 * a)) && in_kernel(f, g, true))
+      return {Rational(cx / (3 * a)), Rational(cy / (3 * a))};
+  }
+  std::vector<Point> exact;
+  for (const P2& p : kernel) exact.push_back(cgal::to_exact(p));
+  return convex_centroid(exact);
+}
+
+bool is_reflex(const Frame& f, int i) {
+  const int m = f.size();
+  return orient(f.q[(i + m - 1) % m], f.q[i], f.q[(i + 1) % m]) < 0;
 }
 
 }  // namespace
 
-StarRegion star_region(const std::vector<Point>& points, const std::vector<int>& cycle, int i) {
-  return make_star_region(to_cgal_cycle(points, cycle), cycle, i);
-}
-
 PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<int>& cycle) {
-  const std::vector<P2> q = to_cgal_cycle(points, cycle);
-  const int m = static_cast<int>(q.size());
+  const Frame f = make_frame(points, cycle);
+  const int m = f.size();
   PieceGeometry g;
   for (int i = 0; i < m; ++i) {
-    if (!is_reflex(q, i)) continue;
+    if (!is_reflex(f, i)) continue;
+    const SymbolicRing ring = symbolic_star_region(f, i);
+    StarRegion s;
+    s.reflex = cycle[i];
+    for (const RingVertex& v : ring.vertices) s.boundary.push_back(render(f, ring, v));
+    s.area = area_of(s.boundary);
     g.reflex.push_back(cycle[i]);
-    g.star_regions.push_back(make_star_region(q, cycle, i));
+    g.star_regions.push_back(std::move(s));
   }
-  const std::vector<P2> kernel = g.reflex.empty() ? clean_ring(q) : kernel_ring(q);
-  g.kernel = to_exact(kernel);
-  g.kernel_area = kernel.size() >= 3 ? Rational(to_rational(twice_area(kernel)) / 2) : Rational(0);
+  const std::vector<P2> kernel = g.reflex.empty() ? f.q : kernel_ring(f);
+  if (!kernel.empty()) {
+    g.kernel = render(kernel);
+    g.kernel_area = kernel.size() >= 3 ? area_of(g.kernel) : 0.0;
+    g.kernel_point = kernel_point(f, kernel, g.kernel);
+  }
   return g;
 }
 
+std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
+                                     int i) {
+  const Frame f = make_frame(points, cycle);
+  const SymbolicRing ring = symbolic_star_region(f, i);
+  std::vector<Point> out;
+  for (const RingVertex& v : ring.vertices) out.push_back(exact_point(f, ring, v));
+  return out;
+}
+
+std::vector<Point> exact_kernel(const std::vector<Point>& points, const std::vector<int>& cycle) {
+  const Frame f = make_frame(points, cycle);
+  bool convex = true;
+  for (int i = 0; i < f.size() && convex; ++i) convex = !is_reflex(f, i);
+  if (convex) return f.exact;
+  std::vector<Point> out;
+  for (const P2& p : kernel_ring(f)) out.push_back(cgal::to_exact(p));
+  return out;
+}
+
 Point convex_centroid(const std::vector<Point>& convex) {
-  Rational a2 = twice_signed_area(convex);
+  const Rational a2 = twice_signed_area(convex);
   if (a2 == 0) {
     Rational sx = 0, sy = 0;
     for (const Point& p : convex) {

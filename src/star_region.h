@@ -1,7 +1,7 @@
 #pragma once
 /// @file star_region.h
 /// Stage 5a, analyse: reflex vertices, star regions and kernel of a piece (MODEL 2),
-/// with exact constructions (CGAL Epeck inside the .cpp only).
+/// with exact predicates and constructions (CGAL Epeck inside the .cpp only).
 #include <vector>
 
 #include "types.h"
@@ -11,17 +11,24 @@ namespace guardspeed {
 /// Reflex vertices (interior angle > pi, in the piece), the star region of each and the kernel
 /// of the sub-polygon `cycle` (counter-clockwise indices into `points`).
 ///
-/// S(O) = Vis(O) ∩ H(e-(O)) ∩ H(e+(O)) is computed by an exact angular sweep from O over the
-/// cone between the two edge extensions; it is star-shaped from O, not convex in general.
-/// Sets are closed; star regions are reported as the closure of their interior (a zero-width
-/// sliver of visibility along a grazing ray has no area and is dropped).
-/// The kernel is the intersection of the inner half-planes of all edges (closed), which may be
-/// a polygon, a segment or a point; it equals the intersection of the star regions.
+/// S(O) = Vis(O) ∩ H(e-(O)) ∩ H(e+(O)) comes from an exact angular sweep from O over the cone
+/// between the two edge extensions. Each vertex of its boundary is held symbolically (an input
+/// vertex, or "ray through a vertex ∩ edge line"), so duplicates and straight runs are removed
+/// by combinatorics, not by testing constructed points. It is star-shaped from O, not convex in
+/// general. Sets are closed; a star region is the closure of its interior (a zero-width sliver of
+/// visibility along a grazing ray has no area and is dropped).
+/// The kernel is the intersection of the closed inner half-planes of all edges: a convex polygon,
+/// a segment or a point, or empty. It equals the intersection of the star regions.
 /// \pre `cycle` is a simple counter-clockwise polygon with >= 3 vertices.
 PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<int>& cycle);
 
-/// The star region of the vertex at position `i` of `cycle`, which must be reflex.
-StarRegion star_region(const std::vector<Point>& points, const std::vector<int>& cycle, int i);
+/// The exact boundary of the star region of the vertex at position `i` of `cycle` (reflex),
+/// counter-clockwise, starting at that vertex.
+std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
+                                     int i);
+
+/// The exact kernel of `cycle`, counter-clockwise; empty when the kernel is empty.
+std::vector<Point> exact_kernel(const std::vector<Point>& points, const std::vector<int>& cycle);
 
 /// Exact area centroid of a convex polygon; the vertex mean for a degenerate one (area 0).
 Point convex_centroid(const std::vector<Point>& convex);

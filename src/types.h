@@ -85,20 +85,23 @@ struct Partition {
 };
 
 /// The star region S(O) of a reflex vertex O of a piece (MODEL 2), as the closure of its
-/// interior: a polygon star-shaped from O, not convex in general.
+/// interior: a polygon star-shaped from O, not convex in general. It is computed exactly;
+/// these coordinates are its floating-point rendering (exact_star_region gives rationals).
 struct StarRegion {
-  int reflex = -1;              ///< polygon-vertex index of O
-  std::vector<Point> boundary;  ///< counter-clockwise, starts at O
-  Rational area;
+  int reflex = -1;               ///< polygon-vertex index of O
+  std::vector<PointD> boundary;  ///< counter-clockwise, starts at O
+  double area = 0;
 };
 
-/// Reflex vertices, star regions and kernel of one sub-polygon (MODEL 2).
+/// Reflex vertices, star regions and kernel of one sub-polygon (MODEL 2). Every decision
+/// (reflexness, kernel emptiness, the guard point) is exact; rings are rendered as doubles.
 struct PieceGeometry {
   std::vector<int> reflex;                ///< polygon-vertex indices, reflex in the piece
   std::vector<StarRegion> star_regions;   ///< one per reflex vertex, same order
-  std::vector<Point> kernel;              ///< convex, counter-clockwise; empty when the kernel is
-  Rational kernel_area;                   ///< 0 for an empty or degenerate kernel
-  bool kernel_empty() const { return kernel.empty(); }
+  std::vector<PointD> kernel;             ///< convex, counter-clockwise; empty when the kernel is
+  double kernel_area = 0;                 ///< 0 for an empty or degenerate kernel
+  std::optional<Point> kernel_point;      ///< an exact point of the kernel, interior if it has area
+  bool kernel_empty() const { return !kernel_point.has_value(); }
 };
 
 enum class PlanKind { kStatic, kMobile, kSplit };

@@ -18,14 +18,20 @@ json ring_json(const std::vector<Point>& ring) {
   return out;
 }
 
+json ring_json(const std::vector<PointD>& ring) {
+  json out = json::array();
+  for (const PointD& p : ring) out.push_back(json::array({p.x, p.y}));
+  return out;
+}
+
 json geometry_fields(const PieceGeometry& g, json& into) {
   into["reflex"] = g.reflex;
   json regions = json::array();
   for (const StarRegion& s : g.star_regions)
-    regions.push_back({{"reflex", s.reflex}, {"polygon", ring_json(s.boundary)}, {"area", s.area.get_d()}});
+    regions.push_back({{"reflex", s.reflex}, {"polygon", ring_json(s.boundary)}, {"area", s.area}});
   into["star_regions"] = regions;
   into["kernel"] = ring_json(g.kernel);
-  into["kernel_area"] = g.kernel_area.get_d();
+  into["kernel_area"] = g.kernel_area;
   return into;
 }
 

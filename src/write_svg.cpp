@@ -17,10 +17,10 @@ constexpr double kLegend = 250;
 
 struct Frame {
   double minx, maxy, scale;
-  PointD map(const Point& p) const {
-    const PointD d = to_double(p);
+  PointD map(const PointD& d) const {
     return {kMargin + (d.x - minx) * scale, kMargin + (maxy - d.y) * scale};
   }
+  PointD map(const Point& p) const { return map(to_double(p)); }
 };
 
 std::string fmt(double v) {
@@ -29,9 +29,10 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string points_attr(const Frame& f, const std::vector<Point>& ring) {
+template <class P>
+std::string points_attr(const Frame& f, const std::vector<P>& ring) {
   std::string s;
-  for (const Point& p : ring) {
+  for (const P& p : ring) {
     const PointD d = f.map(p);
     s += fmt(d.x) + "," + fmt(d.y) + " ";
   }
@@ -57,7 +58,8 @@ std::string escape(const std::string& s) {
   return out;
 }
 
-void draw_ring(std::ostream& out, const Frame& f, const std::vector<Point>& ring,
+template <class P>
+void draw_ring(std::ostream& out, const Frame& f, const std::vector<P>& ring,
                const std::string& style) {
   if (ring.size() >= 3)
     out << "<polygon points=\"" << points_attr(f, ring) << "\" " << style << "/>\n";
