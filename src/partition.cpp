@@ -61,17 +61,21 @@ class Cutter {
 
   int remaining() const { return remaining_; }
 
+  std::vector<int> leaves() const {
+    std::vector<int> out;
+    for (int t = 0; t < static_cast<int>(alive_.size()); ++t)
+      if (alive_[t] && degree(t) <= 1) out.push_back(t);
+    return out;
+  }
+
   /// Post-order rule from a leaf root: cut a subtree as soon as it holds >= 4 triangles
   /// (>= 5 arcs), while the remainder has at least `min_triangles` triangles before the cut.
   /// With `stop_below`, stops as soon as the remainder falls below `min_triangles`.
-  void post_order_cuts(int min_triangles, bool stop_below) {
+  void post_order_cuts(int min_triangles, bool stop_below, int root) {
     const int t_count = static_cast<int>(tri_.triangles.size());
-    int root = 0;
-    for (int t = 0; t < t_count; ++t)
-      if (degree(t) <= 1) {
-        root = t;
-        break;
-      }
+    if (root < 0) root = leaves().front();
+    if (root >= t_count || degree(root) > 1)
+      throw Error("partition: root triangle " + std::to_string(root) + " is not a leaf of the dual tree");
     std::vector<int> parent(t_count, -1), order;
     order.reserve(t_count);
     std::vector<int> stack{root};
@@ -255,14 +259,19 @@ class Cutter {
 
 }  // namespace
 
-Partition partition_polygon(int n, const Triangulation& triangulation, PartitionRule rule) {
+std::vector<int> dual_tree_leaves(int n, const Triangulation& triangulation) {
+  return Cutter(n, triangulation).leaves();
+}
+
+Partition partition_polygon(int n, const Triangulation& triangulation, PartitionRule rule,
+                            int root_leaf) {
   Cutter cutter(n, triangulation);
   if (n <= 9) return cutter.finish();
   switch (rule) {
     case PartitionRule::kHybrid:
       // Any cut of a polygon with >= 12 edges keeps the bound; only 10-gon -> 9 + 3 and
       // 11-gon -> 9 + 4 break it, and the fewest-arcs rule never makes them.
-      cutter.post_order_cuts(10, /*stop_below=*/true);
+      cutter.post_order_cuts(10, /*stop_below=*/true, root_leaf);
       cutter.fewest_arcs_cuts();
       break;
     case PartitionRule::kFewestArcs:
@@ -273,7 +282,7 @@ Partition partition_polygon(int n, const Triangulation& triangulation, Partition
       cutter.fewest_arcs_cuts();
       break;
     case PartitionRule::kLeafRooted:
-      cutter.post_order_cuts(8, /*stop_below=*/false);
+      cutter.post_order_cuts(8, /*stop_below=*/false, root_leaf);
       break;
   }
   return cutter.finish();

@@ -19,8 +19,14 @@ constexpr int kMaxFewestArcsVertices = 20000;
 ///         the fewest-arcs rule is asked for more than kMaxFewestArcsVertices vertices.
 /// \post pieces tile the polygon; every piece but the leftover has 6-9 edges; cuts stop once
 ///       the remainder has at most 9 edges.
+/// @param root_leaf for the post-order rules, the leaf triangle to root the dual tree at
+///        (default: the leaf with the smallest index). ORACLES.md counts the leaf-rooted rule
+///        over every choice of leaf.
 Partition partition_polygon(int n, const Triangulation& triangulation,
-                            PartitionRule rule = PartitionRule::kHybrid);
+                            PartitionRule rule = PartitionRule::kHybrid, int root_leaf = -1);
+
+/// The leaf triangles of the dual tree (at most one neighbour), in increasing order.
+std::vector<int> dual_tree_leaves(int n, const Triangulation& triangulation);
 
 /// The guard count of MODEL 3 counted from edge counts alone: one per 6-8-gon and per
 /// leftover, two per 9-gon (the upper bound before kernels are looked at).

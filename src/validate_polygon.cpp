@@ -63,6 +63,10 @@ Polygon validate_polygon(const RawPolygon& raw) {
                   std::to_string(order[k - 1]) + " at " + coords(ring[order[k]]) +
                   ": the boundary touches itself");
 
+  bool all_collinear = true;
+  for (int i = 2; i < n && all_collinear; ++i) all_collinear = orientation(ring[0], ring[1], ring[i]) == 0;
+  if (all_collinear) throw Error(src + ": zero area (all vertices are collinear)");
+
   for (int i = 0; i < n; ++i) {
     const Point& a = ring[(i + n - 1) % n];
     const Point& b = ring[i];
@@ -76,8 +80,9 @@ Polygon validate_polygon(const RawPolygon& raw) {
   }
 
   const Rational area2 = twice_signed_area(ring);
-  if (area2 == 0) throw Error(src + ": zero area (the vertices enclose no region)");
 
+  // A zero signed area with non-collinear vertices means the boundary crosses itself (a bow
+  // tie); triangulate_polygon names the crossing edges, so keep the input orientation here.
   Polygon polygon;
   polygon.source = src;
   polygon.reversed = area2 < 0;

@@ -11,7 +11,7 @@ constexpr double kMaxCoordinateMagnitude = 1e15;
 /// Drops a repeated closing vertex, checks the ring and orients it counter-clockwise.
 /// Collinear vertices are kept. Checks here: >= 3 (distinct) vertices, coordinate range,
 /// consecutive and non-consecutive duplicates, a boundary that doubles back on itself,
-/// non-zero area. Crossing and touching edges are found by triangulate_polygon (O(n log n)).
+/// not all collinear (zero area). Crossing and touching edges are found by triangulate_polygon (O(n log n)).
 /// @throws Error "<source>: <problem>" naming the vertices involved (input numbering).
 Polygon validate_polygon(const RawPolygon& raw);
 

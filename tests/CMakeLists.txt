@@ -1,1 +1,46 @@
+include(GoogleTest)
 
+add_executable(guardspeed_tests
+  test_read_polygon.cpp
+  test_bad_input.cpp
+  test_partition.cpp
+  test_star_region.cpp
+  test_plan_guards.cpp
+  test_invariants.cpp
+  kernel_identity.cpp
+  test_support.cpp
+)
+target_link_libraries(guardspeed_tests PRIVATE guardspeed_core CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_compile_definitions(guardspeed_tests PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}"
+                                                    GUARDSPEED_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# Command-line smoke tests: exit codes and one-line errors.
+set(GS $<TARGET_FILE:guardspeed>)
+set(EX ${CMAKE_SOURCE_DIR}/examples)
+add_test(NAME cli.help COMMAND ${GS} --help)
+set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "solve")
+add_test(NAME cli.solve_help COMMAND ${GS} solve --help)
+set_tests_properties(cli.solve_help PROPERTIES PASS_REGULAR_EXPRESSION "--evader-speed.*--json.*--svg")
+add_test(NAME cli.solve_example COMMAND ${GS} solve ${EX}/office.wkt --json ${CMAKE_CURRENT_BINARY_DIR}/office.json
+                                        --svg ${CMAKE_CURRENT_BINARY_DIR}/office.svg)
+set_tests_properties(cli.solve_example PROPERTIES PASS_REGULAR_EXPRESSION "guards: [0-9]+")
+
+# Each bad input: exit code 1 and a one-line error that names the problem.
+function(guardspeed_bad_cli name regex)
+  string(REPLACE ";" "|" args "${ARGN}")
+  add_test(NAME cli.bad_input_exits_1.${name} COMMAND ${CMAKE_COMMAND}
+           -DGS=${GS} "-DREGEX=${regex}" "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_1.cmake)
+endfunction()
+guardspeed_bad_cli(missing_file "cannot open" solve ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.pol)
+guardspeed_bad_cli(holes "has holes" solve ${GUARDSPEED_DATA_DIR}/with_holes/spike100n1.pol)
+guardspeed_bad_cli(unknown_extension "unknown format" solve ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+guardspeed_bad_cli(bad_format_option "unknown format 'shp'" solve ${EX}/office.wkt --format shp)
+guardspeed_bad_cli(negative_speed "evader-speed must be a positive" solve ${EX}/office.wkt --evader-speed -2)
+guardspeed_bad_cli(zero_speed "evader-speed must be a positive" solve ${EX}/office.wkt --evader-speed 0)
+guardspeed_bad_cli(nan_speed "evader-speed must be a positive" solve ${EX}/office.wkt --evader-speed nan)
+guardspeed_bad_cli(non_numeric_speed "evader-speed" solve ${EX}/office.wkt --evader-speed fast)
+guardspeed_bad_cli(bad_rule "unknown partition rule" solve ${EX}/office.wkt --partition-rule greedy)
+guardspeed_bad_cli(no_subcommand "subcommand")
+guardspeed_bad_cli(self_intersecting "self-intersecting boundary: edge 1-2 and edge 3-0 intersect"
+                   solve ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.wkt)

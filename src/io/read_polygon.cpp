@@ -20,8 +20,8 @@ constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;  // 512 MiB
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
-         std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char a, char b) {
-           return std::tolower(static_cast<unsigned char>(a)) == b;
+         std::equal(suffix.rbegin(), suffix.rend(), s.rbegin(), [](char want, char have) {
+           return want == std::tolower(static_cast<unsigned char>(have));
          });
 }
 

@@ -1,0 +1,18 @@
+# Runs ${GS} ${ARGS}; passes when it exits 1 and stderr is one line matching ${REGEX}.
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${GS} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                TIMEOUT 60)
+string(STRIP "${err}" err_stripped)
+string(FIND "${err_stripped}" "\n" newline)
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "expected exit code 1, got '${rc}'; stderr: ${err}")
+endif()
+if(NOT newline EQUAL -1)
+  message(FATAL_ERROR "expected a one-line error, got:\n${err}")
+endif()
+if(NOT err_stripped MATCHES "${REGEX}")
+  message(FATAL_ERROR "stderr '${err_stripped}' does not match '${REGEX}'")
+endif()
+if(NOT err_stripped MATCHES "^guardspeed: error: ")
+  message(FATAL_ERROR "stderr '${err_stripped}' does not start with 'guardspeed: error: '")
+endif()

@@ -1,0 +1,186 @@
+// Every kind of bad input gets an Error whose one-line message names the file and the problem.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "error.h"
+#include "io/read_polygon.h"
+#include "pipeline.h"
+#include "test_support.h"
+#include "triangulate.h"
+#include "validate_polygon.h"
+
+namespace guardspeed {
+namespace {
+
+/// Parses, validates and triangulates; returns the error message ("" if none).
+std::string error_of(const std::string& text, InputFormat format) {
+  try {
+    Polygon p = validate_polygon(parse_polygon_text(text, format, "plan.txt"));
+    triangulate_polygon(p);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string file_error(const std::string& path) {
+  try {
+    validate_polygon(read_polygon(path));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+#define EXPECT_ERROR(text, format, fragment)                                     \
+  do {                                                                          \
+    const std::string msg = error_of(text, format);                             \
+    EXPECT_NE(msg.find(fragment), std::string::npos) << "message: '" << msg << "'"; \
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;        \
+    EXPECT_EQ(msg.rfind("plan.txt: ", 0), 0u) << "names the file: " << msg;      \
+  } while (0)
+
+class BadFile : public ::testing::Test {
+ protected:
+  std::filesystem::path dir_ = std::filesystem::temp_directory_path() /
+                               ("guardspeed-bad-" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir_); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& content) {
+    const auto p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << content;
+    return p.string();
+  }
+};
+
+TEST_F(BadFile, MissingFile) {
+  EXPECT_NE(file_error((dir_ / "nope.pol").string()).find("cannot open"), std::string::npos);
+}
+TEST_F(BadFile, EmptyFile) {
+  EXPECT_NE(file_error(write("e.pol", "")).find("empty file"), std::string::npos);
+  EXPECT_NE(file_error(write("w.wkt", "  \n")).find("empty file"), std::string::npos);
+}
+TEST_F(BadFile, Directory) {
+  std::filesystem::create_directories(dir_ / "d.pol");
+  EXPECT_NE(file_error((dir_ / "d.pol").string()).find("is a directory"), std::string::npos);
+}
+TEST_F(BadFile, UnknownFormat) {
+  EXPECT_NE(file_error(write("plan.shp", "x")).find("unknown format"), std::string::npos);
+}
+TEST_F(BadFile, BinaryData) {
+  EXPECT_NE(file_error(write("b.pol", std::string("4 \0\1\2", 5))).find("binary"), std::string::npos);
+}
+TEST_F(BadFile, CorruptXz) {
+  EXPECT_NE(file_error(write("c.graphml.xz", "not xz at all")).find("xz"), std::string::npos);
+}
+
+TEST(BadInput, WrongVertexCount) {
+  EXPECT_ERROR("5 0/1 0/1 1/1 0/1 1/1 1/1", InputFormat::kPol, "wrong vertex count");
+  EXPECT_ERROR("3 0/1 0/1 1/1 0/1 1/1 1/1 7/1 8/1", InputFormat::kPol, "wrong vertex count");
+  EXPECT_ERROR("0,0,1,0,1", InputFormat::kCsv, "wrong vertex count");
+  EXPECT_ERROR("x 0 0 1 0 1 1", InputFormat::kPoly, "vertex count");
+}
+TEST(BadInput, NonNumericCoordinate) {
+  EXPECT_ERROR("3 0/1 0/1 a/1 0/1 1/1 1/1", InputFormat::kPol, "not a number");
+  EXPECT_ERROR("3 0 0 1 0 1 1..5", InputFormat::kPoly, "not a number");
+  EXPECT_ERROR("POLYGON((0 0, 1 zero, 1 1))", InputFormat::kWkt, "not a number");
+  EXPECT_ERROR(R"({"type":"Polygon","coordinates":[[[0,0],[1,"0"],[1,1]]]})", InputFormat::kGeoJson,
+               "not a number");
+}
+TEST(BadInput, NonFiniteCoordinate) {
+  EXPECT_ERROR("3 0 0 nan 0 1 1", InputFormat::kPoly, "non-finite");
+  EXPECT_ERROR("POLYGON((0 0, inf 0, 1 1))", InputFormat::kWkt, "non-finite");
+  EXPECT_ERROR("0,0,1,0,-Infinity,1", InputFormat::kCsv, "non-finite");
+}
+TEST(BadInput, ZeroDenominator) {
+  EXPECT_ERROR("3 0/1 0/1 1/0 0/1 1/1 1/1", InputFormat::kPol, "zero denominator");
+}
+TEST(BadInput, AbsurdCoordinates) {
+  EXPECT_ERROR("3 0 0 1e300 0 1 1", InputFormat::kPoly, "absurd coordinate");
+  EXPECT_ERROR("3 0 0 1e99999 0 1 1", InputFormat::kPoly, "out of range");
+}
+TEST(BadInput, FewerThanThreeVertices) {
+  EXPECT_ERROR("2 0/1 0/1 1/1 0/1", InputFormat::kPol, "fewer than 3 vertices");
+  EXPECT_ERROR("POLYGON((0 0, 1 1, 0 0))", InputFormat::kWkt, "fewer than 3 vertices");
+  EXPECT_ERROR("POLYGON((0 0, 1 1, 1 1, 0 0, 1 1))", InputFormat::kWkt, "fewer than 3 distinct");
+}
+TEST(BadInput, ConsecutiveDuplicateVertices) {
+  EXPECT_ERROR("POLYGON((0 0, 1 0, 1 0, 1 1, 0 1))", InputFormat::kWkt,
+               "consecutive duplicate vertices 1 and 2");
+}
+TEST(BadInput, DuplicateVertexTouchesBoundary) {
+  EXPECT_ERROR("POLYGON((0 0, 2 0, 1 1, 2 2, 0 2, 1 1))", InputFormat::kWkt,
+               "vertex 5 duplicates vertex 2");
+}
+TEST(BadInput, ZeroArea) {
+  EXPECT_ERROR("POLYGON((0 0, 1 1, 2 2, 3 3))", InputFormat::kWkt, "zero area");
+}
+TEST(BadInput, SelfIntersectingBoundaryNamesBothEdges) {
+  EXPECT_ERROR("POLYGON((0 0, 4 0, 0 4, 4 4))", InputFormat::kWkt,
+               "self-intersecting boundary: edge 1-2 and edge 3-0 intersect");
+  // A large polygon with one crossing far from the start.
+  std::string wkt = "POLYGON((";
+  for (int i = 0; i <= 1000; ++i) wkt += std::to_string(i) + " 0, ";
+  wkt += "1000 10, 600 10, 500 -5, 400 10, 0 10))";
+  const std::string msg = error_of(wkt, InputFormat::kWkt);
+  EXPECT_NE(msg.find("self-intersecting boundary"), std::string::npos) << msg;
+  // (600,10)-(500,-5) is edge 1002-1003; it crosses the floor at x = 533.3, edge 533-534.
+  EXPECT_NE(msg.find("edge 533-534 and edge 1002-1003 intersect"), std::string::npos) << msg;
+}
+TEST(BadInput, SelfTouchingBoundaryNamesVertexAndEdge) {
+  // Vertex 3 = (2, 0) lies on edge 0-1 from (0,0) to (4,0).
+  EXPECT_ERROR("POLYGON((0 0, 4 0, 4 4, 2 0, 0 4))", InputFormat::kWkt,
+               "self-touching boundary: vertex 3 (2, 0) lies on edge 0-1");
+  // The boundary doubles back on itself.
+  EXPECT_ERROR("POLYGON((0 0, 4 0, 2 0, 2 2))", InputFormat::kWkt, "doubles back");
+}
+TEST(BadInput, HolesAreRejectedInEveryFormat) {
+  const char* holes = "polygon has holes; guardspeed handles simply-connected floor plans";
+  EXPECT_ERROR("3 0/1 0/1 9/1 0/1 0/1 9/1 1 3 1/1 1/1 2/1 1/1 1/1 2/1", InputFormat::kPol, holes);
+  EXPECT_ERROR("POLYGON((0 0, 9 0, 0 9),(1 1, 2 1, 1 2))", InputFormat::kWkt, holes);
+  EXPECT_ERROR(R"({"type":"Polygon","coordinates":[[[0,0],[9,0],[0,9]],[[1,1],[2,1],[1,2]]]})",
+               InputFormat::kGeoJson, holes);
+  EXPECT_ERROR("0,0,9,0,0,9\n1,1,2,1,1,2", InputFormat::kCsv, holes);
+  EXPECT_ERROR("3 0 0 9 0 0 9\n3 1 1 2 1 1 2", InputFormat::kPoly, holes);
+  for (const char* f : {"with_holes/spike100n1.pol", "with_holes/gB_simple-simple_25_100v-10h_1.pol",
+                        "with_holes/gD_ortho-ortho_20-100v-10h_1.pol"}) {
+    const std::string m = file_error(test::data_path(f));
+    EXPECT_NE(m.find("has holes"), std::string::npos) << f << ": " << m;
+  }
+}
+TEST(BadInput, MalformedStructure) {
+  EXPECT_ERROR("LINESTRING(0 0, 1 1)", InputFormat::kWkt, "not supported");
+  EXPECT_ERROR("POLYGON((0 0, 1 0, 1 1)", InputFormat::kWkt, "malformed WKT");
+  EXPECT_ERROR("{\"type\":\"Polygon\",", InputFormat::kGeoJson, "malformed JSON");
+  EXPECT_ERROR(R"({"type":"Point","coordinates":[1,2]})", InputFormat::kGeoJson, "not supported");
+  EXPECT_ERROR("<graphml><node id=\"a\"/></graphml>", InputFormat::kGraphml, "no vertex-coordinate");
+}
+TEST(BadInput, GraphmlThatIsNotOneCycle) {
+  const std::string head =
+      R"(<graphml><key id="x" attr.name="vertex-coordinate-x"/><key id="y" attr.name="vertex-coordinate-y"/>)";
+  std::string nodes;
+  for (int i = 0; i < 6; ++i)
+    nodes += "<node id=\"n" + std::to_string(i) + "\"><data key=\"x\">" + std::to_string(i % 3) +
+             "</data><data key=\"y\">" + std::to_string(i / 3 * 5 + (i % 3 == 1)) + "</data></node>";
+  const std::string two_triangles = head + nodes +
+      R"(<edge source="n0" target="n1"/><edge source="n1" target="n2"/><edge source="n2" target="n0"/>
+         <edge source="n3" target="n4"/><edge source="n4" target="n5"/><edge source="n5" target="n3"/></graphml>)";
+  EXPECT_ERROR(two_triangles, InputFormat::kGraphml, "more than one cycle");
+  const std::string open_path = head + nodes +
+      R"(<edge source="n0" target="n1"/><edge source="n1" target="n2"/></graphml>)";
+  EXPECT_ERROR(open_path, InputFormat::kGraphml, "exactly 2");
+}
+TEST(BadInput, BadOptions) {
+  SolveOptions options;
+  for (double v : std::vector<double>{0.0, -1.0, std::nan(""), INFINITY}) {
+    options.evader_speed = v;
+    EXPECT_THROW(check_options(options), Error) << v;
+  }
+  EXPECT_THROW(parse_format_name("dxf"), Error);
+}
+
+}  // namespace
+}  // namespace guardspeed

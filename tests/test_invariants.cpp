@@ -1,0 +1,157 @@
+// Invariants of the whole pipeline on every shared simple polygon and on random polygons:
+// the triangulation and the pieces tile P, edge counts hold, static guards see their pieces,
+// the kernel is the intersection of the star regions, n_g < floor(n/3), output is deterministic.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+#include "exact_geometry.h"
+#include "kernel_identity.h"
+#include "partition.h"
+#include "pipeline.h"
+#include "plan_guards.h"
+#include "test_support.h"
+#include "write_json.h"
+
+namespace guardspeed {
+namespace {
+
+void expect_triangulation_tiles(const Polygon& p, const Triangulation& tri, const std::string& label) {
+  const int n = p.size();
+  ASSERT_EQ(static_cast<int>(tri.triangles.size()), n - 2) << label;
+  // Positively oriented triangles whose boundary chain is the polygon's boundary cover every
+  // point of P exactly once (the sum of their winding numbers is P's winding number).
+  std::map<std::pair<int, int>, int> chain;
+  for (const auto& t : tri.triangles) {
+    ASSERT_EQ(orientation(p.vertices[t[0]], p.vertices[t[1]], p.vertices[t[2]]), 1) << label;
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[k], b = t[(k + 1) % 3];
+      if (chain.count({b, a})) {
+        if (--chain[{b, a}] == 0) chain.erase({b, a});
+      } else {
+        ++chain[{a, b}];
+      }
+    }
+  }
+  ASSERT_EQ(static_cast<int>(chain.size()), n) << label;
+  for (int i = 0; i < n; ++i) EXPECT_EQ(chain.count({i, (i + 1) % n}), 1u) << label << " edge " << i;
+}
+
+void expect_static_guard_sees_part(const Polygon& p, const std::vector<int>& cycle, const Guard& g,
+                                   const std::string& label) {
+  ASSERT_TRUE(g.position.has_value()) << label;
+  const auto ring = test::ring_of(p, cycle);
+  for (const Point& v : ring) EXPECT_TRUE(segment_in_polygon(ring, *g.position, v)) << label;
+}
+
+/// Checks everything for one polygon. `identity_budget` caps the number of pieces whose
+/// kernel identity is checked with Boolean operations (the costliest check).
+void check_polygon(const Polygon& polygon, const std::string& label, int identity_budget) {
+  const Report r = solve_polygon(polygon, {});
+  const int n = polygon.size();
+  expect_triangulation_tiles(polygon, r.triangulation, label);
+  test::expect_valid_partition(n, r.triangulation, r.partition, label);
+  Rational area_sum = 0;
+  int identity_checked = 0;
+  for (std::size_t k = 0; k < r.plans.size(); ++k) {
+    const Piece& piece = r.partition.pieces[k];
+    const PiecePlan& plan = r.plans[k];
+    const std::string where = label + " piece " + std::to_string(k);
+    const Rational a = twice_signed_area(test::ring_of(polygon, piece.vertices));
+    EXPECT_GT(a, 0) << where;
+    area_sum += a;
+    EXPECT_EQ(plan.geometry.reflex.size(), plan.geometry.star_regions.size()) << where;
+    if (piece.leftover) {
+      EXPECT_EQ(plan.plan, PlanKind::kStatic) << where;
+    }
+    if (plan.plan == PlanKind::kSplit) {
+      EXPECT_EQ(piece.vertices.size(), 9u) << where;
+    }
+    if (plan.plan == PlanKind::kStatic) {
+      ASSERT_EQ(plan.guards.size(), 1u) << where;
+      expect_static_guard_sees_part(polygon, piece.vertices, plan.guards[0], where);
+    }
+    if (plan.plan == PlanKind::kSplit) {
+      ASSERT_EQ(plan.parts.size(), 2u) << where;
+      Rational parts = 0;
+      for (int s = 0; s < 2; ++s) {
+        parts += twice_signed_area(test::ring_of(polygon, plan.parts[s].vertices));
+        if (plan.parts[s].plan == PlanKind::kStatic)
+          expect_static_guard_sees_part(polygon, plan.parts[s].vertices, plan.guards[s], where);
+      }
+      EXPECT_EQ(parts, a) << where;
+      EXPECT_EQ(plan.parts[0].plan, PlanKind::kStatic) << where;
+    }
+    if (!plan.geometry.reflex.empty() && identity_checked < identity_budget) {
+      ++identity_checked;
+      EXPECT_EQ(test::kernel_identity_failure(polygon.vertices, piece.vertices), "") << where;
+    }
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_EQ(area_sum, twice_signed_area(polygon.vertices)) << label;
+  const int combinatorial = combinatorial_guard_count(r.partition);
+  EXPECT_LE(r.guards_total, combinatorial) << label;
+  if (n >= 6) {
+    EXPECT_LT(combinatorial, n / 3) << label;
+  }
+}
+
+TEST(Invariants, HoldOnEverySharedSimplePolygon) {
+  for (const std::string& file : test::shared_simple_polygons()) {
+    check_polygon(test::load(test::data_path(file)), file, 400);
+    if (HasFailure()) return;
+  }
+}
+
+TEST(Invariants, HoldOnRandomStarShapedPolygons) {
+  std::mt19937 rng(20261213);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 6 + static_cast<int>(rng() % 300);
+    check_polygon(test::random_star_polygon(n, rng), "random star #" + std::to_string(trial), 1000);
+    if (HasFailure()) return;
+  }
+}
+
+TEST(Invariants, HoldOnRandomOrthogonalCombs) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int teeth = 2 + static_cast<int>(rng() % 60);
+    check_polygon(test::random_orthogonal_polygon(teeth, rng), "random comb #" + std::to_string(trial), 1000);
+    if (HasFailure()) return;
+  }
+}
+
+TEST(Invariants, OutputIsDeterministic) {
+  for (const char* file : {"agplib/randsimple-200-1.pol", "office_like/simple_200_1.graphml.xz"}) {
+    auto strip = [](nlohmann::ordered_json j) {
+      j.erase("timings_ms");
+      return j.dump();
+    };
+    const std::string a = strip(report_to_json(solve_file(test::data_path(file), {})));
+    const std::string b = strip(report_to_json(solve_file(test::data_path(file), {})));
+    EXPECT_EQ(a, b) << file;
+  }
+}
+
+TEST(Invariants, ReportHasTheSchemaFields) {
+  const auto j = report_to_json(solve_file(test::data_path("agplib/randsimple-60-1.pol"), {}));
+  EXPECT_EQ(j["schema"], "guardspeed-report/1");
+  for (const char* key : {"input", "polygon", "evader_speed", "pieces", "guards_total", "bounds", "timings_ms"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["input"]["n"], 60);
+  EXPECT_EQ(j["bounds"]["chvatal"], 20);
+  int guards = 0;
+  for (const auto& piece : j["pieces"]) {
+    for (const char* key : {"id", "vertices", "leftover", "reflex", "star_regions", "kernel", "plan", "guards"})
+      EXPECT_TRUE(piece.contains(key)) << key;
+    guards += static_cast<int>(piece["guards"].size());
+    if (piece["plan"] == "split") {
+      EXPECT_TRUE(piece.contains("split_diagonal"));
+    }
+  }
+  EXPECT_EQ(j["guards_total"], guards);
+}
+
+}  // namespace
+}  // namespace guardspeed

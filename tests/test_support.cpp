@@ -1,0 +1,196 @@
+#include "test_support.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "io/read_polygon.h"
+#include "triangulate.h"
+#include "validate_polygon.h"
+
+namespace guardspeed::test {
+
+std::string data_path(const std::string& relative) {
+  return std::string(GUARDSPEED_DATA_DIR) + "/" + relative;
+}
+
+std::vector<std::string> shared_simple_polygons() {
+  return {
+      "agplib/min-8-1.pol", "agplib/min-10-1.pol", "agplib/min-20-1.pol", "agplib/min-50-1.pol",
+      "agplib/min-100-1.pol", "agplib/min-200-1.pol", "agplib/random-20-1.pol",
+      "agplib/random-20-2.pol", "agplib/random-40-1.pol", "agplib/random-100-1.pol",
+      "agplib/random-200-1.pol", "agplib/random-500-1.pol", "agplib/random-1000-1.pol",
+      "agplib/random-2500-1.pol", "agplib/randsimple-20-1.pol", "agplib/randsimple-20-2.pol",
+      "agplib/randsimple-40-1.pol", "agplib/randsimple-60-1.pol", "agplib/randsimple-100-1.pol",
+      "agplib/randsimple-200-1.pol", "agplib/randsimple-500-1.pol", "agplib/randsimple-1000-1.pol",
+      "agplib/randsimple-2500-1.pol", "agplib/randvon-20-1.pol", "agplib/randvon-100-1.pol",
+      "agplib/randvon-500-1.pol", "agplib/randvon-2000-1.pol", "agplib/vonkoch-20-1.pol",
+      "agplib/vonkoch-100-1.pol", "agplib/vonkoch-500-1.pol", "agplib/StSerninH.pol",
+      "ipa_csv/mapbox-building.csv", "ipa_csv/elgindy-1.csv", "ipa_csv/seidel-3.csv",
+      "ipa_csv/meisters-3.csv", "ipa_csv/held-12.csv", "ipa_csv/held-7a.csv",
+      "ipa_csv/skimage-horse.csv", "ipa_csv/mei-5.csv", "office_like/simple_40_1.graphml.xz",
+      "office_like/simple_200_1.graphml.xz", "office_like/simple_600_1.graphml.xz",
+      "office_like/simple_1600_1.graphml.xz", "sbd_cgal_poly/srpg_octa0000015.poly",
+      "sbd_cgal_poly/srpg_iso0000017.poly", "sbd_cgal_poly/srpg_iso0000059.poly",
+      "sbd_cgal_poly/srpg_octa0000117.poly", "sbd_cgal_poly/srpg_iso0000143.poly",
+      "sbd_cgal_poly/srpg_iso0000245.poly"};
+}
+
+Polygon load(const std::string& path) { return validate_polygon(read_polygon(path)); }
+
+Polygon polygon_from(const std::vector<std::pair<std::string, std::string>>& coords) {
+  RawPolygon raw;
+  raw.source = "test";
+  for (const auto& [x, y] : coords) {
+    Rational rx(x), ry(y);
+    rx.canonicalize();
+    ry.canonicalize();
+    raw.ring.push_back({rx, ry});
+  }
+  return validate_polygon(raw);
+}
+
+std::vector<Triangulation> all_convex_triangulations(int n) {
+  // Triangulations of the chain i..j (j - i >= 2): choose the apex k of the triangle on (i, j).
+  std::function<std::vector<std::vector<std::array<int, 3>>>(int, int)> chain =
+      [&](int i, int j) -> std::vector<std::vector<std::array<int, 3>>> {
+    if (j - i < 2) return {{}};
+    std::vector<std::vector<std::array<int, 3>>> out;
+    for (int k = i + 1; k < j; ++k)
+      for (const auto& left : chain(i, k))
+        for (const auto& right : chain(k, j)) {
+          auto t = left;
+          t.insert(t.end(), right.begin(), right.end());
+          t.push_back({i, k, j});
+          out.push_back(std::move(t));
+        }
+    return out;
+  };
+  std::vector<Triangulation> result;
+  for (auto& t : chain(0, n - 1)) result.push_back(Triangulation{std::move(t)});
+  return result;
+}
+
+Triangulation fan_triangulation(int n) {
+  Triangulation t;
+  for (int i = 1; i + 1 < n; ++i) t.triangles.push_back({0, i, i + 1});
+  return t;
+}
+
+Polygon random_star_polygon(int n, std::mt19937& rng) {
+  for (;;) {
+    std::uniform_real_distribution<double> angle(0, 2 * M_PI), radius(200, 10000);
+    std::vector<double> angles(n);
+    for (double& a : angles) a = angle(rng);
+    std::sort(angles.begin(), angles.end());
+    RawPolygon raw;
+    raw.source = "random-star";
+    for (double a : angles) {
+      const double r = radius(rng);
+      raw.ring.push_back({Rational(std::lround(r * std::cos(a))), Rational(std::lround(r * std::sin(a)))});
+    }
+    try {
+      Polygon p = validate_polygon(raw);
+      triangulate_polygon(p);  // proves it simple
+      return p;
+    } catch (const std::exception&) {
+      // rounding made it non-simple: draw again
+    }
+  }
+}
+
+Polygon random_orthogonal_polygon(int teeth, std::mt19937& rng) {
+  // A comb: a bar 0 <= y <= 1 with `teeth` teeth of random widths, gaps and heights (>= 2).
+  std::uniform_int_distribution<long> width(1, 6), gap(1, 6), height(2, 30);
+  std::vector<long> xs, ws, hs;
+  long x = 0;
+  for (int t = 0; t < teeth; ++t) {
+    if (t > 0) x += gap(rng);
+    xs.push_back(x);
+    ws.push_back(width(rng));
+    hs.push_back(height(rng));
+    x += ws.back();
+  }
+  RawPolygon raw;
+  raw.source = "random-comb";
+  auto add = [&](long px, long py) { raw.ring.push_back({Rational(px), Rational(py)}); };
+  add(0, 0);
+  add(x, 0);
+  for (int t = teeth - 1; t >= 0; --t) {
+    if (t < teeth - 1) add(xs[t] + ws[t], 1);
+    add(xs[t] + ws[t], hs[t]);
+    add(xs[t], hs[t]);
+    if (t > 0) add(xs[t], 1);
+  }
+  return validate_polygon(raw);
+}
+
+std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle) {
+  std::vector<Point> out;
+  for (int i : cycle) out.push_back(polygon.vertices[i]);
+  return out;
+}
+
+}  // namespace guardspeed::test
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+namespace guardspeed::test {
+
+void expect_valid_partition(int n, const Triangulation& tri, const Partition& partition,
+                            const std::string& label) {
+  std::vector<int> used(tri.triangles.size(), 0);
+  int leftovers = 0, sum = 0;
+  std::map<std::pair<int, int>, int> directed;  // directed piece edges
+  for (const Piece& piece : partition.pieces) {
+    const int m = static_cast<int>(piece.vertices.size());
+    sum += m - 2;
+    EXPECT_EQ(static_cast<int>(piece.triangles.size()), m - 2) << label;
+    for (int t : piece.triangles) ++used[t];
+    if (piece.leftover) {
+      ++leftovers;
+      EXPECT_TRUE(m >= 3 && m <= 5) << label << ": leftover with " << m << " edges";
+    } else {
+      EXPECT_TRUE(m >= 6 && m <= 9) << label << ": piece with " << m << " edges";
+    }
+    // The cycle is the boundary of the piece's triangles: every triangle edge is either on the
+    // cycle (once) or interior (twice, opposite directions).
+    std::map<std::pair<int, int>, int> count;
+    for (int t : piece.triangles)
+      for (int k = 0; k < 3; ++k) ++count[{tri.triangles[t][k], tri.triangles[t][(k + 1) % 3]}];
+    std::set<std::pair<int, int>> boundary;
+    for (const auto& [e, c] : count)
+      if (!count.count({e.second, e.first})) boundary.insert(e);
+    std::set<std::pair<int, int>> cycle;
+    for (int k = 0; k < m; ++k) cycle.insert({piece.vertices[k], piece.vertices[(k + 1) % m]});
+    EXPECT_EQ(boundary, cycle) << label;
+    for (const auto& e : cycle) ++directed[e];
+  }
+  for (std::size_t t = 0; t < used.size(); ++t) EXPECT_EQ(used[t], 1) << label << ": triangle " << t;
+  EXPECT_EQ(sum, n - 2) << label;
+  EXPECT_LE(leftovers, 1) << label;
+  if (n <= 5) {
+    EXPECT_EQ(leftovers, 1) << label;
+  }
+  if (n >= 6 && n <= 9) {
+    EXPECT_EQ(partition.pieces.size(), 1u) << label;
+  }
+  // Every piece edge is a polygon edge (i, i+1) or a cut diagonal, crossed in both directions.
+  std::set<std::pair<int, int>> cuts;
+  for (const Diagonal& d : partition.cuts) cuts.insert({d.a, d.b});
+  EXPECT_EQ(cuts.size(), partition.pieces.size() - 1) << label;
+  for (const auto& [e, c] : directed) {
+    EXPECT_EQ(c, 1) << label;
+    const bool polygon_edge = e.second == (e.first + 1) % n;
+    const std::pair<int, int> key{std::min(e.first, e.second), std::max(e.first, e.second)};
+    if (!polygon_edge) {
+      EXPECT_TRUE(cuts.count(key)) << label << ": edge " << e.first << "-" << e.second;
+      EXPECT_TRUE(directed.count({e.second, e.first})) << label;
+    }
+  }
+}
+
+}  // namespace guardspeed::test

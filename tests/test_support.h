@@ -1,0 +1,48 @@
+#pragma once
+// Helpers shared by the tests: shared data, exact rings, triangulation enumeration.
+#include <random>
+#include <string>
+#include <vector>
+
+#include "types.h"
+
+namespace guardspeed::test {
+
+/// Absolute path of a file under ../shared/data/polygons.
+std::string data_path(const std::string& relative);
+
+/// Every shared polygon file without holes (relative paths), in a fixed order.
+std::vector<std::string> shared_simple_polygons();
+
+/// Reads and validates a polygon file.
+Polygon load(const std::string& path);
+
+/// A polygon from exact points given as integer or p/q strings, e.g. {"0","0","10","0",...}.
+Polygon polygon_from(const std::vector<std::pair<std::string, std::string>>& coords);
+
+/// Every triangulation of a convex n-gon with vertices 0..n-1 (counter-clockwise triangles).
+std::vector<Triangulation> all_convex_triangulations(int n);
+
+/// The fan triangulation from vertex 0.
+Triangulation fan_triangulation(int n);
+
+/// A random simple polygon: star-shaped around the origin, integer coordinates, n vertices.
+Polygon random_star_polygon(int n, std::mt19937& rng);
+
+/// A random simple orthogonal polygon (a staircase-comb), integer coordinates.
+Polygon random_orthogonal_polygon(int teeth, std::mt19937& rng);
+
+/// Exact points of a piece.
+std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle);
+
+}  // namespace guardspeed::test
+
+namespace guardspeed::test {
+
+/// Checks the combinatorial contract of a partition (MODEL 1) with gtest assertions: triangles
+/// used once each, piece cycles are the boundaries of their triangles, 6-9 edges but for at most
+/// one leftover of 3-5, additivity n - 2 = sum (m - 2), cut diagonals shared by two pieces.
+void expect_valid_partition(int n, const Triangulation& tri, const Partition& partition,
+                            const std::string& label);
+
+}  // namespace guardspeed::test
