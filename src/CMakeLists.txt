@@ -2,6 +2,7 @@
 # star_region.cpp; everything else uses the plain data of types.h.
 add_library(guardspeed_core
   exact_geometry.cpp
+  generate_polygon.cpp
   io/parse_number.cpp
   io/read_csv.cpp
   io/read_geojson.cpp

@@ -202,48 +202,104 @@ double area_of(const std::vector<PointD>& ring) {
 // Kernel
 // ---------------------------------------------------------------------------------------------
 
+/// A vertex of the kernel being clipped. It lies on the line it arrives by (`in_line`) and the
+/// line it leaves by (`out_line`): edge ids 0..m-1, or bounding-box sides -1..-4. `input` is the
+/// piece position when the point is a piece vertex, so it is never constructed.
+struct ClipVertex {
+  P2 point;
+  int in_line, out_line;
+  int input = -1;
+};
+
 /// Intersection of the closed inner half-planes of all edges, by clipping the bounding box.
-/// Straight runs are removed using the clip's own signs, never by testing constructed points.
+/// Which lines each vertex lies on is tracked, so the many structural zeros (a clip line
+/// through a vertex made by an adjacent edge) are known without evaluating a predicate, and a
+/// straight run is recognised by its line ids, never by testing constructed points.
 std::vector<P2> kernel_ring(const Frame& f) {
   const int m = f.size();
-  FT xmin = f.q[0].x(), xmax = xmin, ymin = f.q[0].y(), ymax = ymin;
-  for (const P2& p : f.q) {
-    if (p.x() < xmin) xmin = p.x();
-    if (p.x() > xmax) xmax = p.x();
-    if (p.y() < ymin) ymin = p.y();
-    if (p.y() > ymax) ymax = p.y();
+  int lo_x = 0, hi_x = 0, lo_y = 0, hi_y = 0;  // extreme vertices, compared exactly
+  for (int k = 1; k < m; ++k) {
+    const Point& p = f.exact[k];
+    if (p.x < f.exact[lo_x].x) lo_x = k;
+    if (p.x > f.exact[hi_x].x) hi_x = k;
+    if (p.y < f.exact[lo_y].y) lo_y = k;
+    if (p.y > f.exact[hi_y].y) hi_y = k;
   }
-  std::vector<P2> poly{{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};
-  std::vector<P2> out;
-  std::vector<char> on_line;
+  const FT xmin = f.q[lo_x].x(), xmax = f.q[hi_x].x(), ymin = f.q[lo_y].y(), ymax = f.q[hi_y].y();
+  const P2 corner[4] = {{xmin, ymin}, {xmax, ymin}, {xmax, ymax}, {xmin, ymax}};
+  auto line_of = [&](int id) {
+    if (id >= 0) return K::Line_2(f.q[id], f.q[(id + 1) % m]);
+    const int s = -id - 1;  // side s joins corner s and s+1
+    return K::Line_2(corner[s], corner[(s + 1) % 4]);
+  };
+  // The endpoint of edge `edge` lying on bounding-box side `line` (< 0), or -1.
+  auto endpoint_on_box_side = [&](int edge, int line) {
+    if (line >= 0) return -1;
+    for (int e : {edge, (edge + 1) % m}) {
+      const Point& p = f.exact[e];
+      const int s = -line - 1;
+      if ((s == 0 && p.y == f.exact[lo_y].y) || (s == 1 && p.x == f.exact[hi_x].x) ||
+          (s == 2 && p.y == f.exact[hi_y].y) || (s == 3 && p.x == f.exact[lo_x].x))
+        return e;
+    }
+    return -1;
+  };
+  std::vector<ClipVertex> poly;
+  for (int s = 0; s < 4; ++s) poly.push_back({corner[s], -((s + 3) % 4) - 1, -s - 1});
+  std::vector<ClipVertex> out;
   std::vector<int> side;
   for (int j = 0; j < m && !poly.empty(); ++j) {
+    const int j1 = (j + 1) % m;
     const P2& a = f.q[j];
-    const P2& b = f.q[(j + 1) % m];
+    const P2& b = f.q[j1];
     side.resize(poly.size());
-    for (std::size_t k = 0; k < poly.size(); ++k) side[k] = orient(a, b, poly[k]);
-    out.clear();
-    on_line.clear();
     for (std::size_t k = 0; k < poly.size(); ++k) {
-      const std::size_t k1 = (k + 1) % poly.size();
-      if (side[k] >= 0) {
-        out.push_back(poly[k]);
-        on_line.push_back(side[k] == 0);
-      }
-      if (side[k] * side[k1] < 0) {
-        const auto x = CGAL::intersection(K::Line_2(a, b), K::Segment_2(poly[k], poly[k1]));
-        out.push_back(boost::get<P2>(*x));
-        on_line.push_back(1);
-      }
+      const ClipVertex& v = poly[k];
+      const bool on = v.in_line == j || v.out_line == j || v.input == j || v.input == j1;
+      side[k] = on ? 0 : orient(a, b, v.point);
     }
-    poly.clear();
-    const std::size_t s = out.size();
+    out.clear();
+    const std::size_t s = poly.size();
     for (std::size_t k = 0; k < s; ++k) {
-      const bool middle = s >= 3 && on_line[k] && on_line[(k + s - 1) % s] && on_line[(k + 1) % s];
-      if (!middle) poly.push_back(out[k]);
+      const ClipVertex& p = poly[k];
+      const int sp = side[k], sr = side[(k + 1) % s];
+      const int edge_line = p.out_line;  // the line from p to the next vertex
+      if (sp >= 0) {
+        ClipVertex kept = p;
+        if (sp == 0 && sr < 0) kept.out_line = j;  // continue along the clip line
+        out.push_back(kept);
+      }
+      if (sp * sr < 0) {
+        // Where the clip line crosses the edge p -> r.
+        ClipVertex x;
+        x.in_line = sp > 0 ? edge_line : j;
+        x.out_line = sp > 0 ? j : edge_line;
+        if (edge_line >= 0 && (edge_line + 1) % m == j) {
+          x.input = j;  // adjacent edges meet at their shared vertex
+          x.point = f.q[j];
+        } else if (edge_line >= 0 && (j + 1) % m == edge_line) {
+          x.input = edge_line;
+          x.point = f.q[edge_line];
+        } else if (const int e = endpoint_on_box_side(j, edge_line); e >= 0) {
+          x.input = e;  // an extreme vertex of the piece, where its edge meets the box
+          x.point = f.q[e];
+        } else {
+          const auto hit = CGAL::intersection(K::Line_2(a, b), line_of(edge_line));
+          x.point = boost::get<P2>(*hit);
+        }
+        out.push_back(x);
+      }
     }
+    // Keep in/out lines consistent, then drop vertices in the middle of a straight run.
+    poly.clear();
+    const std::size_t t = out.size();
+    for (std::size_t k = 0; k < t; ++k) out[(k + 1) % t].in_line = out[k].out_line;
+    for (std::size_t k = 0; k < t; ++k)
+      if (t < 3 || out[k].in_line != out[k].out_line) poly.push_back(out[k]);
   }
-  return poly;
+  std::vector<P2> ring;
+  for (const ClipVertex& v : poly) ring.push_back(v.point);
+  return ring;
 }
 
 std::vector<PointD> render(const std::vector<P2>& ring) {

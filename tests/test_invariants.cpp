@@ -7,6 +7,7 @@
 #include <random>
 
 #include "exact_geometry.h"
+#include "generate_polygon.h"
 #include "kernel_identity.h"
 #include "partition.h"
 #include "pipeline.h"
@@ -108,7 +109,7 @@ TEST(Invariants, HoldOnRandomStarShapedPolygons) {
   std::mt19937 rng(20261213);
   for (int trial = 0; trial < 40; ++trial) {
     const int n = 6 + static_cast<int>(rng() % 300);
-    check_polygon(test::random_star_polygon(n, rng), "random star #" + std::to_string(trial), 1000);
+    check_polygon(random_star_polygon(n, 1000 + trial, 1e4), "random star #" + std::to_string(trial), 1000);
     if (HasFailure()) return;
   }
 }
@@ -117,7 +118,7 @@ TEST(Invariants, HoldOnRandomOrthogonalCombs) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 40; ++trial) {
     const int teeth = 2 + static_cast<int>(rng() % 60);
-    check_polygon(test::random_orthogonal_polygon(teeth, rng), "random comb #" + std::to_string(trial), 1000);
+    check_polygon(random_comb_polygon(teeth, 2000 + trial), "random comb #" + std::to_string(trial), 1000);
     if (HasFailure()) return;
   }
 }

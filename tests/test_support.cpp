@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "generate_polygon.h"
 #include "io/read_polygon.h"
 #include "triangulate.h"
 #include "validate_polygon.h"
@@ -75,54 +76,6 @@ Triangulation fan_triangulation(int n) {
   Triangulation t;
   for (int i = 1; i + 1 < n; ++i) t.triangles.push_back({0, i, i + 1});
   return t;
-}
-
-Polygon random_star_polygon(int n, std::mt19937& rng) {
-  for (;;) {
-    std::uniform_real_distribution<double> angle(0, 2 * M_PI), radius(200, 10000);
-    std::vector<double> angles(n);
-    for (double& a : angles) a = angle(rng);
-    std::sort(angles.begin(), angles.end());
-    RawPolygon raw;
-    raw.source = "random-star";
-    for (double a : angles) {
-      const double r = radius(rng);
-      raw.ring.push_back({Rational(std::lround(r * std::cos(a))), Rational(std::lround(r * std::sin(a)))});
-    }
-    try {
-      Polygon p = validate_polygon(raw);
-      triangulate_polygon(p);  // proves it simple
-      return p;
-    } catch (const std::exception&) {
-      // rounding made it non-simple: draw again
-    }
-  }
-}
-
-Polygon random_orthogonal_polygon(int teeth, std::mt19937& rng) {
-  // A comb: a bar 0 <= y <= 1 with `teeth` teeth of random widths, gaps and heights (>= 2).
-  std::uniform_int_distribution<long> width(1, 6), gap(1, 6), height(2, 30);
-  std::vector<long> xs, ws, hs;
-  long x = 0;
-  for (int t = 0; t < teeth; ++t) {
-    if (t > 0) x += gap(rng);
-    xs.push_back(x);
-    ws.push_back(width(rng));
-    hs.push_back(height(rng));
-    x += ws.back();
-  }
-  RawPolygon raw;
-  raw.source = "random-comb";
-  auto add = [&](long px, long py) { raw.ring.push_back({Rational(px), Rational(py)}); };
-  add(0, 0);
-  add(x, 0);
-  for (int t = teeth - 1; t >= 0; --t) {
-    if (t < teeth - 1) add(xs[t] + ws[t], 1);
-    add(xs[t] + ws[t], hs[t]);
-    add(xs[t], hs[t]);
-    if (t > 0) add(xs[t], 1);
-  }
-  return validate_polygon(raw);
 }
 
 std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle) {

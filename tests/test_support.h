@@ -26,12 +26,6 @@ std::vector<Triangulation> all_convex_triangulations(int n);
 /// The fan triangulation from vertex 0.
 Triangulation fan_triangulation(int n);
 
-/// A random simple polygon: star-shaped around the origin, integer coordinates, n vertices.
-Polygon random_star_polygon(int n, std::mt19937& rng);
-
-/// A random simple orthogonal polygon (a staircase-comb), integer coordinates.
-Polygon random_orthogonal_polygon(int teeth, std::mt19937& rng);
-
 /// Exact points of a piece.
 std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle);
 

@@ -1,0 +1,18 @@
+#pragma once
+/// @file generate_polygon.h
+/// Seeded random simple polygons with integer coordinates, for tests and benchmarks.
+#include <cstdint>
+
+#include "types.h"
+
+namespace guardspeed {
+
+/// A random star-shaped polygon around the origin: n sorted random angles, random radii in
+/// [radius/20, radius]. Redraws until the rounded polygon is simple (proved by triangulating it).
+Polygon random_star_polygon(int n, std::uint64_t seed, double radius = 1e7);
+
+/// A random orthogonal comb: a bar 0 <= y <= 1 carrying `teeth` teeth of random widths, gaps and
+/// heights; 4 * teeth vertices. Simple by construction.
+Polygon random_comb_polygon(int teeth, std::uint64_t seed);
+
+}  // namespace guardspeed
