@@ -1,6 +1,7 @@
 #include "exact_geometry.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace guardspeed {
 
@@ -20,8 +21,52 @@ Rational parameter_on(const Point& p, const Point& q, const Point& x) {
 
 }  // namespace
 
+int orientation_filter(const PointD& a, const PointD& b, const PointD& c) {
+  const double m = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y),
+                             std::fabs(c.x), std::fabs(c.y)});
+  if (!(m > 1e-100 && m < 1e100)) return 2;
+  const double det = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  const double bound = 128 * 0x1p-52 * m * m;
+  return det > bound ? 1 : det < -bound ? -1 : 2;
+}
+
 int orientation(const Point& a, const Point& b, const Point& c) {
+  // Floating-point filter. Each coordinate's double differs from it by at most 2^-52 of its
+  // magnitude (GMP truncates); with M the largest magnitude, the computed determinant is within
+  // 48 * 2^-52 * M^2 of the true one (first-order bound; 128 leaves ample margin). Outside the
+  // normal range, or when the bound is not cleared, decide exactly.
+  const double ax = a.x.get_d(), ay = a.y.get_d(), bx = b.x.get_d(), by = b.y.get_d();
+  const double cx = c.x.get_d(), cy = c.y.get_d();
+  const double m = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by),
+                             std::fabs(cx), std::fabs(cy)});
+  if (m > 1e-100 && m < 1e100) {
+    const double det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+    const double bound = 128 * 0x1p-52 * m * m;
+    if (det > bound) return 1;
+    if (det < -bound) return -1;
+  }
   return sign(cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y));
+}
+
+int area_sign(const std::vector<Point>& ring) {
+  // Filter as in orientation(): each term x_i y_{i+1} - x_{i+1} y_i is within 8 * 2^-52 * M^2
+  // of its true value, and summing n terms adds at most n * 2^-52 * (sum of |terms|).
+  const std::size_t n = ring.size();
+  double sum = 0, magnitude = 0, m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double ax = ring[i].x.get_d(), ay = ring[i].y.get_d();
+    const double bx = ring[(i + 1) % n].x.get_d(), by = ring[(i + 1) % n].y.get_d();
+    const double term = ax * by - ay * bx;
+    sum += term;
+    magnitude += std::fabs(ax * by) + std::fabs(ay * bx);
+    m = std::max({m, std::fabs(ax), std::fabs(ay)});
+  }
+  if (m > 1e-100 && m < 1e100) {
+    const double bound = 4 * (static_cast<double>(n) + 16) * 0x1p-52 * (magnitude + m * m);
+    if (sum > bound) return 1;
+    if (sum < -bound) return -1;
+  }
+  return sign(twice_signed_area(ring));
 }
 
 Rational twice_signed_area(const std::vector<Point>& ring) {

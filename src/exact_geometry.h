@@ -11,6 +11,13 @@ namespace guardspeed {
 /// Sign of the cross product (b - a) x (c - a): +1 left turn, -1 right turn, 0 collinear.
 int orientation(const Point& a, const Point& b, const Point& c);
 
+/// The orientation of the doubles of three points (as truncated by Rational::get_d) when the
+/// floating-point filter of orientation() can decide it, otherwise 2.
+int orientation_filter(const PointD& a, const PointD& b, const PointD& c);
+
+/// Sign of the signed area of a ring (+1 counter-clockwise), with a floating-point filter.
+int area_sign(const std::vector<Point>& ring);
+
 /// Twice the signed area of a ring (positive when counter-clockwise).
 Rational twice_signed_area(const std::vector<Point>& ring);
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <tuple>
-#include <unordered_map>
 
 #include "error.h"
 
@@ -21,33 +20,49 @@ DualTree build_dual_tree(int n, const Triangulation& tri) {
   if (n < 3 || t_count != n - 2)
     throw Error("not a triangulation: " + std::to_string(t_count) + " triangles for " +
                 std::to_string(n) + " vertices (expected n - 2)");
-  DualTree dual;
-  dual.neighbour.assign(t_count, {-1, -1, -1});
-  std::unordered_map<long long, std::pair<int, int>> first_seen;  // edge -> (triangle, k)
-  first_seen.reserve(static_cast<std::size_t>(3 * t_count));
-  for (int t = 0; t < t_count; ++t) {
+  // Bucket every triangle side by its smaller vertex (a counting sort, linear time), then match
+  // the two sides of each diagonal inside its bucket.
+  struct Side {
+    int other, t, k;
+  };
+  std::vector<int> start(n + 1, 0);
+  for (int t = 0; t < t_count; ++t)
     for (int k = 0; k < 3; ++k) {
-      int a = tri.triangles[t][k], b = tri.triangles[t][(k + 1) % 3];
+      const int a = tri.triangles[t][k], b = tri.triangles[t][(k + 1) % 3];
       if (a < 0 || a >= n || b < 0 || b >= n || a == b)
         throw Error("not a triangulation: triangle " + std::to_string(t) + " has a bad vertex");
-      if (a > b) std::swap(a, b);
-      const long long key = static_cast<long long>(a) * n + b;
-      auto [it, inserted] = first_seen.emplace(key, std::make_pair(t, k));
-      if (inserted) continue;
-      const auto [u, ku] = it->second;
-      if (u < 0) throw Error("not a triangulation: edge " + std::to_string(a) + "-" +
-                             std::to_string(b) + " is shared by more than two triangles");
-      dual.neighbour[t][k] = u;
-      dual.neighbour[u][ku] = t;
-      it->second = {-1, -1};
+      ++start[std::min(a, b) + 1];
     }
-  }
-  for (const auto& [key, owner] : first_seen) {
-    if (owner.first < 0) continue;  // diagonal, seen twice
-    const int a = static_cast<int>(key / n), b = static_cast<int>(key % n);
-    if (!(b == a + 1 || (a == 0 && b == n - 1)))
-      throw Error("not a triangulation: " + std::to_string(a) + "-" + std::to_string(b) +
-                  " is neither a polygon edge nor shared by two triangles");
+  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<Side> sides(start[n]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int t = 0; t < t_count; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int a = tri.triangles[t][k], b = tri.triangles[t][(k + 1) % 3];
+      sides[fill[std::min(a, b)]++] = {std::max(a, b), t, k};
+    }
+  DualTree dual;
+  dual.neighbour.assign(t_count, {-1, -1, -1});
+  for (int v = 0; v < n; ++v) {
+    auto first = sides.begin() + start[v], last = sides.begin() + start[v + 1];
+    std::sort(first, last, [](const Side& x, const Side& y) { return x.other < y.other; });
+    for (auto it = first; it != last;) {
+      auto run = it;
+      while (run != last && run->other == it->other) ++run;
+      const long count = run - it;
+      const int w = it->other;
+      if (count > 2)
+        throw Error("not a triangulation: edge " + std::to_string(v) + "-" + std::to_string(w) +
+                    " is shared by more than two triangles");
+      if (count == 2) {
+        dual.neighbour[it->t][it->k] = (it + 1)->t;
+        dual.neighbour[(it + 1)->t][(it + 1)->k] = it->t;
+      } else if (!(w == v + 1 || (v == 0 && w == n - 1))) {
+        throw Error("not a triangulation: " + std::to_string(v) + "-" + std::to_string(w) +
+                    " is neither a polygon edge nor shared by two triangles");
+      }
+      it = run;
+    }
   }
   return dual;
 }

@@ -68,12 +68,13 @@ Report solve_file(const std::string& path, const SolveOptions& options, const Pr
   check_options(options);
   say(progress, "reading " + path);
   const auto t0 = Clock::now();
-  const RawPolygon raw = read_polygon(path, options.format);
-  Polygon polygon = validate_polygon(raw);
+  RawPolygon raw = read_polygon(path, options.format);
+  const InputFormat format = raw.format;
+  Polygon polygon = validate_polygon(std::move(raw));
   const double read_ms = ms_since(t0);
   Report report = solve_polygon(std::move(polygon), options, progress);
   report.path = path;
-  report.format = raw.format;
+  report.format = format;
   report.timings.read_ms = read_ms;
   return report;
 }

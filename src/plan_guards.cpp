@@ -42,16 +42,29 @@ std::pair<std::vector<int>, std::vector<int>> split_at(const std::vector<int>& c
 
 std::vector<std::pair<int, int>> piece_diagonals(const std::vector<Point>& points,
                                                  const std::vector<int>& cycle) {
+  // O'Rourke's test with closed contacts: v_i v_j is a diagonal iff it starts into the interior
+  // at v_i (the in-cone test) and touches no edge not incident to v_i or v_j. Touching counts,
+  // so a segment through another vertex or along an edge is rejected.
   const int m = static_cast<int>(cycle.size());
-  const std::vector<Point> ring = cycle_points(points, cycle);
+  auto at = [&](int k) -> const Point& { return points[cycle[((k % m) + m) % m]]; };
+  auto in_cone = [&](int i, int j) {
+    const Point &a = at(i), &b = at(j), &prev = at(i - 1), &next = at(i + 1);
+    if (orientation(prev, a, next) >= 0)  // convex or straight at v_i
+      return orientation(a, b, prev) > 0 && orientation(b, a, next) > 0;
+    return !(orientation(a, b, next) >= 0 && orientation(b, a, prev) >= 0);
+  };
   std::vector<std::pair<int, int>> out;
   for (int i = 0; i < m; ++i)
     for (int j = i + 2; j < m; ++j) {
       if (i == 0 && j == m - 1) continue;
-      bool through_vertex = false;
-      for (int k = 0; k < m && !through_vertex; ++k)
-        through_vertex = k != i && k != j && on_segment(ring[i], ring[j], ring[k]);
-      if (!through_vertex && segment_in_polygon(ring, ring[i], ring[j])) out.emplace_back(i, j);
+      if (!in_cone(i, j) || !in_cone(j, i)) continue;
+      bool clear = true;
+      for (int k = 0; k < m && clear; ++k) {
+        const int k1 = (k + 1) % m;
+        if (k == i || k == j || k1 == i || k1 == j) continue;
+        clear = !segments_intersect(at(i), at(j), at(k), at(k1));
+      }
+      if (clear) out.emplace_back(i, j);
     }
   return out;
 }
@@ -75,26 +88,27 @@ PiecePlan plan_piece(const std::vector<Point>& points, const std::vector<int>& c
     int rank;          // 0: 6+5, 1: 4+7, 2: 3+8
     bool big_mobile;   // big side still needs a mobile guard
     Diagonal diagonal; // polygon-vertex indices, a < b
-    std::pair<PiecePart, PiecePart> parts;
+    int i, j;          // positions in the cycle
   };
   std::optional<Candidate> best;
   for (const auto& [i, j] : piece_diagonals(points, cycle)) {
     const int small = std::min(j - i + 1, m - (j - i) + 1);
     const int rank = small == 5 ? 0 : small == 4 ? 1 : 2;
-    auto [small_side, big_side] = split_at(cycle, i, j);
-    PiecePart big = make_part(points, std::move(big_side));
     Diagonal d{std::min(cycle[i], cycle[j]), std::max(cycle[i], cycle[j])};
-    Candidate c{rank, big.plan == PlanKind::kMobile, d, {PiecePart{}, std::move(big)}};
-    const auto key = [](const Candidate& x) {
-      return std::make_tuple(x.big_mobile, x.rank, x.diagonal.a, x.diagonal.b);
+    Candidate c{rank, true, d, i, j};
+    const auto key = [](const Candidate& x, bool big_mobile) {
+      return std::make_tuple(big_mobile, x.rank, x.diagonal.a, x.diagonal.b);
     };
-    if (best && key(c) >= key(*best)) continue;
-    c.parts.first = make_part(points, std::move(small_side));
-    best = std::move(c);
+    // Cheap test first: can this candidate beat the best even with a static big side?
+    if (best && key(c, false) >= key(*best, best->big_mobile)) continue;
+    c.big_mobile = !has_kernel(points, split_at(cycle, i, j).second);
+    if (best && key(c, c.big_mobile) >= key(*best, best->big_mobile)) continue;
+    best = c;
   }
+  auto [small_side, big_side] = split_at(cycle, best->i, best->j);
   plan.plan = PlanKind::kSplit;
   plan.split = best->diagonal;
-  plan.parts = {std::move(best->parts.first), std::move(best->parts.second)};
+  plan.parts = {make_part(points, std::move(small_side)), make_part(points, std::move(big_side))};
   for (int k = 0; k < 2; ++k) {
     const PiecePart& part = plan.parts[k];
     if (part.plan == PlanKind::kStatic)

@@ -27,6 +27,9 @@ PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<
 std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
                                      int i);
 
+/// True when the kernel of `cycle` is not empty (cheaper than analyse_piece).
+bool has_kernel(const std::vector<Point>& points, const std::vector<int>& cycle);
+
 /// The exact kernel of `cycle`, counter-clockwise; empty when the kernel is empty.
 std::vector<Point> exact_kernel(const std::vector<Point>& points, const std::vector<int>& cycle);
 

@@ -31,22 +31,35 @@ std::string describe_edge(const Polygon& polygon, int i) {
   return "edge " + std::to_string(a) + "-" + std::to_string(b);
 }
 
-Polygon validate_polygon(const RawPolygon& raw) {
-  const std::string& src = raw.source;
-  std::vector<Point> ring = raw.ring;
+Polygon validate_polygon(const RawPolygon& raw) { return validate_polygon(RawPolygon(raw)); }
+
+Polygon validate_polygon(RawPolygon&& raw) {
+  const std::string src = raw.source;
+  std::vector<Point> ring = std::move(raw.ring);
   if (ring.size() >= 2 && ring.front() == ring.back()) ring.pop_back();  // closing vertex
   const int n = static_cast<int>(ring.size());
   if (n < 3) throw Error(src + ": fewer than 3 vertices (" + std::to_string(n) + ")");
 
-  for (int i = 0; i < n; ++i)
+  std::vector<PointD> approx(n);
+  for (int i = 0; i < n; ++i) {
+    approx[i] = to_double(ring[i]);
     for (const Rational* c : {&ring[i].x, &ring[i].y})
-      if (abs(*c) > kMaxCoordinateMagnitude)
+      if (std::fabs(c->get_d()) >= kMaxCoordinateMagnitude && abs(*c) > kMaxCoordinateMagnitude)
         throw Error(src + ": vertex " + std::to_string(i) + " has an absurd coordinate " +
                     coords(ring[i]) + " (limit 1e15)");
+  }
+  auto orient = [&](int a, int b, int c) {
+    const int s = orientation_filter(approx[a], approx[b], approx[c]);
+    return s != 2 ? s : orientation(ring[a], ring[b], ring[c]);
+  };
 
+  // Sort by doubles first: truncation to double is monotone, so differing doubles order the
+  // exact values the same way; equal doubles are compared exactly.
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (approx[a].x != approx[b].x) return approx[a].x < approx[b].x;
+    if (approx[a].y != approx[b].y) return approx[a].y < approx[b].y;
     return ring[a] < ring[b] || (ring[a] == ring[b] && a < b);
   });
   int distinct = 1;
@@ -64,14 +77,14 @@ Polygon validate_polygon(const RawPolygon& raw) {
                   ": the boundary touches itself");
 
   bool all_collinear = true;
-  for (int i = 2; i < n && all_collinear; ++i) all_collinear = orientation(ring[0], ring[1], ring[i]) == 0;
+  for (int i = 2; i < n && all_collinear; ++i) all_collinear = orient(0, 1, i) == 0;
   if (all_collinear) throw Error(src + ": zero area (all vertices are collinear)");
 
   for (int i = 0; i < n; ++i) {
     const Point& a = ring[(i + n - 1) % n];
     const Point& b = ring[i];
     const Point& c = ring[(i + 1) % n];
-    if (orientation(a, b, c) == 0 &&
+    if (orient((i + n - 1) % n, i, (i + 1) % n) == 0 &&
         (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0)
       throw Error(src + ": self-touching boundary: edges " + std::to_string((i + n - 1) % n) +
                   "-" + std::to_string(i) + " and " + std::to_string(i) + "-" +
@@ -79,13 +92,13 @@ Polygon validate_polygon(const RawPolygon& raw) {
                   std::to_string(i) + ")");
   }
 
-  const Rational area2 = twice_signed_area(ring);
+  const int area = area_sign(ring);
 
   // A zero signed area with non-collinear vertices means the boundary crosses itself (a bow
   // tie); triangulate_polygon names the crossing edges, so keep the input orientation here.
   Polygon polygon;
   polygon.source = src;
-  polygon.reversed = area2 < 0;
+  polygon.reversed = area < 0;
   if (polygon.reversed) std::reverse(ring.begin(), ring.end());
   polygon.vertices = std::move(ring);
   return polygon;

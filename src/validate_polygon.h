@@ -14,6 +14,8 @@ constexpr double kMaxCoordinateMagnitude = 1e15;
 /// not all collinear (zero area). Crossing and touching edges are found by triangulate_polygon (O(n log n)).
 /// @throws Error "<source>: <problem>" naming the vertices involved (input numbering).
 Polygon validate_polygon(const RawPolygon& raw);
+/// The same, taking the ring over instead of copying it.
+Polygon validate_polygon(RawPolygon&& raw);
 
 /// "vertex 7 (3, 4.5)" in the input numbering, for messages.
 std::string describe_vertex(const Polygon& polygon, int i);

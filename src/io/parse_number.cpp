@@ -53,9 +53,19 @@ Rational parse_rational(std::string_view token, const std::string& where) {
     throw Error(where + ": coordinate " + quoted(token) + " is not a number p/q");
   if (den.find_first_not_of('0') == std::string_view::npos)
     throw Error(where + ": coordinate " + quoted(token) + " has a zero denominator");
-  std::string n(digits);
-  mpz_class p(n, 10), q(std::string(den), 10);
-  if (!num.empty() && num[0] == '-') p = -p;
+  const bool negative = !num.empty() && num[0] == '-';
+  if (digits.size() <= 18 && den.size() <= 18) {  // fits in 64 bits: no string conversions
+    long long p = 0, q = 0;
+    for (char c : digits) p = p * 10 + (c - '0');
+    for (char c : den) q = q * 10 + (c - '0');
+    Rational r;
+    mpz_set_si(r.get_num_mpz_t(), negative ? -p : p);
+    mpz_set_si(r.get_den_mpz_t(), q);
+    if (q != 1) r.canonicalize();
+    return r;
+  }
+  mpz_class p(std::string(digits), 10), q(std::string(den), 10);
+  if (negative) p = -p;
   Rational r(p, q);
   r.canonicalize();
   return r;

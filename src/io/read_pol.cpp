@@ -1,5 +1,6 @@
 // AGPLIB .pol and CGAL .poly: a vertex count followed by 2n coordinates.
-#include <sstream>
+#include <cctype>
+#include <string_view>
 
 #include "error.h"
 #include "io/parse_number.h"
@@ -17,9 +18,14 @@ using CoordinateParser = Rational (*)(std::string_view, const std::string&);
 
 std::vector<Point> parse_counted(const std::string& text, const std::string& where,
                                  CoordinateParser parse) {
-  std::istringstream in(text);
-  std::vector<std::string> tokens;
-  for (std::string t; in >> t;) tokens.push_back(t);
+  std::vector<std::string_view> tokens;
+  const std::size_t size = text.size();
+  for (std::size_t i = 0; i < size;) {
+    while (i < size && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    const std::size_t b = i;
+    while (i < size && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    if (i > b) tokens.emplace_back(text.data() + b, i - b);
+  }
   if (tokens.empty()) throw Error(where + ": empty file");
   const long n = parse_count(tokens[0], where);
   const std::size_t available = tokens.size() - 1;
