@@ -1,4 +1,8 @@
 # The speed program (MODEL 5): closed form, Ipopt, NLopt. Only this folder links Ipopt and NLopt.
-# The solvers arrive with the speed-program issue; the dependency target is wired now.
-add_library(guardspeed_solver_deps INTERFACE)
-target_link_libraries(guardspeed_solver_deps INTERFACE PkgConfig::IPOPT NLopt::nlopt_cxx Eigen3::Eigen)
+add_library(guardspeed_solvers
+  speed_program.cpp
+  ipopt_solver.cpp
+  nlopt_solver.cpp
+)
+target_include_directories(guardspeed_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(guardspeed_solvers PUBLIC guardspeed_core PRIVATE PkgConfig::IPOPT NLopt::nlopt_cxx)

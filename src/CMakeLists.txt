@@ -11,13 +11,10 @@ add_library(guardspeed_core
   io/read_polygon.cpp
   io/read_wkt.cpp
   partition.cpp
-  pipeline.cpp
   plan_guards.cpp
   star_region.cpp
   triangulate.cpp
   validate_polygon.cpp
-  write_json.cpp
-  write_svg.cpp
 )
 add_library(guardspeed::core ALIAS guardspeed_core)
 target_include_directories(guardspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -25,6 +22,10 @@ target_link_libraries(guardspeed_core
   PUBLIC ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL LibLZMA::LibLZMA)
 
+# The facade and the report writers sit above the core, the roadmap and the solvers.
+add_library(guardspeed_app pipeline.cpp write_json.cpp write_svg.cpp)
+target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_roadmap guardspeed_solvers)
+
 add_executable(guardspeed cli/main.cpp)
-target_link_libraries(guardspeed PRIVATE guardspeed_core CLI11::CLI11)
+target_link_libraries(guardspeed PRIVATE guardspeed_app CLI11::CLI11)
 set_target_properties(guardspeed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

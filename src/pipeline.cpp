@@ -1,9 +1,12 @@
 #include "pipeline.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
 #include "error.h"
+#include "exact_roadmap.h"
+#include "star_region.h"
 #include "io/read_polygon.h"
 #include "partition.h"
 #include "plan_guards.h"
@@ -25,6 +28,30 @@ void say(const ProgressFn& progress, const std::string& message) {
 }
 
 }  // namespace
+
+MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
+                             const PieceGeometry& g, const SolveOptions& options) {
+  std::vector<std::vector<Point>> stars;
+  for (int corner : g.reflex) {
+    const int position = static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin());
+    stars.push_back(exact_star_region(points, cycle, position));
+  }
+  const auto score = [&](const Roadmap& r) {
+    return solvers::solve_closed_form(solvers::make_speed_program(points, g.reflex, r, options.evader_speed)).ratio;
+  };
+  MobilePlan plan;
+  plan.roadmap = roadmap::build_exact_roadmap(points, cycle, g.reflex, stars, score);
+  plan.program = solvers::make_speed_program(points, g.reflex, plan.roadmap, options.evader_speed);
+  plan.speed = solvers::solve_speed(plan.program, options.solver);
+  plan.closed_form_ratio = solvers::solve_closed_form(plan.program).ratio;
+  return plan;
+}
+
+double piece_speed_ratio(const std::vector<MobilePlan>& mobile) {
+  double r = 0;
+  for (const MobilePlan& m : mobile) r = std::max(r, m.speed.ratio);
+  return r;
+}
 
 void check_options(const SolveOptions& options) {
   if (!std::isfinite(options.evader_speed) || options.evader_speed <= 0)
@@ -59,6 +86,27 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     if ((k + 1) % 5000 == 0) say(progress, "  " + std::to_string(k + 1) + " / " + std::to_string(pieces));
   }
   report.timings.analyse_ms = ms_since(t0);
+
+  say(progress, "planning mobile guards");
+  t0 = Clock::now();
+  report.solver = options.solver;
+  report.mobile.resize(pieces);
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const PiecePlan& plan = report.plans[k];
+    if (plan.plan == PlanKind::kMobile) {
+      report.mobile[k].push_back(
+          plan_mobile_guard(polygon.vertices, report.partition.pieces[k].vertices, plan.geometry, options));
+    } else if (plan.plan == PlanKind::kSplit) {
+      for (std::size_t s = 0; s < plan.parts.size(); ++s)
+        if (plan.parts[s].plan == PlanKind::kMobile) {
+          MobilePlan m = plan_mobile_guard(polygon.vertices, plan.parts[s].vertices, plan.parts[s].geometry, options);
+          m.part = static_cast<int>(s);
+          report.mobile[k].push_back(std::move(m));
+        }
+    }
+    report.speed_ratio = std::max(report.speed_ratio, piece_speed_ratio(report.mobile[k]));
+  }
+  report.timings.plan_ms = ms_since(t0);
   report.chvatal_bound = n / 3;
   report.polygon = std::move(polygon);
   return report;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "speed_program.h"
 #include "types.h"
 
 namespace guardspeed {
@@ -13,10 +14,20 @@ struct SolveOptions {
   double evader_speed = 1.0;                   ///< V_e, > 0 and finite
   PartitionRule rule = PartitionRule::kHybrid;
   std::optional<InputFormat> format;           ///< overrides the file extension
+  solvers::SolverKind solver = solvers::SolverKind::kClosedForm;
+};
+
+/// The mobile guard of a piece (or of the big side of a split 9-gon): roadmap and speed.
+struct MobilePlan {
+  int part = 0;  ///< which part of a split piece (0 otherwise)
+  Roadmap roadmap;
+  solvers::SpeedProgram program;
+  solvers::SpeedSolution speed;        ///< from the chosen solver
+  double closed_form_ratio = 0;        ///< the reference optimum, whatever solver was chosen
 };
 
 struct StageTimings {
-  double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0;
+  double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0;
 };
 
 /// Everything one run computed, handed to the writers.
@@ -29,6 +40,9 @@ struct Report {
   Triangulation triangulation;
   Partition partition;
   std::vector<PiecePlan> plans;  ///< one per partition piece, same order
+  std::vector<std::vector<MobilePlan>> mobile;  ///< per piece: its mobile guard, if any
+  solvers::SolverKind solver = solvers::SolverKind::kClosedForm;
+  double speed_ratio = 0;        ///< system V_g* / V_e: the maximum over pieces
   int guards_total = 0;
   int chvatal_bound = 0;         ///< floor(n / 3)
   StageTimings timings;
@@ -39,6 +53,13 @@ using ProgressFn = std::function<void(const std::string&)>;
 
 /// Throws Error when an option is out of range (speed <= 0, NaN, infinite).
 void check_options(const SolveOptions& options);
+
+/// Roadmap and speed of the mobile sub-polygon `cycle` with geometry `g` (MODEL 4-5).
+MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
+                             const PieceGeometry& g, const SolveOptions& options);
+
+/// The speed ratio of a piece's plan: the maximum over its mobile guards (0 when static).
+double piece_speed_ratio(const std::vector<MobilePlan>& mobile);
 
 /// Runs every stage on a file.
 /// @throws Error for unreadable or invalid input and bad options.

@@ -114,6 +114,25 @@ struct Guard {
   int part = 0;                   ///< which part of a split piece it serves (0 otherwise)
 };
 
+/// A path inside a piece: exact corner points and its Euclidean length.
+struct Path {
+  std::vector<Point> points;
+  double length = 0;
+};
+
+/// A spoke of a mobile guard's roadmap (MODEL 4): from the hub to a point of S(corner).
+struct Spoke {
+  int corner = -1;  ///< polygon-vertex index of the reflex corner C_j
+  Path path;        ///< from the hub to the spoke's end b_j (path.points.back())
+};
+
+/// The hub-and-spoke roadmap of a mobile guard (MODEL 4).
+struct Roadmap {
+  Point hub;
+  std::vector<Spoke> spokes;
+  std::string builder = "exact";  ///< which builder made the legs
+};
+
 /// One side of a split 9-gon, planned on its own.
 struct PiecePart {
   std::vector<int> vertices;  ///< counter-clockwise polygon-vertex indices

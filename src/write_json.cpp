@@ -1,5 +1,7 @@
 #include "write_json.h"
 
+#include <algorithm>
+
 #include "io/read_polygon.h"
 #include "partition.h"
 #include "plan_guards.h"
@@ -35,11 +37,25 @@ json geometry_fields(const PieceGeometry& g, json& into) {
   return into;
 }
 
-json guard_json(const Guard& guard, bool split) {
+json guard_json(const Guard& guard, bool split, const std::vector<MobilePlan>& mobile) {
   json g;
   g["kind"] = guard.kind == GuardKind::kStatic ? "static" : "mobile";
   if (guard.position) g["position"] = point_json(*guard.position);
   if (split) g["part"] = guard.part;
+  for (const MobilePlan& m : mobile) {
+    if (guard.kind != GuardKind::kMobile || m.part != guard.part) continue;
+    g["hub"] = point_json(m.roadmap.hub);
+    json spokes = json::array();
+    for (std::size_t j = 0; j < m.roadmap.spokes.size(); ++j) {
+      const Spoke& s = m.roadmap.spokes[j];
+      spokes.push_back({{"corner", s.corner},
+                        {"end", point_json(s.path.points.back())},
+                        {"path", ring_json(s.path.points)},
+                        {"length", s.path.length},
+                        {"radius", j < m.speed.radii.size() ? m.speed.radii[j] : 0.0}});
+    }
+    g["spokes"] = spokes;
+  }
   return g;
 }
 
@@ -78,8 +94,21 @@ json report_to_json(const Report& r) {
       p["parts"] = parts;
     }
     json guards = json::array();
-    for (const Guard& g : plan.guards) guards.push_back(guard_json(g, plan.split.has_value()));
+    const std::vector<MobilePlan>& mobile = r.mobile[k];
+    for (const Guard& g : plan.guards) guards.push_back(guard_json(g, plan.split.has_value(), mobile));
     p["guards"] = guards;
+    p["speed_ratio"] = piece_speed_ratio(mobile);
+    if (!mobile.empty()) {
+      const MobilePlan& m = *std::max_element(mobile.begin(), mobile.end(), [](const MobilePlan& a, const MobilePlan& b) {
+        return a.speed.ratio < b.speed.ratio;
+      });
+      p["binding"] = m.speed.binding;
+      p["solver"] = m.speed.solver;
+      p["solver_status"] = solvers::status_name(m.speed.status);
+      if (!m.speed.message.empty()) p["solver_message"] = m.speed.message;
+      p["closed_form_ratio"] = m.closed_form_ratio;
+      p["roadmap"] = m.roadmap.builder;
+    }
     pieces.push_back(p);
   }
   out["pieces"] = pieces;
@@ -87,12 +116,16 @@ json report_to_json(const Report& r) {
   for (const Diagonal& d : r.partition.cuts) cuts.push_back({d.a, d.b});
   out["cut_diagonals"] = cuts;
   out["plans"] = {{"static", counts[0]}, {"mobile", counts[1]}, {"split", counts[2]}};
+  out["solver"] = solvers::solver_name(r.solver);
+  out["speed_ratio"] = r.speed_ratio;
+  out["guard_speed"] = r.speed_ratio * r.evader_speed;
   out["guards_total"] = r.guards_total;
   out["bounds"] = {{"chvatal", r.chvatal_bound}};
   out["timings_ms"] = {{"read", r.timings.read_ms},
                        {"triangulate", r.timings.triangulate_ms},
                        {"partition", r.timings.partition_ms},
-                       {"analyse", r.timings.analyse_ms}};
+                       {"analyse", r.timings.analyse_ms},
+                       {"plan", r.timings.plan_ms}};
   return out;
 }
 

@@ -46,6 +46,12 @@ std::string piece_colour(int k) {
   return "hsl(" + fmt(hue) + ",65%,62%)";
 }
 
+std::string fmt_ratio(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
@@ -93,7 +99,7 @@ void write_svg(const Report& r, std::ostream& out) {
   const double span = std::max(maxx - minx, maxy - miny);
   const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
   const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;
-  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 330.0);
+  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 420.0);
   const int n = r.polygon.size();
   // Marks shrink a little on very large plans so they do not cover the pieces.
   const double mark = n > 1000 ? 1.6 : n > 200 ? 2.4 : 3.5;
@@ -159,6 +165,30 @@ void write_svg(const Report& r, std::ostream& out) {
         out << "<rect x=\"" << fmt(d.x - mark) << "\" y=\"" << fmt(d.y - mark) << "\" width=\""
             << fmt(2 * mark) << "\" height=\"" << fmt(2 * mark) << "\"/>\n";
       }
+  out << "</g>\n<g id=\"mobile-guards\">\n";
+  for (const auto& mobiles : r.mobile)
+    for (const MobilePlan& m : mobiles) {
+      for (std::size_t j = 0; j < m.roadmap.spokes.size(); ++j) {
+        const Spoke& s = m.roadmap.spokes[j];
+        // The dynamic zone: radius r_j around the corner (drawn as its disc).
+        if (j < m.speed.radii.size() && m.speed.radii[j] > 0) {
+          const PointD c = f.map(v[s.corner]);
+          out << "<circle cx=\"" << fmt(c.x) << "\" cy=\"" << fmt(c.y) << "\" r=\""
+              << fmt(m.speed.radii[j] * f.scale)
+              << "\" fill=\"#00acc1\" fill-opacity=\"0.12\" stroke=\"#00838f\" stroke-dasharray=\"3,2\" "
+                 "stroke-width=\"0.6\"/>\n";
+        }
+        out << "<polyline points=\"" << points_attr(f, s.path.points)
+            << "\" fill=\"none\" stroke=\"#e65100\" stroke-width=\"1.6\"/>\n";
+        const PointD e = f.map(s.path.points.back());
+        out << "<circle cx=\"" << fmt(e.x) << "\" cy=\"" << fmt(e.y) << "\" r=\"" << fmt(mark * 0.7)
+            << "\" fill=\"#e65100\"/>\n";
+      }
+      const PointD h = f.map(m.roadmap.hub);
+      out << "<polygon points=\"" << fmt(h.x) << "," << fmt(h.y - 1.6 * mark) << " " << fmt(h.x + 1.6 * mark) << ","
+          << fmt(h.y) << " " << fmt(h.x) << "," << fmt(h.y + 1.6 * mark) << " " << fmt(h.x - 1.6 * mark) << ","
+          << fmt(h.y) << "\" fill=\"#b71c1c\" stroke=\"white\" stroke-width=\"0.8\"/>\n";
+    }
   out << "</g>\n<g id=\"piece-ids\" fill=\"#222\" text-anchor=\"middle\" dominant-baseline=\"central\">\n";
   for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
     double cx = 0, cy = 0, xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
@@ -195,7 +225,8 @@ void write_svg(const Report& r, std::ostream& out) {
   const std::string facts[] = {
       "n = " + std::to_string(n) + ", pieces = " + std::to_string(r.plans.size()),
       "guards = " + std::to_string(r.guards_total) + ", floor(n/3) = " + std::to_string(r.chvatal_bound),
-      "mobile " + std::to_string(mobile_pieces) + ", split " + std::to_string(split_pieces)};
+      "mobile " + std::to_string(mobile_pieces) + ", split " + std::to_string(split_pieces),
+      "V_g*/V_e = " + fmt_ratio(r.speed_ratio)};
   for (const std::string& line : facts) {
     out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << line << "</text>\n";
     ly += 16;
@@ -224,6 +255,12 @@ void write_svg(const Report& r, std::ostream& out) {
         "kernel");
   entry("<circle cx=\"9\" cy=\"1\" r=\"3\" fill=\"#d01010\"/>", "reflex vertex (of its piece)");
   entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
+  entry("<polygon points=\"9,-5 15,1 9,7 3,1\" fill=\"#b71c1c\"/>", "mobile guard's hub");
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#e65100\" stroke-width=\"1.6\"/>",
+        "spoke (geodesic leg)");
+  entry("<circle cx=\"9\" cy=\"1\" r=\"6\" fill=\"#00acc1\" fill-opacity=\"0.2\" stroke=\"#00838f\" "
+        "stroke-dasharray=\"3,2\"/>",
+        "dynamic zone radius at its corner");
   out << "</g>\n</svg>\n";
 }
 

@@ -10,7 +10,7 @@ add_executable(guardspeed_tests
   kernel_identity.cpp
   test_support.cpp
 )
-target_link_libraries(guardspeed_tests PRIVATE guardspeed_core CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_link_libraries(guardspeed_tests PRIVATE guardspeed_app CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(guardspeed_tests PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}"
                                                     GUARDSPEED_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
 gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

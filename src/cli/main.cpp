@@ -43,13 +43,20 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", n = " << r.polygon.size()
       << " vertices)\n";
   out << "  guards: " << r.guards_total << "   (floor(n/3) = " << r.chvatal_bound << ")\n";
+  if (mobile_guards == 0) {
+    out << "  guard speed: 0 (every guard is static)\n";
+  } else {
+    out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio
+        << ", " << mobile_guards << " mobile guard(s), solver " << solvers::solver_name(r.solver) << ")\n";
+    int unsolved = 0;
+    for (const auto& ms : r.mobile)
+      for (const MobilePlan& m : ms) unsolved += m.speed.status != solvers::SolveStatus::kOptimal;
+    if (unsolved)
+      out << "  warning: the solver did not reach a verified optimum on " << unsolved
+          << " piece(s); see solver_status in the JSON report\n";
+  }
   out << "  pieces: " << r.plans.size() << "   static " << counts[0] << ", mobile " << counts[1]
       << ", split 9-gons " << counts[2] << (leftover ? ", one leftover" : "") << "\n";
-  if (mobile_guards == 0)
-    out << "  guard speed: 0 (every guard is static)\n";
-  else
-    out << "  guard speed: not computed: " << mobile_guards
-        << " mobile guard(s) need the roadmap and speed stages, which this build does not have yet\n";
   if (!json_path.empty() && json_path != "-") out << "  json: " << json_path << "\n";
   if (!svg_path.empty() && svg_path != "-") out << "  svg:  " << svg_path << "\n";
 }
@@ -61,7 +68,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "guardspeed 0.1.0");
 
-  std::string file, json_path, svg_path, format, rule = "hybrid";
+  std::string file, json_path, svg_path, format, rule = "hybrid", solver = "closed-form", roadmap = "exact";
   double evader_speed = 1.0;
   bool quiet = false, progress = false;
   CLI::App* solve = app.add_subcommand(
@@ -78,6 +85,10 @@ int main(int argc, char** argv) {
   solve->add_option("--partition-rule", rule,
                     "Diagonal rule: hybrid (default, linear), fewest-arcs (O'Rourke, quadratic), "
                     "leaf-rooted (can reach floor(n/3); for study)");
+  solve->add_option("--solver", solver,
+                    "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
+                    "nlopt-cobyla, nlopt-ccsaq, nlopt-auglag");
+  solve->add_option("--roadmap", roadmap, "Roadmap builder: exact (geodesic legs; the only one in this build)");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
   solve->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
 
@@ -98,6 +109,9 @@ int main(int argc, char** argv) {
     SolveOptions options;
     options.evader_speed = evader_speed;
     options.rule = parse_partition_rule(rule);
+    options.solver = solvers::parse_solver_name(solver);
+    if (roadmap != "exact")
+      throw Error("unknown roadmap builder '" + roadmap + "' (this build has: exact)");
     if (!format.empty()) options.format = parse_format_name(format);
     check_options(options);
     const bool show_progress = progress;
