@@ -10,18 +10,27 @@ namespace {
 
 struct ConstraintData {
   const Epigraph* e;
-  int index;  // < s: d_j - t r_j; >= s: pair
+  bool convex;
+  int index;  // < s: the leg constraint of spoke j; >= s: a pair of spokes
 };
 
-// NLopt gets the convex epigraph form: variables (r_1 .. r_s, t), minimise t subject to
-// d_j / r_j - t <= 0 (convex for r > 0) and r_j + r_k <= o_jk. CCSA-type methods need the
-// convexity; on the linear form (see epigraph.h) CCSAQ stops at infeasible points.
-double objective(unsigned n, const double* x, double* grad, void*) {
+// Two equivalent forms, each given to the algorithms that handle it:
+//  - linear (epigraph.h): variables (r, w), maximise w, d_j w - r_j <= 0. SLSQP, COBYLA and
+//    AUGLAG solve it cleanly; on the convex form SLSQP can stall at its start and call it done.
+//  - convex: variables (r, t), minimise t, d_j / r_j - t <= 0 (convex for r > 0). CCSAQ needs
+//    the convexity: on the linear form it stops at infeasible points.
+struct Form {
+  const Epigraph* e;
+  bool convex;
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  const bool convex = static_cast<const Form*>(data)->convex;
   if (grad) {
     std::fill(grad, grad + n, 0.0);
-    grad[n - 1] = 1;
+    grad[n - 1] = convex ? 1 : -1;
   }
-  return x[n - 1];
+  return convex ? x[n - 1] : -x[n - 1];
 }
 
 double constraint(unsigned n, const double* x, double* grad, void* data) {
@@ -30,11 +39,18 @@ double constraint(unsigned n, const double* x, double* grad, void* data) {
   if (grad) std::fill(grad, grad + n, 0.0);
   if (c->index < e.s) {
     const int j = c->index;
-    if (grad) {
-      grad[j] = -e.d[j] / (x[j] * x[j]);
-      grad[n - 1] = -1;
+    if (c->convex) {
+      if (grad) {
+        grad[j] = -e.d[j] / (x[j] * x[j]);
+        grad[n - 1] = -1;
+      }
+      return e.d[j] / x[j] - x[n - 1];
     }
-    return e.d[j] / x[j] - x[n - 1];
+    if (grad) {
+      grad[j] = -1;
+      grad[n - 1] = e.d[j];
+    }
+    return e.d[j] * x[n - 1] - x[j];
   }
   const auto& q = e.pairs[c->index - e.s];
   if (grad) {
@@ -68,11 +84,13 @@ SpeedSolution solve_nlopt(const SpeedProgram& program, SolverKind kind) {
   ub[n - 1] = HUGE_VAL;
   opt.set_lower_bounds(lb);
   opt.set_upper_bounds(ub);
-  opt.set_min_objective(objective, nullptr);
+  const bool convex = kind == SolverKind::kNloptCcsaq;
+  Form form{&e, convex};
+  opt.set_min_objective(objective, &form);
   std::vector<ConstraintData> data;
-  for (int c = 0; c < e.m(); ++c) data.push_back({&e, c});
+  for (int c = 0; c < e.m(); ++c) data.push_back({&e, convex, c});
   for (auto& c : data) opt.add_inequality_constraint(constraint, &c, 1e-13);
-  opt.set_xtol_rel(1e-14);
+  opt.set_xtol_rel(kind == SolverKind::kNloptCobyla ? 1e-14 : 1e-12);
   // COBYLA converges slowly near the optimum; evaluations cost nanoseconds here. CCSAQ creeps
   // (see README: it stops within about 1e-5 of the optimum on some programs), so it gets a
   // bounded budget and a time backstop: its inner loop can otherwise run away.
@@ -85,7 +103,7 @@ SpeedSolution solve_nlopt(const SpeedProgram& program, SolverKind kind) {
     opt.set_local_optimizer(local);
   }
   std::vector<double> x = e.start();
-  x[n - 1] = 1 / x[n - 1];  // t = 1 / w: strictly feasible
+  if (convex) x[n - 1] = 1 / x[n - 1];  // t = 1 / w: strictly feasible
   double f = 0;
   SolveStatus status = SolveStatus::kOptimal;
   std::string message;
@@ -96,7 +114,8 @@ SpeedSolution solve_nlopt(const SpeedProgram& program, SolverKind kind) {
       message = "NLopt stopped at its evaluation limit";
     }
   } catch (const nlopt::roundoff_limited&) {
-    message = "NLopt: roundoff limited";  // x holds the best point; checked below
+    status = SolveStatus::kNotConverged;  // x holds NLopt's best point, checked below
+    message = "NLopt: roundoff limited";
   } catch (const std::exception& ex) {
     status = SolveStatus::kFailed;
     message = std::string("NLopt: ") + ex.what();

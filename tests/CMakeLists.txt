@@ -7,6 +7,8 @@ add_executable(guardspeed_tests
   test_star_region.cpp
   test_plan_guards.cpp
   test_invariants.cpp
+  test_speed_program.cpp
+  test_roadmap.cpp
   kernel_identity.cpp
   test_support.cpp
 )

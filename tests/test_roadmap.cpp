@@ -1,0 +1,158 @@
+// Exact geodesics and hub-and-spoke roadmaps (MODEL 4), and the speeds they give.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "exact_geometry.h"
+#include "geodesic.h"
+#include "pipeline.h"
+#include "star_region.h"
+#include "test_support.h"
+
+namespace guardspeed {
+namespace {
+
+using roadmap::PieceGeodesics;
+using test::polygon_from;
+
+const MobilePlan& only_mobile(const Report& r) {
+  for (const auto& m : r.mobile)
+    if (!m.empty()) return m.front();
+  throw std::runtime_error("no mobile piece");
+}
+
+TEST(Roadmap, H1HasTheOraclesLegAndSpeed) {
+  const Report r = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), {});
+  const MobilePlan& m = only_mobile(r);
+  ASSERT_EQ(m.roadmap.spokes.size(), 1u);
+  EXPECT_NEAR(m.roadmap.spokes[0].path.length, 6.0 / 5, 1e-9);  // |gamma_p|
+  EXPECT_NEAR(m.program.clearance[0], 3.0, 1e-12);               // o_12
+  EXPECT_NEAR(r.speed_ratio, 2.0 / 5, 1e-9);
+  // V_g* scales with V_e.
+  SolveOptions fast;
+  fast.evader_speed = 2.5;
+  const Report r2 = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), fast);
+  EXPECT_NEAR(r2.speed_ratio * r2.evader_speed, 2.5 * 2.0 / 5, 1e-9);
+}
+
+TEST(Roadmap, H2IsStaticWithZeroSpeed) {
+  const Report r = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "2"}, {"4", "2"}, {"0", "6"}}), {});
+  EXPECT_EQ(r.speed_ratio, 0.0);
+  EXPECT_TRUE(r.mobile[0].empty());
+}
+
+TEST(Roadmap, OwnHexagonsWithDisjointStarRegionsMatchHandWork) {
+  // Symmetric notch: S(7,1) = (32/5,0),(10,0),(10,1),(7,1); S(3,1) = (0,0),(18/5,0),(3,1),(0,1).
+  // Closest points (18/5,0) and (32/5,0) along the floor: |gamma_p| = 14/5, o_12 = 4: V = 7/10.
+  const Report a = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"7", "1"}, {"3", "1"}, {"0", "6"}}), {});
+  EXPECT_NEAR(only_mobile(a).roadmap.spokes.at(0).path.length, 14.0 / 5, 1e-9);
+  EXPECT_NEAR(a.speed_ratio, 7.0 / 10, 1e-9);
+  // H1 mirrored (x -> -x) and doubled: the ratio is scale- and mirror-invariant, 2/5.
+  const Report b = solve_polygon(polygon_from({{"0", "0"}, {"0", "8"}, {"-6", "2"}, {"-12", "2"}, {"-20", "12"},
+                                               {"-20", "0"}}),
+                                 {});
+  EXPECT_NEAR(only_mobile(b).roadmap.spokes.at(0).path.length, 12.0 / 5, 1e-9);
+  EXPECT_NEAR(b.speed_ratio, 2.0 / 5, 1e-9);
+}
+
+/// Random exact points inside a ring.
+std::vector<Point> sample_inside(const std::vector<Point>& ring, int count, std::mt19937& rng) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const Point& p : ring) {
+    x0 = std::min(x0, p.x.get_d());
+    x1 = std::max(x1, p.x.get_d());
+    y0 = std::min(y0, p.y.get_d());
+    y1 = std::max(y1, p.y.get_d());
+  }
+  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
+  std::vector<Point> out;
+  for (int tries = 0; static_cast<int>(out.size()) < count && tries < 100 * count; ++tries) {
+    const Point p{Rational(ux(rng)), Rational(uy(rng))};
+    if (locate_in_polygon(ring, p) >= 0) out.push_back(p);
+  }
+  return out;
+}
+
+void expect_path_inside(const PieceGeodesics& g, const Path& path, const std::string& where) {
+  double len = 0;
+  for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
+    EXPECT_TRUE(g.visible(path.points[k], path.points[k + 1])) << where;
+    len += roadmap::segment_length(path.points[k], path.points[k + 1]);
+  }
+  EXPECT_NEAR(len, path.length, 1e-9 * std::max(1.0, len)) << where;
+}
+
+TEST(Geodesic, ShortestPathPropertiesOnMobilePieces) {
+  std::mt19937 rng(99);
+  int pieces = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-500-1.pol", "ipa_csv/mei-5.csv",
+                           "office_like/simple_600_1.graphml.xz", "agplib/vonkoch-500-1.pol"}) {
+    const Polygon poly = test::load(test::data_path(file));
+    const Report r = solve_polygon(poly, {});
+    for (std::size_t k = 0; k < r.plans.size(); ++k) {
+      if (r.plans[k].geometry.reflex.size() < 2) continue;
+      const auto ring = test::ring_of(poly, r.partition.pieces[k].vertices);
+      const PieceGeodesics g(ring);
+      const auto pts = sample_inside(ring, 6, rng);
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        for (std::size_t j = 0; j < pts.size(); ++j) {
+          const Path p = g.shortest_path(pts[i], pts[j]);
+          const double straight = roadmap::segment_length(pts[i], pts[j]);
+          EXPECT_GE(p.length, straight * (1 - 1e-12)) << file;
+          if (g.visible(pts[i], pts[j])) {
+            EXPECT_NEAR(p.length, straight, 1e-9 * std::max(1.0, straight)) << file;
+          }
+          expect_path_inside(g, p, file);
+          for (std::size_t l = 0; l < pts.size(); l += 2) {
+            const double via = g.shortest_path(pts[i], pts[l]).length + g.shortest_path(pts[l], pts[j]).length;
+            EXPECT_LE(p.length, via * (1 + 1e-12) + 1e-12) << file << ": triangle inequality";
+          }
+        }
+      if (++pieces > 40 || HasFailure()) return;
+    }
+  }
+}
+
+TEST(Roadmap, EveryMobileGuardOfEverySharedPolygonIsValid) {
+  int guards = 0;
+  for (const std::string& file : test::shared_simple_polygons()) {
+    const Polygon poly = test::load(test::data_path(file));
+    const Report r = solve_polygon(poly, {});
+    double system = 0;
+    for (std::size_t k = 0; k < r.plans.size(); ++k)
+      for (const MobilePlan& m : r.mobile[k]) {
+        ++guards;
+        const PiecePlan& plan = r.plans[k];
+        const std::vector<int>& cycle =
+            plan.plan == PlanKind::kSplit ? plan.parts[m.part].vertices : r.partition.pieces[k].vertices;
+        const PieceGeometry& g = plan.plan == PlanKind::kSplit ? plan.parts[m.part].geometry : plan.geometry;
+        const auto ring = test::ring_of(poly, cycle);
+        const PieceGeodesics geo(ring);
+        const std::string where = file + " piece " + std::to_string(k);
+        EXPECT_GE(locate_in_polygon(ring, m.roadmap.hub), 0) << where << ": hub outside the piece";
+        EXPECT_FALSE(m.roadmap.spokes.empty()) << where;
+        for (const Spoke& s : m.roadmap.spokes) {
+          EXPECT_EQ(s.path.points.front(), m.roadmap.hub) << where;
+          const int pos = static_cast<int>(std::find(cycle.begin(), cycle.end(), s.corner) - cycle.begin());
+          const auto star = exact_star_region(poly.vertices, cycle, pos);
+          EXPECT_GE(locate_in_polygon(star, s.path.points.back()), 0) << where << ": spoke ends outside S(C_j)";
+          EXPECT_EQ(locate_in_polygon(star, m.roadmap.hub), -1) << where << ": a spoke to a region holding the hub";
+          expect_path_inside(geo, s.path, where);
+        }
+        // Corners without a spoke are seen around from the hub.
+        EXPECT_LE(m.roadmap.spokes.size(), g.reflex.size()) << where;
+        EXPECT_EQ(solvers::constraint_violation(m.program, m.speed.radii), "") << where;
+        system = std::max(system, m.speed.ratio);
+      }
+    EXPECT_DOUBLE_EQ(r.speed_ratio, system) << file;
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(guards, 100);
+}
+
+}  // namespace
+}  // namespace guardspeed

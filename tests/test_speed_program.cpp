@@ -1,0 +1,103 @@
+// The speed program (MODEL 5): closed form against Ipopt and NLopt.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "pipeline.h"
+#include "speed_program.h"
+#include "test_support.h"
+
+namespace guardspeed {
+namespace {
+
+using solvers::SolverKind;
+using solvers::SolveStatus;
+using solvers::SpeedProgram;
+
+const SolverKind kAll[] = {SolverKind::kClosedForm, SolverKind::kIpopt, SolverKind::kNloptSlsqp,
+                           SolverKind::kNloptCobyla, SolverKind::kNloptCcsaq, SolverKind::kNloptAuglag};
+// The solvers held to 1e-6 relative agreement with the closed form. CCSAQ creeps to the optimum
+// on this program and is held to a weaker, separately stated standard (README).
+const SolverKind kExact[] = {SolverKind::kClosedForm, SolverKind::kIpopt, SolverKind::kNloptSlsqp,
+                             SolverKind::kNloptCobyla, SolverKind::kNloptAuglag};
+
+SpeedProgram septagon(double d1, double d2, double o12, double o13, double o23, double ve) {
+  SpeedProgram p;
+  p.d = {d1, d2};
+  p.clearance = {o12, o13};  // r1 <= o12, r2 <= o13, as ORACLES.md states the septagon case
+  p.pairs = {{0, 1, o23}};
+  p.corners = {1, 2};
+  p.evader_speed = ve;
+  return p;
+}
+
+TEST(SpeedProgram, SeptagonTableThroughEverySolver) {
+  struct Row {
+    double d1, d2, o12, o13, o23, ve, speed;
+    const char* binding;
+  };
+  const Row rows[] = {{3, 4, 6, 10, 20, 1, 0.5, "r1<=clearance1"},
+                      {3, 4, 10, 5, 20, 1, 0.8, "r2<=clearance2"},
+                      {3, 4, 10, 10, 7, 1, 1.0, "r1+r2<=o12"},
+                      {2, 2, 4, 4, 8, 1, 0.5, nullptr},
+                      {5, 1, 4, 1, 5, 2, 2.5, "r1<=clearance1"}};
+  for (const Row& row : rows) {
+    const SpeedProgram p = septagon(row.d1, row.d2, row.o12, row.o13, row.o23, row.ve);
+    for (SolverKind k : kAll) {
+      const auto s = solvers::solve_speed(p, k);
+      const double tol = k == SolverKind::kNloptCcsaq ? 1e-4 : 1e-6;
+      EXPECT_NEAR(s.guard_speed(p.evader_speed), row.speed, tol * row.speed) << solvers::solver_name(k);
+      EXPECT_NE(s.status, SolveStatus::kConstraintViolated) << solvers::solver_name(k) << " " << s.message;
+      EXPECT_EQ(solvers::constraint_violation(p, s.radii), "") << solvers::solver_name(k);
+    }
+    const auto exact = solvers::solve_closed_form(p);
+    if (row.binding) {
+      EXPECT_NE(std::find(exact.binding.begin(), exact.binding.end(), row.binding), exact.binding.end())
+          << row.binding;
+    } else {
+      EXPECT_EQ(exact.binding.size(), 3u);  // all three are tight
+    }
+  }
+}
+
+TEST(SpeedProgram, ConstraintViolationsAreDetected) {
+  const SpeedProgram p = septagon(3, 4, 6, 10, 20, 1);
+  EXPECT_EQ(solvers::constraint_violation(p, {6, 8}), "");
+  EXPECT_NE(solvers::constraint_violation(p, {6.001, 8}), "");
+  EXPECT_NE(solvers::constraint_violation(p, {6, 14.5}), "");  // r1 + r2 > 20
+  EXPECT_NE(solvers::constraint_violation(p, {0, 1}), "");
+  EXPECT_NE(solvers::constraint_violation(p, {std::nan(""), 1}), "");
+}
+
+TEST(SpeedProgram, NoSpokeMeansNoSpeed) {
+  const SpeedProgram empty;
+  for (SolverKind k : kAll) EXPECT_EQ(solvers::solve_speed(empty, k).ratio, 0.0);
+}
+
+TEST(SpeedProgram, SolversAgreeOnEveryMobilePieceOfEverySharedPolygon) {
+  int programs = 0;
+  for (const std::string& file : test::shared_simple_polygons()) {
+    const Report r = solve_file(test::data_path(file), {});
+    for (const auto& mobiles : r.mobile)
+      for (const MobilePlan& m : mobiles) {
+        ++programs;
+        const double exact = m.closed_form_ratio;
+        for (SolverKind k : kExact) {
+          const auto s = solvers::solve_speed(m.program, k);
+          EXPECT_EQ(s.status, SolveStatus::kOptimal) << file << " " << solvers::solver_name(k) << " " << s.message;
+          EXPECT_NEAR(s.ratio, exact, 1e-6 * exact) << file << " " << solvers::solver_name(k);
+        }
+        const auto c = solvers::solve_speed(m.program, SolverKind::kNloptCcsaq);
+        EXPECT_NE(c.status, SolveStatus::kFailed) << file;
+        if (c.status != SolveStatus::kConstraintViolated) {
+          EXPECT_GE(c.ratio, exact * (1 - 1e-9)) << file << ": a feasible point cannot beat the optimum";
+        }
+        EXPECT_NEAR(c.ratio, exact, 1e-4 * exact) << file << " ccsaq";
+      }
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(programs, 100);
+}
+
+}  // namespace
+}  // namespace guardspeed
