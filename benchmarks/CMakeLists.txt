@@ -6,3 +6,8 @@ add_executable(bench_scaling bench_scaling.cpp)
 target_link_libraries(bench_scaling PRIVATE guardspeed_core guardspeed_cdt_baseline)
 target_compile_definitions(bench_scaling PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
 set_target_properties(bench_scaling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+
+add_executable(bench_solvers bench_solvers.cpp)
+target_link_libraries(bench_solvers PRIVATE guardspeed_app)
+target_compile_definitions(bench_solvers PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
+set_target_properties(bench_solvers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
