@@ -135,10 +135,10 @@ void write_svg(const Report& r, std::ostream& out) {
     if (plan.plan == PlanKind::kSplit) {
       for (const PiecePart& part : plan.parts)
         draw_ring(out, f, part.geometry.kernel,
-                  "fill=\"#2e9e44\" fill-opacity=\"0.55\" stroke=\"#1b6b2c\" stroke-width=\"0.5\"");
+                  "fill=\"#2e9e44\" fill-opacity=\"0.35\" stroke=\"#1b6b2c\" stroke-width=\"0.7\"");
     } else {
       draw_ring(out, f, plan.geometry.kernel,
-                "fill=\"#2e9e44\" fill-opacity=\"0.55\" stroke=\"#1b6b2c\" stroke-width=\"0.5\"");
+                "fill=\"#2e9e44\" fill-opacity=\"0.35\" stroke=\"#1b6b2c\" stroke-width=\"0.7\"");
     }
   }
   out << "</g>\n<g id=\"boundary\">\n";
@@ -166,8 +166,15 @@ void write_svg(const Report& r, std::ostream& out) {
             << fmt(2 * mark) << "\" height=\"" << fmt(2 * mark) << "\"/>\n";
       }
   out << "</g>\n<g id=\"mobile-guards\">\n";
-  for (const auto& mobiles : r.mobile)
-    for (const MobilePlan& m : mobiles) {
+  for (std::size_t k = 0; k < r.mobile.size(); ++k)
+    for (const MobilePlan& m : r.mobile[k]) {
+      // A dynamic zone lies inside its piece: clip its disc to the piece.
+      const std::vector<int>& cycle = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].vertices
+                                                                          : r.partition.pieces[k].vertices;
+      std::vector<Point> ring;
+      for (int i : cycle) ring.push_back(v[i]);
+      const std::string clip = "zone-clip-" + std::to_string(k) + "-" + std::to_string(m.part);
+      out << "<clipPath id=\"" << clip << "\"><polygon points=\"" << points_attr(f, ring) << "\"/></clipPath>\n";
       for (std::size_t j = 0; j < m.roadmap.spokes.size(); ++j) {
         const Spoke& s = m.roadmap.spokes[j];
         // The dynamic zone: radius r_j around the corner (drawn as its disc).
@@ -175,7 +182,8 @@ void write_svg(const Report& r, std::ostream& out) {
           const PointD c = f.map(v[s.corner]);
           out << "<circle cx=\"" << fmt(c.x) << "\" cy=\"" << fmt(c.y) << "\" r=\""
               << fmt(m.speed.radii[j] * f.scale)
-              << "\" fill=\"#00acc1\" fill-opacity=\"0.12\" stroke=\"#00838f\" stroke-dasharray=\"3,2\" "
+              << "\" clip-path=\"url(#" << clip
+              << ")\" fill=\"#00acc1\" fill-opacity=\"0.18\" stroke=\"#00838f\" stroke-dasharray=\"3,2\" "
                  "stroke-width=\"0.6\"/>\n";
         }
         out << "<polyline points=\"" << points_attr(f, s.path.points)
@@ -260,7 +268,7 @@ void write_svg(const Report& r, std::ostream& out) {
         "spoke (geodesic leg)");
   entry("<circle cx=\"9\" cy=\"1\" r=\"6\" fill=\"#00acc1\" fill-opacity=\"0.2\" stroke=\"#00838f\" "
         "stroke-dasharray=\"3,2\"/>",
-        "dynamic zone radius at its corner");
+        "dynamic zone, radius r_j");
   out << "</g>\n</svg>\n";
 }
 
