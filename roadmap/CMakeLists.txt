@@ -3,6 +3,7 @@
 add_library(guardspeed_roadmap
   geodesic.cpp
   exact_roadmap.cpp
+  ompl_roadmap.cpp
 )
 target_include_directories(guardspeed_roadmap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(guardspeed_roadmap PUBLIC guardspeed_core)
+target_link_libraries(guardspeed_roadmap PUBLIC guardspeed_core PRIVATE guardspeed_ompl)

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "ompl_roadmap.h"
 #include "speed_program.h"
 #include "types.h"
 
@@ -15,6 +16,8 @@ struct SolveOptions {
   PartitionRule rule = PartitionRule::kHybrid;
   std::optional<InputFormat> format;           ///< overrides the file extension
   solvers::SolverKind solver = solvers::SolverKind::kClosedForm;
+  /// Re-plan every leg with an OMPL planner (for comparing roadmap choices); exact otherwise.
+  std::optional<roadmap::OmplOptions> ompl;
 };
 
 /// The mobile guard of a piece (or of the big side of a split 9-gon): roadmap and speed.
@@ -24,6 +27,8 @@ struct MobilePlan {
   solvers::SpeedProgram program;
   solvers::SpeedSolution speed;        ///< from the chosen solver
   double closed_form_ratio = 0;        ///< the reference optimum, whatever solver was chosen
+  double exact_roadmap_ratio = 0;      ///< closed-form ratio of the exact roadmap (OMPL runs)
+  int ompl_fallbacks = 0;              ///< legs OMPL did not solve in budget (kept exact)
 };
 
 struct StageTimings {

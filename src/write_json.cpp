@@ -108,6 +108,10 @@ json report_to_json(const Report& r) {
       if (!m.speed.message.empty()) p["solver_message"] = m.speed.message;
       p["closed_form_ratio"] = m.closed_form_ratio;
       p["roadmap"] = m.roadmap.builder;
+      if (m.roadmap.builder != "exact") {
+        p["exact_roadmap_ratio"] = m.exact_roadmap_ratio;
+        p["roadmap_fallback_legs"] = m.ompl_fallbacks;
+      }
     }
     pieces.push_back(p);
   }

@@ -9,6 +9,7 @@ add_executable(guardspeed_tests
   test_invariants.cpp
   test_speed_program.cpp
   test_roadmap.cpp
+  test_ompl_roadmap.cpp
   kernel_identity.cpp
   test_support.cpp
 )

@@ -88,7 +88,13 @@ int main(int argc, char** argv) {
   solve->add_option("--solver", solver,
                     "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
                     "nlopt-cobyla, nlopt-ccsaq, nlopt-auglag");
-  solve->add_option("--roadmap", roadmap, "Roadmap builder: exact (geodesic legs; the only one in this build)");
+  double ompl_budget = 0.1;
+  unsigned seed = 1;
+  solve->add_option("--roadmap", roadmap,
+                    "Roadmap builder: exact (default: geodesic legs), or an OMPL planner for comparison: "
+                    "prmstar, lazyprmstar, rrtstar, informedrrtstar, bitstar, fmtstar");
+  solve->add_option("--ompl-budget", ompl_budget, "Planning time per leg for OMPL builders, seconds (default 0.1)");
+  solve->add_option("--seed", seed, "Random seed for OMPL builders (default 1)");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
   solve->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
 
@@ -110,8 +116,10 @@ int main(int argc, char** argv) {
     options.evader_speed = evader_speed;
     options.rule = parse_partition_rule(rule);
     options.solver = solvers::parse_solver_name(solver);
-    if (roadmap != "exact")
-      throw Error("unknown roadmap builder '" + roadmap + "' (this build has: exact)");
+    if (roadmap != "exact") {
+      if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
+      options.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
+    }
     if (!format.empty()) options.format = parse_format_name(format);
     check_options(options);
     const bool show_progress = progress;

@@ -1,0 +1,40 @@
+#pragma once
+/// @file ompl_roadmap.h
+/// OMPL planners as alternative roadmap builders (MODEL 4), for comparing roadmap choices.
+/// Each leg is planned in the piece with an exact motion validator: a segment is valid only when
+/// it lies in the piece, tested exactly (OMPL's default check samples and can cut a corner).
+#include <string>
+#include <vector>
+
+#include "types.h"
+
+namespace guardspeed::roadmap {
+
+enum class OmplPlanner { kPrmStar, kLazyPrmStar, kRrtStar, kInformedRrtStar, kBitStar, kFmtStar };
+
+struct OmplOptions {
+  OmplPlanner planner = OmplPlanner::kRrtStar;
+  double budget_seconds = 0.1;  ///< wall-clock planning time per leg
+  unsigned seed = 1;            ///< OMPL's global seed, set once per process (see README)
+};
+
+struct OmplLeg {
+  bool solved = false;  ///< an exact (not approximate) solution was found within the budget
+  Path path;            ///< exact points (the planner's doubles, read exactly)
+  double seconds = 0;
+};
+
+/// Plans one leg from `from` to `to` inside the piece `ring` (counter-clockwise, exact).
+OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to,
+                      const OmplOptions& options);
+
+/// The roadmap `exact` with every leg re-planned by OMPL between the same hub and spoke ends.
+/// A leg OMPL does not solve keeps its exact path; `fallbacks` counts them.
+Roadmap build_ompl_roadmap(const std::vector<Point>& ring, const Roadmap& exact, const OmplOptions& options,
+                           int* fallbacks = nullptr);
+
+OmplPlanner parse_ompl_planner(const std::string& name);  ///< prmstar, lazyprmstar, ...
+std::string ompl_planner_name(OmplPlanner planner);
+const std::vector<OmplPlanner>& all_ompl_planners();
+
+}  // namespace guardspeed::roadmap
