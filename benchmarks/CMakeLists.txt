@@ -11,3 +11,8 @@ add_executable(bench_solvers bench_solvers.cpp)
 target_link_libraries(bench_solvers PRIVATE guardspeed_app)
 target_compile_definitions(bench_solvers PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
 set_target_properties(bench_solvers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+
+add_executable(bench_roadmaps bench_roadmaps.cpp)
+target_link_libraries(bench_roadmaps PRIVATE guardspeed_app)
+target_compile_definitions(bench_roadmaps PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
+set_target_properties(bench_roadmaps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)

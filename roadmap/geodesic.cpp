@@ -64,7 +64,11 @@ std::optional<Point> common_point(const std::vector<Point>& a, const std::vector
   return std::nullopt;
 }
 
-PieceGeodesics::PieceGeodesics(std::vector<Point> ring) : ring_(std::move(ring)), m_(static_cast<int>(ring_.size())) {
+PieceGeodesics::PieceGeodesics(std::vector<Point> ring) : ring_(std::move(ring)), m_(static_cast<int>(ring_.size())) {}
+
+void PieceGeodesics::build_vertex_graph() const {
+  if (graph_built_) return;
+  graph_built_ = true;
   dist_.assign(m_, std::vector<double>(m_, kInf));
   next_.assign(m_, std::vector<int>(m_, -1));
   for (int i = 0; i < m_; ++i) {
@@ -106,6 +110,27 @@ Path PieceGeodesics::shortest_path(const Point& a, const Point& b) const {
 
 Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vector<Point>& b) const {
   if (auto p = common_point(a, b)) return Path{{*p}, 0};
+  // Fast path: no path is shorter than the Euclidean distance between the regions, so when the
+  // closest pair (compared exactly, by squared distance) sees each other, it is the answer.
+  {
+    std::optional<std::pair<Point, Point>> closest;
+    Rational best2;
+    auto consider = [&](const std::vector<Point>& from, const std::vector<Point>& to, bool reversed) {
+      for (const Point& p : from)
+        for (const Point& c : approach_candidates(to, p)) {
+          const Rational dx = c.x - p.x, dy = c.y - p.y, d2 = dx * dx + dy * dy;
+          if (!closest || d2 < best2) {
+            best2 = d2;
+            closest = reversed ? std::make_pair(c, p) : std::make_pair(p, c);
+          }
+        }
+    };
+    consider(a, b, false);
+    consider(b, a, true);
+    if (closest && visible(closest->first, closest->second))
+      return Path{{closest->first, closest->second}, segment_length(closest->first, closest->second)};
+  }
+  build_vertex_graph();
   Path best;
   best.length = kInf;
   // One straight leg: from each vertex of one region to its nearest candidates on the other.

@@ -39,10 +39,14 @@ class PieceGeodesics {
   /// The nearest point of `region` visible from `from` along one straight segment.
   Approach straight_approach(const std::vector<Point>& region, const Point& from) const;
 
+  /// Builds the visibility graph of the piece's vertices on first use (most legs are straight).
+  void build_vertex_graph() const;
+
   std::vector<Point> ring_;
   int m_;
-  std::vector<std::vector<double>> dist_;  // geodesic distances between piece vertices
-  std::vector<std::vector<int>> next_;     // next vertex on the shortest path
+  mutable bool graph_built_ = false;
+  mutable std::vector<std::vector<double>> dist_;  // geodesic distances between piece vertices
+  mutable std::vector<std::vector<int>> next_;     // next vertex on the shortest path
 };
 
 /// Euclidean length of a segment.

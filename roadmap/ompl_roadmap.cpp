@@ -14,6 +14,7 @@
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
@@ -100,16 +101,8 @@ std::pair<double, double> inside_double(const std::vector<Point>& ring, const Po
   return {cx, cy};
 }
 
-}  // namespace
-
-OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to, const OmplOptions& options) {
-  seed_once(options.seed);
-  OmplLeg leg;
-  if (from == to) {
-    leg.solved = true;
-    leg.path.points = {from};
-    return leg;
-  }
+/// A planning problem in the piece: exact validity and motion checks, path-length objective.
+std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, const Point& from, const Point& to) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
@@ -124,9 +117,9 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
   bounds.setLow(1, y0);
   bounds.setHigh(1, y1);
   space->setBounds(bounds);
-  og::SimpleSetup ss(space);
-  const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-  ss.setStateValidityChecker(std::make_shared<InPiece>(si, ring));
+  auto ss = std::make_unique<og::SimpleSetup>(space);
+  const ob::SpaceInformationPtr si = ss->getSpaceInformation();
+  ss->setStateValidityChecker(std::make_shared<InPiece>(si, ring));
   si->setMotionValidator(std::make_shared<ExactSegment>(si, ring));
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
   const auto [sx, sy] = inside_double(ring, from);
@@ -135,11 +128,27 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
   start[1] = sy;
   goal[0] = gx;
   goal[1] = gy;
-  ss.setStartAndGoalStates(start, goal, 1e-9 * std::max(x1 - x0, y1 - y0));
-  ss.getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  ss->setStartAndGoalStates(start, goal, 1e-9 * std::max(x1 - x0, y1 - y0));
+  ss->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  return ss;
+}
+
+}  // namespace
+
+OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to, const OmplOptions& options) {
+  seed_once(options.seed);
+  OmplLeg leg;
+  if (from == to) {
+    leg.solved = true;
+    leg.path.points = {from};
+    return leg;
+  }
+  const auto t0 = std::chrono::steady_clock::now();  // set-up included, like the exact builder
+  std::unique_ptr<og::SimpleSetup> setup = make_setup(ring, from, to);
+  og::SimpleSetup& ss = *setup;
+  const ob::SpaceInformationPtr si = ss.getSpaceInformation();
   ss.setPlanner(make_planner(options.planner, si));
   ss.setup();
-  const auto t0 = std::chrono::steady_clock::now();
   const ob::PlannerStatus status = ss.solve(options.budget_seconds);
   leg.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   leg.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
@@ -178,6 +187,17 @@ Roadmap build_ompl_roadmap(const std::vector<Point>& ring, const Roadmap& exact,
   }
   if (fallbacks) *fallbacks = kept;
   return out;
+}
+
+bool write_ompl_benchmark_log(const std::vector<Point>& ring, const Point& from, const Point& to, double budget_seconds,
+                              unsigned runs, const std::string& experiment, const std::string& path) {
+  seed_once(1);
+  std::unique_ptr<og::SimpleSetup> ss = make_setup(ring, from, to);
+  ompl::tools::Benchmark bench(*ss, experiment);
+  for (OmplPlanner p : all_ompl_planners()) bench.addPlanner(make_planner(p, ss->getSpaceInformation()));
+  ompl::tools::Benchmark::Request request(budget_seconds, 4096.0, runs, 0.05, false, false, false);
+  bench.benchmark(request);
+  return bench.saveResultsToFile(path.c_str());
 }
 
 OmplPlanner parse_ompl_planner(const std::string& name) {

@@ -21,7 +21,7 @@ struct OmplOptions {
 struct OmplLeg {
   bool solved = false;  ///< an exact (not approximate) solution was found within the budget
   Path path;            ///< exact points (the planner's doubles, read exactly)
-  double seconds = 0;
+  double seconds = 0;   ///< wall time, problem set-up included
 };
 
 /// Plans one leg from `from` to `to` inside the piece `ring` (counter-clockwise, exact).
@@ -32,6 +32,11 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
 /// A leg OMPL does not solve keeps its exact path; `fallbacks` counts them.
 Roadmap build_ompl_roadmap(const std::vector<Point>& ring, const Roadmap& exact, const OmplOptions& options,
                            int* fallbacks = nullptr);
+
+/// Runs every planner `runs` times on one leg with ompl::tools::Benchmark and writes OMPL's
+/// benchmark log (readable by OMPL's ompl_benchmark_statistics.py) to `path`.
+bool write_ompl_benchmark_log(const std::vector<Point>& ring, const Point& from, const Point& to, double budget_seconds,
+                              unsigned runs, const std::string& experiment, const std::string& path);
 
 OmplPlanner parse_ompl_planner(const std::string& name);  ///< prmstar, lazyprmstar, ...
 std::string ompl_planner_name(OmplPlanner planner);

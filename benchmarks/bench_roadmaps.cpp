@@ -1,0 +1,270 @@
+// bench_roadmaps: roadmap choices on a seeded sample of mobile pieces of the shared polygons.
+// For each OMPL planner and time budget: success rate, leg length over the exact leg's (median,
+// 95th percentile, max), the resulting V_g* over the exact roadmap's, and time per leg; beside the
+// exact builder's time per leg, all measured in this one run. Writes CSV and OMPL benchmark logs.
+//
+// usage: bench_roadmaps [--pieces N] [--out DIR] [--quick]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "exact_geometry.h"
+#include "geodesic.h"
+#include "ompl_roadmap.h"
+#include "pipeline.h"
+#include "speed_program.h"
+#include "star_region.h"
+
+namespace {
+
+using namespace guardspeed;
+using Clock = std::chrono::steady_clock;
+
+/// A point-to-point leg inside a piece whose ends do not see each other (it must bend).
+struct BentLeg {
+  std::vector<Point> ring;
+  Point from, to;
+  double exact = 0;
+};
+
+struct Sample {
+  std::string name;
+  std::vector<Point> points;     // the whole polygon
+  std::vector<int> cycle;        // the mobile sub-polygon
+  std::vector<int> reflex;
+  std::vector<std::vector<Point>> stars;
+  Roadmap exact;
+  double exact_ratio = 0;
+};
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int wanted = 30;
+  bool quick = false;
+  std::string out_dir = "bench_roadmaps_out";
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--pieces") && i + 1 < argc) {
+      wanted = std::max(1, std::atoi(argv[++i]));
+    } else if (!std::strcmp(argv[i], "--out") && i + 1 < argc) {
+      out_dir = argv[++i];
+    } else if (!std::strcmp(argv[i], "--quick")) {
+      quick = true;
+    } else {
+      std::cerr << "usage: bench_roadmaps [--pieces N] [--out DIR] [--quick]\n";
+      return 1;
+    }
+  }
+  if (quick) wanted = std::min(wanted, 6);
+  std::filesystem::create_directories(out_dir);
+  const char* files[] = {"agplib/random-500-1.pol", "agplib/random-1000-1.pol", "agplib/randsimple-500-1.pol",
+                         "agplib/randsimple-1000-1.pol", "agplib/randvon-500-1.pol", "agplib/vonkoch-500-1.pol",
+                         "agplib/StSerninH.pol", "ipa_csv/mei-5.csv", "office_like/simple_1600_1.graphml.xz",
+                         "sbd_cgal_poly/srpg_octa0000117.poly", "sbd_cgal_poly/srpg_iso0000245.poly"};
+  std::vector<Sample> all;
+  for (const char* f : files) {
+    std::cerr << "bench_roadmaps: planning " << f << "\n";
+    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, {});
+    for (std::size_t k = 0; k < r.plans.size(); ++k)
+      for (const MobilePlan& m : r.mobile[k]) {
+        Sample s;
+        s.name = std::string(f) + "#" + std::to_string(k);
+        s.points = r.polygon.vertices;
+        const PiecePlan& plan = r.plans[k];
+        s.cycle = plan.plan == PlanKind::kSplit ? plan.parts[m.part].vertices : r.partition.pieces[k].vertices;
+        const PieceGeometry& g = plan.plan == PlanKind::kSplit ? plan.parts[m.part].geometry : plan.geometry;
+        s.reflex = g.reflex;
+        for (int c : g.reflex) {
+          const int pos = static_cast<int>(std::find(s.cycle.begin(), s.cycle.end(), c) - s.cycle.begin());
+          s.stars.push_back(exact_star_region(s.points, s.cycle, pos));
+        }
+        s.exact = m.roadmap;
+        s.exact_ratio = m.closed_form_ratio;
+        all.push_back(std::move(s));
+      }
+  }
+  // Every piece with a bent leg first, then seeded random others, up to the wanted number.
+  auto bent = [](const Spoke& sp) { return sp.path.points.size() > 2; };
+  std::mt19937 rng(2026);
+  std::shuffle(all.begin(), all.end(), rng);
+  std::stable_partition(all.begin(), all.end(), [&](const Sample& s) {
+    return std::any_of(s.exact.spokes.begin(), s.exact.spokes.end(), bent);
+  });
+  if (static_cast<int>(all.size()) > wanted) all.resize(wanted);
+  std::size_t legs = 0, bent_legs = 0;
+  for (const Sample& s : all) {
+    legs += s.exact.spokes.size();
+    bent_legs += std::count_if(s.exact.spokes.begin(), s.exact.spokes.end(), bent);
+  }
+
+  // Bent legs: the roadmap legs of real pieces hardly ever bend (the hub sees its spoke ends), so
+  // the hard case is measured on synthetic legs: seeded random pairs of points of the same pieces
+  // that do not see each other, two per piece where the piece allows.
+  std::vector<BentLeg> bent_set;
+  for (const Sample& s : all) {
+    const auto ring = cycle_points(s.points, s.cycle);
+    const roadmap::PieceGeodesics geo(ring);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const Point& q : ring) {
+      x0 = std::min(x0, q.x.get_d());
+      x1 = std::max(x1, q.x.get_d());
+      y0 = std::min(y0, q.y.get_d());
+      y1 = std::max(y1, q.y.get_d());
+    }
+    std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
+    std::vector<Point> inside;
+    for (int t = 0; t < 400 && inside.size() < 24; ++t) {
+      const Point q{Rational(ux(rng)), Rational(uy(rng))};
+      if (locate_in_polygon(ring, q) > 0) inside.push_back(q);
+    }
+    int found = 0;
+    for (std::size_t i = 0; i < inside.size() && found < 2; ++i)
+      for (std::size_t j = i + 1; j < inside.size() && found < 2; ++j)
+        if (!geo.visible(inside[i], inside[j])) {
+          bent_set.push_back({ring, inside[i], inside[j], geo.shortest_path(inside[i], inside[j]).length});
+          ++found;
+        }
+  }
+  bent_legs = bent_set.size();
+
+  // The exact builder on the same legs (hub -> nearest point of each star region), best of 5,
+  // over all legs and over the bent ones.
+  double exact_all = 1e300, exact_bent = 1e300;
+  for (int rep = 0; rep < 5; ++rep) {
+    double t_all = 0, sink = 0;
+    for (const Sample& s : all)
+      for (std::size_t j = 0; j < s.exact.spokes.size(); ++j) {
+        const auto t0 = Clock::now();
+        const roadmap::PieceGeodesics geo(cycle_points(s.points, s.cycle));
+        const int pos = static_cast<int>(std::find(s.reflex.begin(), s.reflex.end(), s.exact.spokes[j].corner) -
+                                         s.reflex.begin());
+        sink += geo.shortest_path(std::vector<Point>{s.exact.hub}, s.stars[pos]).length;
+        t_all += std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+    const auto t0 = Clock::now();
+    for (const BentLeg& leg : bent_set) sink += roadmap::PieceGeodesics(leg.ring).shortest_path(leg.from, leg.to).length;
+    exact_all = std::min(exact_all, t_all);
+    exact_bent = std::min(exact_bent, std::chrono::duration<double>(Clock::now() - t0).count());
+    if (sink < 0) std::cerr << sink;
+  }
+  const double exact_ms_per_leg = 1000 * exact_all / legs;
+  const double exact_ms_per_bent = bent_legs ? 1000 * exact_bent / bent_legs : 0;
+
+  std::printf("%zu mobile pieces, %zu roadmap legs (seeded sample), %zu synthetic bent legs in the same pieces\n"
+              "exact builder: %.4f ms per roadmap leg, %.4f ms per bent leg (set-up included)\n\n",
+              all.size(), legs, bent_legs, exact_ms_per_leg, exact_ms_per_bent);
+  std::printf("%-16s %7s %8s %9s %9s %9s %9s %9s %9s %9s | %8s %9s %9s %9s\n", "planner", "budget", "success",
+              "len med", "len p95", "len max", "V med", "V max", "ms/leg", "vs exact", "bent ok", "bent max",
+              "ms/bent", "vs exact");
+  std::ofstream csv(out_dir + "/bench_roadmaps.csv");
+  csv << "planner,budget_s,legs,solved,len_ratio_median,len_ratio_p95,len_ratio_max,v_ratio_median,v_ratio_max,"
+         "ms_per_leg,time_over_exact,bent_legs,bent_solved,bent_len_ratio_max,bent_ms_per_leg\n";
+  const std::vector<double> budgets = quick ? std::vector<double>{0.01, 0.1} : std::vector<double>{0.01, 0.1, 1.0};
+  std::string fastest, fastest_bent;
+  double fastest_ms = 1e300, fastest_bent_ms = 1e300;
+  for (roadmap::OmplPlanner p : roadmap::all_ompl_planners())
+    for (double budget : budgets) {
+      std::cerr << "bench_roadmaps: " << roadmap::ompl_planner_name(p) << " " << budget << " s\n";
+      std::vector<double> len_ratio, v_ratio, bent_ratio;
+      int solved = 0, bent_solved = 0;
+      double seconds = 0, bent_seconds = 0;
+      for (const Sample& s : all) {
+        const auto ring = cycle_points(s.points, s.cycle);
+        Roadmap r = s.exact;
+        bool all_solved = true;
+        for (Spoke& spoke : r.spokes) {
+          const auto leg = roadmap::plan_ompl_leg(ring, spoke.path.points.front(), spoke.path.points.back(),
+                                                  roadmap::OmplOptions{p, budget, 1});
+          seconds += leg.seconds;
+          if (!leg.solved) {
+            all_solved = false;
+            continue;
+          }
+          ++solved;
+          len_ratio.push_back(spoke.path.length > 0 ? leg.path.length / spoke.path.length : 1.0);
+          spoke.path = leg.path;
+        }
+        if (all_solved && s.exact_ratio > 0)
+          v_ratio.push_back(solvers::solve_closed_form(solvers::make_speed_program(s.points, s.reflex, r, 1)).ratio /
+                            s.exact_ratio);
+      }
+      for (const BentLeg& b : bent_set) {
+        const auto leg = roadmap::plan_ompl_leg(b.ring, b.from, b.to, roadmap::OmplOptions{p, budget, 1});
+        bent_seconds += leg.seconds;
+        if (!leg.solved) continue;
+        ++bent_solved;
+        bent_ratio.push_back(leg.path.length / b.exact);
+      }
+      const double ms = 1000 * seconds / legs;
+      const double bent_ms = bent_legs ? 1000 * bent_seconds / bent_legs : 0;
+      const double med = quantile(len_ratio, 0.5);
+      std::printf("%-16s %7.2f %7.0f%% %9.5f %9.5f %9.5f %9.5f %9.5f %9.3f %8.0fx | %3d/%-4zu %9.5f %9.3f %8.0fx\n",
+                  roadmap::ompl_planner_name(p).c_str(), budget, 100.0 * solved / legs, med, quantile(len_ratio, 0.95),
+                  quantile(len_ratio, 1.0), quantile(v_ratio, 0.5), quantile(v_ratio, 1.0), ms, ms / exact_ms_per_leg,
+                  bent_solved, bent_legs, quantile(bent_ratio, 1.0), bent_ms,
+                  exact_ms_per_bent > 0 ? bent_ms / exact_ms_per_bent : 0.0);
+      csv << roadmap::ompl_planner_name(p) << ',' << budget << ',' << legs << ',' << solved << ',' << med << ','
+          << quantile(len_ratio, 0.95) << ',' << quantile(len_ratio, 1.0) << ',' << quantile(v_ratio, 0.5) << ','
+          << quantile(v_ratio, 1.0) << ',' << ms << ',' << ms / exact_ms_per_leg << ',' << bent_legs << ','
+          << bent_solved << ',' << quantile(bent_ratio, 1.0) << ',' << bent_ms << '\n';
+      if (solved == static_cast<int>(legs) && quantile(len_ratio, 1.0) <= 1.01 && ms < fastest_ms) {
+        fastest_ms = ms;
+        fastest = roadmap::ompl_planner_name(p) + " at " + std::to_string(budget) + " s";
+      }
+      if (bent_legs && bent_solved == static_cast<int>(bent_legs) && quantile(bent_ratio, 1.0) <= 1.01 &&
+          bent_ms < fastest_bent_ms) {
+        fastest_bent_ms = bent_ms;
+        fastest_bent = roadmap::ompl_planner_name(p) + " at " + std::to_string(budget) + " s";
+      }
+    }
+  std::printf("\nlen = OMPL leg length / exact leg length; V = closed-form V_g* with OMPL legs / with exact legs\n");
+  if (fastest.empty())
+    std::printf("no planner and budget solved every leg within 1%% of the exact length\n");
+  else
+    std::printf("fastest planner solving every leg within 1%% of the exact length: %s, %.2f ms per leg = %.0fx the "
+                "exact builder\n",
+                fastest.c_str(), fastest_ms, fastest_ms / exact_ms_per_leg);
+  if (fastest_bent.empty())
+    std::printf("no planner and budget solved every bent leg within 1%% of the exact length\n");
+  else
+    std::printf("bent legs only: %s, %.2f ms per leg = %.0fx the exact builder\n", fastest_bent.c_str(),
+                fastest_bent_ms, fastest_bent_ms / exact_ms_per_bent);
+
+  // OMPL's own log format for the first bent legs (every planner, 10 runs).
+  for (std::size_t t = 0; t < std::min<std::size_t>(quick ? 1 : 3, bent_set.size()); ++t) {
+    const std::string path = out_dir + "/bent" + std::to_string(t) + ".log";
+    roadmap::write_ompl_benchmark_log(bent_set[t].ring, bent_set[t].from, bent_set[t].to, 0.1, quick ? 2 : 10,
+                                      "bent leg " + std::to_string(t), path);
+    std::printf("OMPL benchmark log: %s (bent leg, exact length %.6g)\n", path.c_str(), bent_set[t].exact);
+  }
+  // And for the longest roadmap legs.
+  std::vector<std::pair<double, std::pair<int, int>>> longest;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    for (std::size_t j = 0; j < all[i].exact.spokes.size(); ++j)
+      longest.push_back({(bent(all[i].exact.spokes[j]) ? 1e300 : 0) + all[i].exact.spokes[j].path.length,
+                         {static_cast<int>(i), static_cast<int>(j)}});
+  std::sort(longest.rbegin(), longest.rend());
+  for (std::size_t t = 0; t < std::min<std::size_t>(quick ? 1 : 3, longest.size()); ++t) {
+    const Sample& s = all[longest[t].second.first];
+    const Spoke& spoke = s.exact.spokes[longest[t].second.second];
+    const std::string path = out_dir + "/leg" + std::to_string(t) + ".log";
+    roadmap::write_ompl_benchmark_log(cycle_points(s.points, s.cycle), spoke.path.points.front(), spoke.path.points.back(),
+                                      0.1, quick ? 2 : 10, s.name, path);
+    std::printf("OMPL benchmark log: %s (%s, exact length %.6g)\n", path.c_str(), s.name.c_str(), spoke.path.length);
+  }
+  std::printf("CSV: %s/bench_roadmaps.csv\n", out_dir.c_str());
+  return 0;
+}
