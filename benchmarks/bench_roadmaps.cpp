@@ -117,14 +117,8 @@ int main(int argc, char** argv) {
   for (const Sample& s : all) {
     const auto ring = cycle_points(s.points, s.cycle);
     const roadmap::PieceGeodesics geo(ring);
-    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-    for (const Point& q : ring) {
-      x0 = std::min(x0, q.x.get_d());
-      x1 = std::max(x1, q.x.get_d());
-      y0 = std::min(y0, q.y.get_d());
-      y1 = std::max(y1, q.y.get_d());
-    }
-    std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
+    const BoxD box = bounding_box(ring);
+    std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1);
     std::vector<Point> inside;
     for (int t = 0; t < 400 && inside.size() < 24; ++t) {
       const Point q{Rational(ux(rng)), Rational(uy(rng))};

@@ -105,13 +105,7 @@ std::pair<double, double> inside_double(const std::vector<Point>& ring, const Po
 std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, const Point& from, const Point& to) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const Point& p : ring) {
-    x0 = std::min(x0, p.x.get_d());
-    x1 = std::max(x1, p.x.get_d());
-    y0 = std::min(y0, p.y.get_d());
-    y1 = std::max(y1, p.y.get_d());
-  }
+  const auto [x0, y0, x1, y1] = bounding_box(ring);
   bounds.setLow(0, x0);
   bounds.setHigh(0, x1);
   bounds.setLow(1, y0);

@@ -158,6 +158,18 @@ bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Po
   return true;
 }
 
+BoxD bounding_box(const std::vector<Point>& ring) {
+  BoxD b{1e300, 1e300, -1e300, -1e300};
+  for (const Point& p : ring) {
+    const double x = p.x.get_d(), y = p.y.get_d();
+    b.x0 = std::min(b.x0, x);
+    b.y0 = std::min(b.y0, y);
+    b.x1 = std::max(b.x1, x);
+    b.y1 = std::max(b.y1, y);
+  }
+  return b;
+}
+
 std::vector<Point> cycle_points(const std::vector<Point>& pts, const std::vector<int>& cycle) {
   std::vector<Point> out;
   out.reserve(cycle.size());

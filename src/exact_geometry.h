@@ -37,6 +37,12 @@ int locate_in_polygon(const std::vector<Point>& ring, const Point& p);
 /// The segment may run along edges and through vertices (closed-set visibility, MODEL 2).
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
 
+/// The floating-point bounding box of a ring.
+struct BoxD {
+  double x0, y0, x1, y1;
+};
+BoxD bounding_box(const std::vector<Point>& ring);
+
 /// The vertices of `cycle` (indices into `pts`) as points.
 std::vector<Point> cycle_points(const std::vector<Point>& pts, const std::vector<int>& cycle);
 

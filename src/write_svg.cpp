@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "exact_geometry.h"
 #include "plan_guards.h"
 
 namespace guardspeed {
@@ -88,14 +89,7 @@ void draw_segment(std::ostream& out, const Frame& f, const Point& a, const Point
 
 void write_svg(const Report& r, std::ostream& out) {
   const auto& v = r.polygon.vertices;
-  double minx = 1e300, maxx = -1e300, miny = 1e300, maxy = -1e300;
-  for (const Point& p : v) {
-    const PointD d = to_double(p);
-    minx = std::min(minx, d.x);
-    maxx = std::max(maxx, d.x);
-    miny = std::min(miny, d.y);
-    maxy = std::max(maxy, d.y);
-  }
+  const auto [minx, miny, maxx, maxy] = bounding_box(v);
   const double span = std::max(maxx - minx, maxy - miny);
   const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
   const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;

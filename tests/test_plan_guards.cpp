@@ -11,13 +11,8 @@
 namespace guardspeed {
 namespace {
 
+using test::iota_cycle;
 using test::polygon_from;
-
-std::vector<int> iota_cycle(int n) {
-  std::vector<int> c(n);
-  for (int i = 0; i < n; ++i) c[i] = i;
-  return c;
-}
 
 const Polygon& n9() {
   static const Polygon p = polygon_from({{"0", "0"}, {"7", "-1"}, {"13", "-1"}, {"6", "0"}, {"3", "7"},

@@ -61,14 +61,8 @@ TEST(Roadmap, OwnHexagonsWithDisjointStarRegionsMatchHandWork) {
 
 /// Random exact points inside a ring.
 std::vector<Point> sample_inside(const std::vector<Point>& ring, int count, std::mt19937& rng) {
-  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
-  for (const Point& p : ring) {
-    x0 = std::min(x0, p.x.get_d());
-    x1 = std::max(x1, p.x.get_d());
-    y0 = std::min(y0, p.y.get_d());
-    y1 = std::max(y1, p.y.get_d());
-  }
-  std::uniform_real_distribution<double> ux(x0, x1), uy(y0, y1);
+  const BoxD box = bounding_box(ring);
+  std::uniform_real_distribution<double> ux(box.x0, box.x1), uy(box.y0, box.y1);
   std::vector<Point> out;
   for (int tries = 0; static_cast<int>(out.size()) < count && tries < 100 * count; ++tries) {
     const Point p{Rational(ux(rng)), Rational(uy(rng))};

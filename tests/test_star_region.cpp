@@ -11,13 +11,8 @@
 namespace guardspeed {
 namespace {
 
+using test::iota_cycle;
 using test::polygon_from;
-
-std::vector<int> iota_cycle(int n) {
-  std::vector<int> c(n);
-  for (int i = 0; i < n; ++i) c[i] = i;
-  return c;
-}
 
 /// True when b is a cyclic rotation of a.
 bool same_ring(const std::vector<Point>& a, const std::vector<Point>& b) {

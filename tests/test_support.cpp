@@ -78,6 +78,12 @@ Triangulation fan_triangulation(int n) {
   return t;
 }
 
+std::vector<int> iota_cycle(int n) {
+  std::vector<int> c(n);
+  for (int i = 0; i < n; ++i) c[i] = i;
+  return c;
+}
+
 std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle) {
   std::vector<Point> out;
   for (int i : cycle) out.push_back(polygon.vertices[i]);

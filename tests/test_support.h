@@ -26,6 +26,9 @@ std::vector<Triangulation> all_convex_triangulations(int n);
 /// The fan triangulation from vertex 0.
 Triangulation fan_triangulation(int n);
 
+/// The cycle 0, 1, ..., n-1 (a whole polygon as one piece).
+std::vector<int> iota_cycle(int n);
+
 /// Exact points of a piece.
 std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle);
 
