@@ -63,13 +63,15 @@ void check_options(const SolveOptions& options) {
     throw Error("--evader-speed must be a positive finite number");
 }
 
-Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress) {
+Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
   check_options(options);
   Report report;
   report.path = polygon.source;
   report.evader_speed = options.evader_speed;
   report.rule = options.rule;
   const int n = polygon.size();
+  const ProgressFn quiet;
+  const ProgressFn& progress = n >= options.progress_min_vertices ? progress_in : quiet;
 
   say(progress, "triangulating " + std::to_string(n) + " vertices");
   auto t0 = Clock::now();
@@ -119,7 +121,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
 
 Report solve_file(const std::string& path, const SolveOptions& options, const ProgressFn& progress) {
   check_options(options);
-  say(progress, "reading " + path);
+  if (options.progress_min_vertices == 0) say(progress, "reading " + path);
   const auto t0 = Clock::now();
   RawPolygon raw = read_polygon(path, options.format);
   const InputFormat format = raw.format;

@@ -18,6 +18,9 @@ struct SolveOptions {
   solvers::SolverKind solver = solvers::SolverKind::kClosedForm;
   /// Re-plan every leg with an OMPL planner (for comparing roadmap choices); exact otherwise.
   std::optional<roadmap::OmplOptions> ompl;
+  /// Stages are reported to the progress callback for polygons of at least this many vertices
+  /// (0: always).
+  int progress_min_vertices = 20000;
 };
 
 /// The mobile guard of a piece (or of the big side of a split 9-gon): roadmap and speed.

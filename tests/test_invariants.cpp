@@ -156,3 +156,24 @@ TEST(Invariants, ReportHasTheSchemaFields) {
 
 }  // namespace
 }  // namespace guardspeed
+
+namespace guardspeed {
+namespace {
+
+TEST(Pipeline, ProgressIsReportedForLargePolygonsOrWhenAsked) {
+  std::vector<std::string> messages;
+  const ProgressFn collect = [&](const std::string& m) { messages.push_back(m); };
+  const Polygon small = random_comb_polygon(10, 5);
+  solve_polygon(small, {}, collect);
+  EXPECT_TRUE(messages.empty());
+  SolveOptions always;
+  always.progress_min_vertices = 0;
+  solve_polygon(small, always, collect);
+  EXPECT_GE(messages.size(), 4u);
+  messages.clear();
+  solve_polygon(random_comb_polygon(5000, 5), {}, collect);  // 20,000 vertices
+  EXPECT_GE(messages.size(), 4u);
+}
+
+}  // namespace
+}  // namespace guardspeed

@@ -122,10 +122,8 @@ int main(int argc, char** argv) {
     }
     if (!format.empty()) options.format = parse_format_name(format);
     check_options(options);
-    const bool show_progress = progress;
-    ProgressFn report_progress = [&](const std::string& message) {
-      if (show_progress) std::cerr << "guardspeed: " << message << "\n";
-    };
+    if (progress) options.progress_min_vertices = 0;
+    ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
     Report report = solve_file(file, options, report_progress);
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
