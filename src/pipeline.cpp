@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cmath>
 
 #include "error.h"
 #include "exact_geometry.h"
 #include "exact_roadmap.h"
+#include "joint_program.h"
 #include "star_region.h"
 #include "io/read_polygon.h"
 #include "partition.h"
@@ -26,6 +28,81 @@ double ms_since(Clock::time_point t0) {
 
 void say(const ProgressFn& progress, const std::string& message) {
   if (progress) progress(message);
+}
+
+/// The fan triangle of star region `star` (star-shaped from its first vertex) holding p, as
+/// half-planes a.x <= c; empty if none holds it.
+solvers::Cell fan_cell(const std::vector<Point>& star, const Point& p) {
+  solvers::Cell cell;
+  for (std::size_t k = 1; k + 1 < star.size(); ++k) {
+    const std::vector<Point> tri{star[0], star[k], star[k + 1]};
+    if (twice_signed_area(tri) <= 0 || locate_in_polygon(tri, p) < 0) continue;
+    for (int e = 0; e < 3; ++e) {
+      const PointD a = to_double(tri[e]), b = to_double(tri[(e + 1) % 3]);
+      const double nx = b.y - a.y, ny = -(b.x - a.x);  // outward normal of a counter-clockwise edge
+      cell.halfplanes.push_back({nx, ny, nx * a.x + ny * a.y});
+    }
+    return cell;
+  }
+  return cell;
+}
+
+/// A cell that pins p (when no convex cell around it is known).
+solvers::Cell pin(const Point& p) {
+  const PointD d = to_double(p);
+  return solvers::Cell{{{1, 0, d.x}, {-1, 0, -d.x}, {0, 1, d.y}, {0, -1, -d.y}}};
+}
+
+struct Candidate {
+  Roadmap roadmap;
+  double ratio;
+};
+
+/// The roadmap at hub h and ends b, if it is valid exactly: every corner without a spoke still
+/// sees around from h, every end lies in its star region, every leg is a straight segment in the
+/// piece. Its ratio is the closed-form optimum for those legs.
+std::optional<Candidate> verified(const std::vector<Point>& points, const std::vector<Point>& ring,
+                                  const std::vector<int>& reflex, const std::vector<std::vector<Point>>& stars,
+                                  const Roadmap& fixed, const Point& h, const std::vector<Point>& b, double ve) {
+  if (locate_in_polygon(ring, h) < 0) return std::nullopt;
+  Roadmap r;
+  r.hub = h;
+  r.builder = fixed.builder + "+joint";
+  for (std::size_t k = 0; k < reflex.size(); ++k) {
+    const bool has_spoke = std::any_of(fixed.spokes.begin(), fixed.spokes.end(),
+                                       [&](const Spoke& s) { return s.corner == reflex[k]; });
+    if (!has_spoke && locate_in_polygon(stars[k], h) < 0) return std::nullopt;
+  }
+  for (std::size_t j = 0; j < fixed.spokes.size(); ++j) {
+    const int k = static_cast<int>(std::find(reflex.begin(), reflex.end(), fixed.spokes[j].corner) - reflex.begin());
+    if (locate_in_polygon(stars[k], b[j]) < 0 || !segment_in_polygon(ring, h, b[j])) return std::nullopt;
+    Spoke s;
+    s.corner = fixed.spokes[j].corner;
+    s.path.points = {h, b[j]};
+    s.path.length = std::hypot(Rational(b[j].x - h.x).get_d(), Rational(b[j].y - h.y).get_d());
+    r.spokes.push_back(std::move(s));
+  }
+  const double ratio = solvers::solve_closed_form(solvers::make_speed_program(points, reflex, r, ve)).ratio;
+  return Candidate{std::move(r), ratio};
+}
+
+/// The best verified point on the segment from the fixed roadmap to a solver's answer.
+std::optional<Candidate> backtrack(const std::vector<Point>& points, const std::vector<Point>& ring,
+                                   const std::vector<int>& reflex, const std::vector<std::vector<Point>>& stars,
+                                   const Roadmap& fixed, const solvers::JointSolution& s, double ve) {
+  std::optional<Candidate> best;
+  for (double alpha = 1; alpha > 1e-3; alpha /= 2) {
+    auto mix = [&](const Point& from, const std::array<double, 2>& to) {
+      const PointD f = to_double(from);
+      return Point{Rational(f.x + alpha * (to[0] - f.x)), Rational(f.y + alpha * (to[1] - f.y))};
+    };
+    std::vector<Point> ends;
+    for (std::size_t j = 0; j < fixed.spokes.size(); ++j) ends.push_back(mix(fixed.spokes[j].path.points.back(), s.ends[j]));
+    auto c = verified(points, ring, reflex, stars, fixed, mix(fixed.hub, s.hub), ends, ve);
+    if (c && (!best || c->ratio < best->ratio)) best = std::move(c);
+    if (best) break;  // the largest verified step
+  }
+  return best;
 }
 
 }  // namespace
@@ -49,6 +126,47 @@ MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector
   plan.program = solvers::make_speed_program(points, g.reflex, plan.roadmap, options.evader_speed);
   plan.speed = solvers::solve_speed(plan.program, options.solver);
   plan.closed_form_ratio = solvers::solve_closed_form(plan.program).ratio;
+  // The joint program only applies to straight legs (a bent leg's length is not |h - b|).
+  const bool straight = std::all_of(plan.roadmap.spokes.begin(), plan.roadmap.spokes.end(),
+                                    [](const Spoke& s) { return s.path.points.size() == 2; });
+  if (options.joint && straight && !plan.roadmap.spokes.empty()) {
+    solvers::JointProgram jp;
+    jp.radii = plan.program;
+    jp.hub = {plan.roadmap.hub.x.get_d(), plan.roadmap.hub.y.get_d()};
+    for (const Spoke& s : plan.roadmap.spokes) {
+      const Point& b = s.path.points.back();
+      jp.ends.push_back({b.x.get_d(), b.y.get_d()});
+      const int k = static_cast<int>(std::find(g.reflex.begin(), g.reflex.end(), s.corner) - g.reflex.begin());
+      solvers::Cell cell = fan_cell(stars[k], b);
+      jp.end_cells.push_back(cell.halfplanes.empty() ? pin(b) : cell);
+    }
+    for (std::size_t k = 0; k < g.reflex.size(); ++k) {
+      if (locate_in_polygon(stars[k], plan.roadmap.hub) < 0) continue;
+      solvers::Cell cell = fan_cell(stars[k], plan.roadmap.hub);
+      jp.hub_cells.push_back(cell.halfplanes.empty() ? pin(plan.roadmap.hub) : cell);
+    }
+    if (jp.hub_cells.empty()) jp.hub_cells.push_back(pin(plan.roadmap.hub));
+    const std::vector<Point> ring = cycle_points(points, cycle);
+    JointReport report;
+    report.fixed_ratio = plan.closed_form_ratio;
+    std::optional<Candidate> best;
+    for (const auto& solve : {&solvers::solve_joint_ipopt, &solvers::solve_joint_nlopt}) {
+      const solvers::JointSolution s = solve(jp);
+      std::optional<Candidate> c = backtrack(points, ring, g.reflex, stars, plan.roadmap, s, options.evader_speed);
+      const double ratio = c ? std::min(c->ratio, report.fixed_ratio) : report.fixed_ratio;
+      (s.solver == "ipopt" ? report.ipopt_ratio : report.nlopt_ratio) = ratio;
+      (s.solver == "ipopt" ? report.ipopt_status : report.nlopt_status) =
+          solvers::status_name(s.status) + (c ? "" : " (no verified improvement)");
+      if (c && c->ratio < report.fixed_ratio && (!best || c->ratio < best->ratio)) best = std::move(c);
+    }
+    if (best) {
+      plan.roadmap = std::move(best->roadmap);
+      plan.program = solvers::make_speed_program(points, g.reflex, plan.roadmap, options.evader_speed);
+      plan.speed = solvers::solve_speed(plan.program, options.solver);
+      plan.closed_form_ratio = solvers::solve_closed_form(plan.program).ratio;
+    }
+    plan.joint = report;
+  }
   return plan;
 }
 

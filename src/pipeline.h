@@ -21,6 +21,16 @@ struct SolveOptions {
   /// Stages are reported to the progress callback for polygons of at least this many vertices
   /// (0: always).
   int progress_min_vertices = 20000;
+  /// Also solve the joint program: hub and spoke ends move too (MODEL 5).
+  bool joint = false;
+};
+
+/// What the joint program did for one mobile guard.
+struct JointReport {
+  double fixed_ratio = 0;   ///< the fixed roadmap's optimum
+  double ipopt_ratio = 0;   ///< Ipopt's answer after exact verification (never above fixed)
+  double nlopt_ratio = 0;   ///< NLopt SLSQP's, verified the same way (the cross-check)
+  std::string ipopt_status, nlopt_status;
 };
 
 /// The mobile guard of a piece (or of the big side of a split 9-gon): roadmap and speed.
@@ -32,6 +42,7 @@ struct MobilePlan {
   double closed_form_ratio = 0;        ///< the reference optimum, whatever solver was chosen
   double exact_roadmap_ratio = 0;      ///< closed-form ratio of the exact roadmap (OMPL runs)
   int ompl_fallbacks = 0;              ///< legs OMPL did not solve in budget (kept exact)
+  std::optional<JointReport> joint;    ///< with --joint
 };
 
 struct StageTimings {

@@ -108,7 +108,15 @@ json report_to_json(const Report& r) {
       if (!m.speed.message.empty()) p["solver_message"] = m.speed.message;
       p["closed_form_ratio"] = m.closed_form_ratio;
       p["roadmap"] = m.roadmap.builder;
-      if (m.roadmap.builder != "exact") {
+      if (m.joint) {
+        p["joint"] = {{"fixed_ratio", m.joint->fixed_ratio},
+                      {"ipopt_ratio", m.joint->ipopt_ratio},
+                      {"nlopt_ratio", m.joint->nlopt_ratio},
+                      {"ipopt_status", m.joint->ipopt_status},
+                      {"nlopt_status", m.joint->nlopt_status},
+                      {"improvement", m.joint->fixed_ratio > 0 ? 1 - m.speed.ratio / m.joint->fixed_ratio : 0.0}};
+      }
+      if (m.roadmap.builder != "exact" && !m.joint) {
         p["exact_roadmap_ratio"] = m.exact_roadmap_ratio;
         p["roadmap_fallback_legs"] = m.ompl_fallbacks;
       }

@@ -150,3 +150,56 @@ TEST(Roadmap, EveryMobileGuardOfEverySharedPolygonIsValid) {
 
 }  // namespace
 }  // namespace guardspeed
+
+namespace guardspeed {
+namespace {
+
+TEST(JointProgram, NeverWorseThanFixedAndVerifiedExactly) {
+  SolveOptions joint;
+  joint.joint = true;
+  int guards = 0, improved = 0;
+  for (const char* file : {"agplib/randsimple-2500-1.pol", "agplib/random-1000-1.pol", "agplib/randsimple-500-1.pol"}) {
+    const Polygon poly = test::load(test::data_path(file));
+    const Report fixed = solve_polygon(poly, {});
+    const Report r = solve_polygon(poly, joint);
+    EXPECT_LE(r.speed_ratio, fixed.speed_ratio * (1 + 1e-12)) << file;
+    for (std::size_t k = 0; k < r.plans.size(); ++k)
+      for (std::size_t i = 0; i < r.mobile[k].size(); ++i) {
+        const MobilePlan& m = r.mobile[k][i];
+        if (!m.joint) continue;
+        ++guards;
+        const std::string where = std::string(file) + " piece " + std::to_string(k);
+        // The same piece planned without --joint gives the fixed optimum the report starts from.
+        EXPECT_NEAR(m.joint->fixed_ratio, fixed.mobile[k][i].closed_form_ratio, 1e-12) << where;
+        EXPECT_LE(m.speed.ratio, m.joint->fixed_ratio * (1 + 1e-12)) << where;
+        EXPECT_LE(m.joint->ipopt_ratio, m.joint->fixed_ratio * (1 + 1e-12)) << where;
+        EXPECT_LE(m.joint->nlopt_ratio, m.joint->fixed_ratio * (1 + 1e-12)) << where;
+        improved += m.speed.ratio < m.joint->fixed_ratio * (1 - 1e-9);
+        // The moved roadmap is valid exactly.
+        const std::vector<int>& cycle = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].vertices
+                                                                            : r.partition.pieces[k].vertices;
+        const PieceGeometry& g = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].geometry
+                                                                     : r.plans[k].geometry;
+        const auto ring = test::ring_of(poly, cycle);
+        EXPECT_GE(locate_in_polygon(ring, m.roadmap.hub), 0) << where;
+        for (std::size_t c = 0; c < g.reflex.size(); ++c) {
+          const int pos = static_cast<int>(std::find(cycle.begin(), cycle.end(), g.reflex[c]) - cycle.begin());
+          const auto star = exact_star_region(poly.vertices, cycle, pos);
+          const auto spoke = std::find_if(m.roadmap.spokes.begin(), m.roadmap.spokes.end(),
+                                          [&](const Spoke& s) { return s.corner == g.reflex[c]; });
+          if (spoke == m.roadmap.spokes.end()) {
+            EXPECT_GE(locate_in_polygon(star, m.roadmap.hub), 0) << where << ": a corner lost its view";
+          } else {
+            EXPECT_GE(locate_in_polygon(star, spoke->path.points.back()), 0) << where;
+            EXPECT_TRUE(segment_in_polygon(ring, spoke->path.points.front(), spoke->path.points.back())) << where;
+          }
+        }
+        EXPECT_EQ(solvers::constraint_violation(m.program, m.speed.radii), "") << where;
+      }
+  }
+  EXPECT_GT(guards, 20);
+  EXPECT_GE(improved, 1) << "the joint program should lower some piece's speed";
+}
+
+}  // namespace
+}  // namespace guardspeed

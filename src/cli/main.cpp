@@ -48,6 +48,17 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   } else {
     out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio
         << ", " << mobile_guards << " mobile guard(s), solver " << solvers::solver_name(r.solver) << ")\n";
+    double fixed = 0;
+    bool any_joint = false;
+    for (const auto& ms : r.mobile)
+      for (const MobilePlan& m : ms)
+        if (m.joint) {
+          any_joint = true;
+          fixed = std::max(fixed, m.joint->fixed_ratio);
+        }
+    if (any_joint)
+      out << "  joint program: V_g*/V_e " << fixed << " with the fixed roadmap -> " << r.speed_ratio
+          << " with hubs and spoke ends moved\n";
     int unsolved = 0;
     for (const auto& ms : r.mobile)
       for (const MobilePlan& m : ms) unsolved += m.speed.status != solvers::SolveStatus::kOptimal;
@@ -95,6 +106,10 @@ int main(int argc, char** argv) {
                     "prmstar, lazyprmstar, rrtstar, informedrrtstar, bitstar, fmtstar");
   solve->add_option("--ompl-budget", ompl_budget, "Planning time per leg for OMPL builders, seconds (default 0.1)");
   solve->add_option("--seed", seed, "Random seed for OMPL builders (default 1)");
+  bool joint = false;
+  solve->add_flag("--joint", joint,
+                  "Also solve the joint program: hub and spoke ends move inside their regions (Ipopt, "
+                  "cross-checked with NLopt; verified exactly, never worse than the fixed roadmap)");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
   solve->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
 
@@ -123,6 +138,7 @@ int main(int argc, char** argv) {
     if (!format.empty()) options.format = parse_format_name(format);
     check_options(options);
     if (progress) options.progress_min_vertices = 0;
+    options.joint = joint;
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
     Report report = solve_file(file, options, report_progress);
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
