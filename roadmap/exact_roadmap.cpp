@@ -24,11 +24,6 @@ Roadmap spokes_from(const PieceGeodesics& geo, const Point& hub, const std::vect
 
 }  // namespace
 
-Roadmap roadmap_for_hub(const std::vector<Point>& ring, const Point& hub, const std::vector<int>& reflex,
-                        const std::vector<std::vector<Point>>& star_regions) {
-  return spokes_from(PieceGeodesics(ring), hub, reflex, star_regions);
-}
-
 Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<int>& cycle,
                             const std::vector<int>& reflex,
                             const std::vector<std::vector<Point>>& star_regions,

@@ -24,8 +24,4 @@ Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<
                             const std::vector<std::vector<Point>>& star_regions,
                             const RoadmapScore& score);
 
-/// The roadmap for a given hub: a spoke to each star region that does not contain it.
-Roadmap roadmap_for_hub(const std::vector<Point>& ring, const Point& hub, const std::vector<int>& reflex,
-                        const std::vector<std::vector<Point>>& star_regions);
-
 }  // namespace guardspeed::roadmap
