@@ -71,7 +71,7 @@ DualTree build_dual_tree(int n, const Triangulation& tri) {
 class Cutter {
  public:
   Cutter(int n, const Triangulation& tri)
-      : n_(n), tri_(tri), dual_(build_dual_tree(n, tri)), alive_(tri.triangles.size(), true),
+      : tri_(tri), dual_(build_dual_tree(n, tri)), alive_(tri.triangles.size(), true),
         remaining_(static_cast<int>(tri.triangles.size())) {}
 
   int remaining() const { return remaining_; }
@@ -264,7 +264,6 @@ class Cutter {
     partition_.pieces.push_back(std::move(piece));
   }
 
-  int n_;
   const Triangulation& tri_;
   DualTree dual_;
   std::vector<bool> alive_;

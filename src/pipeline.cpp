@@ -86,11 +86,11 @@ std::optional<Candidate> verified(const std::vector<Point>& points, const std::v
   return Candidate{std::move(r), ratio};
 }
 
-/// The best verified point on the segment from the fixed roadmap to a solver's answer.
+/// The largest verified step from the fixed roadmap toward a solver's answer: the whole step,
+/// else half of it, and so on down to 1/1024.
 std::optional<Candidate> backtrack(const std::vector<Point>& points, const std::vector<Point>& ring,
                                    const std::vector<int>& reflex, const std::vector<std::vector<Point>>& stars,
                                    const Roadmap& fixed, const solvers::JointSolution& s, double ve) {
-  std::optional<Candidate> best;
   for (double alpha = 1; alpha > 1e-3; alpha /= 2) {
     auto mix = [&](const Point& from, const std::array<double, 2>& to) {
       const PointD f = to_double(from);
@@ -98,11 +98,9 @@ std::optional<Candidate> backtrack(const std::vector<Point>& points, const std::
     };
     std::vector<Point> ends;
     for (std::size_t j = 0; j < fixed.spokes.size(); ++j) ends.push_back(mix(fixed.spokes[j].path.points.back(), s.ends[j]));
-    auto c = verified(points, ring, reflex, stars, fixed, mix(fixed.hub, s.hub), ends, ve);
-    if (c && (!best || c->ratio < best->ratio)) best = std::move(c);
-    if (best) break;  // the largest verified step
+    if (auto c = verified(points, ring, reflex, stars, fixed, mix(fixed.hub, s.hub), ends, ve)) return c;
   }
-  return best;
+  return std::nullopt;
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ json ring_json(const std::vector<PointD>& ring) {
   return out;
 }
 
-json geometry_fields(const PieceGeometry& g, json& into) {
+void geometry_fields(const PieceGeometry& g, json& into) {
   into["reflex"] = g.reflex;
   json regions = json::array();
   for (const StarRegion& s : g.star_regions)
@@ -34,7 +34,6 @@ json geometry_fields(const PieceGeometry& g, json& into) {
   into["star_regions"] = regions;
   into["kernel"] = ring_json(g.kernel);
   into["kernel_area"] = g.kernel_area;
-  return into;
 }
 
 json guard_json(const Guard& guard, bool split, const std::vector<MobilePlan>& mobile) {
