@@ -74,10 +74,12 @@ int main(int argc, char** argv) {
                          "agplib/randsimple-1000-1.pol", "agplib/randvon-500-1.pol", "agplib/vonkoch-500-1.pol",
                          "agplib/StSerninH.pol", "ipa_csv/mei-5.csv", "office_like/simple_1600_1.graphml.xz",
                          "sbd_cgal_poly/srpg_octa0000117.poly", "sbd_cgal_poly/srpg_iso0000245.poly"};
+  SolveOptions paper_plan;  // the programs as planned, before verification re-plans any
+  paper_plan.verify = false;
   std::vector<Sample> all;
   for (const char* f : files) {
     std::cerr << "bench_roadmaps: planning " << f << "\n";
-    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, {});
+    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, paper_plan);
     for (std::size_t k = 0; k < r.plans.size(); ++k)
       for (const MobilePlan& m : r.mobile[k]) {
         Sample s;

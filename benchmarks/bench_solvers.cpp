@@ -42,11 +42,13 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  SolveOptions paper_plan;  // the programs as planned, before verification re-plans any
+  paper_plan.verify = false;
   std::vector<solvers::SpeedProgram> programs;
   std::vector<double> exact;
   for (const char* f : kFiles) {
     std::cerr << "bench_solvers: planning " << f << "\n";
-    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, {});
+    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, paper_plan);
     for (const auto& ms : r.mobile)
       for (const MobilePlan& m : ms) {
         programs.push_back(m.program);

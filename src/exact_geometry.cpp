@@ -123,8 +123,48 @@ int locate_in_polygon(const std::vector<Point>& ring, const Point& p) {
   return inside ? 1 : -1;
 }
 
+namespace {
+
+/// segment_in_polygon decided by certified floating-point orientations alone: -1 when the
+/// segment properly crosses an edge (it leaves the polygon there), 2 when it meets no edge at
+/// all, 0 when a contact (touching, collinear, or undecided) needs the exact test.
+int segment_in_polygon_filtered(const std::vector<PointD>& ring, const PointD& pd, const PointD& qd) {
+  const std::size_t n = ring.size();
+  PointD a = ring[n - 1];
+  for (std::size_t i = 0; i < n; ++i) {
+    const PointD& b = ring[i];
+    const int o1 = orientation_filter(pd, qd, a), o2 = orientation_filter(pd, qd, b);
+    if (o1 == 2 || o2 == 2 || o1 == 0 || o2 == 0) return 0;
+    if (o1 != o2) {  // the edge's line meets the segment's line between a and b
+      const int o3 = orientation_filter(a, b, pd), o4 = orientation_filter(a, b, qd);
+      if (o3 == 2 || o4 == 2 || o3 == 0 || o4 == 0) return 0;
+      if (o3 != o4) return -1;  // a proper crossing: the segment leaves the polygon there
+    }
+    a = b;
+  }
+  return 2;  // no contact with the boundary at all
+}
+
+/// x > y for rationals with doubles xd, yd (GMP-truncated), deciding in floating point when it can.
+bool greater(const Rational& x, double xd, const Rational& y, double yd) {
+  const double tol = 0x1p-50 * std::max(std::fabs(xd), std::fabs(yd));
+  if (xd > yd + tol) return true;
+  if (xd < yd - tol) return false;
+  return x > y;
+}
+
+}  // namespace
+
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q) {
   if (p == q) return locate_in_polygon(ring, p) >= 0;
+  std::vector<PointD> ring_d;
+  ring_d.reserve(ring.size());
+  for (const Point& v : ring) ring_d.push_back(to_double(v));
+  if (const int f = segment_in_polygon_filtered(ring_d, to_double(p), to_double(q)); f == -1) {
+    return false;
+  } else if (f == 2) {
+    return locate_in_polygon(ring, p) > 0;  // the segment stays on one side of the boundary
+  }
   std::vector<Rational> ts{Rational(0), Rational(1)};
   const std::size_t n = ring.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -154,6 +194,77 @@ bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Po
     const Rational tm = (ts[k] + ts[k + 1]) / 2;
     Point m{p.x + tm * (q.x - p.x), p.y + tm * (q.y - p.y)};
     if (locate_in_polygon(ring, m) < 0) return false;
+  }
+  return true;
+}
+
+FilteredRing::FilteredRing(std::vector<Point> ring) : ring_(std::move(ring)) {
+  ring_d_.reserve(ring_.size());
+  for (const Point& v : ring_) ring_d_.push_back(to_double(v));
+}
+
+int FilteredRing::locate(const Point& p, const PointD& pd) const {
+  const std::size_t n = ring_.size();
+  bool inside = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const Point &a = ring_[i], &b = ring_[j];
+    const PointD &ad = ring_d_[i], &bd = ring_d_[j];
+    int o = orientation_filter(ad, bd, pd);
+    if (o == 2) o = orientation(a, b, p);
+    if (o == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+        p.y <= std::max(a.y, b.y))
+      return 0;
+    const bool a_above = greater(a.y, ad.y, p.y, pd.y), b_above = greater(b.y, bd.y, p.y, pd.y);
+    if (a_above != b_above) {
+      const bool upward = b_above;  // b above the line through p, a not
+      if ((upward && o > 0) || (!upward && o < 0)) inside = !inside;
+    }
+  }
+  return inside ? 1 : -1;
+}
+
+bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Point& q, const PointD& qd) const {
+  if (p == q) return locate(p, pd) >= 0;
+  const int f = segment_in_polygon_filtered(ring_d_, pd, qd);
+  if (f == -1) return false;
+  if (f == 2) return locate(p, pd) > 0;
+  // As segment_in_polygon, with the cached doubles in every orientation filter.
+  if (locate(p, pd) < 0 || locate(q, qd) < 0) return false;
+  const auto orient = [](const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c,
+                         const PointD& cd) {
+    const int o = orientation_filter(ad, bd, cd);
+    return o != 2 ? o : orientation(a, b, c);
+  };
+  std::vector<Rational> ts{Rational(0), Rational(1)};
+  const std::size_t n = ring_.size();
+  const Rational dx = q.x - p.x, dy = q.y - p.y;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = (i + 1) % n;
+    const Point &a = ring_[i], &b = ring_[j];
+    const int oa = orient(p, pd, q, qd, a, ring_d_[i]), ob = orient(p, pd, q, qd, b, ring_d_[j]);
+    if (oa == 0 && ob == 0) {
+      for (const Point* x : {&a, &b}) {
+        Rational t = parameter_on(p, q, *x);
+        if (t > 0 && t < 1) ts.push_back(t);
+      }
+      continue;
+    }
+    if (oa * ob > 0) continue;
+    const int oc = orient(a, ring_d_[i], b, ring_d_[j], p, pd), od = orient(a, ring_d_[i], b, ring_d_[j], q, qd);
+    if (oc * od > 0) continue;
+    const Rational ex = b.x - a.x, ey = b.y - a.y;
+    const Rational den = cross(dx, dy, ex, ey);
+    if (den == 0) continue;
+    const Rational t = cross(a.x - p.x, a.y - p.y, ex, ey) / den;
+    if (t > 0 && t < 1) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    const Rational tm = (ts[k] + ts[k + 1]) / 2;
+    const Point m{p.x + tm * dx, p.y + tm * dy};
+    if (locate(m, to_double(m)) < 0) return false;
   }
   return true;
 }

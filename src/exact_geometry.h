@@ -37,6 +37,26 @@ int locate_in_polygon(const std::vector<Point>& ring, const Point& p);
 /// The segment may run along edges and through vertices (closed-set visibility, MODEL 2).
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
 
+/// A ring with its floating-point coordinates cached, for many exact queries against it (the
+/// filters of orientation() run on the cached doubles; exact arithmetic only where they cannot
+/// decide). Same answers as locate_in_polygon and segment_in_polygon.
+class FilteredRing {
+ public:
+  FilteredRing() = default;
+  explicit FilteredRing(std::vector<Point> ring);
+  const std::vector<Point>& points() const { return ring_; }
+  bool empty() const { return ring_.empty(); }
+  /// +1 inside, 0 on the boundary, -1 outside; `pd` is to_double(p).
+  int locate(const Point& p, const PointD& pd) const;
+  int locate(const Point& p) const { return locate(p, to_double(p)); }
+  /// True when the closed segment [p, q] lies in the closed polygon.
+  bool contains_segment(const Point& p, const PointD& pd, const Point& q, const PointD& qd) const;
+
+ private:
+  std::vector<Point> ring_;
+  std::vector<PointD> ring_d_;
+};
+
 /// The floating-point bounding box of a ring.
 struct BoxD {
   double x0, y0, x1, y1;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cmath>
 
 #include "error.h"
 #include "exact_geometry.h"
@@ -13,6 +12,7 @@
 #include "io/read_polygon.h"
 #include "partition.h"
 #include "plan_guards.h"
+#include "replan.h"
 #include "triangulate.h"
 #include "validate_polygon.h"
 
@@ -232,7 +232,22 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   report.timings.plan_ms = ms_since(t0);
   report.chvatal_bound = n / 3;
   report.polygon = std::move(polygon);
+  report.paper_speed_ratio = report.speed_ratio;
+  report.paper_guards_total = report.guards_total;
+  if (options.verify) {
+    say(progress, "verifying " + std::to_string(pieces) + " pieces");
+    t0 = Clock::now();
+    verify_report(report, options, progress);
+    report.timings.verify_ms = ms_since(t0);
+  } else {
+    report.verification.assign(pieces, PieceVerification{});
+  }
   return report;
+}
+
+int Report::count(VerifyStatus status) const {
+  return static_cast<int>(std::count_if(verification.begin(), verification.end(),
+                                        [&](const PieceVerification& v) { return v.status == status; }));
 }
 
 Report solve_file(const std::string& path, const SolveOptions& options, const ProgressFn& progress) {

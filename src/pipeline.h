@@ -8,6 +8,7 @@
 #include "ompl_roadmap.h"
 #include "speed_program.h"
 #include "types.h"
+#include "verify_strategy.h"
 
 namespace guardspeed {
 
@@ -23,6 +24,10 @@ struct SolveOptions {
   int progress_min_vertices = 20000;
   /// Also solve the joint program: hub and spoke ends move too (MODEL 5).
   bool joint = false;
+  /// Verify every piece's strategy (MODEL 6); re-plan the pieces that fail.
+  bool verify = true;
+  bool replan = true;
+  VerifyOptions verify_options;
 };
 
 /// What the joint program did for one mobile guard.
@@ -46,7 +51,7 @@ struct MobilePlan {
 };
 
 struct StageTimings {
-  double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0;
+  double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0, verify_ms = 0;
 };
 
 /// Everything one run computed, handed to the writers.
@@ -64,7 +69,13 @@ struct Report {
   double speed_ratio = 0;        ///< system V_g* / V_e: the maximum over pieces
   int guards_total = 0;
   int chvatal_bound = 0;         ///< floor(n / 3)
+  /// Per piece: the verdict of verification (MODEL 6), and what re-planning changed.
+  std::vector<PieceVerification> verification;
+  double paper_speed_ratio = 0;  ///< system V_g* / V_e before re-planning
+  int paper_guards_total = 0;    ///< guard count before re-planning
   StageTimings timings;
+  /// Pieces with the given verdict.
+  int count(VerifyStatus status) const;
 };
 
 /// Called with a short message at each stage (and every few thousand pieces).

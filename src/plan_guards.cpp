@@ -26,8 +26,9 @@ PiecePart make_part(const std::vector<Point>& points, std::vector<int> vertices)
   return part;
 }
 
-/// The two sides of the diagonal between positions i < j of `cycle`, small side first.
-std::pair<std::vector<int>, std::vector<int>> split_at(const std::vector<int>& cycle, int i, int j) {
+}  // namespace
+
+std::pair<std::vector<int>, std::vector<int>> split_cycle(const std::vector<int>& cycle, int i, int j) {
   std::vector<int> inner(cycle.begin() + i, cycle.begin() + j + 1);
   std::vector<int> outer(cycle.begin() + j, cycle.end());
   outer.insert(outer.end(), cycle.begin(), cycle.begin() + i + 1);
@@ -37,8 +38,6 @@ std::pair<std::vector<int>, std::vector<int>> split_at(const std::vector<int>& c
     std::rotate(side->begin(), std::min_element(side->begin(), side->end()), side->end());
   return {inner, outer};
 }
-
-}  // namespace
 
 std::vector<std::pair<int, int>> piece_diagonals(const std::vector<Point>& points,
                                                  const std::vector<int>& cycle) {
@@ -101,11 +100,11 @@ PiecePlan plan_piece(const std::vector<Point>& points, const std::vector<int>& c
     };
     // Cheap test first: can this candidate beat the best even with a static big side?
     if (best && key(c, false) >= key(*best, best->big_mobile)) continue;
-    c.big_mobile = !has_kernel(points, split_at(cycle, i, j).second);
+    c.big_mobile = !has_kernel(points, split_cycle(cycle, i, j).second);
     if (best && key(c, c.big_mobile) >= key(*best, best->big_mobile)) continue;
     best = c;
   }
-  auto [small_side, big_side] = split_at(cycle, best->i, best->j);
+  auto [small_side, big_side] = split_cycle(cycle, best->i, best->j);
   plan.plan = PlanKind::kSplit;
   plan.split = best->diagonal;
   plan.parts = {make_part(points, std::move(small_side)), make_part(points, std::move(big_side))};

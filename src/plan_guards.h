@@ -20,6 +20,10 @@ PiecePlan plan_piece(const std::vector<Point>& points, const std::vector<int>& c
 std::vector<std::pair<int, int>> piece_diagonals(const std::vector<Point>& points,
                                                  const std::vector<int>& cycle);
 
+/// The two sides of the diagonal between positions i < j of `cycle`, small side first, each
+/// starting at its smallest vertex index.
+std::pair<std::vector<int>, std::vector<int>> split_cycle(const std::vector<int>& cycle, int i, int j);
+
 /// Number of guards a plan uses.
 int guard_count(const PiecePlan& plan);
 

@@ -145,7 +145,8 @@ struct PiecePlan {
   PlanKind plan = PlanKind::kStatic;
   PieceGeometry geometry;                ///< of the whole piece
   std::optional<Diagonal> split;         ///< kSplit only
-  std::vector<PiecePart> parts;          ///< kSplit only: small side first
+  std::vector<PiecePart> parts;          ///< kSplit only: small side first (more after re-planning)
+  std::vector<Diagonal> replan_cuts;     ///< diagonals cut by re-planning (verification), if any
   std::vector<Guard> guards;
 };
 

@@ -58,6 +58,16 @@ json guard_json(const Guard& guard, bool split, const std::vector<MobilePlan>& m
   return g;
 }
 
+json verification_json(VerifyStatus status, const CellCheck& c) {
+  return {{"status", verify_status_name(status)},
+          {"samples", c.samples},
+          {"violations", c.violations},
+          {"lipschitz_ratio", c.lipschitz_ratio},
+          {"lipschitz_bound", c.bound},
+          {"counterexample", c.counterexample ? point_json(*c.counterexample) : json(nullptr)},
+          {"counterexample_guard", c.counterexample_guard ? point_json(*c.counterexample_guard) : json(nullptr)}};
+}
+
 }  // namespace
 
 json report_to_json(const Report& r) {
@@ -120,6 +130,22 @@ json report_to_json(const Report& r) {
         p["roadmap_fallback_legs"] = m.ompl_fallbacks;
       }
     }
+    if (k < r.verification.size()) {
+      const PieceVerification& v = r.verification[k];
+      p["verification"] = verification_json(v.status, v.check);
+      if (v.status == VerifyStatus::kReplanned) {
+        p["paper_speed_ratio"] = v.paper_speed_ratio;
+        p["paper_guards"] = v.paper_guards;
+        p["replan"] = v.replan;
+        p["radius_scale"] = v.radius_scale;
+        p["paper_verification"] = verification_json(VerifyStatus::kFailed, v.paper_check);
+      }
+      if (!plan.replan_cuts.empty()) {
+        json cuts = json::array();
+        for (const Diagonal& d : plan.replan_cuts) cuts.push_back({d.a, d.b});
+        p["replan_diagonals"] = cuts;
+      }
+    }
     pieces.push_back(p);
   }
   out["pieces"] = pieces;
@@ -131,12 +157,19 @@ json report_to_json(const Report& r) {
   out["speed_ratio"] = r.speed_ratio;
   out["guard_speed"] = r.speed_ratio * r.evader_speed;
   out["guards_total"] = r.guards_total;
+  out["paper_speed_ratio"] = r.paper_speed_ratio;
+  out["paper_guards_total"] = r.paper_guards_total;
+  out["verification"] = {{"verified", r.count(VerifyStatus::kVerified)},
+                         {"failed", r.count(VerifyStatus::kFailed)},
+                         {"replanned", r.count(VerifyStatus::kReplanned)},
+                         {"skipped", r.count(VerifyStatus::kSkipped)}};
   out["bounds"] = {{"chvatal", r.chvatal_bound}};
   out["timings_ms"] = {{"read", r.timings.read_ms},
                        {"triangulate", r.timings.triangulate_ms},
                        {"partition", r.timings.partition_ms},
                        {"analyse", r.timings.analyse_ms},
-                       {"plan", r.timings.plan_ms}};
+                       {"plan", r.timings.plan_ms},
+                       {"verify", r.timings.verify_ms}};
   return out;
 }
 

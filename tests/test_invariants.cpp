@@ -49,7 +49,7 @@ void expect_static_guard_sees_part(const Polygon& p, const std::vector<int>& cyc
 /// Checks everything for one polygon. `identity_budget` caps the number of pieces whose
 /// kernel identity is checked with Boolean operations (the costliest check).
 void check_polygon(const Polygon& polygon, const std::string& label, int identity_budget) {
-  const Report r = solve_polygon(polygon, {});
+  const Report r = solve_polygon(polygon, test::paper_plan());
   const int n = polygon.size();
   expect_triangulation_tiles(polygon, r.triangulation, label);
   test::expect_valid_partition(n, r.triangulation, r.partition, label);
@@ -164,14 +164,14 @@ TEST(Pipeline, ProgressIsReportedForLargePolygonsOrWhenAsked) {
   std::vector<std::string> messages;
   const ProgressFn collect = [&](const std::string& m) { messages.push_back(m); };
   const Polygon small = random_comb_polygon(10, 5);
-  solve_polygon(small, {}, collect);
+  solve_polygon(small, test::paper_plan(), collect);
   EXPECT_TRUE(messages.empty());
-  SolveOptions always;
+  SolveOptions always = test::paper_plan();
   always.progress_min_vertices = 0;
   solve_polygon(small, always, collect);
   EXPECT_GE(messages.size(), 4u);
   messages.clear();
-  solve_polygon(random_comb_polygon(5000, 5), {}, collect);  // 20,000 vertices
+  solve_polygon(random_comb_polygon(5000, 5), test::paper_plan(), collect);  // 20,000 vertices
   EXPECT_GE(messages.size(), 4u);
 }
 

@@ -42,7 +42,7 @@ TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {
   int legs = 0;
   for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-200-1.pol", "ipa_csv/mei-5.csv"}) {
     const Polygon poly = test::load(test::data_path(file));
-    const Report r = solve_polygon(poly, {});
+    const Report r = solve_polygon(poly, test::paper_plan());
     for (std::size_t k = 0; k < r.mobile.size() && legs < 8; ++k)
       for (const MobilePlan& m : r.mobile[k]) {
         const std::vector<int>& cycle = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].vertices
@@ -62,7 +62,7 @@ TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {
 }
 
 TEST(OmplRoadmap, PipelineWithOmplNeverBeatsTheExactRoadmap) {
-  SolveOptions o;
+  SolveOptions o = test::paper_plan();
   o.ompl = OmplOptions{roadmap::OmplPlanner::kRrtStar, 0.05, 11};
   const Report r = solve_file(test::data_path("agplib/randsimple-200-1.pol"), o);
   int mobile = 0;

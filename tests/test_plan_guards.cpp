@@ -73,7 +73,7 @@ TEST(PlanGuards, H1IsMobileAndH2IsStatic) {
 
 TEST(PlanGuards, ConvexPolygonGetsOneStaticGuard) {
   const Polygon p = polygon_from({{"0", "0"}, {"5", "0"}, {"7", "3"}, {"5", "6"}, {"0", "6"}, {"-2", "3"}, {"-1", "1"}});
-  const Report r = solve_polygon(p, {});
+  const Report r = solve_polygon(p, test::paper_plan());
   ASSERT_EQ(r.plans.size(), 1u);
   EXPECT_EQ(r.plans[0].plan, PlanKind::kStatic);
   EXPECT_EQ(r.guards_total, 1);
@@ -94,7 +94,7 @@ TEST(PlanGuards, SmallNThroughThePipeline) {
        1, PlanKind::kSplit},
   };
   for (const Case& c : cases) {
-    const Report r = solve_polygon(polygon_from(c.coords), {});
+    const Report r = solve_polygon(polygon_from(c.coords), test::paper_plan());
     ASSERT_EQ(r.plans.size(), c.pieces) << c.name;
     EXPECT_EQ(r.plans[0].plan, c.first) << c.name;
     EXPECT_EQ(r.partition.pieces[0].leftover, c.coords.size() <= 5) << c.name;
@@ -102,7 +102,7 @@ TEST(PlanGuards, SmallNThroughThePipeline) {
   // n = 10: a comb with two teeth-notches; two pieces, each planned.
   const Report ten = solve_polygon(polygon_from({{"0", "0"}, {"9", "0"}, {"9", "5"}, {"7", "5"}, {"7", "2"},
                                                  {"5", "2"}, {"5", "5"}, {"2", "5"}, {"2", "2"}, {"0", "2"}}),
-                                   {});
+                                   test::paper_plan());
   EXPECT_EQ(ten.polygon.size(), 10);
   EXPECT_EQ(ten.plans.size(), 2u);
   EXPECT_LT(ten.guards_total, 10 / 3);

@@ -23,14 +23,14 @@ const MobilePlan& only_mobile(const Report& r) {
 
 TEST(Roadmap, H1HasTheOraclesLegAndSpeed) {
   const Report r = solve_polygon(
-      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), {});
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), test::paper_plan());
   const MobilePlan& m = only_mobile(r);
   ASSERT_EQ(m.roadmap.spokes.size(), 1u);
   EXPECT_NEAR(m.roadmap.spokes[0].path.length, 6.0 / 5, 1e-9);  // |gamma_p|
   EXPECT_NEAR(m.program.clearance[0], 3.0, 1e-12);               // o_12
   EXPECT_NEAR(r.speed_ratio, 2.0 / 5, 1e-9);
   // V_g* scales with V_e.
-  SolveOptions fast;
+  SolveOptions fast = test::paper_plan();
   fast.evader_speed = 2.5;
   const Report r2 = solve_polygon(
       polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), fast);
@@ -39,7 +39,7 @@ TEST(Roadmap, H1HasTheOraclesLegAndSpeed) {
 
 TEST(Roadmap, H2IsStaticWithZeroSpeed) {
   const Report r = solve_polygon(
-      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "2"}, {"4", "2"}, {"0", "6"}}), {});
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "2"}, {"4", "2"}, {"0", "6"}}), test::paper_plan());
   EXPECT_EQ(r.speed_ratio, 0.0);
   EXPECT_TRUE(r.mobile[0].empty());
 }
@@ -48,13 +48,13 @@ TEST(Roadmap, OwnHexagonsWithDisjointStarRegionsMatchHandWork) {
   // Symmetric notch: S(7,1) = (32/5,0),(10,0),(10,1),(7,1); S(3,1) = (0,0),(18/5,0),(3,1),(0,1).
   // Closest points (18/5,0) and (32/5,0) along the floor: |gamma_p| = 14/5, o_12 = 4: V = 7/10.
   const Report a = solve_polygon(
-      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"7", "1"}, {"3", "1"}, {"0", "6"}}), {});
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"7", "1"}, {"3", "1"}, {"0", "6"}}), test::paper_plan());
   EXPECT_NEAR(only_mobile(a).roadmap.spokes.at(0).path.length, 14.0 / 5, 1e-9);
   EXPECT_NEAR(a.speed_ratio, 7.0 / 10, 1e-9);
   // H1 mirrored (x -> -x) and doubled: the ratio is scale- and mirror-invariant, 2/5.
   const Report b = solve_polygon(polygon_from({{"0", "0"}, {"0", "8"}, {"-6", "2"}, {"-12", "2"}, {"-20", "12"},
                                                {"-20", "0"}}),
-                                 {});
+                                 test::paper_plan());
   EXPECT_NEAR(only_mobile(b).roadmap.spokes.at(0).path.length, 12.0 / 5, 1e-9);
   EXPECT_NEAR(b.speed_ratio, 2.0 / 5, 1e-9);
 }
@@ -86,7 +86,7 @@ TEST(Geodesic, ShortestPathPropertiesOnMobilePieces) {
   for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-500-1.pol", "ipa_csv/mei-5.csv",
                            "office_like/simple_600_1.graphml.xz", "agplib/vonkoch-500-1.pol"}) {
     const Polygon poly = test::load(test::data_path(file));
-    const Report r = solve_polygon(poly, {});
+    const Report r = solve_polygon(poly, test::paper_plan());
     for (std::size_t k = 0; k < r.plans.size(); ++k) {
       if (r.plans[k].geometry.reflex.size() < 2) continue;
       const auto ring = test::ring_of(poly, r.partition.pieces[k].vertices);
@@ -115,7 +115,7 @@ TEST(Roadmap, EveryMobileGuardOfEverySharedPolygonIsValid) {
   int guards = 0;
   for (const std::string& file : test::shared_simple_polygons()) {
     const Polygon poly = test::load(test::data_path(file));
-    const Report r = solve_polygon(poly, {});
+    const Report r = solve_polygon(poly, test::paper_plan());
     double system = 0;
     for (std::size_t k = 0; k < r.plans.size(); ++k)
       for (const MobilePlan& m : r.mobile[k]) {
@@ -155,12 +155,12 @@ namespace guardspeed {
 namespace {
 
 TEST(JointProgram, NeverWorseThanFixedAndVerifiedExactly) {
-  SolveOptions joint;
+  SolveOptions joint = test::paper_plan();
   joint.joint = true;
   int guards = 0, improved = 0;
   for (const char* file : {"agplib/randsimple-2500-1.pol", "agplib/random-1000-1.pol", "agplib/randsimple-500-1.pol"}) {
     const Polygon poly = test::load(test::data_path(file));
-    const Report fixed = solve_polygon(poly, {});
+    const Report fixed = solve_polygon(poly, test::paper_plan());
     const Report r = solve_polygon(poly, joint);
     EXPECT_LE(r.speed_ratio, fixed.speed_ratio * (1 + 1e-12)) << file;
     for (std::size_t k = 0; k < r.plans.size(); ++k)

@@ -77,7 +77,7 @@ TEST(SpeedProgram, NoSpokeMeansNoSpeed) {
 TEST(SpeedProgram, SolversAgreeOnEveryMobilePieceOfEverySharedPolygon) {
   int programs = 0;
   for (const std::string& file : test::shared_simple_polygons()) {
-    const Report r = solve_file(test::data_path(file), {});
+    const Report r = solve_file(test::data_path(file), test::paper_plan());
     for (const auto& mobiles : r.mobile)
       for (const MobilePlan& m : mobiles) {
         ++programs;

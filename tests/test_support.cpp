@@ -11,6 +11,12 @@
 
 namespace guardspeed::test {
 
+SolveOptions paper_plan() {
+  SolveOptions o;
+  o.verify = false;
+  return o;
+}
+
 std::string data_path(const std::string& relative) {
   return std::string(GUARDSPEED_DATA_DIR) + "/" + relative;
 }

@@ -4,9 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "pipeline.h"
 #include "types.h"
 
 namespace guardspeed::test {
+
+/// Options that stop after planning: the paper's plan, unverified (for tests of the stages
+/// before verification).
+SolveOptions paper_plan();
 
 /// Absolute path of a file under ../shared/data/polygons.
 std::string data_path(const std::string& relative);

@@ -1,6 +1,7 @@
 // guardspeed command line: the only place that prints and exits.
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -17,6 +18,7 @@ namespace {
 using namespace guardspeed;
 
 constexpr int kExitBadInput = 1;
+constexpr int kExitUnverified = 2;
 constexpr int kExitInternal = 3;
 
 /// Writes to `path`, or to stdout for "-".
@@ -30,6 +32,50 @@ void write_output(const std::string& path, Writer&& writer) {
   if (!out) throw Error(path + ": cannot write output file");
   writer(out);
   if (!out) throw Error(path + ": write failed");
+}
+
+void print_verdict_line(const Report& r, std::ostream& out) {
+  const int verified = r.count(VerifyStatus::kVerified), failed = r.count(VerifyStatus::kFailed);
+  const int replanned = r.count(VerifyStatus::kReplanned);
+  if (r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())) {
+    out << "  verification: skipped (--no-verify): V_g* is the paper's value, not checked\n";
+    return;
+  }
+  out << "  verification: " << verified << " verified, " << replanned << " re-planned, " << failed << " failed\n";
+  if (replanned)
+    out << "  re-planning: paper V_g*/V_e " << r.paper_speed_ratio << " -> verified " << r.speed_ratio << ", guards "
+        << r.paper_guards_total << " -> " << r.guards_total << "\n";
+  if (failed)
+    out << "  warning: " << failed << " piece(s) failed verification; their speed does not keep the intruder in "
+        << "sight (exit 2)\n";
+}
+
+/// One line per piece that is not trivially verified (mobile, split or re-planned), then the verdict.
+void print_verification(const Report& r, std::ostream& out) {
+  out << "guardspeed verify: " << r.path << " (n = " << r.polygon.size() << ", " << r.plans.size() << " pieces)\n";
+  out << "  piece  edges  plan      status     samples  violations  lipschitz  bound      paper V/Ve  V/Ve       guards\n";
+  char line[256];
+  for (std::size_t k = 0; k < r.plans.size(); ++k) {
+    const PieceVerification& v = r.verification[k];
+    if (r.plans[k].plan == PlanKind::kStatic && v.status == VerifyStatus::kVerified) continue;
+    std::snprintf(line, sizeof line, "  %5zu  %5zu  %-8s  %-9s  %7d  %10d  %9.6f  %9.6f  %10.6f  %9.6f  %d -> %d\n", k,
+                  r.partition.pieces[k].vertices.size(), plan_kind_name(r.plans[k].plan).c_str(),
+                  verify_status_name(v.status).c_str(), v.check.samples,
+                  v.status == VerifyStatus::kReplanned ? v.paper_check.violations : v.check.violations,
+                  v.check.lipschitz_ratio, v.check.bound, v.paper_speed_ratio, piece_speed_ratio(r.mobile[k]),
+                  v.paper_guards, guard_count(r.plans[k]));
+    out << line;
+    if (v.status == VerifyStatus::kReplanned || v.status == VerifyStatus::kFailed) {
+      const CellCheck& c = v.status == VerifyStatus::kReplanned ? v.paper_check : v.check;
+      if (c.counterexample)
+        out << "         counterexample: intruder at (" << c.counterexample->x.get_d() << ", "
+            << c.counterexample->y.get_d() << ") is hidden from the guard at (" << c.counterexample_guard->x.get_d()
+            << ", " << c.counterexample_guard->y.get_d() << ")"
+            << (v.status == VerifyStatus::kReplanned ? "; re-planned: " + v.replan : std::string()) << "\n";
+    }
+  }
+  out << "  all static pieces not listed are verified\n";
+  print_verdict_line(r, out);
 }
 
 void print_summary(const Report& r, const std::string& json_path, const std::string& svg_path,
@@ -67,51 +113,99 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
           << " piece(s); see solver_status in the JSON report\n";
   }
   out << "  pieces: " << r.plans.size() << "   static " << counts[0] << ", mobile " << counts[1]
-      << ", split 9-gons " << counts[2] << (leftover ? ", one leftover" : "") << "\n";
+      << ", split " << counts[2] << (leftover ? ", one leftover" : "") << "\n";
+  print_verdict_line(r, out);
   if (!json_path.empty() && json_path != "-") out << "  json: " << json_path << "\n";
   if (!svg_path.empty() && svg_path != "-") out << "  svg:  " << svg_path << "\n";
 }
 
 }  // namespace
 
+/// The options every subcommand shares (the plan it works on).
+struct PlanArgs {
+  std::string file, format, rule = "hybrid", solver = "closed-form", roadmap = "exact";
+  double evader_speed = 1.0, ompl_budget = 0.1;
+  unsigned seed = 1;
+  bool joint = false, no_verify = false, no_replan = false, progress = false;
+  int verify_samples = 2000;
+
+  void add_to(CLI::App* cmd, bool verify_optional) {
+    cmd->add_option("FILE", file,
+                    "Floor plan: .pol (AGPLIB), .poly (CGAL), .wkt, .geojson/.json, .csv (y down), "
+                    ".graphml[.xz]")
+        ->required();
+    cmd->add_option("--evader-speed", evader_speed, "Intruder's top speed V_e (> 0, default 1)");
+    cmd->add_option("--format", format, "Input format, overriding the extension: pol, poly, wkt, "
+                                        "geojson, csv, graphml");
+    cmd->add_option("--partition-rule", rule,
+                    "Diagonal rule: hybrid (default, linear), fewest-arcs (O'Rourke, quadratic), "
+                    "leaf-rooted (can reach floor(n/3); for study)");
+    cmd->add_option("--solver", solver,
+                    "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
+                    "nlopt-cobyla, nlopt-ccsaq, nlopt-auglag");
+    cmd->add_option("--roadmap", roadmap,
+                    "Roadmap builder: exact (default: geodesic legs), or an OMPL planner for comparison: "
+                    "prmstar, lazyprmstar, rrtstar, informedrrtstar, bitstar, fmtstar");
+    cmd->add_option("--ompl-budget", ompl_budget, "Planning time per leg for OMPL builders, seconds (default 0.1)");
+    cmd->add_option("--seed", seed, "Random seed for OMPL builders and simulated intruders (default 1)");
+    cmd->add_flag("--joint", joint,
+                  "Also solve the joint program: hub and spoke ends move inside their regions (Ipopt, "
+                  "cross-checked with NLopt; verified exactly, never worse than the fixed roadmap)");
+    if (verify_optional)
+      cmd->add_flag("--no-verify", no_verify, "Skip verifying the strategy (the paper's V_g*, unchecked)");
+    cmd->add_flag("--no-replan", no_replan,
+                  "Report pieces that fail verification as failed instead of re-planning them");
+    cmd->add_option("--verify-samples", verify_samples,
+                    "Grid points per mobile piece for verification (default 2000; boundary, reflex-vertex "
+                    "and shadow-ray samples come on top)");
+    cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
+  }
+
+  SolveOptions options() const {
+    SolveOptions o;
+    o.evader_speed = evader_speed;
+    o.rule = parse_partition_rule(rule);
+    o.solver = solvers::parse_solver_name(solver);
+    if (roadmap != "exact") {
+      if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
+      o.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
+    }
+    if (!format.empty()) o.format = parse_format_name(format);
+    if (verify_samples < 16 || verify_samples > 10000000)
+      throw Error("--verify-samples must be between 16 and 10000000");
+    check_options(o);
+    if (progress) o.progress_min_vertices = 0;
+    o.joint = joint;
+    o.verify = !no_verify;
+    o.replan = !no_replan;
+    o.verify_options.grid_samples = verify_samples;
+    return o;
+  }
+};
+
+/// Exit status of a run: 2 when any plan in the final report is unverified.
+int verdict_exit(const Report& r) { return r.count(VerifyStatus::kFailed) > 0 ? kExitUnverified : 0; }
+
 int main(int argc, char** argv) {
   CLI::App app{"guardspeed: how fast must guards move to keep an intruder in sight in a floor plan"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "guardspeed 0.1.0");
+  app.set_version_flag("--version", "guardspeed 0.2.0");
 
-  std::string file, json_path, svg_path, format, rule = "hybrid", solver = "closed-form", roadmap = "exact";
-  double evader_speed = 1.0;
-  bool quiet = false, progress = false;
+  PlanArgs plan_args;
+  std::string json_path, svg_path;
+  bool quiet = false;
   CLI::App* solve = app.add_subcommand(
-      "solve", "Partition a floor plan into pieces, plan a guard for each, report JSON/SVG");
-  solve->add_option("FILE", file,
-                    "Floor plan: .pol (AGPLIB), .poly (CGAL), .wkt, .geojson/.json, .csv (y down), "
-                    ".graphml[.xz]")
-      ->required();
-  solve->add_option("--evader-speed", evader_speed, "Intruder's top speed V_e (> 0, default 1)");
+      "solve", "Partition a floor plan into pieces, plan a guard for each, verify, report JSON/SVG");
+  plan_args.add_to(solve, true);
   solve->add_option("--json", json_path, "Write the JSON report here ('-' for stdout)");
   solve->add_option("--svg", svg_path, "Write the SVG picture here ('-' for stdout)");
-  solve->add_option("--format", format, "Input format, overriding the extension: pol, poly, wkt, "
-                                        "geojson, csv, graphml");
-  solve->add_option("--partition-rule", rule,
-                    "Diagonal rule: hybrid (default, linear), fewest-arcs (O'Rourke, quadratic), "
-                    "leaf-rooted (can reach floor(n/3); for study)");
-  solve->add_option("--solver", solver,
-                    "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
-                    "nlopt-cobyla, nlopt-ccsaq, nlopt-auglag");
-  double ompl_budget = 0.1;
-  unsigned seed = 1;
-  solve->add_option("--roadmap", roadmap,
-                    "Roadmap builder: exact (default: geodesic legs), or an OMPL planner for comparison: "
-                    "prmstar, lazyprmstar, rrtstar, informedrrtstar, bitstar, fmtstar");
-  solve->add_option("--ompl-budget", ompl_budget, "Planning time per leg for OMPL builders, seconds (default 0.1)");
-  solve->add_option("--seed", seed, "Random seed for OMPL builders (default 1)");
-  bool joint = false;
-  solve->add_flag("--joint", joint,
-                  "Also solve the joint program: hub and spoke ends move inside their regions (Ipopt, "
-                  "cross-checked with NLopt; verified exactly, never worse than the fixed roadmap)");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
-  solve->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
+
+  CLI::App* verify = app.add_subcommand(
+      "verify", "Plan as solve does, then print the verification of every piece's strategy (exit 2 if any "
+                "plan is unverified)");
+  plan_args.add_to(verify, false);
+  verify->add_option("--json", json_path, "Also write the JSON report here ('-' for stdout)");
 
   try {
     app.parse(argc, argv);
@@ -127,25 +221,19 @@ int main(int argc, char** argv) {
   }
 
   try {
-    SolveOptions options;
-    options.evader_speed = evader_speed;
-    options.rule = parse_partition_rule(rule);
-    options.solver = solvers::parse_solver_name(solver);
-    if (roadmap != "exact") {
-      if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
-      options.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
-    }
-    if (!format.empty()) options.format = parse_format_name(format);
-    check_options(options);
-    if (progress) options.progress_min_vertices = 0;
-    options.joint = joint;
+    const SolveOptions options = plan_args.options();
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
-    Report report = solve_file(file, options, report_progress);
+    Report report = solve_file(plan_args.file, options, report_progress);
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
     const bool stdout_taken = json_path == "-" || svg_path == "-";
-    if (!quiet) print_summary(report, json_path, svg_path, stdout_taken ? std::cerr : std::cout);
-    return 0;
+    std::ostream& out = stdout_taken ? std::cerr : std::cout;
+    if (verify->parsed()) {
+      print_verification(report, out);
+    } else if (!quiet) {
+      print_summary(report, json_path, svg_path, out);
+    }
+    return verdict_exit(report);
   } catch (const Error& e) {
     std::cerr << "guardspeed: error: " << e.what() << "\n";
     return kExitBadInput;

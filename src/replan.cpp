@@ -1,0 +1,287 @@
+#include "replan.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <tuple>
+
+#include "exact_geometry.h"
+#include "plan_guards.h"
+#include "star_region.h"
+
+namespace guardspeed {
+
+namespace {
+
+GuardCell static_cell(const std::vector<Point>& points, int piece, const std::vector<int>& vertices, const Point& at) {
+  GuardCell c;
+  c.piece = piece;
+  c.vertices = vertices;
+  c.ring = cycle_points(points, vertices);
+  c.kind = GuardKind::kStatic;
+  c.position = at;
+  return c;
+}
+
+GuardCell mobile_cell(const std::vector<Point>& points, int piece, const std::vector<int>& vertices, const MobilePlan& m) {
+  GuardCell c;
+  c.piece = piece;
+  c.part = m.part;
+  c.vertices = vertices;
+  c.ring = cycle_points(points, vertices);
+  c.kind = GuardKind::kMobile;
+  c.roadmap = m.roadmap;
+  c.radii = m.speed.radii;
+  c.speed_ratio = m.speed.ratio;
+  return c;
+}
+
+CellCheck check(const GuardCell& c, const SolveOptions& options) {
+  return verify_cell(CellStrategy(c), options.verify_options);
+}
+
+struct Shrunk {
+  double scale = 1;
+  CellCheck check;
+};
+
+/// The largest common radius scale s in [1/1024, 1/2] (to 12 bisection steps) that verifies.
+std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
+  const auto at = [&](double s) {
+    GuardCell d = c;
+    for (double& r : d.radii) r *= s;
+    d.speed_ratio = c.speed_ratio / s;
+    return check(d, options);
+  };
+  double lo = 0, hi = 1;
+  CellCheck lo_check;
+  for (double s = 0.5; s >= 1.0 / 1024; s /= 2) {
+    CellCheck k = at(s);
+    if (k.ok()) {
+      lo = s;
+      lo_check = k;
+      break;
+    }
+    hi = s;
+  }
+  if (lo == 0) return std::nullopt;
+  for (int i = 0; i < 12; ++i) {
+    const double mid = (lo + hi) / 2;
+    CellCheck k = at(mid);
+    if (k.ok()) {
+      lo = mid;
+      lo_check = k;
+    } else {
+      hi = mid;
+    }
+  }
+  return Shrunk{lo, lo_check};
+}
+
+void apply_scale(MobilePlan& m, double s) {
+  for (double& r : m.speed.radii) r *= s;
+  m.speed.ratio /= s;
+  m.speed.binding = {"visibility"};
+}
+
+/// One verified side of a cut: a part with its guard.
+struct Side {
+  PiecePart part;
+  std::optional<MobilePlan> mobile;
+  CellCheck check;
+  double scale = 1;
+  double ratio() const { return mobile ? mobile->speed.ratio : 0; }
+};
+
+/// Plans a side on its own (static if it has a kernel, else mobile, with smaller zones if
+/// needed) and verifies it; nullopt when it does not verify.
+std::optional<Side> plan_side(const std::vector<Point>& points, int piece, const std::vector<int>& vertices,
+                              const SolveOptions& options) {
+  Side side;
+  side.part.vertices = vertices;
+  side.part.geometry = analyse_piece(points, vertices);
+  if (!side.part.geometry.kernel_empty()) {
+    side.part.plan = PlanKind::kStatic;
+    side.check = check(static_cell(points, piece, vertices, *side.part.geometry.kernel_point), options);
+    if (!side.check.ok()) return std::nullopt;
+    return side;
+  }
+  side.part.plan = PlanKind::kMobile;
+  MobilePlan m = plan_mobile_guard(points, vertices, side.part.geometry, options);
+  side.check = check(mobile_cell(points, piece, vertices, m), options);
+  if (!side.check.ok()) {
+    const std::optional<Shrunk> s = shrink_zones(mobile_cell(points, piece, vertices, m), options);
+    if (!s) return std::nullopt;
+    apply_scale(m, s->scale);
+    side.scale = s->scale;
+    side.check = s->check;
+  }
+  side.mobile = std::move(m);
+  return side;
+}
+
+/// Cuts `vertices` into sides that verify: the single diagonal whose two sides both verify with
+/// the lowest speed, else the most balanced diagonal, recursively.
+void cut_until_verified(const std::vector<Point>& points, int piece, const std::vector<int>& vertices,
+                        const SolveOptions& options, std::vector<Side>& out, std::vector<Diagonal>& cuts) {
+  const std::vector<std::pair<int, int>> diagonals = piece_diagonals(points, vertices);
+  const int m = static_cast<int>(vertices.size());
+  std::optional<std::tuple<double, std::pair<int, int>>> best;
+  std::optional<std::pair<Side, Side>> best_sides;
+  for (const auto& d : diagonals) {
+    auto [a, b] = split_cycle(vertices, d.first, d.second);
+    std::optional<Side> sa = plan_side(points, piece, a, options);
+    if (!sa) continue;
+    std::optional<Side> sb = plan_side(points, piece, b, options);
+    if (!sb) continue;
+    const double cost = std::max(sa->ratio(), sb->ratio());
+    if (!best || cost < std::get<0>(*best)) {
+      best = std::make_tuple(cost, d);
+      best_sides = std::make_pair(std::move(*sa), std::move(*sb));
+    }
+  }
+  if (best) {
+    const auto& d = std::get<1>(*best);
+    cuts.push_back({std::min(vertices[d.first], vertices[d.second]), std::max(vertices[d.first], vertices[d.second])});
+    out.push_back(std::move(best_sides->first));
+    out.push_back(std::move(best_sides->second));
+    return;
+  }
+  // No single cut verifies: cut as evenly as possible and go on with each side.
+  std::pair<int, int> even = diagonals.front();
+  for (const auto& d : diagonals) {
+    const int k = d.second - d.first, e = even.second - even.first;
+    if (std::abs(2 * k - m) < std::abs(2 * e - m)) even = d;
+  }
+  cuts.push_back({std::min(vertices[even.first], vertices[even.second]), std::max(vertices[even.first], vertices[even.second])});
+  auto [a, b] = split_cycle(vertices, even.first, even.second);
+  for (const std::vector<int>& side : {a, b}) {
+    if (std::optional<Side> s = plan_side(points, piece, side, options)) out.push_back(std::move(*s));
+    else cut_until_verified(points, piece, side, options, out, cuts);
+  }
+}
+
+}  // namespace
+
+PieceVerification verify_piece(Report& report, int k, const SolveOptions& options) {
+  const std::vector<Point>& points = report.polygon.vertices;
+  PiecePlan& plan = report.plans[k];
+  std::vector<MobilePlan>& mobile = report.mobile[k];
+  PieceVerification v;
+  v.paper_speed_ratio = piece_speed_ratio(mobile);
+  v.paper_guards = guard_count(plan);
+
+  // The cells of the plan as computed, and their checks.
+  struct CellState {
+    GuardCell cell;
+    CellCheck check;
+    int mobile = -1;  // index into `mobile`
+  };
+  std::vector<CellState> cells;
+  for (GuardCell& c : piece_guard_cells(report, k)) {
+    CellState s;
+    for (std::size_t i = 0; i < mobile.size(); ++i)
+      if (c.kind == GuardKind::kMobile && mobile[i].part == c.part) s.mobile = static_cast<int>(i);
+    s.check = check(c, options);
+    s.cell = std::move(c);
+    accumulate(v.check, s.check);
+    cells.push_back(std::move(s));
+  }
+  if (v.check.samples == 0 || std::all_of(cells.begin(), cells.end(), [](const CellState& s) { return s.check.ok(); })) {
+    v.status = VerifyStatus::kVerified;
+    return v;
+  }
+  v.paper_check = v.check;
+  if (!options.replan) {
+    v.status = VerifyStatus::kFailed;
+    return v;
+  }
+  // 1. Smaller zones for each failing mobile guard; 2. more guards where that does not verify.
+  std::vector<Side> sides;  // the final parts, when the piece is cut further
+  std::vector<Diagonal> cuts;
+  bool recut = false;
+  for (CellState& s : cells) {
+    if (s.check.ok()) continue;
+    if (s.cell.kind == GuardKind::kMobile) {
+      if (std::optional<Shrunk> shrunk = shrink_zones(s.cell, options)) {
+        apply_scale(mobile[s.mobile], shrunk->scale);
+        s.check = shrunk->check;
+        v.radius_scale = std::min(v.radius_scale, shrunk->scale);
+        if (v.replan.empty()) v.replan = "smaller zones";
+        continue;
+      }
+    }
+    recut = true;
+  }
+  if (recut) {
+    // Rebuild the piece as parts: cells that verify are kept; the others are cut.
+    std::vector<MobilePlan> new_mobile;
+    for (CellState& s : cells) {
+      if (s.check.ok()) {
+        Side kept;
+        kept.part.vertices = s.cell.vertices;
+        kept.part.geometry = plan.plan == PlanKind::kSplit ? plan.parts[s.cell.part].geometry : plan.geometry;
+        kept.part.plan = s.cell.kind == GuardKind::kStatic ? PlanKind::kStatic : PlanKind::kMobile;
+        if (s.mobile >= 0) kept.mobile = mobile[s.mobile];
+        kept.check = s.check;
+        sides.push_back(std::move(kept));
+      } else {
+        cut_until_verified(points, k, s.cell.vertices, options, sides, cuts);
+      }
+    }
+    const bool was_split = plan.plan == PlanKind::kSplit;
+    plan.plan = PlanKind::kSplit;
+    if (!was_split) {
+      plan.split = cuts.front();
+      cuts.erase(cuts.begin());
+    }
+    plan.replan_cuts = cuts;
+    plan.parts.clear();
+    plan.guards.clear();
+    mobile.clear();
+    for (std::size_t i = 0; i < sides.size(); ++i) {
+      Side& side = sides[i];
+      Guard g;
+      g.part = static_cast<int>(i);
+      if (side.mobile) {
+        g.kind = GuardKind::kMobile;
+        side.mobile->part = static_cast<int>(i);
+        mobile.push_back(std::move(*side.mobile));
+      } else {
+        g.kind = GuardKind::kStatic;
+        g.position = side.part.geometry.kernel_point;
+      }
+      plan.guards.push_back(g);
+      plan.parts.push_back(std::move(side.part));
+    }
+    v.replan = "more guards";
+  }
+  // The final plan's checks.
+  v.check = CellCheck{};
+  if (recut) {
+    for (const Side& side : sides) accumulate(v.check, side.check);
+  } else {
+    for (const CellState& s : cells) accumulate(v.check, s.check);
+  }
+  v.status = VerifyStatus::kReplanned;
+  return v;
+}
+
+void verify_report(Report& report, const SolveOptions& options, const ProgressFn& progress) {
+  report.paper_speed_ratio = report.speed_ratio;
+  report.paper_guards_total = report.guards_total;
+  const int pieces = static_cast<int>(report.plans.size());
+  report.verification.clear();
+  report.verification.reserve(pieces);
+  for (int k = 0; k < pieces; ++k) {
+    report.verification.push_back(verify_piece(report, k, options));
+    if (progress && (k + 1) % 2000 == 0) progress("  verified " + std::to_string(k + 1) + " / " + std::to_string(pieces));
+  }
+  report.guards_total = 0;
+  report.speed_ratio = 0;
+  for (int k = 0; k < pieces; ++k) {
+    report.guards_total += guard_count(report.plans[k]);
+    report.speed_ratio = std::max(report.speed_ratio, piece_speed_ratio(report.mobile[k]));
+  }
+}
+
+}  // namespace guardspeed

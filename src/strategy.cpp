@@ -1,0 +1,283 @@
+#include "strategy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+
+#include "exact_geometry.h"
+#include "pipeline.h"
+
+namespace guardspeed {
+
+namespace {
+
+Rational cross(const Rational& ax, const Rational& ay, const Rational& bx, const Rational& by) {
+  return ax * by - ay * bx;
+}
+
+/// Parameters t > 0 where the ray c + t u meets the closed segment [a, b].
+void ray_hits(const Point& c, const Rational& ux, const Rational& uy, const Point& a, const Point& b,
+              std::vector<Rational>& out) {
+  const Rational ex = b.x - a.x, ey = b.y - a.y;
+  const Rational den = cross(ux, uy, ex, ey);
+  const Rational wx = a.x - c.x, wy = a.y - c.y;
+  if (den == 0) {
+    if (cross(wx, wy, ux, uy) != 0) return;  // parallel, not collinear
+    const Rational uu = ux * ux + uy * uy;
+    for (const Point* p : {&a, &b}) {
+      Rational t = ((p->x - c.x) * ux + (p->y - c.y) * uy) / uu;
+      if (t > 0) out.push_back(t);
+    }
+    return;
+  }
+  const Rational t = cross(wx, wy, ex, ey) / den;
+  const Rational s = cross(wx, wy, ux, uy) / den;
+  if (t > 0 && s >= 0 && s <= 1) out.push_back(t);
+}
+
+/// Drops consecutive duplicates (cyclically).
+std::vector<Point> dedupe(std::vector<Point> ring) {
+  std::vector<Point> out;
+  for (const Point& p : ring)
+    if (out.empty() || out.back() != p) out.push_back(p);
+  while (out.size() > 1 && out.front() == out.back()) out.pop_back();
+  return out;
+}
+
+Shadow make_shadow(const std::vector<Point>& ring, int c, const Point& hub) {
+  Shadow s;
+  s.corner = ring[c];
+  s.end = ring[c];
+  const Point& C = ring[c];
+  const Rational ux = C.x - hub.x, uy = C.y - hub.y;
+  if (ux == 0 && uy == 0) return s;
+  const int m = static_cast<int>(ring.size());
+  std::vector<Rational> ts;
+  for (int i = 0; i < m; ++i) ray_hits(C, ux, uy, ring[i], ring[(i + 1) % m], ts);
+  std::sort(ts.begin(), ts.end());
+  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  // The open pieces of the ray between consecutive hits lie wholly inside, outside or along an
+  // edge; the ray leaves the cell at the first hit after which its midpoint test fails.
+  Rational prev = 0;
+  bool left = false;
+  for (const Rational& t : ts) {
+    const Rational mid = (prev + t) / 2;
+    if (locate_in_polygon(ring, Point{C.x + mid * ux, C.y + mid * uy}) < 0) {
+      left = true;
+      break;
+    }
+    prev = t;
+  }
+  (void)left;  // past the last hit the ray is outside: either way it leaves at `prev`
+  if (prev == 0) return s;
+  s.end = Point{C.x + prev * ux, C.y + prev * uy};
+  // The edge holding the end (the edge into it, when the end is a vertex).
+  int e = -1;
+  for (int i = 0; i < m && e < 0; ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % m];
+    if (i == c || (i + 1) % m == c) continue;
+    if (on_segment(a, b, s.end) && s.end != a) e = i;
+  }
+  if (e < 0) return s;
+  std::vector<Point> forward{C}, backward{C, s.end};
+  for (int i = (c + 1) % m;; i = (i + 1) % m) {
+    forward.push_back(ring[i]);
+    if (i == e) break;
+  }
+  forward.push_back(s.end);
+  for (int i = (e + 1) % m; i != c; i = (i + 1) % m) backward.push_back(ring[i]);
+  forward = dedupe(std::move(forward));
+  backward = dedupe(std::move(backward));
+  const int in_forward = forward.size() >= 3 ? locate_in_polygon(forward, hub) : -1;
+  const int in_backward = backward.size() >= 3 ? locate_in_polygon(backward, hub) : -1;
+  if (in_forward < 0 && in_backward >= 0 && forward.size() >= 3) s.pocket = std::move(forward);
+  else if (in_backward < 0 && in_forward >= 0 && backward.size() >= 3) s.pocket = std::move(backward);
+  return s;
+}
+
+}  // namespace
+
+double distance_to_segment(const PointD& a, const PointD& b, const PointD& x) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(x.x - (a.x + t * dx), x.y - (a.y + t * dy));
+}
+
+Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
+  const Rational dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  if (len2 == 0) return a;
+  Rational t = ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2;
+  if (t <= 0) return a;
+  if (t >= 1) return b;
+  return Point{a.x + t * dx, a.y + t * dy};
+}
+
+CellStrategy::CellStrategy(GuardCell cell) : cell_(std::move(cell)), ring_(cell_.ring) {
+  if (cell_.kind != GuardKind::kMobile) return;
+  for (const Spoke& spoke : cell_.roadmap.spokes) {
+    const int c = static_cast<int>(std::find(cell_.vertices.begin(), cell_.vertices.end(), spoke.corner) -
+                                   cell_.vertices.begin());
+    shadows_.push_back(make_shadow(cell_.ring, c, cell_.roadmap.hub));
+    pockets_.emplace_back(shadows_.back().pocket);
+    rays_.emplace_back(to_double(shadows_.back().corner), to_double(shadows_.back().end));
+    std::vector<double> cum{0};
+    for (std::size_t k = 1; k < spoke.path.points.size(); ++k) {
+      const PointD a = to_double(spoke.path.points[k - 1]), b = to_double(spoke.path.points[k]);
+      cum.push_back(cum.back() + std::hypot(b.x - a.x, b.y - a.y));
+    }
+    lengths_.push_back(std::move(cum));
+  }
+}
+
+RoadmapPosition CellStrategy::position_of(const Point& x, const PointD& xd) const {
+  if (cell_.kind != GuardKind::kMobile) return {};
+  for (std::size_t j = 0; j < shadows_.size(); ++j)
+    if (!pockets_[j].empty() && pockets_[j].locate(x, xd) >= 0)
+      return {static_cast<int>(j), spoke_length(static_cast<int>(j))};
+  int best = -1;
+  double best_ratio = 1;
+  for (std::size_t j = 0; j < shadows_.size(); ++j) {
+    const double r = cell_.radii[j];
+    if (!(r > 0)) continue;
+    const double delta = distance_to_segment(rays_[j].first, rays_[j].second, xd);
+    if (delta <= r && (best < 0 || delta / r < best_ratio)) {
+      best = static_cast<int>(j);
+      best_ratio = delta / r;
+    }
+  }
+  if (best < 0) return {};
+  return {best, spoke_length(best) * (1 - best_ratio)};
+}
+
+Point CellStrategy::point_at(const RoadmapPosition& p) const {
+  if (cell_.kind != GuardKind::kMobile) return cell_.position;
+  if (p.spoke < 0 || p.along <= 0) return cell_.roadmap.hub;
+  const std::vector<Point>& pts = cell_.roadmap.spokes[p.spoke].path.points;
+  const std::vector<double>& cum = lengths_[p.spoke];
+  if (p.along >= cum.back()) return pts.back();
+  std::size_t k = 1;
+  while (k + 1 < cum.size() && cum[k] < p.along) ++k;
+  const double len = cum[k] - cum[k - 1];
+  const double f = len > 0 ? std::clamp((p.along - cum[k - 1]) / len, 0.0, 1.0) : 0.0;
+  if (f == 0) return pts[k - 1];
+  if (f == 1) return pts[k];
+  const Rational q(f);
+  const Point &a = pts[k - 1], &b = pts[k];
+  return Point{a.x + q * (b.x - a.x), a.y + q * (b.y - a.y)};
+}
+
+PointD CellStrategy::point_at_d(const RoadmapPosition& p) const { return to_double(point_at(p)); }
+
+double CellStrategy::roadmap_distance(const RoadmapPosition& a, const RoadmapPosition& b) const {
+  const double la = a.spoke < 0 ? 0 : a.along, lb = b.spoke < 0 ? 0 : b.along;
+  if (a.spoke == b.spoke || la == 0 || lb == 0) return std::abs(la - lb);
+  return la + lb;
+}
+
+RoadmapPosition CellStrategy::advance(const RoadmapPosition& from, const RoadmapPosition& to, double step) const {
+  if (roadmap_distance(from, to) <= step) return to;
+  const double lf = from.spoke < 0 ? 0 : from.along, lt = to.spoke < 0 ? 0 : to.along;
+  if (from.spoke == to.spoke || lf == 0 || lt == 0) {
+    const int spoke = lf == 0 ? to.spoke : from.spoke;
+    return {spoke, lf + (lt > lf ? step : -step)};
+  }
+  if (lf >= step) return {from.spoke, lf - step};
+  return {to.spoke, step - lf};
+}
+
+std::vector<GuardCell> piece_guard_cells(const Report& report, int k) {
+  std::vector<GuardCell> cells;
+  const std::vector<Point>& pts = report.polygon.vertices;
+  const PiecePlan& plan = report.plans[k];
+  for (const Guard& guard : plan.guards) {
+    GuardCell c;
+    c.piece = k;
+    c.part = guard.part;
+    c.vertices = plan.plan == PlanKind::kSplit ? plan.parts[guard.part].vertices : report.partition.pieces[k].vertices;
+    c.ring = cycle_points(pts, c.vertices);
+    c.kind = guard.kind;
+    if (guard.kind == GuardKind::kStatic) {
+      c.position = *guard.position;
+    } else {
+      for (const MobilePlan& m : report.mobile[k])
+        if (m.part == guard.part) {
+          c.roadmap = m.roadmap;
+          c.radii = m.speed.radii;
+          c.speed_ratio = m.speed.ratio;
+        }
+    }
+    cells.push_back(std::move(c));
+  }
+  return cells;
+}
+
+std::vector<GuardCell> guard_cells(const Report& report) {
+  std::vector<GuardCell> cells;
+  for (int k = 0; k < static_cast<int>(report.plans.size()); ++k)
+    for (GuardCell& c : piece_guard_cells(report, k)) cells.push_back(std::move(c));
+  return cells;
+}
+
+PolygonStrategy::PolygonStrategy(const std::vector<Point>& polygon, std::vector<GuardCell> cells)
+    : polygon_(polygon) {
+  std::map<std::pair<int, int>, std::vector<int>> by_edge;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::vector<int>& v = cells[i].vertices;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      const int a = v[k], b = v[(k + 1) % v.size()];
+      by_edge[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(i));
+    }
+  }
+  adjacency_.resize(cells.size());
+  for (const auto& [edge, owners] : by_edge)
+    if (owners.size() == 2) {
+      adjacency_[owners[0]].push_back({owners[1], edge.first, edge.second});
+      adjacency_[owners[1]].push_back({owners[0], edge.first, edge.second});
+    }
+  cells_.reserve(cells.size());
+  for (GuardCell& c : cells) cells_.emplace_back(std::move(c));
+}
+
+int PolygonStrategy::locate(const Point& x, int hint) const {
+  if (hint >= 0) {
+    if (cells_[hint].ring().locate(x) >= 0) return hint;
+    for (const Neighbour& nb : adjacency_[hint])
+      if (cells_[nb.cell].ring().locate(x) >= 0) return nb.cell;
+  }
+  for (int i = 0; i < size(); ++i)
+    if (cells_[i].ring().locate(x) >= 0) return i;
+  return -1;
+}
+
+std::vector<RoadmapPosition> PolygonStrategy::targets(const Point& x, int at) const {
+  std::vector<RoadmapPosition> out(cells_.size());
+  // Breadth-first from the intruder's cell: each other cell looks at x through the diagonal
+  // toward its parent.
+  std::vector<int> via(cells_.size(), -2);
+  std::vector<std::pair<int, int>> diagonal(cells_.size(), {-1, -1});
+  std::deque<int> queue{at};
+  via[at] = -1;
+  while (!queue.empty()) {
+    const int i = queue.front();
+    queue.pop_front();
+    for (const Neighbour& nb : adjacency_[i])
+      if (via[nb.cell] == -2) {
+        via[nb.cell] = i;
+        diagonal[nb.cell] = {nb.a, nb.b};
+        queue.push_back(nb.cell);
+      }
+  }
+  for (int i = 0; i < size(); ++i) {
+    if (i == at || via[i] == -2) {
+      out[i] = cells_[i].position_of(x);
+      continue;
+    }
+    const Point p = nearest_on_segment(polygon_[diagonal[i].first], polygon_[diagonal[i].second], x);
+    out[i] = cells_[i].position_of(p);
+  }
+  return out;
+}
+
+}  // namespace guardspeed

@@ -1,0 +1,118 @@
+#pragma once
+/// @file strategy.h
+/// The event-triggered strategy of MODEL 6: where each guard is for each intruder position.
+/// A *guard cell* is a region with one guard: a piece, or one part of a split piece.
+#include <optional>
+#include <vector>
+
+#include "exact_geometry.h"
+#include "types.h"
+
+namespace guardspeed {
+
+struct Report;
+
+/// A guard and the region it watches, as plain data.
+struct GuardCell {
+  int piece = 0;             ///< partition piece
+  int part = 0;              ///< part of a split piece (0 otherwise)
+  std::vector<int> vertices; ///< counter-clockwise polygon-vertex indices
+  std::vector<Point> ring;   ///< the same, as points
+  GuardKind kind = GuardKind::kStatic;
+  Point position;            ///< static guards
+  Roadmap roadmap;           ///< mobile guards
+  std::vector<double> radii; ///< mobile guards: r_j, one per spoke
+  double speed_ratio = 0;    ///< V_g* / V_e of this guard (0 for static)
+};
+
+/// Where a guard is on its roadmap: the hub (spoke -1), or arc length `along` on a spoke.
+struct RoadmapPosition {
+  int spoke = -1;
+  double along = 0;
+};
+
+/// The shadow of one spoke's corner C_j seen from the hub: the ray l_j from C_j in direction
+/// C_j - h, cut where it first leaves the cell, and the pocket it cuts off (hidden from h).
+struct Shadow {
+  Point corner;               ///< C_j
+  Point end;                  ///< where l_j leaves the cell (C_j itself when it leaves at once)
+  std::vector<Point> pocket;  ///< the part of the cell beyond l_j; empty when l_j has no length
+};
+
+/// The position map g of one guard cell (MODEL 6). Beyond l_j (in the pocket): the spoke's end
+/// b_j. In the dynamic zone D_j, the points of the cell outside the pocket within r_j of l_j, at
+/// distance delta from l_j: the point at fraction 1 - delta/r_j along spoke j. Elsewhere: the hub.
+/// Where zones overlap, the zone nearest its ray relative to its radius (smallest delta/r_j)
+/// wins; the verifier reports the jump this causes. The map is (d_j/r_j)-Lipschitz otherwise.
+class CellStrategy {
+ public:
+  explicit CellStrategy(GuardCell cell);
+
+  const GuardCell& cell() const { return cell_; }
+  const std::vector<Shadow>& shadows() const { return shadows_; }
+
+  /// g(x) for a point x of the cell, as a roadmap position (`xd` is to_double(x)).
+  RoadmapPosition position_of(const Point& x, const PointD& xd) const;
+  RoadmapPosition position_of(const Point& x) const { return position_of(x, to_double(x)); }
+  /// The cell's ring, with cached doubles for fast exact queries.
+  const FilteredRing& ring() const { return ring_; }
+  /// The exact point of a roadmap position (on a segment of the spoke's path).
+  Point point_at(const RoadmapPosition& p) const;
+  PointD point_at_d(const RoadmapPosition& p) const;
+  /// Length of the shortest way between two positions along the roadmap (a tree).
+  double roadmap_distance(const RoadmapPosition& a, const RoadmapPosition& b) const;
+  /// The position reached from `from` after moving at most `step` along the roadmap toward `to`.
+  RoadmapPosition advance(const RoadmapPosition& from, const RoadmapPosition& to, double step) const;
+  /// Length of spoke j.
+  double spoke_length(int j) const { return lengths_[j].back(); }
+
+ private:
+  GuardCell cell_;
+  FilteredRing ring_;
+  std::vector<Shadow> shadows_;
+  std::vector<FilteredRing> pockets_;
+  std::vector<std::pair<PointD, PointD>> rays_;  // corner and end of each shadow, as doubles
+  std::vector<std::vector<double>> lengths_;  // cumulative arc length at each spoke path point
+};
+
+/// The guard cells of piece k of a report (one, or one per part of a split piece).
+std::vector<GuardCell> piece_guard_cells(const Report& report, int k);
+
+/// All guard cells of a report, in piece order (parts in order within a split piece).
+std::vector<GuardCell> guard_cells(const Report& report);
+
+/// The whole-polygon strategy of MODEL 6: the guard of cell i follows g_i(x) while the intruder
+/// is in cell i, and g_i(p) with p the point nearest the intruder of the diagonal of cell i that
+/// separates it from the intruder's cell.
+class PolygonStrategy {
+ public:
+  PolygonStrategy(const std::vector<Point>& polygon, std::vector<GuardCell> cells);
+
+  int size() const { return static_cast<int>(cells_.size()); }
+  const CellStrategy& cell(int i) const { return cells_[i]; }
+  const std::vector<Point>& polygon() const { return polygon_; }
+
+  /// A cell holding x (closed), trying `hint` and its neighbours first; -1 if x is outside P.
+  int locate(const Point& x, int hint = -1) const;
+  /// The target position of every guard for an intruder at x in cell `at`.
+  std::vector<RoadmapPosition> targets(const Point& x, int at) const;
+  /// The cells adjacent to cell i across a diagonal, with that diagonal's polygon vertices.
+  struct Neighbour {
+    int cell;
+    int a, b;
+  };
+  const std::vector<Neighbour>& neighbours(int i) const { return adjacency_[i]; }
+
+ private:
+  std::vector<Point> polygon_;
+  std::vector<CellStrategy> cells_;
+  std::vector<std::vector<Neighbour>> adjacency_;
+};
+
+/// The point of segment [a, b] nearest to x (exact; rational).
+Point nearest_on_segment(const Point& a, const Point& b, const Point& x);
+
+/// Euclidean distance from x to segment [a, b], in doubles.
+double distance_to_segment(const PointD& a, const PointD& b, const PointD& x);
+
+}  // namespace guardspeed
