@@ -270,6 +270,7 @@ std::vector<RoadmapPosition> PolygonStrategy::targets(const Point& x, int at) co
       }
   }
   for (int i = 0; i < size(); ++i) {
+    if (cells_[i].cell().kind != GuardKind::kMobile) continue;  // a static guard stays put
     if (i == at || via[i] == -2) {
       out[i] = cells_[i].position_of(x);
       continue;

@@ -10,6 +10,8 @@ add_executable(guardspeed_tests
   test_speed_program.cpp
   test_roadmap.cpp
   test_ompl_roadmap.cpp
+  test_verify_strategy.cpp
+  test_simulate.cpp
   kernel_identity.cpp
   test_support.cpp
 )
@@ -47,3 +49,27 @@ guardspeed_bad_cli(bad_rule "unknown partition rule" solve ${EX}/office.wkt --pa
 guardspeed_bad_cli(no_subcommand "subcommand")
 guardspeed_bad_cli(self_intersecting "self-intersecting boundary: edge 1-2 and edge 3-0 intersect"
                    solve ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.wkt)
+
+# Verification and simulation through the command line: exit 0 when verified, 2 when a plan in
+# the final report is not.
+function(guardspeed_cli_exit name code regex)
+  string(REPLACE ";" "|" args "${ARGN}")
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND}
+           -DGS=${GS} -DCODE=${code} "-DREGEX=${regex}" "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
+endfunction()
+set(RS200 ${GUARDSPEED_DATA_DIR}/agplib/randsimple-200-1.pol)
+guardspeed_cli_exit(verify_replans 0 "verification: 45 verified, 2 re-planned, 0 failed" verify ${RS200})
+guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
+guardspeed_cli_exit(no_verify_says_so 0 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
+guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"
+                    simulate ${RS200} --intruder shadow-seeker --start-piece 20 --steps 500
+                    --animation ${CMAKE_CURRENT_BINARY_DIR}/seeker.svg)
+guardspeed_cli_exit(simulate_slow_guards_lose 0 "first loss by its own piece's guard: step [0-9]+"
+                    simulate ${RS200} --intruder shadow-seeker --start-piece 20 --steps 500 --speed-factor 0.1)
+guardspeed_cli_exit(simulate_sweep 0 "tracking first breaks at factor.*\n +20 +0.871168"
+                    simulate ${RS200} --sweep --intruder shadow-seeker --start-piece 20 --steps 400)
+guardspeed_bad_cli(bad_speed_factor "speed-factor must be a positive" simulate ${EX}/office.wkt --speed-factor 0)
+guardspeed_bad_cli(bad_intruder "unknown intruder model 'teleporter'" simulate ${EX}/office.wkt --intruder teleporter)
+guardspeed_bad_cli(path_without_file "--intruder path needs --path FILE" simulate ${EX}/office.wkt --intruder path)
+guardspeed_bad_cli(missing_path_file "cannot open path file" simulate ${EX}/office.wkt --intruder path --path ${CMAKE_CURRENT_BINARY_DIR}/no-such-path.txt)
+guardspeed_bad_cli(bad_verify_samples "verify-samples must be between" verify ${EX}/office.wkt --verify-samples 3)

@@ -1,15 +1,20 @@
 // guardspeed command line: the only place that prints and exits.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "error.h"
+#include "exact_geometry.h"
 #include "io/read_polygon.h"
 #include "partition.h"
 #include "pipeline.h"
 #include "plan_guards.h"
+#include "simulate.h"
+#include "strategy.h"
+#include "write_animation.h"
 #include "write_json.h"
 #include "write_svg.h"
 
@@ -183,6 +188,112 @@ struct PlanArgs {
   }
 };
 
+struct SimulateArgs {
+  std::string model = "random-walk", path_file, animation;
+  double speed_factor = 1.0, step_length = 0;
+  int steps = 2000, start_piece = -1;
+  bool sweep = false;
+
+  void add_to(CLI::App* cmd) {
+    cmd->add_option("--intruder", model, "Intruder model: random-walk (default), shadow-seeker, wall-hugger, path");
+    cmd->add_option("--path", path_file, "Path file for --intruder path: one 'x y' per line");
+    cmd->add_option("--speed-factor", speed_factor, "Guards move at most this fraction of their V_g* (default 1)");
+    cmd->add_option("--steps", steps, "Time steps (default 2000)");
+    cmd->add_option("--step-length", step_length,
+                    "Intruder's move per step (default: 1/1000 of the bounding box diagonal)");
+    cmd->add_option("--start-piece", start_piece, "Start the intruder in this piece (default: chosen by --seed)");
+    cmd->add_option("--animation", animation, "Write an animated SVG of the run here");
+    cmd->add_flag("--sweep", sweep,
+                  "For each piece with a mobile guard, lower the speed factor from 1 in steps of 0.05 and "
+                  "report where tracking first breaks (intruder started in that piece)");
+  }
+};
+
+/// The first guard cell of piece k.
+int first_cell_of(const PolygonStrategy& s, int piece) {
+  for (int i = 0; i < s.size(); ++i)
+    if (s.cell(i).cell().piece == piece) return i;
+  throw Error("--start-piece " + std::to_string(piece) + " is not a piece of this plan");
+}
+
+int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs& args, std::ostream& out) {
+  const PolygonStrategy strategy(report.polygon.vertices, guard_cells(report));
+  SimulationOptions o;
+  o.model = parse_intruder_model(args.model);
+  o.speed_factor = args.speed_factor;
+  o.steps = args.steps;
+  o.step_length = args.step_length;
+  o.seed = plan.seed;
+  if (!(args.step_length >= 0) || !std::isfinite(args.step_length)) throw Error("--step-length must be >= 0");
+  if (o.model == IntruderModel::kPath) {
+    if (args.path_file.empty()) throw Error("--intruder path needs --path FILE");
+    o.path = read_path_file(args.path_file);
+  }
+  if (args.start_piece >= 0) o.start_cell = first_cell_of(strategy, args.start_piece);
+  out << "guardspeed simulate: " << report.path << " (n = " << report.polygon.size() << ", " << strategy.size()
+      << " guards, system V_g*/V_e = " << report.speed_ratio << ")\n";
+  if (args.sweep) {
+    out << "  sweep, intruder " << args.model << ", " << o.steps << " steps per run\n";
+    out << "  (tracking breaks when the guard of the intruder's piece loses sight of it)\n";
+    out << "  piece  V_g*/V_e    tracked at 1   tracking first breaks at factor\n";
+    bool lost_at_one = false;
+    for (int i = 0; i < strategy.size(); ++i) {
+      const GuardCell& c = strategy.cell(i).cell();
+      if (c.kind != GuardKind::kMobile || (args.start_piece >= 0 && c.piece != args.start_piece)) continue;
+      SimulationOptions run = o;
+      run.start_cell = i;
+      run.frames = 1;
+      if (!(args.step_length > 0)) {  // steps sized to the piece: it crosses it in a few hundred
+        const BoxD b = bounding_box(c.ring);
+        run.step_length = std::hypot(b.x1 - b.x0, b.y1 - b.y0) / 200;
+      }
+      std::string breaks = "none down to 0.05";
+      double at_one = 1;
+      for (int f = 20; f >= 1; --f) {
+        run.speed_factor = f / 20.0;
+        const SimulationResult r = simulate(strategy, report.evader_speed, run);
+        if (f == 20) at_one = r.steps ? static_cast<double>(r.steps_own_guard) / r.steps : 1.0;
+        if (r.first_own_loss) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.2f (first loss at t = %.4g)", run.speed_factor, r.first_own_loss->time);
+          breaks = buf;
+          lost_at_one |= f == 20;
+          break;
+        }
+      }
+      char line[200];
+      std::snprintf(line, sizeof line, "  %5d  %9.6f  %12.1f%%   %s\n", c.piece, c.speed_ratio, 100 * at_one, breaks.c_str());
+      out << line;
+    }
+    return lost_at_one ? kExitUnverified : 0;  // the strategy's promise broken at V_g*
+  }
+  const SimulationResult r = simulate(strategy, report.evader_speed, o);
+  out << "  intruder " << intruder_model_name(o.model) << ", guards at " << o.speed_factor << " x V_g*, " << r.steps
+      << " steps, time " << r.duration << "\n";
+  char share[128];
+  std::snprintf(share, sizeof share, "%.2f%% of steps (by its own piece's guard: %.2f%%)", 100 * r.share_in_sight(),
+                r.steps ? 100.0 * r.steps_own_guard / r.steps : 100.0);
+  out << "  in sight: " << share << "\n";
+  if (r.first_loss) {
+    const SightLoss& l = *r.first_loss;
+    out << "  first loss of sight: step " << l.step << ", t = " << l.time << ", intruder at (" << l.where.x << ", "
+        << l.where.y << ") in piece " << l.piece << ", its guard at (" << l.guard.x << ", " << l.guard.y << ")\n";
+  } else {
+    out << "  never lost sight\n";
+  }
+  if (r.first_own_loss && !(r.first_loss && r.first_loss->step == r.first_own_loss->step)) {
+    const SightLoss& l = *r.first_own_loss;
+    out << "  first loss by its own piece's guard: step " << l.step << ", t = " << l.time << ", intruder at ("
+        << l.where.x << ", " << l.where.y << ") in piece " << l.piece << ", its guard at (" << l.guard.x << ", "
+        << l.guard.y << ")\n";
+  }
+  if (!args.animation.empty()) {
+    write_output(args.animation, [&](std::ostream& s) { write_animation(strategy, r, s); });
+    if (args.animation != "-") out << "  animation: " << args.animation << "\n";
+  }
+  return (r.first_loss || r.first_own_loss) && o.speed_factor >= 1 ? kExitUnverified : 0;
+}
+
 /// Exit status of a run: 2 when any plan in the final report is unverified.
 int verdict_exit(const Report& r) { return r.count(VerifyStatus::kFailed) > 0 ? kExitUnverified : 0; }
 
@@ -207,6 +318,13 @@ int main(int argc, char** argv) {
   plan_args.add_to(verify, false);
   verify->add_option("--json", json_path, "Also write the JSON report here ('-' for stdout)");
 
+  CLI::App* simulate_cmd = app.add_subcommand(
+      "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
+                  "is lost at speed factor >= 1)");
+  plan_args.add_to(simulate_cmd, false);
+  SimulateArgs sim_args;
+  sim_args.add_to(simulate_cmd);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -228,6 +346,11 @@ int main(int argc, char** argv) {
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
     const bool stdout_taken = json_path == "-" || svg_path == "-";
     std::ostream& out = stdout_taken ? std::cerr : std::cout;
+    if (simulate_cmd->parsed()) {
+      const int verdict = verdict_exit(report);
+      const int sim = run_simulate(report, plan_args, sim_args, stdout_taken ? std::cerr : std::cout);
+      return verdict ? verdict : sim;
+    }
     if (verify->parsed()) {
       print_verification(report, out);
     } else if (!quiet) {

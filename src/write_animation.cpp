@@ -1,0 +1,98 @@
+#include "write_animation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "exact_geometry.h"
+
+namespace guardspeed {
+
+namespace {
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+struct View {
+  double minx, maxy, scale, margin = 20;
+  PointD map(const PointD& d) const { return {margin + (d.x - minx) * scale, margin + (maxy - d.y) * scale}; }
+};
+
+std::string points_attr(const View& v, const std::vector<Point>& ring) {
+  std::string s;
+  for (const Point& p : ring) {
+    const PointD d = v.map(to_double(p));
+    s += fmt(d.x) + "," + fmt(d.y) + " ";
+  }
+  return s;
+}
+
+/// <animate> of one attribute through the frames' values.
+std::string animate(const std::string& attr, const std::vector<std::string>& values, double seconds,
+                    bool discrete = false) {
+  std::string v;
+  for (const std::string& s : values) v += s + ";";
+  if (!v.empty()) v.pop_back();
+  return "<animate attributeName=\"" + attr + "\" values=\"" + v + "\" dur=\"" + fmt(seconds) +
+         "s\" repeatCount=\"indefinite\"" + (discrete ? " calcMode=\"discrete\"" : "") + "/>";
+}
+
+}  // namespace
+
+void write_animation(const PolygonStrategy& strategy, const SimulationResult& run, std::ostream& out) {
+  const BoxD box = bounding_box(strategy.polygon());
+  const double w = box.x1 - box.x0, h = box.y1 - box.y0;
+  View view{box.x0, box.y1, 800 / std::max(w, h)};
+  const double width = w * view.scale + 2 * view.margin, height = h * view.scale + 2 * view.margin + 30;
+  const double seconds = std::max(4.0, std::min(60.0, run.frames.size() / 24.0));
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
+      << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height) << "\">\n";
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out << "<polygon points=\"" << points_attr(view, strategy.polygon()) << "\" fill=\"#f4f4f4\" stroke=\"#222\" stroke-width=\"1.5\"/>\n";
+  for (int i = 0; i < strategy.size(); ++i) {
+    const GuardCell& c = strategy.cell(i).cell();
+    out << "<polygon points=\"" << points_attr(view, c.ring) << "\" fill=\"none\" stroke=\"#999\" stroke-width=\"0.5\"/>\n";
+    if (c.kind != GuardKind::kMobile) continue;
+    for (const Spoke& s : c.roadmap.spokes)
+      out << "<polyline points=\"" << points_attr(view, s.path.points)
+          << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"1.5\" stroke-dasharray=\"4 2\"/>\n";
+  }
+  // Guards.
+  for (int i = 0; i < strategy.size(); ++i) {
+    std::vector<std::string> xs, ys;
+    for (const Frame& f : run.frames) {
+      const PointD p = view.map(f.guards[i]);
+      xs.push_back(fmt(p.x));
+      ys.push_back(fmt(p.y));
+    }
+    const bool mobile = strategy.cell(i).cell().kind == GuardKind::kMobile;
+    out << "<circle r=\"" << (mobile ? 5 : 3.5) << "\" fill=\"" << (mobile ? "#1f5fbf" : "#2a8a2a") << "\" cx=\""
+        << xs.front() << "\" cy=\"" << ys.front() << "\">";
+    if (mobile) out << animate("cx", xs, seconds) << animate("cy", ys, seconds);
+    out << "</circle>\n";
+  }
+  // The intruder, red while out of sight.
+  std::vector<std::string> xs, ys, fill, label;
+  for (const Frame& f : run.frames) {
+    const PointD p = view.map(f.intruder);
+    xs.push_back(fmt(p.x));
+    ys.push_back(fmt(p.y));
+    fill.push_back(f.in_sight ? "#e08a00" : "#d00000");
+  }
+  out << "<circle r=\"5\" stroke=\"black\" stroke-width=\"1\" cx=\"" << xs.front() << "\" cy=\"" << ys.front()
+      << "\" fill=\"" << fill.front() << "\">" << animate("cx", xs, seconds) << animate("cy", ys, seconds)
+      << animate("fill", fill, seconds, true) << "</circle>\n";
+  char caption[256];
+  std::snprintf(caption, sizeof caption,
+                "intruder (orange: in sight, red: lost), mobile guards blue, static green; in sight %.1f%% of %d steps",
+                100 * run.share_in_sight(), run.steps);
+  out << "<text x=\"" << fmt(view.margin) << "\" y=\"" << fmt(height - 10)
+      << "\" font-family=\"sans-serif\" font-size=\"13\">" << caption << "</text>\n";
+  out << "</svg>\n";
+}
+
+}  // namespace guardspeed

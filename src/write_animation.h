@@ -1,0 +1,13 @@
+#pragma once
+/// @file write_animation.h
+/// An animated SVG (SMIL) of a simulation run: the floor plan, the guard cells and roadmaps,
+/// the intruder (red while out of sight) and every guard, looping.
+#include <ostream>
+
+#include "simulate.h"
+
+namespace guardspeed {
+
+void write_animation(const PolygonStrategy& strategy, const SimulationResult& run, std::ostream& out);
+
+}  // namespace guardspeed

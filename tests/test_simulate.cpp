@@ -1,0 +1,168 @@
+// Simulated intruders against the whole-polygon strategy (MODEL 6).
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "error.h"
+#include "exact_geometry.h"
+#include "geodesic.h"
+#include "pipeline.h"
+#include "simulate.h"
+#include "strategy.h"
+#include "test_support.h"
+
+namespace guardspeed {
+namespace {
+
+using test::polygon_from;
+
+PolygonStrategy strategy_of(const Report& r) { return PolygonStrategy(r.polygon.vertices, guard_cells(r)); }
+
+SimulationOptions seeded(IntruderModel model, int steps, unsigned seed) {
+  SimulationOptions o;
+  o.model = model;
+  o.steps = steps;
+  o.seed = seed;
+  return o;
+}
+
+/// The largest speed factor k/20 (k = 20 down to 1) at which the guard of the intruder's cell ever
+/// loses sight of it; 0 if never.
+double break_factor(const PolygonStrategy& s, double ve, SimulationOptions o) {
+  for (int k = 20; k >= 1; --k) {
+    o.speed_factor = k / 20.0;
+    if (simulate(s, ve, o).first_own_loss) return o.speed_factor;
+  }
+  return 0;
+}
+
+TEST(Simulate, HexagonHoldsAtFactorOneAndTheShadowSeekerBreaksItBelow) {
+  // H1: two disjoint star regions, V_g* = 2/5 V_e, and a verified plan.
+  const Report r = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), {});
+  ASSERT_EQ(r.verification[0].status, VerifyStatus::kVerified);
+  const PolygonStrategy s = strategy_of(r);
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const SimulationResult run = simulate(s, 1.0, seeded(IntruderModel::kShadowSeeker, 1500, seed));
+    EXPECT_FALSE(run.first_loss) << "seed " << seed;
+    EXPECT_FALSE(run.first_own_loss) << "seed " << seed;
+    EXPECT_EQ(run.steps_own_guard, run.steps);
+  }
+  // Slower guards lose the seeker. On this hexagon it first happens at factor 0.40 (seed 1).
+  const double f = break_factor(s, 1.0, seeded(IntruderModel::kShadowSeeker, 1500, 1));
+  EXPECT_GT(f, 0.0);
+  EXPECT_LE(f, 0.9);
+  // And at a tenth of V_g* the guard cannot keep up at all for long.
+  SimulationOptions slow = seeded(IntruderModel::kShadowSeeker, 1500, 1);
+  slow.speed_factor = 0.1;
+  const SimulationResult lagging = simulate(s, 1.0, slow);
+  EXPECT_TRUE(lagging.first_own_loss);
+  EXPECT_LT(lagging.share_in_sight(), 1.0);  // one guard: nobody else sees it either
+}
+
+TEST(Simulate, IntruderCrossingFromPieceToPieceIsSeenAtEveryStep) {
+  // A path through many pieces: along the dual tree, through the midpoints of shared diagonals,
+  // on shortest paths inside each piece.
+  const Report r = solve_file(test::data_path("agplib/randsimple-500-1.pol"), {});
+  const PolygonStrategy s = strategy_of(r);
+  // The cell farthest (in hops) from cell 0, and the hops to it.
+  std::vector<int> parent(s.size(), -2), order{0};
+  parent[0] = -1;
+  for (std::size_t q = 0; q < order.size(); ++q)
+    for (const auto& nb : s.neighbours(order[q]))
+      if (parent[nb.cell] == -2) {
+        parent[nb.cell] = order[q];
+        order.push_back(nb.cell);
+      }
+  std::vector<int> hops;
+  for (int c = order.back(); c >= 0; c = parent[c]) hops.insert(hops.begin(), c);
+  std::vector<PointD> path;
+  const std::vector<Point>& first = s.cell(0).cell().ring;
+  Point here{(first[0].x + first[1].x + first[2].x) / 3, (first[0].y + first[1].y + first[2].y) / 3};
+  path.push_back(to_double(here));
+  std::set<int> visited{0};
+  for (std::size_t h = 0; h + 1 < hops.size(); ++h) {
+    int a = -1, b = -1;
+    for (const auto& nb : s.neighbours(hops[h]))
+      if (nb.cell == hops[h + 1]) {
+        a = nb.a;
+        b = nb.b;
+      }
+    ASSERT_GE(a, 0);
+    const Point mid{(r.polygon.vertices[a].x + r.polygon.vertices[b].x) / 2,
+                    (r.polygon.vertices[a].y + r.polygon.vertices[b].y) / 2};
+    const roadmap::PieceGeodesics geo(s.cell(hops[h]).cell().ring);
+    const Path leg = geo.shortest_path(here, mid);
+    for (std::size_t i = 1; i < leg.points.size(); ++i) path.push_back(to_double(leg.points[i]));
+    here = mid;
+    visited.insert(hops[h + 1]);
+  }
+  ASSERT_GE(visited.size(), 10u);
+  SimulationOptions o;
+  o.model = IntruderModel::kPath;
+  o.path = path;
+  o.steps = 1000000;
+  const SimulationResult run = simulate(s, 1.0, o);
+  EXPECT_FALSE(run.first_loss);
+  EXPECT_FALSE(run.first_own_loss);
+  EXPECT_GT(run.steps, 100);
+  EXPECT_EQ(run.steps_own_guard, run.steps);
+}
+
+TEST(Simulate, RunsRepeatForAGivenSeed) {
+  const Report r = solve_file(test::data_path("agplib/randsimple-200-1.pol"), {});
+  const PolygonStrategy s = strategy_of(r);
+  for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kShadowSeeker}) {
+    const SimulationResult a = simulate(s, 2.0, seeded(m, 300, 7)), b = simulate(s, 2.0, seeded(m, 300, 7));
+    ASSERT_EQ(a.frames.size(), b.frames.size());
+    for (std::size_t i = 0; i < a.frames.size(); ++i) {
+      EXPECT_EQ(a.frames[i].intruder.x, b.frames[i].intruder.x);
+      EXPECT_EQ(a.frames[i].intruder.y, b.frames[i].intruder.y);
+    }
+  }
+}
+
+/// Every shared simple polygon, every intruder model, guards at exactly V_g*: never lost.
+/// The shadow-seeker is started in every piece with a mobile guard.
+TEST(Simulate, NoSharedPolygonLosesSightAtFactorOne) {
+  int runs = 0;
+  for (const std::string& file : test::shared_simple_polygons()) {
+    const Report r = solve_file(test::data_path(file), {});
+    const PolygonStrategy s = strategy_of(r);
+    for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kWallHugger}) {
+      const SimulationResult run = simulate(s, 1.0, seeded(m, 400, 1));
+      ++runs;
+      EXPECT_FALSE(run.first_own_loss) << file << " " << intruder_model_name(m) << " at t = "
+                                       << (run.first_own_loss ? run.first_own_loss->time : 0);
+    }
+    for (int i = 0; i < s.size(); ++i) {
+      if (s.cell(i).cell().kind != GuardKind::kMobile) continue;
+      SimulationOptions o = seeded(IntruderModel::kShadowSeeker, 300, 1);
+      o.start_cell = i;
+      o.step_length = 0;  // 1/1000 of the polygon's diagonal
+      const SimulationResult run = simulate(s, 1.0, o);
+      ++runs;
+      EXPECT_FALSE(run.first_own_loss) << file << " shadow-seeker from piece " << s.cell(i).cell().piece;
+    }
+  }
+  EXPECT_GT(runs, 200);
+}
+
+TEST(Simulate, BadPathsAndOptionsAreRejected) {
+  const Report r = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), {});
+  const PolygonStrategy s = strategy_of(r);
+  SimulationOptions o;
+  o.model = IntruderModel::kPath;
+  o.path = {{1, 0.5}, {20, 0.5}};
+  EXPECT_THROW(simulate(s, 1.0, o), Error);  // leaves the polygon
+  o.path = {{1, 0.5}, {5, 3}};               // through the notch's wall
+  EXPECT_THROW(simulate(s, 1.0, o), Error);
+  SimulationOptions f;
+  f.speed_factor = 0;
+  EXPECT_THROW(simulate(s, 1.0, f), Error);
+  EXPECT_THROW(parse_intruder_model("teleporter"), Error);
+}
+
+}  // namespace
+}  // namespace guardspeed
