@@ -16,3 +16,8 @@ add_executable(bench_roadmaps bench_roadmaps.cpp)
 target_link_libraries(bench_roadmaps PRIVATE guardspeed_app)
 target_compile_definitions(bench_roadmaps PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
 set_target_properties(bench_roadmaps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+
+add_executable(bench_study bench_study.cpp)
+target_link_libraries(bench_study PRIVATE guardspeed_app)
+target_compile_definitions(bench_study PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
+set_target_properties(bench_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)

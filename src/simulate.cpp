@@ -172,6 +172,8 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
     guards = strategy.targets(x, cell);
   }
   std::size_t path_leg = 1;
+  std::optional<Point> seek_target;  // shadow-seeker: where it is heading
+  int seek_cell = -1;
 
   SimulationResult result;
   const int keep_every = std::max(1, o.steps / std::max(1, o.frames));
@@ -208,16 +210,25 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
         if (cand.empty()) cand = seek_candidates(cs);
         const Point g = cs.point_at(guards[cell]);
         const PointD gd = to_double(g), xd = to_double(x);
-        const Point* target = nullptr;
-        double best = 1e300;
-        for (const Point& p : cand) {
-          const PointD pd = to_double(p);
-          const double d = dist(pd, xd);
-          if (d < best && !cs.ring().contains_segment(p, pd, g, gd)) {
-            best = d;
-            target = &p;
+        // Keep heading for the current target while it is still hidden from the guard (and in
+        // this cell); otherwise pick the nearest hidden candidate. Committing avoids chattering
+        // between two targets on either side of a line.
+        const bool keep = seek_target && seek_cell == cell && *seek_target != x &&
+                          !cs.ring().contains_segment(*seek_target, to_double(*seek_target), g, gd);
+        if (!keep) {
+          seek_target.reset();
+          double best = 1e300;
+          for (const Point& p : cand) {
+            const PointD pd = to_double(p);
+            const double d = dist(pd, xd);
+            if (d < best && !cs.ring().contains_segment(p, pd, g, gd)) {
+              best = d;
+              seek_target = p;
+            }
           }
+          seek_cell = cell;
         }
+        const Point* target = seek_target ? &*seek_target : nullptr;
         if (!target) {  // the guard sees all of this cell: wander
           heading += turn(rng);
           const Point p = exact({xd.x + step * std::cos(heading), xd.y + step * std::sin(heading)});

@@ -7,6 +7,7 @@
 
 #include "exact_geometry.h"
 #include "plan_guards.h"
+#include "strategy.h"
 
 namespace guardspeed {
 
@@ -93,7 +94,7 @@ void write_svg(const Report& r, std::ostream& out) {
   const double span = std::max(maxx - minx, maxy - miny);
   const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
   const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;
-  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 420.0);
+  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 580.0);
   const int n = r.polygon.size();
   // Marks shrink a little on very large plans so they do not cover the pieces.
   const double mark = n > 1000 ? 1.6 : n > 200 ? 2.4 : 3.5;
@@ -160,37 +161,58 @@ void write_svg(const Report& r, std::ostream& out) {
             << fmt(2 * mark) << "\" height=\"" << fmt(2 * mark) << "\"/>\n";
       }
   out << "</g>\n<g id=\"mobile-guards\">\n";
-  for (std::size_t k = 0; k < r.mobile.size(); ++k)
-    for (const MobilePlan& m : r.mobile[k]) {
-      // A dynamic zone lies inside its piece: clip its disc to the piece.
-      const std::vector<int>& cycle = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].vertices
-                                                                          : r.partition.pieces[k].vertices;
-      std::vector<Point> ring;
-      for (int i : cycle) ring.push_back(v[i]);
-      const std::string clip = "zone-clip-" + std::to_string(k) + "-" + std::to_string(m.part);
-      out << "<clipPath id=\"" << clip << "\"><polygon points=\"" << points_attr(f, ring) << "\"/></clipPath>\n";
-      for (std::size_t j = 0; j < m.roadmap.spokes.size(); ++j) {
-        const Spoke& s = m.roadmap.spokes[j];
-        // The dynamic zone: radius r_j around the corner (drawn as its disc).
-        if (j < m.speed.radii.size() && m.speed.radii[j] > 0) {
-          const PointD c = f.map(v[s.corner]);
-          out << "<circle cx=\"" << fmt(c.x) << "\" cy=\"" << fmt(c.y) << "\" r=\""
-              << fmt(m.speed.radii[j] * f.scale)
-              << "\" clip-path=\"url(#" << clip
-              << ")\" fill=\"#00acc1\" fill-opacity=\"0.18\" stroke=\"#00838f\" stroke-dasharray=\"3,2\" "
-                 "stroke-width=\"0.6\"/>\n";
-        }
-        out << "<polyline points=\"" << points_attr(f, s.path.points)
-            << "\" fill=\"none\" stroke=\"#e65100\" stroke-width=\"1.6\"/>\n";
-        const PointD e = f.map(s.path.points.back());
-        out << "<circle cx=\"" << fmt(e.x) << "\" cy=\"" << fmt(e.y) << "\" r=\"" << fmt(mark * 0.7)
-            << "\" fill=\"#e65100\"/>\n";
+  const std::vector<GuardCell> cells = guard_cells(r);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].kind != GuardKind::kMobile) continue;
+    const CellStrategy strategy(cells[i]);
+    const GuardCell& c = strategy.cell();
+    const std::string clip = "zone-clip-" + std::to_string(i);
+    out << "<clipPath id=\"" << clip << "\"><polygon points=\"" << points_attr(f, c.ring) << "\"/></clipPath>\n";
+    for (std::size_t j = 0; j < c.roadmap.spokes.size(); ++j) {
+      const Spoke& s = c.roadmap.spokes[j];
+      const Shadow& sh = strategy.shadows()[j];
+      // The dynamic zone D_j: the points within r_j of the shadow ray l_j (clipped to the cell),
+      // and the pocket beyond l_j, where the guard waits at the spoke's end.
+      if (j < c.radii.size() && c.radii[j] > 0) {
+        const PointD a = f.map(sh.corner), b = f.map(sh.end);
+        out << "<line x1=\"" << fmt(a.x) << "\" y1=\"" << fmt(a.y) << "\" x2=\"" << fmt(b.x) << "\" y2=\""
+            << fmt(b.y) << "\" stroke=\"#00acc1\" stroke-opacity=\"0.22\" stroke-linecap=\"round\" stroke-width=\""
+            << fmt(2 * c.radii[j] * f.scale) << "\" clip-path=\"url(#" << clip << ")\"/>\n";
       }
-      const PointD h = f.map(m.roadmap.hub);
-      out << "<polygon points=\"" << fmt(h.x) << "," << fmt(h.y - 1.6 * mark) << " " << fmt(h.x + 1.6 * mark) << ","
-          << fmt(h.y) << " " << fmt(h.x) << "," << fmt(h.y + 1.6 * mark) << " " << fmt(h.x - 1.6 * mark) << ","
-          << fmt(h.y) << "\" fill=\"#b71c1c\" stroke=\"white\" stroke-width=\"0.8\"/>\n";
+      if (!sh.pocket.empty())
+        draw_ring(out, f, sh.pocket, "fill=\"#7e57c2\" fill-opacity=\"0.22\" stroke=\"none\"");
+      draw_segment(out, f, sh.corner, sh.end, "stroke=\"#00838f\" stroke-width=\"0.9\"");
+      out << "<polyline points=\"" << points_attr(f, s.path.points)
+          << "\" fill=\"none\" stroke=\"#e65100\" stroke-width=\"1.6\"/>\n";
+      const PointD e = f.map(s.path.points.back());
+      out << "<circle cx=\"" << fmt(e.x) << "\" cy=\"" << fmt(e.y) << "\" r=\"" << fmt(mark * 0.7)
+          << "\" fill=\"#e65100\"/>\n";
     }
+    const PointD h = f.map(c.roadmap.hub);
+    out << "<polygon points=\"" << fmt(h.x) << "," << fmt(h.y - 1.6 * mark) << " " << fmt(h.x + 1.6 * mark) << ","
+        << fmt(h.y) << " " << fmt(h.x) << "," << fmt(h.y + 1.6 * mark) << " " << fmt(h.x - 1.6 * mark) << ","
+        << fmt(h.y) << "\" fill=\"#b71c1c\" stroke=\"white\" stroke-width=\"0.8\"/>\n";
+  }
+  out << "</g>\n<g id=\"verification\">\n";
+  // Counterexamples: where the plan as first computed lost sight (re-planned pieces: hollow),
+  // or where the final plan does (failed pieces: solid, with the line of sight).
+  for (std::size_t k = 0; k < r.verification.size(); ++k) {
+    const PieceVerification& pv = r.verification[k];
+    const bool failed = pv.status == VerifyStatus::kFailed;
+    const CellCheck* c = failed ? &pv.check : pv.status == VerifyStatus::kReplanned ? &pv.paper_check : nullptr;
+    if (!c || !c->counterexample) continue;
+    const PointD x = f.map(*c->counterexample);
+    const std::string colour = failed ? "#d00000" : "#ff6f00";
+    if (failed && c->counterexample_guard)
+      draw_segment(out, f, *c->counterexample, *c->counterexample_guard,
+                   "stroke=\"#d00000\" stroke-width=\"0.8\" stroke-dasharray=\"2,1\"");
+    out << "<path d=\"M" << fmt(x.x - mark) << "," << fmt(x.y - mark) << " L" << fmt(x.x + mark) << ","
+        << fmt(x.y + mark) << " M" << fmt(x.x - mark) << "," << fmt(x.y + mark) << " L" << fmt(x.x + mark) << ","
+        << fmt(x.y - mark) << "\" stroke=\"" << colour << "\" stroke-width=\"" << (failed ? "2" : "1.2") << "\"/>\n";
+  }
+  for (const PiecePlan& plan : r.plans)
+    for (const Diagonal& d : plan.replan_cuts)
+      draw_segment(out, f, v[d.a], v[d.b], "stroke=\"#ff6f00\" stroke-width=\"1.4\" stroke-dasharray=\"2,2\"");
   out << "</g>\n<g id=\"piece-ids\" fill=\"#222\" text-anchor=\"middle\" dominant-baseline=\"central\">\n";
   for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
     double cx = 0, cy = 0, xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
@@ -228,7 +250,13 @@ void write_svg(const Report& r, std::ostream& out) {
       "n = " + std::to_string(n) + ", pieces = " + std::to_string(r.plans.size()),
       "guards = " + std::to_string(r.guards_total) + ", floor(n/3) = " + std::to_string(r.chvatal_bound),
       "mobile " + std::to_string(mobile_pieces) + ", split " + std::to_string(split_pieces),
-      "V_g*/V_e = " + fmt_ratio(r.speed_ratio)};
+      "V_g*/V_e = " + fmt_ratio(r.speed_ratio) +
+          (r.speed_ratio != r.paper_speed_ratio ? " (paper " + fmt_ratio(r.paper_speed_ratio) + ")" : ""),
+      r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())
+          ? std::string("not verified (--no-verify)")
+          : std::to_string(r.count(VerifyStatus::kVerified)) + " verified, " +
+                std::to_string(r.count(VerifyStatus::kReplanned)) + " re-planned, " +
+                std::to_string(r.count(VerifyStatus::kFailed)) + " failed"};
   for (const std::string& line : facts) {
     out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << line << "</text>\n";
     ly += 16;
@@ -260,9 +288,18 @@ void write_svg(const Report& r, std::ostream& out) {
   entry("<polygon points=\"9,-5 15,1 9,7 3,1\" fill=\"#b71c1c\"/>", "mobile guard's hub");
   entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#e65100\" stroke-width=\"1.6\"/>",
         "spoke (geodesic leg)");
-  entry("<circle cx=\"9\" cy=\"1\" r=\"6\" fill=\"#00acc1\" fill-opacity=\"0.2\" stroke=\"#00838f\" "
-        "stroke-dasharray=\"3,2\"/>",
-        "dynamic zone, radius r_j");
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#00acc1\" stroke-opacity=\"0.3\" stroke-width=\"10\" "
+        "stroke-linecap=\"round\"/><line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#00838f\"/>",
+        "shadow ray l_j, zone D_j (r_j)");
+  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#7e57c2\" fill-opacity=\"0.3\"/>",
+        "beyond l_j: guard at spoke end");
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#ff6f00\" stroke-width=\"1.4\" "
+        "stroke-dasharray=\"2,2\"/>",
+        "cut by re-planning");
+  entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#ff6f00\" stroke-width=\"1.2\"/>",
+        "lost sight at the paper's speed");
+  entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#d00000\" stroke-width=\"2\"/>",
+        "lost sight: plan failed");
   out << "</g>\n</svg>\n";
 }
 

@@ -60,7 +60,7 @@ endfunction()
 set(RS200 ${GUARDSPEED_DATA_DIR}/agplib/randsimple-200-1.pol)
 guardspeed_cli_exit(verify_replans 0 "verification: 45 verified, 2 re-planned, 0 failed" verify ${RS200})
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
-guardspeed_cli_exit(no_verify_says_so 0 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
+guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
 guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"
                     simulate ${RS200} --intruder shadow-seeker --start-piece 20 --steps 500
                     --animation ${CMAKE_CURRENT_BINARY_DIR}/seeker.svg)

@@ -3,9 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+
+#include "generate_polygon.h"
 
 #include "exact_geometry.h"
 #include "pipeline.h"
+#include "plan_guards.h"
 #include "strategy.h"
 #include "test_support.h"
 #include "verify_strategy.h"
@@ -166,6 +170,51 @@ TEST(Verify, EverySharedPolygonEndsVerified) {
   }
   EXPECT_GT(pieces, 3000);
   EXPECT_GT(replanned, 0);  // the paper's speed is too low somewhere among them
+}
+
+/// Where no zone radius verifies (the pocket behind a corner is not all visible from the spoke's
+/// end, say), the piece gets more guards: random star polygons have such pieces (trials 8 and 36
+/// of the invariants test's sequence).
+TEST(Verify, MoreGuardsWhereNoZoneRadiusVerifies) {
+  std::mt19937 rng(20261213);
+  int more = 0;
+  for (int trial = 0; trial <= 36; ++trial) {
+    const int n = 6 + static_cast<int>(rng() % 300);
+    if (trial != 8 && trial != 36) continue;
+    const Polygon poly = random_star_polygon(n, 1000 + trial, 1e4);
+    SolveOptions keep;
+    keep.replan = false;
+    const Report paper = solve_polygon(poly, keep);
+    const Report r = solve_polygon(poly, {});
+    for (std::size_t k = 0; k < r.plans.size(); ++k) {
+      const PieceVerification& v = r.verification[k];
+      if (v.replan != "more guards") continue;
+      ++more;
+      const std::string where = "trial " + std::to_string(trial) + " piece " + std::to_string(k);
+      EXPECT_EQ(paper.verification[k].status, VerifyStatus::kFailed) << where;
+      // The smallest zones the search tries (1/1024 of the paper's) do not verify either.
+      for (GuardCell c : piece_guard_cells(paper, static_cast<int>(k))) {
+        if (c.kind != GuardKind::kMobile) continue;
+        for (double& radius : c.radii) radius /= 1024;
+        c.speed_ratio *= 1024;
+        EXPECT_FALSE(verify_cell(CellStrategy(c), {}).ok()) << where;
+      }
+      // The new parts tile the piece, each with one guard that verifies afresh.
+      const std::vector<int>& piece = r.partition.pieces[k].vertices;
+      Rational area = 0;
+      for (const GuardCell& c : piece_guard_cells(r, static_cast<int>(k))) {
+        area += twice_signed_area(c.ring);
+        for (int vtx : c.vertices) EXPECT_NE(std::find(piece.begin(), piece.end(), vtx), piece.end()) << where;
+        EXPECT_TRUE(verify_cell(CellStrategy(c), {}).ok()) << where;
+      }
+      EXPECT_EQ(area, twice_signed_area(r.polygon.vertices, piece)) << where;
+      EXPECT_GT(guard_count(r.plans[k]), v.paper_guards) << where;
+      EXPECT_EQ(r.plans[k].parts.size(), r.plans[k].guards.size()) << where;
+    }
+    EXPECT_EQ(r.count(VerifyStatus::kFailed), 0);
+    EXPECT_GT(r.guards_total, r.paper_guards_total);
+  }
+  EXPECT_EQ(more, 4);
 }
 
 }  // namespace

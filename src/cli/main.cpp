@@ -43,7 +43,7 @@ void print_verdict_line(const Report& r, std::ostream& out) {
   const int verified = r.count(VerifyStatus::kVerified), failed = r.count(VerifyStatus::kFailed);
   const int replanned = r.count(VerifyStatus::kReplanned);
   if (r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())) {
-    out << "  verification: skipped (--no-verify): V_g* is the paper's value, not checked\n";
+    out << "  verification: skipped (--no-verify): V_g* is the paper's value, not checked (exit 2)\n";
     return;
   }
   out << "  verification: " << verified << " verified, " << replanned << " re-planned, " << failed << " failed\n";
@@ -294,8 +294,11 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
   return (r.first_loss || r.first_own_loss) && o.speed_factor >= 1 ? kExitUnverified : 0;
 }
 
-/// Exit status of a run: 2 when any plan in the final report is unverified.
-int verdict_exit(const Report& r) { return r.count(VerifyStatus::kFailed) > 0 ? kExitUnverified : 0; }
+/// Exit status of a run: 2 when any plan in the final report is unverified (failed, or not
+/// checked because of --no-verify).
+int verdict_exit(const Report& r) {
+  return r.count(VerifyStatus::kFailed) + r.count(VerifyStatus::kSkipped) > 0 ? kExitUnverified : 0;
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"guardspeed: how fast must guards move to keep an intruder in sight in a floor plan"};

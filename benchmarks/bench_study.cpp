@@ -1,0 +1,188 @@
+// The paper's comparison on every shared simple polygon: guards against floor(n/3), the share of
+// mobile pieces, the system speed (the paper's and the verified one), what verification did,
+// and the time taken. Prints a table, writes a CSV and an SVG plot of n_g against n.
+//
+//   bench_study [--csv FILE] [--svg FILE]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "pipeline.h"
+
+namespace {
+
+using namespace guardspeed;
+
+struct Row {
+  std::string file;
+  int n = 0, pieces = 0, guards = 0, paper_guards = 0, chvatal = 0, mobile_pieces = 0;
+  int verified = 0, failed = 0, replanned = 0;
+  double paper_ratio = 0, ratio = 0, plan_ms = 0, verify_ms = 0, total_ms = 0;
+};
+
+/// Every file under the shared polygon folders but the holed ones, sorted.
+std::vector<std::string> shared_files() {
+  std::vector<std::string> out;
+  const std::filesystem::path root(GUARDSPEED_DATA_DIR);
+  for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = std::filesystem::relative(e.path(), root).string();
+    if (rel.rfind("with_holes/", 0) == 0 || rel.find('/') == std::string::npos) continue;  // SOURCES.md etc.
+    out.push_back(rel);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string fmt(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+/// n_g against n, log-log, with the floor(n/3) line.
+void write_plot(const std::vector<Row>& rows, std::ostream& out) {
+  const double W = 720, H = 480, L = 70, R = 20, T = 30, B = 60;
+  double nmax = 10, gmax = 10;
+  for (const Row& r : rows) {
+    nmax = std::max(nmax, static_cast<double>(r.n));
+    gmax = std::max(gmax, static_cast<double>(std::max(r.guards, r.chvatal)));
+  }
+  const double lx0 = std::log10(5), lx1 = std::log10(nmax * 1.5), ly0 = std::log10(0.8), ly1 = std::log10(gmax * 1.5);
+  auto X = [&](double n) { return L + (std::log10(n) - lx0) / (lx1 - lx0) * (W - L - R); };
+  auto Y = [&](double g) { return H - B - (std::log10(g) - ly0) / (ly1 - ly0) * (H - T - B); };
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"" << W / 2 << "\" y=\"20\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"15\">"
+      << "guards n_g against vertices n (shared polygons, verified plans), log-log</text>\n";
+  for (double d = 1; d <= nmax * 1.5; d *= 10)
+    for (int m = 1; m < 10; ++m) {
+      const double v = d * m;
+      if (v < 5 || v > nmax * 1.5) continue;
+      out << "<line x1=\"" << fmt(X(v)) << "\" y1=\"" << T << "\" x2=\"" << fmt(X(v)) << "\" y2=\"" << H - B
+          << "\" stroke=\"#eee\"/>\n";
+      if (m == 1)
+        out << "<text x=\"" << fmt(X(v)) << "\" y=\"" << H - B + 18
+            << "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"12\">" << v << "</text>\n";
+    }
+  for (double d = 1; d <= gmax * 1.5; d *= 10)
+    for (int m = 1; m < 10; ++m) {
+      const double v = d * m;
+      if (v < 0.8 || v > gmax * 1.5) continue;
+      out << "<line x1=\"" << L << "\" y1=\"" << fmt(Y(v)) << "\" x2=\"" << W - R << "\" y2=\"" << fmt(Y(v))
+          << "\" stroke=\"#eee\"/>\n";
+      if (m == 1)
+        out << "<text x=\"" << L - 8 << "\" y=\"" << fmt(Y(v) + 4)
+            << "\" text-anchor=\"end\" font-family=\"sans-serif\" font-size=\"12\">" << v << "</text>\n";
+    }
+  out << "<rect x=\"" << L << "\" y=\"" << T << "\" width=\"" << W - L - R << "\" height=\"" << H - T - B
+      << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  // floor(n/3), drawn as the step function it is.
+  std::string line;
+  for (double n = 5; n <= nmax * 1.5; n *= 1.01) {
+    const double g = std::max(1.0, std::floor(n / 3));
+    line += fmt(X(n)) + "," + fmt(Y(g)) + " ";
+  }
+  out << "<polyline points=\"" << line << "\" fill=\"none\" stroke=\"#c03030\" stroke-width=\"1.5\"/>\n";
+  for (const Row& r : rows)
+    out << "<circle cx=\"" << fmt(X(r.n)) << "\" cy=\"" << fmt(Y(std::max(1, r.guards))) << "\" r=\"4\" fill=\""
+        << (r.replanned ? "#e08a00" : "#1f5fbf") << "\" fill-opacity=\"0.8\"><title>" << r.file << ": n = " << r.n
+        << ", n_g = " << r.guards << "</title></circle>\n";
+  out << "<text x=\"" << (W + L) / 2 << "\" y=\"" << H - 20
+      << "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"13\">n (vertices)</text>\n"
+      << "<text x=\"18\" y=\"" << (H - B + T) / 2 << "\" transform=\"rotate(-90 18 " << (H - B + T) / 2
+      << ")\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"13\">n_g (guards)</text>\n"
+      << "<text x=\"" << L + 10 << "\" y=\"" << T + 18 << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#c03030\">"
+      << "floor(n/3)</text>\n"
+      << "<text x=\"" << L + 10 << "\" y=\"" << T + 34 << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#1f5fbf\">"
+      << "n_g, every piece verified as planned</text>\n"
+      << "<text x=\"" << L + 10 << "\" y=\"" << T + 50 << "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"#e08a00\">"
+      << "n_g, some pieces re-planned</text>\n"
+      << "</svg>\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--csv" && i + 1 < argc) csv_path = argv[++i];
+    else if (a == "--svg" && i + 1 < argc) svg_path = argv[++i];
+    else {
+      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE]\n";
+      return 1;
+    }
+  }
+  std::vector<Row> rows;
+  for (const std::string& f : shared_files()) {
+    std::cerr << "bench_study: " << f << "\n";
+    const auto t0 = std::chrono::steady_clock::now();
+    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, {});
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    Row row;
+    row.file = f;
+    row.n = r.polygon.size();
+    row.pieces = static_cast<int>(r.plans.size());
+    row.guards = r.guards_total;
+    row.paper_guards = r.paper_guards_total;
+    row.chvatal = r.chvatal_bound;
+    for (const auto& m : r.mobile) row.mobile_pieces += !m.empty();
+    row.verified = r.count(VerifyStatus::kVerified);
+    row.failed = r.count(VerifyStatus::kFailed);
+    row.replanned = r.count(VerifyStatus::kReplanned);
+    row.paper_ratio = r.paper_speed_ratio;
+    row.ratio = r.speed_ratio;
+    row.plan_ms = r.timings.read_ms + r.timings.triangulate_ms + r.timings.partition_ms + r.timings.analyse_ms +
+                  r.timings.plan_ms;
+    row.verify_ms = r.timings.verify_ms;
+    row.total_ms = ms;
+    rows.push_back(row);
+  }
+  std::filesystem::create_directories(std::filesystem::path(csv_path).parent_path().empty()
+                                          ? "."
+                                          : std::filesystem::path(csv_path).parent_path());
+  std::ofstream csv(csv_path);
+  csv << "file,n,pieces,guards,paper_guards,floor_n_3,mobile_pieces,mobile_share,paper_speed_ratio,speed_ratio,"
+         "verified,failed,replanned,plan_ms,verify_ms,total_ms\n";
+  std::printf("%-44s %6s %6s %5s %5s %9s %7s %10s %10s %4s %4s %4s %9s %9s\n", "polygon", "n", "pieces", "n_g",
+              "paper", "floor(n/3)", "mobile", "paper V/Ve", "V/Ve", "ver", "fail", "repl", "plan ms", "verify ms");
+  int total_guards = 0, total_bound = 0, total_pieces = 0, total_mobile = 0, total_v = 0, total_f = 0, total_r = 0;
+  double total_plan = 0, total_verify = 0;
+  int below = 0;
+  for (const Row& r : rows) {
+    const double share = r.pieces ? static_cast<double>(r.mobile_pieces) / r.pieces : 0;
+    csv << r.file << "," << r.n << "," << r.pieces << "," << r.guards << "," << r.paper_guards << "," << r.chvatal << ","
+        << r.mobile_pieces << "," << share << "," << r.paper_ratio << "," << r.ratio << "," << r.verified << ","
+        << r.failed << "," << r.replanned << "," << r.plan_ms << "," << r.verify_ms << "," << r.total_ms << "\n";
+    std::printf("%-44s %6d %6d %5d %5d %9d %6.1f%% %10.4f %10.4f %4d %4d %4d %9.1f %9.1f\n", r.file.c_str(), r.n,
+                r.pieces, r.guards, r.paper_guards, r.chvatal, 100 * share, r.paper_ratio, r.ratio, r.verified,
+                r.failed, r.replanned, r.plan_ms, r.verify_ms);
+    total_guards += r.guards;
+    total_bound += r.chvatal;
+    total_pieces += r.pieces;
+    total_mobile += r.mobile_pieces;
+    total_v += r.verified;
+    total_f += r.failed;
+    total_r += r.replanned;
+    total_plan += r.plan_ms;
+    total_verify += r.verify_ms;
+    below += r.guards < r.chvatal;
+  }
+  std::printf("%d polygons: n_g < floor(n/3) on %d; sum n_g %d vs sum floor(n/3) %d (ratio %.3f); %d of %d pieces "
+              "mobile (%.1f%%); pieces verified %d, failed %d, re-planned %d; plan %.0f ms, verify %.0f ms (%.1fx)\n",
+              static_cast<int>(rows.size()), below, total_guards, total_bound,
+              total_bound ? static_cast<double>(total_guards) / total_bound : 0.0, total_mobile, total_pieces,
+              total_pieces ? 100.0 * total_mobile / total_pieces : 0.0, total_v, total_f, total_r, total_plan,
+              total_verify, total_plan > 0 ? total_verify / total_plan : 0.0);
+  std::ofstream svg(svg_path);
+  write_plot(rows, svg);
+  std::cerr << "bench_study: wrote " << csv_path << " and " << svg_path << "\n";
+  return 0;
+}
