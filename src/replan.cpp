@@ -44,7 +44,8 @@ struct Shrunk {
   CellCheck check;
 };
 
-/// The largest common radius scale s in [1/1024, 1/2] (to 12 bisection steps) that verifies.
+/// A common radius scale s in [1/1024, 1/2] that verifies: the largest found by halving and 12
+/// bisection steps, then 5% steps down until a ten times denser grid confirms it.
 std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
   const auto at = [&](double s) {
     GuardCell d = c;
@@ -53,12 +54,10 @@ std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& optio
     return check(d, options);
   };
   double lo = 0, hi = 1;
-  CellCheck lo_check;
   for (double s = 0.5; s >= 1.0 / 1024; s /= 2) {
     CellCheck k = at(s);
     if (k.ok()) {
       lo = s;
-      lo_check = k;
       break;
     }
     hi = s;
@@ -69,12 +68,22 @@ std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& optio
     CellCheck k = at(mid);
     if (k.ok()) {
       lo = mid;
-      lo_check = k;
     } else {
       hi = mid;
     }
   }
-  return Shrunk{lo, lo_check};
+  // The bisection stops where the region that loses sight has just shrunk below the sampling:
+  // step 5% further in, and confirm on a grid ten times denser (other points), as often as
+  // needed.
+  SolveOptions dense = options;
+  dense.verify_options.grid_samples = 10 * options.verify_options.grid_samples;
+  for (double s = lo * 0.95; s >= 1.0 / 1024; s *= 0.95) {
+    GuardCell d = c;
+    for (double& r : d.radii) r *= s;
+    d.speed_ratio = c.speed_ratio / s;
+    if (check(d, dense).ok()) return Shrunk{s, at(s)};
+  }
+  return std::nullopt;
 }
 
 void apply_scale(MobilePlan& m, double s) {

@@ -185,6 +185,32 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
       }
     }
   }
+  // Where sight is lost: x crossing the shadow line that a reflex vertex v casts from where the
+  // guard stands. For guard positions along every spoke (and the hub), sample the line from v
+  // away from the guard, on it and just beside it, at distances growing geometrically from v.
+  if (mobile) {
+    std::vector<PointD> stands{to_double(cell.roadmap.hub)};
+    for (std::size_t j = 0; j < cell.roadmap.spokes.size(); ++j)
+      for (double f : {0.001, 0.01, 0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.99, 1.0})
+        stands.push_back(strategy.point_at_d({static_cast<int>(j), f * strategy.spoke_length(static_cast<int>(j))}));
+    const double diag = std::hypot(w, h);
+    for (int v = 0; v < m; ++v) {
+      if (orientation(ring[(v + m - 1) % m], ring[v], ring[(v + 1) % m]) >= 0) continue;
+      const PointD c = to_double(ring[v]);
+      for (const PointD& p : stands) {
+        const double len = dist(c, p);
+        if (!(len > 0)) continue;
+        const double ux = (c.x - p.x) / len, uy = (c.y - p.y) / len;
+        for (double side : {-1.0, 0.0, 1.0}) {
+          chains.emplace_back();
+          for (double t = 1e-3 * feature; t < diag; t *= 1.6) {
+            const double off = side * 1e-3 * t;
+            chains.back().push_back(exact(c.x + t * ux - off * uy, c.y + t * uy + off * ux));
+          }
+        }
+      }
+    }
+  }
   return chains;
 }
 

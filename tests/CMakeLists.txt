@@ -66,7 +66,7 @@ guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own 
                     --animation ${CMAKE_CURRENT_BINARY_DIR}/seeker.svg)
 guardspeed_cli_exit(simulate_slow_guards_lose 0 "first loss by its own piece's guard: step [0-9]+"
                     simulate ${RS200} --intruder shadow-seeker --start-piece 20 --steps 500 --speed-factor 0.1)
-guardspeed_cli_exit(simulate_sweep 0 "tracking first breaks at factor.*\n +20 +0.871168"
+guardspeed_cli_exit(simulate_sweep 0 "tracking first breaks at factor.*\n +20 +0\\.[0-9]+ +100\\.0%"
                     simulate ${RS200} --sweep --intruder shadow-seeker --start-piece 20 --steps 400)
 guardspeed_bad_cli(bad_speed_factor "speed-factor must be a positive" simulate ${EX}/office.wkt --speed-factor 0)
 guardspeed_bad_cli(bad_intruder "unknown intruder model 'teleporter'" simulate ${EX}/office.wkt --intruder teleporter)

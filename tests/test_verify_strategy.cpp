@@ -149,7 +149,7 @@ TEST(Verify, PaperSpeedIsTooLowOnSomePiecesAndReplanningFixesIt) {
 /// Every shared simple polygon: every plan in the final report is verified or re-planned and
 /// then verified, and the re-planned plans are checked again from scratch here.
 TEST(Verify, EverySharedPolygonEndsVerified) {
-  int replanned = 0, pieces = 0;
+  int replanned = 0, pieces = 0, dense_checked = 0;
   for (const std::string& file : test::shared_simple_polygons()) {
     const Report r = solve_file(test::data_path(file), {});
     ASSERT_EQ(r.verification.size(), r.plans.size()) << file;
@@ -161,6 +161,17 @@ TEST(Verify, EverySharedPolygonEndsVerified) {
       const PieceVerification& v = r.verification[k];
       ++pieces;
       EXPECT_GT(v.check.samples, 0) << file << " piece " << k;
+      // A denser grid (other points than the default's and the re-planner's confirmation grid)
+      // finds nothing they missed.
+      for (const GuardCell& c : piece_guard_cells(r, static_cast<int>(k))) {
+        if (c.kind != GuardKind::kMobile) continue;
+        VerifyOptions dense;
+        dense.grid_samples = 5000;
+        const CellCheck d = verify_cell(CellStrategy(c), dense);
+        EXPECT_TRUE(d.ok()) << file << " piece " << k << ": " << d.violations << " violations, ratio "
+                            << d.lipschitz_ratio << " vs " << d.bound;
+        ++dense_checked;
+      }
       if (v.status != VerifyStatus::kReplanned) continue;
       ++replanned;
       EXPECT_GT(v.paper_check.violations + (v.paper_check.lipschitz_ok() ? 0 : 1), 0) << file << " piece " << k;
@@ -169,6 +180,7 @@ TEST(Verify, EverySharedPolygonEndsVerified) {
     }
   }
   EXPECT_GT(pieces, 3000);
+  EXPECT_GT(dense_checked, 100);
   EXPECT_GT(replanned, 0);  // the paper's speed is too low somewhere among them
 }
 
