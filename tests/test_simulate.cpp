@@ -48,7 +48,8 @@ TEST(Simulate, HexagonHoldsAtFactorOneAndTheShadowSeekerBreaksItBelow) {
     EXPECT_FALSE(run.first_own_loss) << "seed " << seed;
     EXPECT_EQ(run.steps_own_guard, run.steps);
   }
-  // Slower guards lose the seeker. On this hexagon it first happens at factor 0.40 (seed 1).
+  // Slower guards lose the seeker. On this hexagon it first happens at factor 0.70 (seed 1;
+  // 0.85 with seeds 2 and 3).
   const double f = break_factor(s, 1.0, seeded(IntruderModel::kShadowSeeker, 1500, 1));
   EXPECT_GT(f, 0.0);
   EXPECT_LE(f, 0.9);
