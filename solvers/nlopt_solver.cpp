@@ -2,49 +2,57 @@
 
 #include <nlopt.hpp>
 
+#include <cmath>
+
 #include "epigraph.h"
 
 namespace guardspeed::solvers {
 
 namespace {
 
+/// Which form of the program an algorithm gets (see below).
+enum class FormKind { kLinear, kLog };
+
 struct ConstraintData {
   const Epigraph* e;
-  bool convex;
+  FormKind form;
   int index;  // < s: the leg constraint of spoke j; >= s: a pair of spokes
 };
 
 // Two equivalent forms, each given to the algorithms that handle it:
 //  - linear (epigraph.h): variables (r, w), maximise w, d_j w - r_j <= 0. SLSQP, COBYLA and
-//    AUGLAG solve it cleanly; on the convex form SLSQP can stall at its start and call it done.
-//  - convex: variables (r, t), minimise t, d_j / r_j - t <= 0 (convex for r > 0). CCSAQ needs
-//    the convexity: on the linear form it stops at infeasible points.
+//    AUGLAG solve it cleanly.
+//  - logarithmic: variables (u, tau) with r_j = exp(u_j), t = exp(tau): minimise tau subject to
+//    log d_j - u_j - tau <= 0 (linear) and exp(u_j) + exp(u_k) - o_jk <= 0 (convex), a geometric
+//    program in convex form. CCSAQ stops at infeasible points on the linear form and creeps
+//    toward the optimum on d_j / r_j - t <= 0; on the log form it converges.
 struct Form {
   const Epigraph* e;
-  bool convex;
+  FormKind kind;
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
-  const bool convex = static_cast<const Form*>(data)->convex;
+  const bool log_form = static_cast<const Form*>(data)->kind == FormKind::kLog;
   if (grad) {
     std::fill(grad, grad + n, 0.0);
-    grad[n - 1] = convex ? 1 : -1;
+    grad[n - 1] = log_form ? 1 : -1;
   }
-  return convex ? x[n - 1] : -x[n - 1];
+  return log_form ? x[n - 1] : -x[n - 1];
 }
 
 double constraint(unsigned n, const double* x, double* grad, void* data) {
   const auto* c = static_cast<const ConstraintData*>(data);
   const Epigraph& e = *c->e;
+  const bool log_form = c->form == FormKind::kLog;
   if (grad) std::fill(grad, grad + n, 0.0);
   if (c->index < e.s) {
     const int j = c->index;
-    if (c->convex) {
+    if (log_form) {
       if (grad) {
-        grad[j] = -e.d[j] / (x[j] * x[j]);
+        grad[j] = -1;
         grad[n - 1] = -1;
       }
-      return e.d[j] / x[j] - x[n - 1];
+      return std::log(e.d[j]) - x[j] - x[n - 1];
     }
     if (grad) {
       grad[j] = -1;
@@ -53,6 +61,14 @@ double constraint(unsigned n, const double* x, double* grad, void* data) {
     return e.d[j] * x[n - 1] - x[j];
   }
   const auto& q = e.pairs[c->index - e.s];
+  if (log_form) {
+    const double a = std::exp(x[q.j]), b = std::exp(x[q.k]);
+    if (grad) {
+      grad[q.j] = a;
+      grad[q.k] = b;
+    }
+    return a + b - q.o;
+  }
   if (grad) {
     grad[q.j] = 1;
     grad[q.k] = 1;
@@ -75,25 +91,25 @@ SpeedSolution solve_nlopt(const SpeedProgram& program, SolverKind kind) {
   const Epigraph e(program);
   const unsigned n = static_cast<unsigned>(e.n());
   nlopt::opt opt(algorithm_of(kind), n);
+  const FormKind fk = kind == SolverKind::kNloptCcsaq ? FormKind::kLog : FormKind::kLinear;
+  const bool log_form = fk == FormKind::kLog;
   std::vector<double> lb(n), ub(n);
   for (int j = 0; j < e.s; ++j) {
-    lb[j] = e.lower();
-    ub[j] = e.upper[j];
+    lb[j] = log_form ? std::log(e.lower()) : e.lower();
+    ub[j] = log_form ? std::log(e.upper[j]) : e.upper[j];
   }
-  lb[n - 1] = 0;
-  ub[n - 1] = HUGE_VAL;
+  lb[n - 1] = log_form ? -60 : 0;
+  ub[n - 1] = log_form ? 60 : HUGE_VAL;
   opt.set_lower_bounds(lb);
   opt.set_upper_bounds(ub);
-  const bool convex = kind == SolverKind::kNloptCcsaq;
-  Form form{&e, convex};
+  Form form{&e, fk};
   opt.set_min_objective(objective, &form);
   std::vector<ConstraintData> data;
-  for (int c = 0; c < e.m(); ++c) data.push_back({&e, convex, c});
+  for (int c = 0; c < e.m(); ++c) data.push_back({&e, fk, c});
   for (auto& c : data) opt.add_inequality_constraint(constraint, &c, 1e-13);
   opt.set_xtol_rel(kind == SolverKind::kNloptCobyla ? 1e-14 : 1e-12);
-  // COBYLA converges slowly near the optimum; evaluations cost nanoseconds here. CCSAQ creeps
-  // (see README: it stops within about 1e-5 of the optimum on some programs), so it gets a
-  // bounded budget and a time backstop: its inner loop can otherwise run away.
+  // COBYLA converges slowly near the optimum; evaluations cost nanoseconds here. CCSAQ keeps a
+  // bounded budget and a time backstop: on other forms its inner loop could run away.
   opt.set_maxeval(kind == SolverKind::kNloptCobyla ? 200000 : kind == SolverKind::kNloptCcsaq ? 50000 : 20000);
   opt.set_maxtime(kind == SolverKind::kNloptCcsaq ? 2.0 : 10.0);
   if (kind == SolverKind::kNloptAuglag) {
@@ -103,7 +119,10 @@ SpeedSolution solve_nlopt(const SpeedProgram& program, SolverKind kind) {
     opt.set_local_optimizer(local);
   }
   std::vector<double> x = e.start();
-  if (convex) x[n - 1] = 1 / x[n - 1];  // t = 1 / w: strictly feasible
+  if (log_form) {  // the same strictly feasible start, in logarithms
+    for (int j = 0; j < e.s; ++j) x[j] = std::log(x[j]);
+    x[n - 1] = -std::log(x[n - 1]);
+  }
   double f = 0;
   SolveStatus status = SolveStatus::kOptimal;
   std::string message;
@@ -120,6 +139,8 @@ SpeedSolution solve_nlopt(const SpeedProgram& program, SolverKind kind) {
     status = SolveStatus::kFailed;
     message = std::string("NLopt: ") + ex.what();
   }
+  if (log_form)
+    for (int j = 0; j < e.s; ++j) x[j] = std::exp(x[j]);
   return finish(program, e.radii(x), solver_name(kind), status, message);
 }
 

@@ -16,10 +16,18 @@ using solvers::SpeedProgram;
 
 const SolverKind kAll[] = {SolverKind::kClosedForm, SolverKind::kIpopt, SolverKind::kNloptSlsqp,
                            SolverKind::kNloptCobyla, SolverKind::kNloptCcsaq, SolverKind::kNloptAuglag};
-// The solvers held to 1e-6 relative agreement with the closed form. CCSAQ creeps to the optimum
-// on this program and is held to a weaker, separately stated standard (README).
+// The solvers that also report 'optimal' on every program. CCSAQ agrees as closely, but on a few
+// programs ends a hair (below 1e-6 relative) outside a pair constraint; guardspeed flags that.
 const SolverKind kExact[] = {SolverKind::kClosedForm, SolverKind::kIpopt, SolverKind::kNloptSlsqp,
                              SolverKind::kNloptCobyla, SolverKind::kNloptAuglag};
+
+/// The largest relative amount by which radii break a constraint of the program (0 if none).
+double worst_violation(const SpeedProgram& p, const std::vector<double>& r) {
+  double v = 0;
+  for (int j = 0; j < p.size(); ++j) v = std::max(v, (r[j] - p.clearance[j]) / p.clearance[j]);
+  for (const auto& q : p.pairs) v = std::max(v, (r[q.j] + r[q.k] - q.o) / q.o);
+  return v;
+}
 
 SpeedProgram septagon(double d1, double d2, double o12, double o13, double o23, double ve) {
   SpeedProgram p;
@@ -45,8 +53,7 @@ TEST(SpeedProgram, SeptagonTableThroughEverySolver) {
     const SpeedProgram p = septagon(row.d1, row.d2, row.o12, row.o13, row.o23, row.ve);
     for (SolverKind k : kAll) {
       const auto s = solvers::solve_speed(p, k);
-      const double tol = k == SolverKind::kNloptCcsaq ? 1e-4 : 1e-6;
-      EXPECT_NEAR(s.guard_speed(p.evader_speed), row.speed, tol * row.speed) << solvers::solver_name(k);
+      EXPECT_NEAR(s.guard_speed(p.evader_speed), row.speed, 1e-6 * row.speed) << solvers::solver_name(k);
       EXPECT_NE(s.status, SolveStatus::kConstraintViolated) << solvers::solver_name(k) << " " << s.message;
       EXPECT_EQ(solvers::constraint_violation(p, s.radii), "") << solvers::solver_name(k);
     }
@@ -75,7 +82,7 @@ TEST(SpeedProgram, NoSpokeMeansNoSpeed) {
 }
 
 TEST(SpeedProgram, SolversAgreeOnEveryMobilePieceOfEverySharedPolygon) {
-  int programs = 0;
+  int programs = 0, ccsaq_flagged = 0;
   for (const std::string& file : test::shared_simple_polygons()) {
     const Report r = solve_file(test::data_path(file), test::paper_plan());
     for (const auto& mobiles : r.mobile)
@@ -88,15 +95,21 @@ TEST(SpeedProgram, SolversAgreeOnEveryMobilePieceOfEverySharedPolygon) {
           EXPECT_NEAR(s.ratio, exact, 1e-6 * exact) << file << " " << solvers::solver_name(k);
         }
         const auto c = solvers::solve_speed(m.program, SolverKind::kNloptCcsaq);
-        EXPECT_NE(c.status, SolveStatus::kFailed) << file;
-        if (c.status != SolveStatus::kConstraintViolated) {
+        EXPECT_NEAR(c.ratio, exact, 1e-6 * exact) << file << " ccsaq";
+        EXPECT_TRUE(c.status == SolveStatus::kOptimal || c.status == SolveStatus::kConstraintViolated)
+            << file << " ccsaq " << solvers::status_name(c.status) << " " << c.message;
+        if (c.status == SolveStatus::kOptimal) {
           EXPECT_GE(c.ratio, exact * (1 - 1e-9)) << file << ": a feasible point cannot beat the optimum";
+        } else {
+          ++ccsaq_flagged;
+          EXPECT_GT(worst_violation(m.program, c.radii), 1e-9) << file << ": flagged, so it breaks one";
+          EXPECT_LT(worst_violation(m.program, c.radii), 1e-6) << file << ": but only by round-off";
         }
-        EXPECT_NEAR(c.ratio, exact, 1e-4 * exact) << file << " ccsaq";
       }
     if (HasFailure()) return;
   }
   EXPECT_GT(programs, 100);
+  EXPECT_LE(ccsaq_flagged, programs / 20);
 }
 
 }  // namespace
