@@ -102,9 +102,10 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
   const BoxD box = bounding_box(ring);
   const double feature = smallest_feature(ring);
   const bool mobile = cell.kind == GuardKind::kMobile;
-  // A static guard stands in the kernel (proved exactly when planned): its cell gets a coarse
-  // check only, without the exact-contact samples on the boundary itself.
-  const int grid = std::max(16, mobile ? options.grid_samples : options.grid_samples / 16);
+  // A static guard's cell is proved by the exact kernel test in verify_cell; its samples are a
+  // light second check: a 4 x 4 grid, three points just inside each edge, one circle of 8 round
+  // each reflex vertex.
+  const int grid = mobile ? std::max(16, options.grid_samples) : 16;
   const double w = box.x1 - box.x0, h = box.y1 - box.y0;
   const double step = std::sqrt(w * h / grid);
   std::vector<std::vector<Point>> chains;
@@ -126,7 +127,7 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
   for (int e = 0; e < m; ++e) {
     const PointD a = to_double(ring[e]), b = to_double(ring[(e + 1) % m]);
     const double len = dist(a, b);
-    const int k = std::max(mobile ? 8 : 4, static_cast<int>(len / step) + 1);
+    const int k = mobile ? std::max(8, static_cast<int>(len / step) + 1) : 4;
     const double inward = 0.01 * feature;
     const double nxv = -(b.y - a.y) / len, nyv = (b.x - a.x) / len;  // left normal: inside (CCW)
     std::vector<Point> on, in;
@@ -145,10 +146,12 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
   for (int v = 0; v < m; ++v) {
     if (orientation(ring[(v + m - 1) % m], ring[v], ring[(v + 1) % m]) >= 0) continue;
     const PointD c = to_double(ring[v]);
+    const int around = mobile ? 24 : 8;
     for (double f : {0.02, 0.1, 0.3}) {
+      if (!mobile && f != 0.1) continue;
       chains.emplace_back();
-      for (int s = 0; s <= 24; ++s) {
-        const double a = 2 * kPi * s / 24;
+      for (int s = 0; s <= around; ++s) {
+        const double a = 2 * kPi * s / around;
         chains.back().push_back(exact(c.x + f * feature * std::cos(a), c.y + f * feature * std::sin(a)));
       }
     }
@@ -223,6 +226,12 @@ CellCheck verify_cell(const CellStrategy& strategy, const VerifyOptions& options
   const BoxD box = bounding_box(ring);
   const double scale = std::hypot(box.x1 - box.x0, box.y1 - box.y0);
   double worst = -1;
+  if (cell.kind == GuardKind::kStatic) {
+    // A point sees all of a simple polygon exactly when it lies on the inner side of (or on)
+    // every edge's line: the kernel. Exact, and a proof for the whole cell.
+    for (std::size_t e = 0; e < ring.size(); ++e)
+      if (orientation(ring[e], ring[(e + 1) % ring.size()], cell.position) < 0) ++check.violations;
+  }
   for (const std::vector<Point>& chain : cell_samples(strategy, options)) {
     bool have_prev = false;
     RoadmapPosition prev_pos;

@@ -11,8 +11,8 @@
 namespace guardspeed {
 
 struct VerifyOptions {
-  /// Grid points per mobile cell (static cells get a sixteenth); boundary, reflex-vertex and
-  /// shadow-ray samples come on top.
+  /// Grid points per mobile cell; boundary, reflex-vertex and shadow-ray samples come on top.
+  /// Static cells are proved by an exact kernel test and get a light sample only.
   int grid_samples = 2000;
 };
 
@@ -56,7 +56,9 @@ struct PieceVerification {
 /// (as a multiple of its bound), the first counterexample kept.
 void accumulate(CellCheck& total, const CellCheck& cell);
 
-/// Checks x sees g(x) exactly at every sample, and measures the map's Lipschitz ratio.
+/// Checks x sees g(x) exactly at every sample, and measures the map's Lipschitz ratio. A static
+/// guard must also pass the exact kernel test (inner side of every edge line: it sees the whole
+/// cell); each edge it fails counts as a violation.
 CellCheck verify_cell(const CellStrategy& strategy, const VerifyOptions& options);
 
 /// Length of the part of segment [a, b] outside the polygon `ring` (floating point; for ranking).

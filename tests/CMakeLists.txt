@@ -72,4 +72,7 @@ guardspeed_bad_cli(bad_speed_factor "speed-factor must be a positive" simulate $
 guardspeed_bad_cli(bad_intruder "unknown intruder model 'teleporter'" simulate ${EX}/office.wkt --intruder teleporter)
 guardspeed_bad_cli(path_without_file "--intruder path needs --path FILE" simulate ${EX}/office.wkt --intruder path)
 guardspeed_bad_cli(missing_path_file "cannot open path file" simulate ${EX}/office.wkt --intruder path --path ${CMAKE_CURRENT_BINARY_DIR}/no-such-path.txt)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/through_wall.path "# into the office, then through a wall\n1 12\n30 30\n")
+guardspeed_bad_cli(path_through_wall "through_wall.path: path point 2 lies outside the polygon"
+                   simulate ${EX}/office.wkt --intruder path --path ${CMAKE_CURRENT_BINARY_DIR}/through_wall.path)
 guardspeed_bad_cli(bad_verify_samples "verify-samples must be between" verify ${EX}/office.wkt --verify-samples 3)

@@ -116,6 +116,20 @@ TEST(Verify, BrokenPlansAreCaught) {
   EXPECT_FALSE(segment_in_polygon(c.ring, *bad.counterexample, *bad.counterexample_guard));
 }
 
+TEST(Verify, StaticGuardOutsideTheKernelIsCaught) {
+  // H2: one static guard in the kernel, the triangle (4,0),(6,0),(5,1). Moved to (1,1) it no
+  // longer sees the right-hand room's corner behind (6,2).
+  const Report r = solve_polygon(
+      polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "2"}, {"4", "2"}, {"0", "6"}}), {});
+  GuardCell c = guard_cells(r).at(0);
+  ASSERT_EQ(c.kind, GuardKind::kStatic);
+  EXPECT_TRUE(verify_cell(CellStrategy(c), {}).ok());
+  c.position = pt(1, 1);
+  const CellCheck moved = verify_cell(CellStrategy(c), {});
+  EXPECT_FALSE(moved.ok());
+  EXPECT_GT(moved.violations, 0);
+}
+
 TEST(Verify, PaperSpeedIsTooLowOnSomePiecesAndReplanningFixesIt) {
   SolveOptions no_replan;
   no_replan.replan = false;

@@ -267,7 +267,13 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     }
     return lost_at_one ? kExitUnverified : 0;  // the strategy's promise broken at V_g*
   }
-  const SimulationResult r = simulate(strategy, report.evader_speed, o);
+  SimulationResult r;
+  try {
+    r = simulate(strategy, report.evader_speed, o);
+  } catch (const Error& e) {
+    if (o.model == IntruderModel::kPath) throw Error(args.path_file + ": " + e.what());
+    throw;
+  }
   out << "  intruder " << intruder_model_name(o.model) << ", guards at " << o.speed_factor << " x V_g*, " << r.steps
       << " steps, time " << r.duration << "\n";
   char share[128];
@@ -320,6 +326,7 @@ int main(int argc, char** argv) {
                 "plan is unverified)");
   plan_args.add_to(verify, false);
   verify->add_option("--json", json_path, "Also write the JSON report here ('-' for stdout)");
+  verify->add_option("--svg", svg_path, "Also write the SVG picture here ('-' for stdout)");
 
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
