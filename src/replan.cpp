@@ -44,7 +44,7 @@ struct Shrunk {
   CellCheck check;
 };
 
-/// A common radius scale s in [1/1024, 1/2] that verifies: the largest found by halving and 12
+/// A common radius scale s in [1/1024, 1/2] that verifies: the largest found by halving and 8
 /// bisection steps, then 5% steps down until a ten times denser grid confirms it.
 std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
   const auto at = [&](double s) {
@@ -63,7 +63,7 @@ std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& optio
     hi = s;
   }
   if (lo == 0) return std::nullopt;
-  for (int i = 0; i < 12; ++i) {
+  for (int i = 0; i < 8; ++i) {  // to 1/256 of the bracket; the 5% steps below are coarser
     const double mid = (lo + hi) / 2;
     CellCheck k = at(mid);
     if (k.ok()) {

@@ -8,7 +8,7 @@ namespace guardspeed {
 
 /// Verifies piece `k` of `report` and, when it fails and `replan` is set, re-plans it in place:
 /// 1. smaller zones: every radius of the failing guard scaled by one factor s < 1 (halving from
-///    1/2 down to 1/1024, then 12 bisection steps, then 5% further in until a ten times denser
+///    1/2 down to 1/1024, then 8 bisection steps, then 5% further in until a ten times denser
 ///    grid confirms it), speed / s;
 /// 2. more guards: cut the failing cell along a diagonal into sides that verify (static where
 ///    the side has a kernel, else mobile with smaller zones if needed), preferring the lowest
