@@ -177,15 +177,16 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
 
   SimulationResult result;
   const int keep_every = std::max(1, o.steps / std::max(1, o.frames));
-  auto frame = [&](double t, bool seen) {
+  auto frame = [&](double t, bool seen, bool own) {
     Frame f;
     f.time = t;
     f.intruder = to_double(x);
     f.in_sight = seen;
+    f.own_guard = own;
     for (int i = 0; i < strategy.size(); ++i) f.guards.push_back(strategy.cell(i).point_at_d(guards[i]));
     result.frames.push_back(std::move(f));
   };
-  frame(0, true);
+  frame(0, true, true);
 
   for (int s = 1; s <= o.steps; ++s) {
     // 1. The intruder moves.
@@ -292,7 +293,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
       result.first_own_loss = SightLoss{s, s * dt, xd, cell, own.cell().piece, to_double(g)};
     if (!seen && !result.first_loss)
       result.first_loss = SightLoss{s, s * dt, xd, cell, own.cell().piece, to_double(g)};
-    if (s % keep_every == 0) frame(s * dt, seen);
+    if (s % keep_every == 0) frame(s * dt, seen, own_sees);
     if (o.model == IntruderModel::kPath && path_leg >= path.size()) break;
   }
   result.duration = result.steps * dt;

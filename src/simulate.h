@@ -35,7 +35,8 @@ struct Frame {
   double time = 0;
   PointD intruder;
   std::vector<PointD> guards;  ///< one per guard cell
-  bool in_sight = true;
+  bool in_sight = true;   ///< some guard sees the intruder
+  bool own_guard = true;  ///< the guard of its own cell does
 };
 
 struct SightLoss {

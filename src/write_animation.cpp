@@ -81,15 +81,16 @@ void write_animation(const PolygonStrategy& strategy, const SimulationResult& ru
     const PointD p = view.map(f.intruder);
     xs.push_back(fmt(p.x));
     ys.push_back(fmt(p.y));
-    fill.push_back(f.in_sight ? "#e08a00" : "#d00000");
+    fill.push_back(f.own_guard ? "#e08a00" : f.in_sight ? "#ffd54f" : "#d00000");
   }
   out << "<circle r=\"5\" stroke=\"black\" stroke-width=\"1\" cx=\"" << xs.front() << "\" cy=\"" << ys.front()
       << "\" fill=\"" << fill.front() << "\">" << animate("cx", xs, seconds) << animate("cy", ys, seconds)
       << animate("fill", fill, seconds, true) << "</circle>\n";
   char caption[256];
   std::snprintf(caption, sizeof caption,
-                "intruder (orange: in sight, red: lost), mobile guards blue, static green; in sight %.1f%% of %d steps",
-                100 * run.share_in_sight(), run.steps);
+                "intruder: orange seen by its piece's guard (%.1f%% of %d steps), yellow only by another, red lost "
+                "(%.1f%%); guards: mobile blue, static green",
+                run.steps ? 100.0 * run.steps_own_guard / run.steps : 100.0, run.steps, 100 * (1 - run.share_in_sight()));
   out << "<text x=\"" << fmt(view.margin) << "\" y=\"" << fmt(height - 10)
       << "\" font-family=\"sans-serif\" font-size=\"13\">" << caption << "</text>\n";
   out << "</svg>\n";

@@ -1,7 +1,8 @@
 #pragma once
 /// @file write_animation.h
 /// An animated SVG (SMIL) of a simulation run: the floor plan, the guard cells and roadmaps,
-/// the intruder (red while out of sight) and every guard, looping.
+/// the intruder (orange while its own piece's guard sees it, yellow while only another guard
+/// does, red while none does) and every guard, looping.
 #include <ostream>
 
 #include "simulate.h"
