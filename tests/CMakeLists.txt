@@ -10,6 +10,7 @@ add_executable(guardspeed_tests
   test_speed_program.cpp
   test_roadmap.cpp
   test_ompl_roadmap.cpp
+  test_exact_geometry.cpp
   test_verify_strategy.cpp
   test_simulate.cpp
   kernel_identity.cpp

@@ -1,0 +1,118 @@
+// The filtered predicates (FilteredRing, segment_in_polygon's floating-point fast path) against a
+// plain exact reference written here, on real pieces and on the degenerate points that break
+// filters: vertices, points on edges, points on edges' extensions, near-misses.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "exact_geometry.h"
+#include "pipeline.h"
+#include "test_support.h"
+
+namespace guardspeed {
+namespace {
+
+int ref_orient(const Point& a, const Point& b, const Point& c) {
+  return sgn(Rational((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)));
+}
+
+bool ref_on_segment(const Point& a, const Point& b, const Point& p) {
+  return ref_orient(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+
+/// +1 inside, 0 on the boundary, -1 outside: crossing number with exact arithmetic only.
+int ref_locate(const std::vector<Point>& ring, const Point& p) {
+  bool in = false;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    if (ref_on_segment(a, b, p)) return 0;
+    if ((a.y > p.y) != (b.y > p.y)) {
+      const Rational x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (p.x < x) in = !in;
+    }
+  }
+  return in ? 1 : -1;
+}
+
+/// The closed segment lies in the closed polygon: both ends do, and so does the midpoint of every
+/// piece between consecutive boundary contacts.
+bool ref_segment_inside(const std::vector<Point>& ring, const Point& p, const Point& q) {
+  if (ref_locate(ring, p) < 0 || ref_locate(ring, q) < 0) return false;
+  std::vector<Rational> ts{0, 1};
+  const Rational dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
+  if (len2 == 0) return true;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    for (const Point* v : {&a, &b})  // vertices on the segment
+      if (ref_on_segment(p, q, *v)) ts.push_back(((v->x - p.x) * dx + (v->y - p.y) * dy) / len2);
+    const Rational ex = b.x - a.x, ey = b.y - a.y, den = dx * ey - dy * ex;
+    if (den == 0) continue;
+    const Rational t = ((a.x - p.x) * ey - (a.y - p.y) * ex) / den;
+    const Rational u = ((a.x - p.x) * dy - (a.y - p.y) * dx) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    if (ts[k] == ts[k + 1]) continue;
+    const Rational m = (ts[k] + ts[k + 1]) / 2;
+    if (ref_locate(ring, Point{p.x + m * dx, p.y + m * dy}) < 0) return false;
+  }
+  return true;
+}
+
+/// Test points for a ring: vertices, edge points (exact fractions), points on edge extensions,
+/// and seeded random points in and around its box.
+std::vector<Point> probe_points(const std::vector<Point>& ring, std::mt19937& rng) {
+  std::vector<Point> out(ring.begin(), ring.end());
+  const std::size_t m = ring.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % m];
+    for (const Rational& t : {Rational(1, 2), Rational(1, 3), Rational(-1, 2), Rational(3, 2)})
+      out.push_back(Point{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
+  }
+  const BoxD box = bounding_box(ring);
+  std::uniform_real_distribution<double> ux(box.x0 - 0.1 * (box.x1 - box.x0), box.x1 + 0.1 * (box.x1 - box.x0));
+  std::uniform_real_distribution<double> uy(box.y0 - 0.1 * (box.y1 - box.y0), box.y1 + 0.1 * (box.y1 - box.y0));
+  for (int k = 0; k < 12; ++k) out.push_back(Point{Rational(ux(rng)), Rational(uy(rng))});
+  return out;
+}
+
+TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
+  std::mt19937 rng(99);
+  int rings = 0, located = 0, segments = 0, inside = 0;
+  for (const char* file : {"agplib/randsimple-200-1.pol", "office_like/simple_200_1.graphml.xz",
+                           "agplib/vonkoch-100-1.pol", "ipa_csv/skimage-horse.csv"}) {
+    const Report r = solve_file(test::data_path(file), test::paper_plan());
+    for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
+      const std::vector<Point> ring = test::ring_of(r.polygon, r.partition.pieces[k].vertices);
+      const FilteredRing fr(ring);
+      ++rings;
+      const std::vector<Point> probes = probe_points(ring, rng);
+      for (const Point& p : probes) {
+        const int want = ref_locate(ring, p);
+        ASSERT_EQ(locate_in_polygon(ring, p), want) << file << " piece " << k;
+        ASSERT_EQ(fr.locate(p), want) << file << " piece " << k;
+        ++located;
+      }
+      for (std::size_t i = 0; i < probes.size(); ++i)
+        for (std::size_t j = i + 1; j < probes.size(); j += 2) {
+          const bool want = ref_segment_inside(ring, probes[i], probes[j]);
+          ASSERT_EQ(segment_in_polygon(ring, probes[i], probes[j]), want) << file << " piece " << k << " " << i << "-" << j;
+          ASSERT_EQ(fr.contains_segment(probes[i], to_double(probes[i]), probes[j], to_double(probes[j])), want)
+              << file << " piece " << k << " " << i << "-" << j;
+          ++segments;
+          inside += want;
+        }
+    }
+  }
+  EXPECT_GT(rings, 100);
+  EXPECT_GT(located, 2000);
+  EXPECT_GT(segments, 20000);
+  EXPECT_GT(inside, segments / 20);       // both outcomes are well represented
+  EXPECT_LT(inside, segments - segments / 20);
+}
+
+}  // namespace
+}  // namespace guardspeed
