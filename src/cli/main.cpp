@@ -237,9 +237,16 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     out << "  (tracking breaks when the guard of the intruder's piece loses sight of it)\n";
     out << "  piece  V_g*/V_e    tracked at 1   tracking first breaks at factor\n";
     bool lost_at_one = false;
+    std::vector<int> swept;
     for (int i = 0; i < strategy.size(); ++i) {
       const GuardCell& c = strategy.cell(i).cell();
-      if (c.kind != GuardKind::kMobile || (args.start_piece >= 0 && c.piece != args.start_piece)) continue;
+      if (c.kind == GuardKind::kMobile && (args.start_piece < 0 || c.piece == args.start_piece)) swept.push_back(i);
+    }
+    for (std::size_t n = 0; n < swept.size(); ++n) {
+      const int i = swept[n];
+      const GuardCell& c = strategy.cell(i).cell();
+      if (swept.size() > 3 || plan.progress)
+        std::cerr << "guardspeed: sweeping piece " << c.piece << " (" << n + 1 << " of " << swept.size() << ")\n";
       SimulationOptions run = o;
       run.start_cell = i;
       run.frames = 1;
