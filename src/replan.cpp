@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <stdexcept>
 #include <tuple>
 
 #include "exact_geometry.h"
@@ -156,6 +157,8 @@ void cut_until_verified(const std::vector<Point>& points, int piece, const std::
     return;
   }
   // No single cut verifies: cut as evenly as possible and go on with each side.
+  if (diagonals.empty())  // a triangle: its static guard always verifies
+    throw std::logic_error("re-planning: a triangle failed verification");
   std::pair<int, int> even = diagonals.front();
   for (const auto& d : diagonals) {
     const int k = d.second - d.first, e = even.second - even.first;

@@ -59,17 +59,13 @@ Shadow make_shadow(const std::vector<Point>& ring, int c, const Point& hub) {
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   // The open pieces of the ray between consecutive hits lie wholly inside, outside or along an
   // edge; the ray leaves the cell at the first hit after which its midpoint test fails.
+  // Past the last hit the ray is outside, so it leaves at `prev` whether or not the loop breaks.
   Rational prev = 0;
-  bool left = false;
   for (const Rational& t : ts) {
     const Rational mid = (prev + t) / 2;
-    if (locate_in_polygon(ring, Point{C.x + mid * ux, C.y + mid * uy}) < 0) {
-      left = true;
-      break;
-    }
+    if (locate_in_polygon(ring, Point{C.x + mid * ux, C.y + mid * uy}) < 0) break;
     prev = t;
   }
-  (void)left;  // past the last hit the ray is outside: either way it leaves at `prev`
   if (prev == 0) return s;
   s.end = Point{C.x + prev * ux, C.y + prev * uy};
   // The edge holding the end (the edge into it, when the end is a vertex).
