@@ -2,7 +2,11 @@
 // mobile pieces, the system speed (the paper's and the verified one), what verification did,
 // and the time taken. Prints a table, writes a CSV and an SVG plot of n_g against n.
 //
-//   bench_study [--csv FILE] [--svg FILE]
+//   bench_study [--csv FILE] [--svg FILE] [--sweep [--sweep-csv FILE]]
+//
+// --sweep also starts the shadow-seeker in every piece with a mobile guard and lowers the guard's
+// speed factor from 1 in steps of 0.05 until its piece's guard loses sight of it (about 4
+// minutes), and prints how the breaking factors are spread.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,6 +18,8 @@
 #include <vector>
 
 #include "pipeline.h"
+#include "simulate.h"
+#include "strategy.h"
 
 namespace {
 
@@ -110,16 +116,27 @@ void write_plot(const std::vector<Row>& rows, std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg";
+  std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg",
+              sweep_path = "benchmarks/study_sweep.csv";
+  bool sweep = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc) csv_path = argv[++i];
     else if (a == "--svg" && i + 1 < argc) svg_path = argv[++i];
+    else if (a == "--sweep-csv" && i + 1 < argc) sweep_path = argv[++i];
+    else if (a == "--sweep") sweep = true;
     else {
-      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE]\n";
+      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE] [--sweep [--sweep-csv FILE]]\n";
       return 1;
     }
   }
+  std::ofstream sweep_csv;
+  if (sweep) {
+    sweep_csv.open(sweep_path);
+    sweep_csv << "file,piece,speed_ratio,tracked_at_one,breaks_at,first_loss_time\n";
+  }
+  std::vector<double> breaks;  // per swept piece
+  int lost_at_one = 0;
   std::vector<Row> rows;
   for (const std::string& f : shared_files()) {
     std::cerr << "bench_study: " << f << "\n";
@@ -144,6 +161,20 @@ int main(int argc, char** argv) {
     row.verify_ms = r.timings.verify_ms;
     row.total_ms = ms;
     rows.push_back(row);
+    if (!sweep) continue;
+    const PolygonStrategy strategy(r.polygon.vertices, guard_cells(r));
+    for (int i = 0; i < strategy.size(); ++i) {
+      const GuardCell& c = strategy.cell(i).cell();
+      if (c.kind != GuardKind::kMobile) continue;
+      SimulationOptions o;
+      o.model = IntruderModel::kShadowSeeker;
+      o.steps = 400;
+      const SweepResult sw = sweep_cell(strategy, r.evader_speed, i, o);
+      breaks.push_back(sw.breaks_at);
+      lost_at_one += sw.tracked_at_one < 1;
+      sweep_csv << f << "," << c.piece << "," << c.speed_ratio << "," << sw.tracked_at_one << "," << sw.breaks_at << ","
+                << sw.first_loss_time << "\n";
+    }
   }
   std::filesystem::create_directories(std::filesystem::path(csv_path).parent_path().empty()
                                           ? "."
@@ -181,6 +212,19 @@ int main(int argc, char** argv) {
               total_bound ? static_cast<double>(total_guards) / total_bound : 0.0, total_mobile, total_pieces,
               total_pieces ? 100.0 * total_mobile / total_pieces : 0.0, total_v, total_f, total_r, total_plan,
               total_verify, total_plan > 0 ? total_verify / total_plan : 0.0);
+  if (sweep) {
+    int bins[5] = {0, 0, 0, 0, 0};  // 0.95 | 0.80-0.90 | 0.50-0.75 | 0.05-0.45 | never
+    for (double b : breaks) ++bins[b >= 0.95 ? 0 : b >= 0.8 ? 1 : b >= 0.5 ? 2 : b > 0 ? 3 : 4];
+    std::vector<double> hit;
+    for (double b : breaks)
+      if (b > 0) hit.push_back(b);
+    std::sort(hit.begin(), hit.end());
+    std::printf("\nshadow-seeker sweep over %zu mobile pieces: lost at factor 1 by its piece's guard in %d; tracking "
+                "first breaks at 0.95 in %d, 0.80-0.90 in %d, 0.50-0.75 in %d, 0.05-0.45 in %d, never (down to "
+                "0.05) in %d; median breaking factor %.2f\n",
+                breaks.size(), lost_at_one, bins[0], bins[1], bins[2], bins[3], bins[4],
+                hit.empty() ? 0.0 : hit[hit.size() / 2]);
+  }
   std::ofstream svg(svg_path);
   write_plot(rows, svg);
   std::cerr << "bench_study: wrote " << csv_path << " and " << svg_path << "\n";

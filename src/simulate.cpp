@@ -300,4 +300,26 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
   return result;
 }
 
+SweepResult sweep_cell(const PolygonStrategy& strategy, double evader_speed, int cell, SimulationOptions options) {
+  SweepResult out;
+  out.cell = cell;
+  options.start_cell = cell;
+  options.frames = 1;
+  if (!(options.step_length > 0)) {
+    const BoxD b = bounding_box(strategy.cell(cell).cell().ring);
+    options.step_length = std::hypot(b.x1 - b.x0, b.y1 - b.y0) / 200;
+  }
+  for (int f = 20; f >= 1; --f) {
+    options.speed_factor = f / 20.0;
+    const SimulationResult r = simulate(strategy, evader_speed, options);
+    if (f == 20) out.tracked_at_one = r.steps ? static_cast<double>(r.steps_own_guard) / r.steps : 1.0;
+    if (r.first_own_loss) {
+      out.breaks_at = options.speed_factor;
+      out.first_loss_time = r.first_own_loss->time;
+      break;
+    }
+  }
+  return out;
+}
+
 }  // namespace guardspeed

@@ -66,6 +66,19 @@ struct SimulationResult {
 /// @throws Error when the path (kPath) leaves P or the options are out of range.
 SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, const SimulationOptions& options);
 
+/// Where tracking first breaks for the intruder started in one guard cell: speed factors
+/// 1, 0.95, ..., 0.05 in turn until the guard of the intruder's cell loses sight of it.
+struct SweepResult {
+  int cell = -1;
+  double tracked_at_one = 1;  ///< share of steps its own cell's guard saw it at factor 1
+  double breaks_at = 0;       ///< the first (largest) factor that lost it; 0 if none did
+  double first_loss_time = 0; ///< when, at that factor
+};
+
+/// Sweeps cell `cell`; the intruder's step is the cell's bounding-box diagonal / 200 unless
+/// `options.step_length` is set (it crosses the cell in a few hundred steps).
+SweepResult sweep_cell(const PolygonStrategy& strategy, double evader_speed, int cell, SimulationOptions options);
+
 /// Reads a path file: one point per line, "x y" or "x,y"; '#' starts a comment.
 /// @throws Error naming the line of a bad point.
 std::vector<PointD> read_path_file(const std::string& path);

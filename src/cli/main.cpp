@@ -248,26 +248,16 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
       if (swept.size() > 3 || plan.progress)
         std::cerr << "guardspeed: sweeping piece " << c.piece << " (" << n + 1 << " of " << swept.size() << ")\n";
       SimulationOptions run = o;
-      run.start_cell = i;
-      run.frames = 1;
-      if (!(args.step_length > 0)) {  // steps sized to the piece: it crosses it in a few hundred
-        const BoxD b = bounding_box(c.ring);
-        run.step_length = std::hypot(b.x1 - b.x0, b.y1 - b.y0) / 200;
-      }
+      run.step_length = args.step_length;
+      const SweepResult sw = sweep_cell(strategy, report.evader_speed, i, run);
       std::string breaks = "none down to 0.05";
-      double at_one = 1;
-      for (int f = 20; f >= 1; --f) {
-        run.speed_factor = f / 20.0;
-        const SimulationResult r = simulate(strategy, report.evader_speed, run);
-        if (f == 20) at_one = r.steps ? static_cast<double>(r.steps_own_guard) / r.steps : 1.0;
-        if (r.first_own_loss) {
-          char buf[64];
-          std::snprintf(buf, sizeof buf, "%.2f (first loss at t = %.4g)", run.speed_factor, r.first_own_loss->time);
-          breaks = buf;
-          lost_at_one |= f == 20;
-          break;
-        }
+      if (sw.breaks_at > 0) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.2f (first loss at t = %.4g)", sw.breaks_at, sw.first_loss_time);
+        breaks = buf;
       }
+      lost_at_one |= sw.breaks_at >= 1;
+      const double at_one = sw.tracked_at_one;
       char line[200];
       std::snprintf(line, sizeof line, "  %5d  %9.6f  %12.1f%%   %s\n", c.piece, c.speed_ratio, 100 * at_one, breaks.c_str());
       out << line;
