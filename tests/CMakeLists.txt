@@ -76,4 +76,7 @@ guardspeed_bad_cli(missing_path_file "cannot open path file" simulate ${EX}/offi
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/through_wall.path "# into the office, then through a wall\n1 12\n30 30\n")
 guardspeed_bad_cli(path_through_wall "through_wall.path: path point 2 lies outside the polygon"
                    simulate ${EX}/office.wkt --intruder path --path ${CMAKE_CURRENT_BINARY_DIR}/through_wall.path)
+guardspeed_bad_cli(negative_start_piece "start-piece" simulate ${EX}/office.wkt --start-piece -3)
+guardspeed_bad_cli(missing_start_piece "--start-piece 99 is not a piece of this plan" simulate ${EX}/office.wkt --start-piece 99)
+guardspeed_bad_cli(zero_steps "--steps must be between 1 and" simulate ${EX}/office.wkt --steps 0)
 guardspeed_bad_cli(bad_verify_samples "verify-samples must be between" verify ${EX}/office.wkt --verify-samples 3)

@@ -201,7 +201,8 @@ struct SimulateArgs {
     cmd->add_option("--steps", steps, "Time steps (default 2000)");
     cmd->add_option("--step-length", step_length,
                     "Intruder's move per step (default: 1/1000 of the bounding box diagonal)");
-    cmd->add_option("--start-piece", start_piece, "Start the intruder in this piece (default: chosen by --seed)");
+    cmd->add_option("--start-piece", start_piece, "Start the intruder in this piece (default: chosen by --seed)")
+        ->check(CLI::Range(0, 100000000));
     cmd->add_option("--animation", animation, "Write an animated SVG of the run here");
     cmd->add_flag("--sweep", sweep,
                   "For each piece with a mobile guard, lower the speed factor from 1 in steps of 0.05 and "
