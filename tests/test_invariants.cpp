@@ -154,6 +154,54 @@ TEST(Invariants, ReportHasTheSchemaFields) {
   EXPECT_EQ(j["guards_total"], guards);
 }
 
+TEST(Invariants, ReportCarriesVerificationAndReplanning) {
+  // randsimple-200-1: two pieces fail at the paper's speed and are re-planned with smaller zones.
+  const auto j = report_to_json(solve_file(test::data_path("agplib/randsimple-200-1.pol"), {}));
+  const auto& counts = j["verification"];
+  EXPECT_EQ(counts["verified"].get<int>() + counts["replanned"].get<int>() + counts["failed"].get<int>() +
+                counts["skipped"].get<int>(),
+            static_cast<int>(j["pieces"].size()));
+  EXPECT_EQ(counts["failed"], 0);
+  EXPECT_EQ(counts["replanned"], 2);
+  EXPECT_GT(j["speed_ratio"].get<double>(), j["paper_speed_ratio"].get<double>());
+  EXPECT_EQ(j["paper_guards_total"], j["guards_total"]);
+  EXPECT_TRUE(j["timings_ms"].contains("verify"));
+  int replanned = 0;
+  for (const auto& piece : j["pieces"]) {
+    const auto& v = piece["verification"];
+    for (const char* key : {"status", "samples", "violations", "lipschitz_ratio", "counterexample"})
+      EXPECT_TRUE(v.contains(key)) << key;
+    EXPECT_GT(v["samples"].get<int>(), 0);
+    if (v["status"] == "replanned") {
+      ++replanned;
+      EXPECT_EQ(v["violations"], 0);
+      EXPECT_TRUE(v["counterexample"].is_null());
+      EXPECT_GT(piece["speed_ratio"].get<double>(), piece["paper_speed_ratio"].get<double>());
+      EXPECT_EQ(piece["replan"], "smaller zones");
+      EXPECT_LT(piece["radius_scale"].get<double>(), 1.0);
+      EXPECT_GT(piece["paper_verification"]["violations"].get<int>(), 0);
+      EXPECT_EQ(piece["paper_verification"]["counterexample"].size(), 2u);
+      // The reported radii are the shrunk ones: max_j d_j / r_j is the verified ratio.
+      double worst = 0;
+      for (const auto& g : piece["guards"])
+        if (g["kind"] == "mobile")
+          for (const auto& spoke : g["spokes"])
+            worst = std::max(worst, spoke["length"].get<double>() / spoke["radius"].get<double>());
+      EXPECT_NEAR(worst, piece["speed_ratio"].get<double>(), 1e-9 * piece["speed_ratio"].get<double>());
+    } else {
+      EXPECT_EQ(v["status"], "verified");
+      EXPECT_FALSE(piece.contains("paper_speed_ratio"));
+    }
+  }
+  EXPECT_EQ(replanned, 2);
+  // --no-verify says so.
+  SolveOptions skip;
+  skip.verify = false;
+  const auto k = report_to_json(solve_file(test::data_path("agplib/randsimple-200-1.pol"), skip));
+  EXPECT_EQ(k["verification"]["skipped"].get<int>(), static_cast<int>(k["pieces"].size()));
+  EXPECT_EQ(k["speed_ratio"], k["paper_speed_ratio"]);
+}
+
 }  // namespace
 }  // namespace guardspeed
 

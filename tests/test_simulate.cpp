@@ -1,7 +1,9 @@
 // Simulated intruders against the whole-polygon strategy (MODEL 6).
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "error.h"
 #include "exact_geometry.h"
@@ -9,6 +11,7 @@
 #include "pipeline.h"
 #include "simulate.h"
 #include "strategy.h"
+#include "write_animation.h"
 #include "test_support.h"
 
 namespace guardspeed {
@@ -147,6 +150,33 @@ TEST(Simulate, NoSharedPolygonLosesSightAtFactorOne) {
     }
   }
   EXPECT_GT(runs, 200);
+}
+
+TEST(Simulate, AnimationHasOneMovingMarkPerGuardAndTheIntruder) {
+  const Report r = solve_file(GUARDSPEED_EXAMPLES_DIR "/office.wkt", {});
+  const PolygonStrategy s = strategy_of(r);
+  SimulationOptions o = seeded(IntruderModel::kShadowSeeker, 600, 1);
+  o.speed_factor = 0.5;  // slow guards: the colour changes
+  o.frames = 120;
+  const SimulationResult run = simulate(s, 1.0, o);
+  ASSERT_GE(run.frames.size(), 100u);
+  std::ostringstream svg;
+  write_animation(s, run, svg);
+  const std::string text = svg.str();
+  EXPECT_EQ(text.rfind("<svg", 0), 0u);
+  EXPECT_NE(text.find("</svg>"), std::string::npos);
+  int mobile = 0;
+  for (int i = 0; i < s.size(); ++i) mobile += s.cell(i).cell().kind == GuardKind::kMobile;
+  const std::regex circle("<circle r="), moving("attributeName=\"cx\" values=\"([^\"]*)\"");
+  EXPECT_EQ(std::distance(std::sregex_iterator(text.begin(), text.end(), circle), std::sregex_iterator()),
+            s.size() + 1);  // every guard and the intruder
+  int animated = 0;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), moving); it != std::sregex_iterator(); ++it) {
+    const std::string values = (*it)[1];
+    EXPECT_EQ(static_cast<std::size_t>(std::count(values.begin(), values.end(), ';')) + 1, run.frames.size());
+    ++animated;
+  }
+  EXPECT_EQ(animated, mobile + 1);  // mobile guards and the intruder move
 }
 
 TEST(Simulate, BadPathsAndOptionsAreRejected) {
