@@ -8,6 +8,7 @@ macro(guardspeed_require found pkg what)
   endif()
 endmacro()
 
+find_package(Threads REQUIRED)
 find_package(CGAL QUIET)
 guardspeed_require(CGAL_FOUND libcgal-dev "CGAL")
 find_package(Eigen3 3.3 QUIET NO_MODULE)

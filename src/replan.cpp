@@ -1,6 +1,10 @@
 #include "replan.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cstdlib>
 #include <stdexcept>
 #include <tuple>
@@ -174,21 +178,29 @@ void cut_until_verified(const std::vector<Point>& points, int piece, const std::
 
 }  // namespace
 
-PieceVerification verify_piece(Report& report, int k, const SolveOptions& options) {
-  const std::vector<Point>& points = report.polygon.vertices;
-  PiecePlan& plan = report.plans[k];
-  std::vector<MobilePlan>& mobile = report.mobile[k];
-  PieceVerification v;
-  v.paper_speed_ratio = piece_speed_ratio(mobile);
-  v.paper_guards = guard_count(plan);
+namespace {
 
-  // The cells of the plan as computed, and their checks.
-  struct CellState {
-    GuardCell cell;
-    CellCheck check;
-    int mobile = -1;  // index into `mobile`
-  };
+/// A guard cell of a piece, with its check.
+struct CellState {
+  GuardCell cell;
+  CellCheck check;
+  int mobile = -1;  // index into the piece's mobile guards
+};
+
+/// A piece's plan as computed, checked but not yet re-planned.
+struct CheckedPiece {
+  PieceVerification verdict;
   std::vector<CellState> cells;
+};
+
+/// Checks every guard cell of piece k. Reads the report only, so pieces can be checked in
+/// parallel.
+CheckedPiece check_piece(const Report& report, int k, const SolveOptions& options) {
+  const std::vector<MobilePlan>& mobile = report.mobile[k];
+  CheckedPiece out;
+  PieceVerification& v = out.verdict;
+  v.paper_speed_ratio = piece_speed_ratio(mobile);
+  v.paper_guards = guard_count(report.plans[k]);
   for (GuardCell& c : piece_guard_cells(report, k)) {
     CellState s;
     for (std::size_t i = 0; i < mobile.size(); ++i)
@@ -196,12 +208,21 @@ PieceVerification verify_piece(Report& report, int k, const SolveOptions& option
     s.check = check(c, options);
     s.cell = std::move(c);
     accumulate(v.check, s.check);
-    cells.push_back(std::move(s));
+    out.cells.push_back(std::move(s));
   }
-  if (v.check.samples == 0 || std::all_of(cells.begin(), cells.end(), [](const CellState& s) { return s.check.ok(); })) {
-    v.status = VerifyStatus::kVerified;
-    return v;
-  }
+  const bool all_ok = std::all_of(out.cells.begin(), out.cells.end(), [](const CellState& s) { return s.check.ok(); });
+  v.status = v.check.samples == 0 || all_ok ? VerifyStatus::kVerified : VerifyStatus::kFailed;
+  return out;
+}
+
+/// Re-plans piece k in place when its check failed (and options.replan is set).
+PieceVerification finish_piece(Report& report, int k, const SolveOptions& options, CheckedPiece checked) {
+  const std::vector<Point>& points = report.polygon.vertices;
+  PiecePlan& plan = report.plans[k];
+  std::vector<MobilePlan>& mobile = report.mobile[k];
+  PieceVerification v = std::move(checked.verdict);
+  std::vector<CellState>& cells = checked.cells;
+  if (v.status == VerifyStatus::kVerified) return v;
   v.paper_check = v.check;
   if (!options.replan) {
     v.status = VerifyStatus::kFailed;
@@ -226,7 +247,6 @@ PieceVerification verify_piece(Report& report, int k, const SolveOptions& option
   }
   if (recut) {
     // Rebuild the piece as parts: cells that verify are kept; the others are cut.
-    std::vector<MobilePlan> new_mobile;
     for (CellState& s : cells) {
       if (s.check.ok()) {
         Side kept;
@@ -278,15 +298,51 @@ PieceVerification verify_piece(Report& report, int k, const SolveOptions& option
   return v;
 }
 
+}  // namespace
+
+PieceVerification verify_piece(Report& report, int k, const SolveOptions& options) {
+  return finish_piece(report, k, options, check_piece(report, k, options));
+}
+
 void verify_report(Report& report, const SolveOptions& options, const ProgressFn& progress) {
   report.paper_speed_ratio = report.speed_ratio;
   report.paper_guards_total = report.guards_total;
   const int pieces = static_cast<int>(report.plans.size());
-  report.verification.clear();
-  report.verification.reserve(pieces);
+  // Checking reads the report only and is independent per piece: one worker per core, pieces
+  // interleaved, results in piece order (the same on every run). Re-planning calls the solvers
+  // (Ipopt and OMPL are not re-entrant), so it runs afterwards, in order, on the failures alone.
+  std::vector<CheckedPiece> checked(pieces);
+  const int workers = std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+  std::atomic<int> done{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&](int w) {
+    try {
+      int reported = 0;
+      for (int k = w; k < pieces; k += workers) {
+        checked[k] = check_piece(report, k, options);
+        const int n = ++done;
+        if (w == 0 && progress && n / 2000 > reported) {  // worker 0 reports for all
+          reported = n / 2000;
+          progress("  checked " + std::to_string(n) + " / " + std::to_string(pieces));
+        }
+      }
+    } catch (...) {
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers && w < pieces; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  report.verification.assign(pieces, PieceVerification{});
+  int replanning = 0;
   for (int k = 0; k < pieces; ++k) {
-    report.verification.push_back(verify_piece(report, k, options));
-    if (progress && (k + 1) % 2000 == 0) progress("  verified " + std::to_string(k + 1) + " / " + std::to_string(pieces));
+    if (checked[k].verdict.status != VerifyStatus::kVerified && progress && ++replanning % 50 == 0)
+      progress("  re-planned " + std::to_string(replanning) + " pieces");
+    report.verification[k] = finish_piece(report, k, options, std::move(checked[k]));
   }
   report.guards_total = 0;
   report.speed_ratio = 0;
