@@ -156,12 +156,28 @@ int main(int argc, char** argv) {
     exact_bent = std::min(exact_bent, std::chrono::duration<double>(Clock::now() - t0).count());
     if (sink < 0) std::cerr << sink;
   }
+  // The exact builder on OMPL's own task: the same hub and spoke end, point to point.
+  double exact_p2p = 1e300;
+  for (int rep = 0; rep < 5; ++rep) {
+    double t = 0, sink = 0;
+    for (const Sample& s : all)
+      for (const Spoke& spoke : s.exact.spokes) {
+        const auto t0 = Clock::now();
+        const roadmap::PieceGeodesics geo(cycle_points(s.points, s.cycle));
+        sink += geo.shortest_path(s.exact.hub, spoke.path.points.back()).length;
+        t += std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+    exact_p2p = std::min(exact_p2p, t);
+    if (sink < 0) std::cerr << sink;
+  }
+  const double exact_ms_per_p2p = 1000 * exact_p2p / legs;
   const double exact_ms_per_leg = 1000 * exact_all / legs;
   const double exact_ms_per_bent = bent_legs ? 1000 * exact_bent / bent_legs : 0;
 
   std::printf("%zu mobile pieces, %zu roadmap legs (seeded sample), %zu synthetic bent legs in the same pieces\n"
-              "exact builder: %.4f ms per roadmap leg, %.4f ms per bent leg (set-up included)\n\n",
-              all.size(), legs, bent_legs, exact_ms_per_leg, exact_ms_per_bent);
+              "exact builder: %.4f ms per roadmap leg (hub to star region), %.4f ms per bent leg (set-up included)\n"
+              "exact shortest path on OMPL's own task (the same hub and spoke end, point to point): %.4f ms per leg\n\n",
+              all.size(), legs, bent_legs, exact_ms_per_leg, exact_ms_per_bent, exact_ms_per_p2p);
   std::printf("%-16s %7s %8s %9s %9s %9s %9s %9s %9s %9s | %8s %9s %9s %9s\n", "planner", "budget", "success",
               "len med", "len p95", "len max", "V med", "V max", "ms/leg", "vs exact", "bent ok", "bent max",
               "ms/bent", "vs exact");
@@ -231,8 +247,8 @@ int main(int argc, char** argv) {
     std::printf("no planner and budget solved every leg within 1%% of the exact length\n");
   else
     std::printf("fastest planner solving every leg within 1%% of the exact length: %s, %.2f ms per leg = %.0fx the "
-                "exact builder\n",
-                fastest.c_str(), fastest_ms, fastest_ms / exact_ms_per_leg);
+                "exact builder, %.0fx the exact point-to-point leg\n",
+                fastest.c_str(), fastest_ms, fastest_ms / exact_ms_per_leg, fastest_ms / exact_ms_per_p2p);
   if (fastest_bent.empty())
     std::printf("no planner and budget solved every bent leg within 1%% of the exact length\n");
   else

@@ -64,7 +64,8 @@ std::optional<Point> common_point(const std::vector<Point>& a, const std::vector
   return std::nullopt;
 }
 
-PieceGeodesics::PieceGeodesics(std::vector<Point> ring) : ring_(std::move(ring)), m_(static_cast<int>(ring_.size())) {}
+PieceGeodesics::PieceGeodesics(std::vector<Point> ring)
+    : ring_(std::move(ring)), filtered_(ring_), m_(static_cast<int>(ring_.size())) {}
 
 void PieceGeodesics::build_vertex_graph() const {
   if (graph_built_) return;
@@ -90,7 +91,9 @@ void PieceGeodesics::build_vertex_graph() const {
         }
 }
 
-bool PieceGeodesics::visible(const Point& a, const Point& b) const { return segment_in_polygon(ring_, a, b); }
+bool PieceGeodesics::visible(const Point& a, const Point& b) const {
+  return filtered_.contains_segment(a, to_double(a), b, to_double(b));
+}
 
 PieceGeodesics::Approach PieceGeodesics::straight_approach(const std::vector<Point>& region,
                                                            const Point& from) const {
@@ -105,6 +108,8 @@ PieceGeodesics::Approach PieceGeodesics::straight_approach(const std::vector<Poi
 }
 
 Path PieceGeodesics::shortest_path(const Point& a, const Point& b) const {
+  if (a == b) return Path{{a}, 0};
+  if (visible(a, b)) return Path{{a, b}, segment_length(a, b)};  // no path is shorter
   return shortest_path(std::vector<Point>{a}, std::vector<Point>{b});
 }
 

@@ -4,6 +4,7 @@
 /// region to region. Combinatorics (visibility, which path) are exact; lengths are doubles.
 #include <vector>
 
+#include "exact_geometry.h"
 #include "types.h"
 
 namespace guardspeed::roadmap {
@@ -18,7 +19,8 @@ class PieceGeodesics {
   /// True when the closed segment [a, b] lies in the piece.
   bool visible(const Point& a, const Point& b) const;
 
-  /// The shortest path from a to b inside the piece. \pre a and b lie in the piece.
+  /// The shortest path from a to b inside the piece (the segment itself when a sees b).
+  /// \pre a and b lie in the piece.
   Path shortest_path(const Point& a, const Point& b) const;
 
   /// The shortest path between two regions inside the piece (a ring of 1 point is a point;
@@ -43,6 +45,7 @@ class PieceGeodesics {
   void build_vertex_graph() const;
 
   std::vector<Point> ring_;
+  FilteredRing filtered_;  // the ring with cached doubles, for visibility
   int m_;
   mutable bool graph_built_ = false;
   mutable std::vector<std::vector<double>> dist_;  // geodesic distances between piece vertices
