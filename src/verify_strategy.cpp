@@ -142,6 +142,16 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
     if (mobile) chains.push_back(std::move(on));
     chains.push_back(std::move(in));
   }
+  // The grid refined where the smallest feature is: round every vertex, a 9 x 9 grid of spacing
+  // half the smallest feature (the vertex-edge distance or edge length that defines it).
+  if (mobile)
+    for (int v = 0; v < m; ++v) {
+      const PointD c = to_double(ring[v]);
+      for (int j = -4; j <= 4; ++j) {
+        chains.emplace_back();
+        for (int i = -4; i <= 4; ++i) chains.back().push_back(exact(c.x + 0.5 * feature * i, c.y + 0.5 * feature * j));
+      }
+    }
   // Circles round every reflex vertex (where sight is lost).
   for (int v = 0; v < m; ++v) {
     if (orientation(ring[(v + m - 1) % m], ring[v], ring[(v + 1) % m]) >= 0) continue;
