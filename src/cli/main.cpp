@@ -243,6 +243,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
       const GuardCell& c = strategy.cell(i).cell();
       if (c.kind == GuardKind::kMobile && (args.start_piece < 0 || c.piece == args.start_piece)) swept.push_back(i);
     }
+    if (swept.empty()) out << "  no piece has a mobile guard: every guard is static, nothing to sweep\n";
     for (std::size_t n = 0; n < swept.size(); ++n) {
       const int i = swept[n];
       const GuardCell& c = strategy.cell(i).cell();
