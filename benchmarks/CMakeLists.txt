@@ -2,22 +2,16 @@
 add_library(guardspeed_cdt_baseline STATIC cgal_cdt_baseline.cpp)
 target_link_libraries(guardspeed_cdt_baseline PUBLIC guardspeed_core PRIVATE CGAL::CGAL)
 
-add_executable(bench_scaling bench_scaling.cpp)
-target_link_libraries(bench_scaling PRIVATE guardspeed_core guardspeed_cdt_baseline)
-target_compile_definitions(bench_scaling PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
-set_target_properties(bench_scaling PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+# guardspeed_benchmark(NAME LIBRARY...): NAME.cpp, built into build/benchmarks, reading the shared
+# polygons from GUARDSPEED_DATA_DIR.
+function(guardspeed_benchmark name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_definitions(${name} PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+endfunction()
 
-add_executable(bench_solvers bench_solvers.cpp)
-target_link_libraries(bench_solvers PRIVATE guardspeed_app)
-target_compile_definitions(bench_solvers PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
-set_target_properties(bench_solvers PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
-
-add_executable(bench_roadmaps bench_roadmaps.cpp)
-target_link_libraries(bench_roadmaps PRIVATE guardspeed_app)
-target_compile_definitions(bench_roadmaps PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
-set_target_properties(bench_roadmaps PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
-
-add_executable(bench_study bench_study.cpp)
-target_link_libraries(bench_study PRIVATE guardspeed_app)
-target_compile_definitions(bench_study PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}")
-set_target_properties(bench_study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
+guardspeed_benchmark(bench_scaling guardspeed_core guardspeed_cdt_baseline)
+guardspeed_benchmark(bench_solvers guardspeed_app)
+guardspeed_benchmark(bench_roadmaps guardspeed_app)
+guardspeed_benchmark(bench_study guardspeed_app)

@@ -11,17 +11,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// The point of segment [a, b] nearest to p (exact).
-Point nearest_on_segment(const Point& a, const Point& b, const Point& p) {
-  const Rational dx = b.x - a.x, dy = b.y - a.y;
-  const Rational len2 = dx * dx + dy * dy;
-  if (len2 == 0) return a;
-  Rational t = ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2;
-  if (t <= 0) return a;
-  if (t >= 1) return b;
-  return {a.x + t * dx, a.y + t * dy};
-}
-
 /// Candidate points of `region` nearest `from` locally: its vertices and the feet of
 /// perpendiculars from `from` on its edges.
 std::vector<Point> approach_candidates(const std::vector<Point>& region, const Point& from) {

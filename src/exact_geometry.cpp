@@ -153,63 +153,15 @@ bool greater(const Rational& x, double xd, const Rational& y, double yd) {
   return x > y;
 }
 
-}  // namespace
-
-bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q) {
-  if (p == q) return locate_in_polygon(ring, p) >= 0;
-  std::vector<PointD> ring_d;
-  ring_d.reserve(ring.size());
-  for (const Point& v : ring) ring_d.push_back(to_double(v));
-  if (const int f = segment_in_polygon_filtered(ring_d, to_double(p), to_double(q)); f == -1) {
-    return false;
-  } else if (f == 2) {
-    return locate_in_polygon(ring, p) > 0;  // the segment stays on one side of the boundary
-  }
-  std::vector<Rational> ts{Rational(0), Rational(1)};
+/// locate_in_polygon with the ring's doubles given: filters first, exact where they cannot decide.
+int locate_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd, const Point& p,
+                  const PointD& pd) {
   const std::size_t n = ring.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Point& a = ring[i];
-    const Point& b = ring[(i + 1) % n];
-    const int oa = orientation(p, q, a), ob = orientation(p, q, b);
-    if (oa == 0 && ob == 0) {  // collinear: the overlap's ends split the segment
-      for (const Point* x : {&a, &b}) {
-        Rational t = parameter_on(p, q, *x);
-        if (t > 0 && t < 1) ts.push_back(t);
-      }
-      continue;
-    }
-    if (oa * ob > 0) continue;
-    const Rational dx = q.x - p.x, dy = q.y - p.y;
-    const Rational ex = b.x - a.x, ey = b.y - a.y;
-    const Rational den = cross(dx, dy, ex, ey);
-    if (den == 0) continue;
-    const Rational t = cross(a.x - p.x, a.y - p.y, ex, ey) / den;
-    const Rational u = cross(a.x - p.x, a.y - p.y, dx, dy) / den;
-    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) ts.push_back(t);
-  }
-  std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
-  if (locate_in_polygon(ring, p) < 0 || locate_in_polygon(ring, q) < 0) return false;
-  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
-    const Rational tm = (ts[k] + ts[k + 1]) / 2;
-    Point m{p.x + tm * (q.x - p.x), p.y + tm * (q.y - p.y)};
-    if (locate_in_polygon(ring, m) < 0) return false;
-  }
-  return true;
-}
-
-FilteredRing::FilteredRing(std::vector<Point> ring) : ring_(std::move(ring)) {
-  ring_d_.reserve(ring_.size());
-  for (const Point& v : ring_) ring_d_.push_back(to_double(v));
-}
-
-int FilteredRing::locate(const Point& p, const PointD& pd) const {
-  const std::size_t n = ring_.size();
   bool inside = false;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    const Point &a = ring_[i], &b = ring_[j];
-    const PointD &ad = ring_d_[i], &bd = ring_d_[j];
+    const Point &a = ring[i], &b = ring[j];
+    const PointD &ad = ringd[i], &bd = ringd[j];
     int o = orientation_filter(ad, bd, pd);
     if (o == 2) o = orientation(a, b, p);
     if (o == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
@@ -224,12 +176,15 @@ int FilteredRing::locate(const Point& p, const PointD& pd) const {
   return inside ? 1 : -1;
 }
 
-bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Point& q, const PointD& qd) const {
+/// segment_in_polygon with the ring's doubles given.
+bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd, const Point& p,
+                           const PointD& pd, const Point& q, const PointD& qd) {
+  const auto locate = [&](const Point& x, const PointD& xd) { return locate_cached(ring, ringd, x, xd); };
   if (p == q) return locate(p, pd) >= 0;
-  const int f = segment_in_polygon_filtered(ring_d_, pd, qd);
+  const int f = segment_in_polygon_filtered(ringd, pd, qd);
   if (f == -1) return false;
   if (f == 2) return locate(p, pd) > 0;
-  // As segment_in_polygon, with the cached doubles in every orientation filter.
+  // The exact test, with the cached doubles in every orientation filter.
   if (locate(p, pd) < 0 || locate(q, qd) < 0) return false;
   const auto orient = [](const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c,
                          const PointD& cd) {
@@ -237,12 +192,12 @@ bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Poin
     return o != 2 ? o : orientation(a, b, c);
   };
   std::vector<Rational> ts{Rational(0), Rational(1)};
-  const std::size_t n = ring_.size();
+  const std::size_t n = ring.size();
   const Rational dx = q.x - p.x, dy = q.y - p.y;
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
-    const Point &a = ring_[i], &b = ring_[j];
-    const int oa = orient(p, pd, q, qd, a, ring_d_[i]), ob = orient(p, pd, q, qd, b, ring_d_[j]);
+    const Point &a = ring[i], &b = ring[j];
+    const int oa = orient(p, pd, q, qd, a, ringd[i]), ob = orient(p, pd, q, qd, b, ringd[j]);
     if (oa == 0 && ob == 0) {
       for (const Point* x : {&a, &b}) {
         Rational t = parameter_on(p, q, *x);
@@ -251,7 +206,7 @@ bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Poin
       continue;
     }
     if (oa * ob > 0) continue;
-    const int oc = orient(a, ring_d_[i], b, ring_d_[j], p, pd), od = orient(a, ring_d_[i], b, ring_d_[j], q, qd);
+    const int oc = orient(a, ringd[i], b, ringd[j], p, pd), od = orient(a, ringd[i], b, ringd[j], q, qd);
     if (oc * od > 0) continue;
     const Rational ex = b.x - a.x, ey = b.y - a.y;
     const Rational den = cross(dx, dy, ex, ey);
@@ -267,6 +222,35 @@ bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Poin
     if (locate(m, to_double(m)) < 0) return false;
   }
   return true;
+}
+
+}  // namespace
+
+bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q) {
+  std::vector<PointD> ring_d;
+  ring_d.reserve(ring.size());
+  for (const Point& v : ring) ring_d.push_back(to_double(v));
+  return segment_inside_cached(ring, ring_d, p, to_double(p), q, to_double(q));
+}
+
+Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
+  const Rational dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  if (len2 == 0) return a;
+  Rational t = ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2;
+  if (t <= 0) return a;
+  if (t >= 1) return b;
+  return Point{a.x + t * dx, a.y + t * dy};
+}
+
+FilteredRing::FilteredRing(std::vector<Point> ring) : ring_(std::move(ring)) {
+  ring_d_.reserve(ring_.size());
+  for (const Point& v : ring_) ring_d_.push_back(to_double(v));
+}
+
+int FilteredRing::locate(const Point& p, const PointD& pd) const { return locate_cached(ring_, ring_d_, p, pd); }
+
+bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Point& q, const PointD& qd) const {
+  return segment_inside_cached(ring_, ring_d_, p, pd, q, qd);
 }
 
 BoxD bounding_box(const std::vector<Point>& ring) {

@@ -37,6 +37,9 @@ int locate_in_polygon(const std::vector<Point>& ring, const Point& p);
 /// The segment may run along edges and through vertices (closed-set visibility, MODEL 2).
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
 
+/// The point of the closed segment [a, b] nearest to x (exact).
+Point nearest_on_segment(const Point& a, const Point& b, const Point& x);
+
 /// A ring with its floating-point coordinates cached, for many exact queries against it (the
 /// filters of orientation() run on the cached doubles; exact arithmetic only where they cannot
 /// decide). Same answers as locate_in_polygon and segment_in_polygon.

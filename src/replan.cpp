@@ -17,29 +17,6 @@ namespace guardspeed {
 
 namespace {
 
-GuardCell static_cell(const std::vector<Point>& points, int piece, const std::vector<int>& vertices, const Point& at) {
-  GuardCell c;
-  c.piece = piece;
-  c.vertices = vertices;
-  c.ring = cycle_points(points, vertices);
-  c.kind = GuardKind::kStatic;
-  c.position = at;
-  return c;
-}
-
-GuardCell mobile_cell(const std::vector<Point>& points, int piece, const std::vector<int>& vertices, const MobilePlan& m) {
-  GuardCell c;
-  c.piece = piece;
-  c.part = m.part;
-  c.vertices = vertices;
-  c.ring = cycle_points(points, vertices);
-  c.kind = GuardKind::kMobile;
-  c.roadmap = m.roadmap;
-  c.radii = m.speed.radii;
-  c.speed_ratio = m.speed.ratio;
-  return c;
-}
-
 CellCheck check(const GuardCell& c, const SolveOptions& options) {
   return verify_cell(CellStrategy(c), options.verify_options);
 }
@@ -52,16 +29,18 @@ struct Shrunk {
 /// A common radius scale s in [1/1024, 1/2] that verifies: the largest found by halving and 8
 /// bisection steps, then 5% steps down until a ten times denser grid confirms it.
 std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
-  const auto at = [&](double s) {
+  SolveOptions dense = options;
+  dense.verify_options.grid_samples = 10 * options.verify_options.grid_samples;
+  // The cell with every radius scaled by s, checked with `o`.
+  const auto at = [&](double s, const SolveOptions& o) {
     GuardCell d = c;
     for (double& r : d.radii) r *= s;
     d.speed_ratio = c.speed_ratio / s;
-    return check(d, options);
+    return check(d, o);
   };
   double lo = 0, hi = 1;
   for (double s = 0.5; s >= 1.0 / 1024; s /= 2) {
-    CellCheck k = at(s);
-    if (k.ok()) {
+    if (at(s, options).ok()) {
       lo = s;
       break;
     }
@@ -70,24 +49,14 @@ std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& optio
   if (lo == 0) return std::nullopt;
   for (int i = 0; i < 8; ++i) {  // to 1/256 of the bracket; the 5% steps below are coarser
     const double mid = (lo + hi) / 2;
-    CellCheck k = at(mid);
-    if (k.ok()) {
-      lo = mid;
-    } else {
-      hi = mid;
-    }
+    if (at(mid, options).ok()) lo = mid;
+    else hi = mid;
   }
   // The bisection stops where the region that loses sight has just shrunk below the sampling:
   // step 5% further in, and confirm on a grid ten times denser (other points), as often as
   // needed.
-  SolveOptions dense = options;
-  dense.verify_options.grid_samples = 10 * options.verify_options.grid_samples;
-  for (double s = lo * 0.95; s >= 1.0 / 1024; s *= 0.95) {
-    GuardCell d = c;
-    for (double& r : d.radii) r *= s;
-    d.speed_ratio = c.speed_ratio / s;
-    if (check(d, dense).ok()) return Shrunk{s, at(s)};
-  }
+  for (double s = lo * 0.95; s >= 1.0 / 1024; s *= 0.95)
+    if (at(s, dense).ok()) return Shrunk{s, at(s, options)};
   return std::nullopt;
 }
 
@@ -115,15 +84,15 @@ std::optional<Side> plan_side(const std::vector<Point>& points, int piece, const
   side.part.geometry = analyse_piece(points, vertices);
   if (!side.part.geometry.kernel_empty()) {
     side.part.plan = PlanKind::kStatic;
-    side.check = check(static_cell(points, piece, vertices, *side.part.geometry.kernel_point), options);
+    side.check = check(static_guard_cell(points, piece, 0, vertices, *side.part.geometry.kernel_point), options);
     if (!side.check.ok()) return std::nullopt;
     return side;
   }
   side.part.plan = PlanKind::kMobile;
   MobilePlan m = plan_mobile_guard(points, vertices, side.part.geometry, options);
-  side.check = check(mobile_cell(points, piece, vertices, m), options);
+  side.check = check(mobile_guard_cell(points, piece, vertices, m), options);
   if (!side.check.ok()) {
-    const std::optional<Shrunk> s = shrink_zones(mobile_cell(points, piece, vertices, m), options);
+    const std::optional<Shrunk> s = shrink_zones(mobile_guard_cell(points, piece, vertices, m), options);
     if (!s) return std::nullopt;
     apply_scale(m, s->scale);
     side.scale = s->scale;
@@ -300,13 +269,7 @@ PieceVerification finish_piece(Report& report, int k, const SolveOptions& option
 
 }  // namespace
 
-PieceVerification verify_piece(Report& report, int k, const SolveOptions& options) {
-  return finish_piece(report, k, options, check_piece(report, k, options));
-}
-
 void verify_report(Report& report, const SolveOptions& options, const ProgressFn& progress) {
-  report.paper_speed_ratio = report.speed_ratio;
-  report.paper_guards_total = report.guards_total;
   const int pieces = static_cast<int>(report.plans.size());
   // Checking reads the report only and is independent per piece: one worker per core, pieces
   // interleaved, results in piece order (the same on every run). Re-planning calls the solvers

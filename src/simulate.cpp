@@ -24,9 +24,8 @@ double dist(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y
 
 /// The intruder's world: the polygon, for exact "stays inside" tests.
 struct World {
-  const PolygonStrategy& strategy;
   FilteredRing polygon;
-  explicit World(const PolygonStrategy& s) : strategy(s), polygon(s.polygon()) {}
+  explicit World(const PolygonStrategy& s) : polygon(s.polygon()) {}
   bool can_move(const Point& a, const Point& b) const {
     return polygon.contains_segment(a, to_double(a), b, to_double(b));
   }
@@ -188,23 +187,26 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
   };
   frame(0, true, true);
 
+  // One drifting step of length `step`; at a wall, a new random heading, up to `attempts` tries
+  // (staying put if none gets through).
+  const auto wander = [&](int attempts) {
+    heading += turn(rng);
+    for (int attempt = 0; attempt < attempts; ++attempt) {
+      const PointD xd = to_double(x);
+      const Point p = exact({xd.x + step * std::cos(heading), xd.y + step * std::sin(heading)});
+      if (world.can_move(x, p)) return p;
+      heading = 2 * kPi * unit(rng);
+    }
+    return x;
+  };
+
   for (int s = 1; s <= o.steps; ++s) {
     // 1. The intruder moves.
     Point next = x;
     switch (o.model) {
-      case IntruderModel::kRandomWalk: {
-        heading += turn(rng);
-        for (int attempt = 0; attempt < 24; ++attempt) {
-          const PointD xd = to_double(x);
-          const Point p = exact({xd.x + step * std::cos(heading), xd.y + step * std::sin(heading)});
-          if (world.can_move(x, p)) {
-            next = p;
-            break;
-          }
-          heading = 2 * kPi * unit(rng);
-        }
+      case IntruderModel::kRandomWalk:
+        next = wander(24);
         break;
-      }
       case IntruderModel::kShadowSeeker: {
         const CellStrategy& cs = strategy.cell(cell);
         auto& cand = candidates[cell];
@@ -231,10 +233,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
         }
         const Point* target = seek_target ? &*seek_target : nullptr;
         if (!target) {  // the guard sees all of this cell: wander
-          heading += turn(rng);
-          const Point p = exact({xd.x + step * std::cos(heading), xd.y + step * std::sin(heading)});
-          if (world.can_move(x, p)) next = p;
-          else heading = 2 * kPi * unit(rng);
+          next = wander(1);
           break;
         }
         auto& geo = geodesics[cell];

@@ -101,15 +101,6 @@ double distance_to_segment(const PointD& a, const PointD& b, const PointD& x) {
   return std::hypot(x.x - (a.x + t * dx), x.y - (a.y + t * dy));
 }
 
-Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
-  const Rational dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  if (len2 == 0) return a;
-  Rational t = ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2;
-  if (t <= 0) return a;
-  if (t >= 1) return b;
-  return Point{a.x + t * dx, a.y + t * dy};
-}
-
 CellStrategy::CellStrategy(GuardCell cell) : cell_(std::move(cell)), ring_(cell_.ring) {
   if (cell_.kind != GuardKind::kMobile) return;
   for (const Spoke& spoke : cell_.roadmap.spokes) {
@@ -183,28 +174,45 @@ RoadmapPosition CellStrategy::advance(const RoadmapPosition& from, const Roadmap
   return {to.spoke, step - lf};
 }
 
+GuardCell static_guard_cell(const std::vector<Point>& points, int piece, int part, const std::vector<int>& vertices,
+                            const Point& at) {
+  GuardCell c;
+  c.piece = piece;
+  c.part = part;
+  c.vertices = vertices;
+  c.ring = cycle_points(points, vertices);
+  c.kind = GuardKind::kStatic;
+  c.position = at;
+  return c;
+}
+
+GuardCell mobile_guard_cell(const std::vector<Point>& points, int piece, const std::vector<int>& vertices,
+                            const MobilePlan& m) {
+  GuardCell c;
+  c.piece = piece;
+  c.part = m.part;
+  c.vertices = vertices;
+  c.ring = cycle_points(points, vertices);
+  c.kind = GuardKind::kMobile;
+  c.roadmap = m.roadmap;
+  c.radii = m.speed.radii;
+  c.speed_ratio = m.speed.ratio;
+  return c;
+}
+
 std::vector<GuardCell> piece_guard_cells(const Report& report, int k) {
   std::vector<GuardCell> cells;
   const std::vector<Point>& pts = report.polygon.vertices;
   const PiecePlan& plan = report.plans[k];
   for (const Guard& guard : plan.guards) {
-    GuardCell c;
-    c.piece = k;
-    c.part = guard.part;
-    c.vertices = plan.plan == PlanKind::kSplit ? plan.parts[guard.part].vertices : report.partition.pieces[k].vertices;
-    c.ring = cycle_points(pts, c.vertices);
-    c.kind = guard.kind;
+    const std::vector<int>& vertices =
+        plan.plan == PlanKind::kSplit ? plan.parts[guard.part].vertices : report.partition.pieces[k].vertices;
     if (guard.kind == GuardKind::kStatic) {
-      c.position = *guard.position;
-    } else {
-      for (const MobilePlan& m : report.mobile[k])
-        if (m.part == guard.part) {
-          c.roadmap = m.roadmap;
-          c.radii = m.speed.radii;
-          c.speed_ratio = m.speed.ratio;
-        }
+      cells.push_back(static_guard_cell(pts, k, guard.part, vertices, *guard.position));
+      continue;
     }
-    cells.push_back(std::move(c));
+    for (const MobilePlan& m : report.mobile[k])
+      if (m.part == guard.part) cells.push_back(mobile_guard_cell(pts, k, vertices, m));
   }
   return cells;
 }

@@ -75,6 +75,15 @@ class CellStrategy {
   std::vector<std::vector<double>> lengths_;  // cumulative arc length at each spoke path point
 };
 
+struct MobilePlan;
+
+/// The cell of a static guard at `at` over the sub-polygon `vertices` of piece `piece`.
+GuardCell static_guard_cell(const std::vector<Point>& points, int piece, int part, const std::vector<int>& vertices,
+                            const Point& at);
+/// The cell of mobile guard `m` (its roadmap, radii and speed) over `vertices`.
+GuardCell mobile_guard_cell(const std::vector<Point>& points, int piece, const std::vector<int>& vertices,
+                            const MobilePlan& m);
+
 /// The guard cells of piece k of a report (one, or one per part of a split piece).
 std::vector<GuardCell> piece_guard_cells(const Report& report, int k);
 
@@ -108,9 +117,6 @@ class PolygonStrategy {
   std::vector<CellStrategy> cells_;
   std::vector<std::vector<Neighbour>> adjacency_;
 };
-
-/// The point of segment [a, b] nearest to x (exact; rational).
-Point nearest_on_segment(const Point& a, const Point& b, const Point& x);
 
 /// Euclidean distance from x to segment [a, b], in doubles.
 double distance_to_segment(const PointD& a, const PointD& b, const PointD& x);
