@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace guardspeed {
 
@@ -48,14 +49,17 @@ int orientation(const Point& a, const Point& b, const Point& c) {
   return sign(cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y));
 }
 
-int area_sign(const std::vector<Point>& ring) {
+namespace {
+
+/// area_sign with the ring's doubles given.
+int area_sign_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd) {
   // Filter as in orientation(): each term x_i y_{i+1} - x_{i+1} y_i is within 8 * 2^-52 * M^2
   // of its true value, and summing n terms adds at most n * 2^-52 * (sum of |terms|).
   const std::size_t n = ring.size();
   double sum = 0, magnitude = 0, m = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double ax = ring[i].x.get_d(), ay = ring[i].y.get_d();
-    const double bx = ring[(i + 1) % n].x.get_d(), by = ring[(i + 1) % n].y.get_d();
+    const double ax = ringd[i].x, ay = ringd[i].y;
+    const double bx = ringd[(i + 1) % n].x, by = ringd[(i + 1) % n].y;
     const double term = ax * by - ay * bx;
     sum += term;
     magnitude += std::fabs(ax * by) + std::fabs(ay * bx);
@@ -67,6 +71,15 @@ int area_sign(const std::vector<Point>& ring) {
     if (sum < -bound) return -1;
   }
   return sign(twice_signed_area(ring));
+}
+
+}  // namespace
+
+int area_sign(const std::vector<Point>& ring) {
+  std::vector<PointD> ringd;
+  ringd.reserve(ring.size());
+  for (const Point& v : ring) ringd.push_back(to_double(v));
+  return area_sign_cached(ring, ringd);
 }
 
 Rational twice_signed_area(const std::vector<Point>& ring) {
@@ -176,21 +189,91 @@ int locate_cached(const std::vector<Point>& ring, const std::vector<PointD>& rin
   return inside ? 1 : -1;
 }
 
-/// segment_in_polygon with the ring's doubles given.
-bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd, const Point& p,
+/// orientation(a, b, c) with the doubles given: the filter, exact only where it cannot decide.
+int orient_cached(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c, const PointD& cd) {
+  const int o = orientation_filter(ad, bd, cd);
+  return o != 2 ? o : sign(cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y));
+}
+
+/// The index of the ring vertex equal to x, or -1 (equal points have equal doubles).
+int vertex_at(const std::vector<Point>& ring, const std::vector<PointD>& ringd, const Point& x, const PointD& xd) {
+  for (std::size_t v = 0; v < ring.size(); ++v)
+    if (ringd[v].x == xd.x && ringd[v].y == xd.y && ring[v] == x) return static_cast<int>(v);
+  return -1;
+}
+
+/// segment_in_polygon for a segment that touches the boundary only where the commonest
+/// contacts are: an end at a vertex, entering the polygon strictly inside its angle, or an end
+/// inside an edge, reaching it from the inner side. Exact orientations, no constructions.
+/// 1 inside, 0 not, 2 when another kind of contact (through a vertex, along an edge) needs the
+/// full exact test, 3 when nothing touches at all (inside exactly when p is).
+/// `s` is the ring's orientation (+1 counter-clockwise).
+int segment_contacts(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s, const Point& p,
+                     const PointD& pd, const Point& q, const PointD& qd) {
+  const int n = static_cast<int>(ring.size());
+  const auto orient = [&](int a, const Point& c, const PointD& cd, int b) {  // orientation(ring[a], ring[b], c)
+    return s * orient_cached(ring[a], ringd[a], ring[b], ringd[b], c, cd);
+  };
+  // Does the segment leave end vertex v strictly into the polygon, toward t? In the frame where
+  // the ring turns counter-clockwise (orientations times s): inside the interior angle at a
+  // convex or straight vertex, outside the exterior angle at a reflex one.
+  const auto enters = [&](int v, const Point& t, const PointD& td) {
+    const int prev = (v + n - 1) % n, next = (v + 1) % n;
+    const int on = orient(v, t, td, next), op = orient(v, t, td, prev);
+    if (on == 0 || op == 0) return 2;  // along an edge at v
+    const int turn = orient(prev, ring[next], ringd[next], v);
+    if (turn >= 0) return on > 0 && op < 0 ? 1 : 0;
+    return op > 0 && on < 0 ? 0 : 1;
+  };
+  const int pv = vertex_at(ring, ringd, p, pd), qv = vertex_at(ring, ringd, q, qd);
+  bool anchored = false;  // an end touches the boundary and enters from the inner side
+  for (const auto& [v, t, td] : {std::tuple{pv, &q, &qd}, std::tuple{qv, &p, &pd}}) {
+    if (v < 0) continue;
+    const int e = enters(v, *t, *td);
+    if (e != 1) return e;
+    anchored = true;
+  }
+  const auto between = [](const Point& a, const Point& b, const Point& x) {  // x on line ab, strictly inside [a, b]?
+    if (a.x != b.x) return (a.x < x.x && x.x < b.x) || (b.x < x.x && x.x < a.x);
+    return (a.y < x.y && x.y < b.y) || (b.y < x.y && x.y < a.y);
+  };
+  for (int k = 0; k < n; ++k) {
+    const int l = (k + 1) % n;
+    if ((pv >= 0 && (k == pv || l == pv)) || (qv >= 0 && (k == qv || l == qv))) continue;  // meet only at the end
+    const int o1 = orient_cached(p, pd, q, qd, ring[k], ringd[k]), o2 = orient_cached(p, pd, q, qd, ring[l], ringd[l]);
+    if (o1 == o2 && o1 != 0) continue;  // the edge is on one side of the segment's line
+    if (o1 == 0 || o2 == 0) {
+      if (o1 == 0 && o2 == 0) return 2;  // the edge is along the segment's line
+      // A vertex on the segment's line (not an end): through the segment -> full test; beyond it,
+      // the edge misses the segment.
+      if (between(p, q, o1 == 0 ? ring[k] : ring[l])) return 2;
+      continue;
+    }
+    const int o3 = orient(k, p, pd, l), o4 = orient(k, q, qd, l);
+    if (o3 * o4 > 0) continue;   // the segment is on one side of the edge's line
+    if (o3 * o4 < 0) return 0;   // a proper crossing: it leaves the polygon there
+    // One end lies inside this edge (o1, o2 differ, so the lines differ): the segment must reach
+    // it from the inner side.
+    if ((o3 == 0 ? o4 : o3) < 0) return 0;
+    anchored = true;
+  }
+  return anchored ? 1 : 3;
+}
+
+/// segment_in_polygon with the ring's doubles and orientation `s` given.
+bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s, const Point& p,
                            const PointD& pd, const Point& q, const PointD& qd) {
   const auto locate = [&](const Point& x, const PointD& xd) { return locate_cached(ring, ringd, x, xd); };
   if (p == q) return locate(p, pd) >= 0;
   const int f = segment_in_polygon_filtered(ringd, pd, qd);
   if (f == -1) return false;
   if (f == 2) return locate(p, pd) > 0;
-  // The exact test, with the cached doubles in every orientation filter.
+  const int c = segment_contacts(ring, ringd, s, p, pd, q, qd);
+  if (c == 0 || c == 1) return c == 1;
+  if (c == 3) return locate(p, pd) > 0;
+  // The full exact test, with the cached doubles in every orientation filter.
   if (locate(p, pd) < 0 || locate(q, qd) < 0) return false;
-  const auto orient = [](const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c,
-                         const PointD& cd) {
-    const int o = orientation_filter(ad, bd, cd);
-    return o != 2 ? o : orientation(a, b, c);
-  };
+  const auto orient = orient_cached;
   std::vector<Rational> ts{Rational(0), Rational(1)};
   const std::size_t n = ring.size();
   const Rational dx = q.x - p.x, dy = q.y - p.y;
@@ -226,11 +309,16 @@ bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<Poi
 
 }  // namespace
 
+int locate_in_polygon(const std::vector<Point>& ring, const std::vector<PointD>& ring_d, const Point& p,
+                      const PointD& pd) {
+  return locate_cached(ring, ring_d, p, pd);
+}
+
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q) {
   std::vector<PointD> ring_d;
   ring_d.reserve(ring.size());
   for (const Point& v : ring) ring_d.push_back(to_double(v));
-  return segment_inside_cached(ring, ring_d, p, to_double(p), q, to_double(q));
+  return segment_inside_cached(ring, ring_d, area_sign_cached(ring, ring_d), p, to_double(p), q, to_double(q));
 }
 
 Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
@@ -245,12 +333,13 @@ Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
 FilteredRing::FilteredRing(std::vector<Point> ring) : ring_(std::move(ring)) {
   ring_d_.reserve(ring_.size());
   for (const Point& v : ring_) ring_d_.push_back(to_double(v));
+  if (ring_.size() >= 3) sign_ = area_sign_cached(ring_, ring_d_);
 }
 
 int FilteredRing::locate(const Point& p, const PointD& pd) const { return locate_cached(ring_, ring_d_, p, pd); }
 
 bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Point& q, const PointD& qd) const {
-  return segment_inside_cached(ring_, ring_d_, p, pd, q, qd);
+  return segment_inside_cached(ring_, ring_d_, sign_, p, pd, q, qd);
 }
 
 BoxD bounding_box(const std::vector<Point>& ring) {

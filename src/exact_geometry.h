@@ -33,6 +33,11 @@ bool segments_intersect(const Point& a, const Point& b, const Point& c, const Po
 /// Where p lies with respect to the closed polygon `ring`: +1 inside, 0 on the boundary, -1 outside.
 int locate_in_polygon(const std::vector<Point>& ring, const Point& p);
 
+/// locate_in_polygon with the doubles of the ring and of p given (to_double of each), so that
+/// repeated queries do not convert them again.
+int locate_in_polygon(const std::vector<Point>& ring, const std::vector<PointD>& ring_d, const Point& p,
+                      const PointD& pd);
+
 /// True when the closed segment [p, q] lies in the closed polygon `ring` (any orientation).
 /// The segment may run along edges and through vertices (closed-set visibility, MODEL 2).
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
@@ -48,6 +53,8 @@ class FilteredRing {
   FilteredRing() = default;
   explicit FilteredRing(std::vector<Point> ring);
   const std::vector<Point>& points() const { return ring_; }
+  /// The cached doubles of points() (GMP-truncated, each within 2^-52 of its magnitude).
+  const std::vector<PointD>& points_d() const { return ring_d_; }
   bool empty() const { return ring_.empty(); }
   /// +1 inside, 0 on the boundary, -1 outside; `pd` is to_double(p).
   int locate(const Point& p, const PointD& pd) const;
@@ -58,6 +65,7 @@ class FilteredRing {
  private:
   std::vector<Point> ring_;
   std::vector<PointD> ring_d_;
+  int sign_ = 1;  // the ring's orientation
 };
 
 /// The floating-point bounding box of a ring.

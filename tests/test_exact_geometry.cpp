@@ -88,6 +88,9 @@ TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
     for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
       const std::vector<Point> ring = test::ring_of(r.polygon, r.partition.pieces[k].vertices);
       const FilteredRing fr(ring);
+      // The same ring clockwise: the contact tests work in the ring's own orientation.
+      const std::vector<Point> cw(ring.rbegin(), ring.rend());
+      const FilteredRing fr_cw(cw);
       ++rings;
       const std::vector<Point> probes = probe_points(ring, rng);
       for (const Point& p : probes) {
@@ -102,6 +105,9 @@ TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
           ASSERT_EQ(segment_in_polygon(ring, probes[i], probes[j]), want) << file << " piece " << k << " " << i << "-" << j;
           ASSERT_EQ(fr.contains_segment(probes[i], to_double(probes[i]), probes[j], to_double(probes[j])), want)
               << file << " piece " << k << " " << i << "-" << j;
+          ASSERT_EQ(fr_cw.contains_segment(probes[j], to_double(probes[j]), probes[i], to_double(probes[i])), want)
+              << file << " piece " << k << " " << i << "-" << j << " (clockwise)";
+          ASSERT_EQ(segment_in_polygon(cw, probes[i], probes[j]), want) << file << " piece " << k << " (clockwise)";
           ++segments;
           inside += want;
         }
