@@ -3,7 +3,8 @@
 // 95th percentile, max), the resulting V_g* over the exact roadmap's, and time per leg; beside the
 // exact builder's time per leg, all measured in this one run. Writes CSV and OMPL benchmark logs.
 //
-// usage: bench_roadmaps [--pieces N] [--out DIR] [--quick]
+// usage: bench_roadmaps [--pieces N] [--out DIR] [--quick] [--exact-only]
+// (--exact-only times the exact builder alone, repeated 200 times, for profiling it.)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -54,7 +55,7 @@ double quantile(std::vector<double> v, double q) {
 
 int main(int argc, char** argv) {
   int wanted = 30;
-  bool quick = false;
+  bool quick = false, exact_only = false;
   std::string out_dir = "bench_roadmaps_out";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--pieces") && i + 1 < argc) {
@@ -63,8 +64,10 @@ int main(int argc, char** argv) {
       out_dir = argv[++i];
     } else if (!std::strcmp(argv[i], "--quick")) {
       quick = true;
+    } else if (!std::strcmp(argv[i], "--exact-only")) {
+      exact_only = true;
     } else {
-      std::cerr << "usage: bench_roadmaps [--pieces N] [--out DIR] [--quick]\n";
+      std::cerr << "usage: bench_roadmaps [--pieces N] [--out DIR] [--quick] [--exact-only]\n";
       return 1;
     }
   }
@@ -138,8 +141,9 @@ int main(int argc, char** argv) {
 
   // The exact builder on the same legs (hub -> nearest point of each star region), best of 5,
   // over all legs and over the bent ones.
+  const int reps = exact_only ? 200 : 5;
   double exact_all = 1e300, exact_bent = 1e300;
-  for (int rep = 0; rep < 5; ++rep) {
+  for (int rep = 0; rep < reps; ++rep) {
     double t_all = 0, sink = 0;
     for (const Sample& s : all)
       for (std::size_t j = 0; j < s.exact.spokes.size(); ++j) {
@@ -158,7 +162,7 @@ int main(int argc, char** argv) {
   }
   // The exact builder on OMPL's own task: the same hub and spoke end, point to point.
   double exact_p2p = 1e300;
-  for (int rep = 0; rep < 5; ++rep) {
+  for (int rep = 0; rep < reps; ++rep) {
     double t = 0, sink = 0;
     for (const Sample& s : all)
       for (const Spoke& spoke : s.exact.spokes) {
@@ -178,6 +182,7 @@ int main(int argc, char** argv) {
               "exact builder: %.4f ms per roadmap leg (hub to star region), %.4f ms per bent leg (set-up included)\n"
               "exact shortest path on OMPL's own task (the same hub and spoke end, point to point): %.4f ms per leg\n\n",
               all.size(), legs, bent_legs, exact_ms_per_leg, exact_ms_per_bent, exact_ms_per_p2p);
+  if (exact_only) return 0;
   std::printf("%-16s %7s %8s %9s %9s %9s %9s %9s %9s %9s | %8s %9s %9s %9s\n", "planner", "budget", "success",
               "len med", "len p95", "len max", "V med", "V max", "ms/leg", "vs exact", "bent ok", "bent max",
               "ms/bent", "vs exact");

@@ -1,5 +1,6 @@
 #include "geodesic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,29 +12,84 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Candidate points of `region` nearest `from` locally: its vertices and the feet of
-/// perpendiculars from `from` on its edges.
-std::vector<Point> approach_candidates(const std::vector<Point>& region, const Point& from) {
-  std::vector<Point> out(region.begin(), region.end());
-  if (region.size() >= 2)
-    for (std::size_t k = 0; k < region.size(); ++k)
-      out.push_back(nearest_on_segment(region[k], region[(k + 1) % region.size()], from));
-  return out;
+// Floating-point distances, to rule candidates out before any exact construction.
+//
+// Error bound. Let M be the largest magnitude of any coordinate involved, in the normal range.
+// Each double is within 2^-52 M of its rational (GMP truncates), and the distance from a point
+// to a segment moves by at most |dp| + max(|da|, |db|) when its inputs move, so rounding the
+// inputs changes it by less than 3 * 2^-52 M. Evaluating it in floating point (clamped foot of
+// the perpendicular, then hypot) adds less than 25 * 2^-52 M: the foot's parameter error times
+// the edge length is bounded by a few roundings of |p - a| <= 3M, because the difference b - a
+// is computed with relative error 2^-53. kDistanceSlack = 64 leaves more than a factor 2.
+constexpr double kDistanceSlack = 64 * 0x1p-52;
+
+double distance_d(const PointD& p, const PointD& a) { return std::hypot(a.x - p.x, a.y - p.y); }
+
+double distance_to_segment_d(const PointD& p, const PointD& a, const PointD& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
-bool contains(const std::vector<Point>& region, const Point& p) {
-  if (region.size() == 1) return region[0] == p;
-  return locate_in_polygon(region, p) >= 0;
+double magnitude(const std::vector<PointD>& pts) {
+  double m = 0;
+  for (const PointD& p : pts) m = std::max({m, std::fabs(p.x), std::fabs(p.y)});
+  return m;
+}
+
+/// The error bound of the floating-point distances among points of magnitude at most m, or
+/// infinity (rule nothing out) outside the normal range.
+double distance_error(double m) { return m > 1e-100 && m < 1e100 ? kDistanceSlack * m : kInf; }
+
+/// Euclidean length from the doubles when they are certainly accurate to 2^-40 relative
+/// (the inputs' truncation error, at most 2^-52 of each magnitude, is small against the
+/// difference), exactly otherwise.
+double length_d(const Point& a, const PointD& ad, const Point& b, const PointD& bd) {
+  const double dx = bd.x - ad.x, dy = bd.y - ad.y, len = std::hypot(dx, dy);
+  const double err = 0x1p-51 * (std::fabs(ad.x) + std::fabs(bd.x) + std::fabs(ad.y) + std::fabs(bd.y));
+  if (std::isfinite(len) && err <= 0x1p-40 * len) return len;
+  const double ex = Rational(b.x - a.x).get_d(), ey = Rational(b.y - a.y).get_d();
+  return std::hypot(ex, ey);
 }
 
 }  // namespace
 
-double segment_length(const Point& a, const Point& b) {
-  const double dx = Rational(b.x - a.x).get_d(), dy = Rational(b.y - a.y).get_d();
-  return std::hypot(dx, dy);
-}
+/// A region (a point, or a closed polygon) with its doubles.
+struct PieceGeodesics::Region {
+  explicit Region(const std::vector<Point>& points) : pts(points) {
+    d.reserve(pts.size());
+    for (const Point& p : pts) d.push_back(to_double(p));
+  }
+  bool contains(const Point& p, const PointD& pd) const {
+    if (pts.size() == 1) return pts[0] == p;
+    return locate_in_polygon(pts, d, p, pd) >= 0;
+  }
+  std::size_t size() const { return pts.size(); }
+  /// The floating-point distance from p to candidate c of approach_candidates(pts, p): vertex c,
+  /// or for c >= size() the edge c - size().
+  double candidate_distance(const PointD& p, std::size_t c) const {
+    if (c < size()) return distance_d(p, d[c]);
+    const std::size_t k = c - size();
+    return distance_to_segment_d(p, d[k], d[(k + 1) % size()]);
+  }
+  std::size_t candidates() const { return size() >= 2 ? 2 * size() : size(); }
+  /// Candidate c exactly (as approach_candidates builds it).
+  Point candidate(const Point& from, std::size_t c) const {
+    if (c < size()) return pts[c];
+    const std::size_t k = c - size();
+    return nearest_on_segment(pts[k], pts[(k + 1) % size()], from);
+  }
+
+  const std::vector<Point>& pts;
+  std::vector<PointD> d;
+};
+
+double segment_length(const Point& a, const Point& b) { return length_d(a, to_double(a), b, to_double(b)); }
 
 std::optional<Point> common_point(const std::vector<Point>& a, const std::vector<Point>& b) {
+  auto contains = [](const std::vector<Point>& region, const Point& p) {
+    return region.size() == 1 ? region[0] == p : locate_in_polygon(region, p) >= 0;
+  };
   for (const Point& p : a)
     if (contains(b, p)) return p;
   for (const Point& p : b)
@@ -54,19 +110,21 @@ std::optional<Point> common_point(const std::vector<Point>& a, const std::vector
 }
 
 PieceGeodesics::PieceGeodesics(std::vector<Point> ring)
-    : ring_(std::move(ring)), filtered_(ring_), m_(static_cast<int>(ring_.size())) {}
+    : filtered_(std::move(ring)), m_(static_cast<int>(filtered_.points().size())) {}
 
 void PieceGeodesics::build_vertex_graph() const {
   if (graph_built_) return;
   graph_built_ = true;
+  const std::vector<Point>& ring = filtered_.points();
+  const std::vector<PointD>& rd = filtered_.points_d();
   dist_.assign(m_, std::vector<double>(m_, kInf));
   next_.assign(m_, std::vector<int>(m_, -1));
   for (int i = 0; i < m_; ++i) {
     dist_[i][i] = 0;
     next_[i][i] = i;
     for (int j = i + 1; j < m_; ++j)
-      if (j == i + 1 || (i == 0 && j == m_ - 1) || visible(ring_[i], ring_[j])) {
-        dist_[i][j] = dist_[j][i] = segment_length(ring_[i], ring_[j]);
+      if (j == i + 1 || (i == 0 && j == m_ - 1) || filtered_.contains_segment(ring[i], rd[i], ring[j], rd[j])) {
+        dist_[i][j] = dist_[j][i] = length_d(ring[i], rd[i], ring[j], rd[j]);
         next_[i][j] = j;
         next_[j][i] = i;
       }
@@ -84,65 +142,85 @@ bool PieceGeodesics::visible(const Point& a, const Point& b) const {
   return filtered_.contains_segment(a, to_double(a), b, to_double(b));
 }
 
-PieceGeodesics::Approach PieceGeodesics::straight_approach(const std::vector<Point>& region,
-                                                           const Point& from) const {
+PieceGeodesics::Approach PieceGeodesics::straight_approach(const Region& region, int u) const {
+  const Point& from = filtered_.points()[u];
+  const PointD& fd = filtered_.points_d()[u];
+  if (region.contains(from, fd)) return {0, from, true};
+  const double err = distance_error(std::max({magnitude(region.d), std::fabs(fd.x), std::fabs(fd.y)}));
   Approach best;
   best.length = kInf;
-  if (contains(region, from)) return {0, from, true};
-  for (const Point& c : approach_candidates(region, from)) {
-    const double len = segment_length(from, c);
-    if (len < best.length && visible(from, c)) best = {len, c, true};
+  for (std::size_t c = 0; c < region.candidates(); ++c) {
+    // Not built exactly when it is certainly no nearer than the best so far.
+    if (region.candidate_distance(fd, c) - err > best.length * (1 + 0x1p-38)) continue;
+    const Point p = region.candidate(from, c);
+    const PointD pd = to_double(p);
+    const double len = length_d(from, fd, p, pd);
+    if (len < best.length && filtered_.contains_segment(from, fd, p, pd)) best = {len, p, true};
   }
   return best;
 }
 
 Path PieceGeodesics::shortest_path(const Point& a, const Point& b) const {
   if (a == b) return Path{{a}, 0};
-  if (visible(a, b)) return Path{{a, b}, segment_length(a, b)};  // no path is shorter
+  const PointD ad = to_double(a), bd = to_double(b);
+  if (filtered_.contains_segment(a, ad, b, bd)) return Path{{a, b}, length_d(a, ad, b, bd)};  // no path is shorter
   return shortest_path(std::vector<Point>{a}, std::vector<Point>{b});
 }
 
 Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vector<Point>& b) const {
   if (auto p = common_point(a, b)) return Path{{*p}, 0};
+  const Region ra(a), rb(b);
+  const double err = distance_error(std::max(magnitude(ra.d), magnitude(rb.d)));
   // Fast path: no path is shorter than the Euclidean distance between the regions, so when the
   // closest pair (compared exactly, by squared distance) sees each other, it is the answer.
+  // Candidates whose floating-point distance exceeds the smallest by more than twice the error
+  // bound cannot be the closest, and are never built exactly.
   {
+    double nearest = kInf;
+    for (const auto& [from, to] : {std::pair{&ra, &rb}, std::pair{&rb, &ra}})
+      for (const PointD& pd : from->d)
+        for (std::size_t c = 0; c < to->candidates(); ++c) nearest = std::min(nearest, to->candidate_distance(pd, c));
+    const double cutoff = nearest + 2 * err;
     std::optional<std::pair<Point, Point>> closest;
     Rational best2;
-    auto consider = [&](const std::vector<Point>& from, const std::vector<Point>& to, bool reversed) {
-      for (const Point& p : from)
-        for (const Point& c : approach_candidates(to, p)) {
-          const Rational dx = c.x - p.x, dy = c.y - p.y, d2 = dx * dx + dy * dy;
+    for (const auto& [from, to] : {std::pair{&ra, &rb}, std::pair{&rb, &ra}})
+      for (std::size_t i = 0; i < from->size(); ++i)
+        for (std::size_t c = 0; c < to->candidates(); ++c) {
+          if (!(to->candidate_distance(from->d[i], c) <= cutoff)) continue;
+          const Point& p = from->pts[i];
+          const Point q = to->candidate(p, c);
+          const Rational dx = q.x - p.x, dy = q.y - p.y, d2 = dx * dx + dy * dy;
           if (!closest || d2 < best2) {
             best2 = d2;
-            closest = reversed ? std::make_pair(c, p) : std::make_pair(p, c);
+            closest = from == &ra ? std::make_pair(p, q) : std::make_pair(q, p);
           }
         }
-    };
-    consider(a, b, false);
-    consider(b, a, true);
-    if (closest && visible(closest->first, closest->second))
-      return Path{{closest->first, closest->second}, segment_length(closest->first, closest->second)};
+    if (closest) {
+      const PointD pd = to_double(closest->first), qd = to_double(closest->second);
+      if (filtered_.contains_segment(closest->first, pd, closest->second, qd))
+        return Path{{closest->first, closest->second}, length_d(closest->first, pd, closest->second, qd)};
+    }
   }
   build_vertex_graph();
   Path best;
   best.length = kInf;
   // One straight leg: from each vertex of one region to its nearest candidates on the other.
-  auto try_direct = [&](const std::vector<Point>& from, const std::vector<Point>& to, bool reversed) {
-    for (const Point& p : from)
-      for (const Point& c : approach_candidates(to, p)) {
-        const double len = segment_length(p, c);
-        if (len < best.length && visible(p, c))
-          best = reversed ? Path{{c, p}, len} : Path{{p, c}, len};
+  for (const auto& [from, to] : {std::pair{&ra, &rb}, std::pair{&rb, &ra}})
+    for (std::size_t i = 0; i < from->size(); ++i)
+      for (std::size_t c = 0; c < to->candidates(); ++c) {
+        if (to->candidate_distance(from->d[i], c) - err > best.length * (1 + 0x1p-38)) continue;
+        const Point& p = from->pts[i];
+        const Point q = to->candidate(p, c);
+        const PointD qd = to_double(q);
+        const double len = length_d(p, from->d[i], q, qd);
+        if (len < best.length && filtered_.contains_segment(p, from->d[i], q, qd))
+          best = from == &ra ? Path{{p, q}, len} : Path{{q, p}, len};
       }
-  };
-  try_direct(a, b, false);
-  try_direct(b, a, true);
   // Paths that bend at piece vertices: region a -> u -> ... -> w -> region b.
   std::vector<Approach> from_a(m_), to_b(m_);
   for (int u = 0; u < m_; ++u) {
-    from_a[u] = straight_approach(a, ring_[u]);
-    to_b[u] = straight_approach(b, ring_[u]);
+    from_a[u] = straight_approach(ra, u);
+    to_b[u] = straight_approach(rb, u);
   }
   int best_u = -1, best_w = -1;
   for (int u = 0; u < m_; ++u) {
@@ -158,11 +236,12 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
     }
   }
   if (best_u >= 0) {
+    const std::vector<Point>& ring = filtered_.points();
     Path path;
     path.length = best.length;
     path.points.push_back(from_a[best_u].at);
     for (int v = best_u;; v = next_[v][best_w]) {
-      if (path.points.back() != ring_[v]) path.points.push_back(ring_[v]);
+      if (path.points.back() != ring[v]) path.points.push_back(ring[v]);
       if (v == best_w) break;
     }
     if (path.points.back() != to_b[best_w].at) path.points.push_back(to_b[best_w].at);

@@ -30,7 +30,7 @@ class PieceGeodesics {
   /// candidates, each checked for visibility exactly, contain the optimum.
   Path shortest_path(const std::vector<Point>& a, const std::vector<Point>& b) const;
 
-  const std::vector<Point>& ring() const { return ring_; }
+  const std::vector<Point>& ring() const { return filtered_.points(); }
 
  private:
   struct Approach {
@@ -38,14 +38,15 @@ class PieceGeodesics {
     Point at;  ///< the point of the region reached
     bool ok = false;
   };
-  /// The nearest point of `region` visible from `from` along one straight segment.
-  Approach straight_approach(const std::vector<Point>& region, const Point& from) const;
+  struct Region;  // a region with its doubles and their magnitude
+
+  /// The nearest point of `region` visible from piece vertex u along one straight segment.
+  Approach straight_approach(const Region& region, int u) const;
 
   /// Builds the visibility graph of the piece's vertices on first use (most legs are straight).
   void build_vertex_graph() const;
 
-  std::vector<Point> ring_;
-  FilteredRing filtered_;  // the ring with cached doubles, for visibility
+  FilteredRing filtered_;   // the ring, with cached doubles for visibility
   int m_;
   mutable bool graph_built_ = false;
   mutable std::vector<std::vector<double>> dist_;  // geodesic distances between piece vertices

@@ -1,6 +1,8 @@
 // Exact geodesics and hub-and-spoke roadmaps (MODEL 4), and the speeds they give.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
 #include <random>
 
 #include "exact_geometry.h"
@@ -109,6 +111,65 @@ TEST(Geodesic, ShortestPathPropertiesOnMobilePieces) {
       if (++pieces > 40 || HasFailure()) return;
     }
   }
+}
+
+/// The exact closest pair of two regions and its squared distance, by brute force over every
+/// candidate pair (vertices of one against vertices and feet of perpendiculars on the other).
+std::pair<std::pair<Point, Point>, Rational> brute_force_closest(const std::vector<Point>& a,
+                                                                 const std::vector<Point>& b) {
+  std::optional<Rational> best;
+  std::pair<Point, Point> pair;
+  for (const auto& [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}})
+    for (const Point& p : *from) {
+      std::vector<Point> cands(to->begin(), to->end());
+      if (to->size() >= 2)
+        for (std::size_t k = 0; k < to->size(); ++k)
+          cands.push_back(nearest_on_segment((*to)[k], (*to)[(k + 1) % to->size()], p));
+      for (const Point& c : cands) {
+        const Rational dx = c.x - p.x, dy = c.y - p.y, d2 = dx * dx + dy * dy;
+        if (!best || d2 < *best) {
+          best = d2;
+          pair = {p, c};
+        }
+      }
+    }
+  return {pair, *best};
+}
+
+TEST(Geodesic, StraightRegionLegsAreTheExactClosestPair) {
+  // The builder rules candidates out by floating-point distances with an error bound; when the
+  // exact closest pair of the two regions see each other, the leg must still be exactly that.
+  int straight = 0;
+  for (const char* file : {"agplib/randsimple-1000-1.pol", "agplib/random-1000-1.pol", "ipa_csv/mei-5.csv",
+                           "office_like/simple_1600_1.graphml.xz", "sbd_cgal_poly/srpg_iso0000245.poly"}) {
+    const Polygon poly = test::load(test::data_path(file));
+    const Report r = solve_polygon(poly, test::paper_plan());
+    for (std::size_t k = 0; k < r.plans.size(); ++k) {
+      const PiecePlan& plan = r.plans[k];
+      if (plan.plan == PlanKind::kSplit || plan.geometry.reflex.size() < 2) continue;
+      const std::vector<int>& cycle = r.partition.pieces[k].vertices;
+      const PieceGeodesics geo(test::ring_of(poly, cycle));
+      std::vector<std::vector<Point>> stars;
+      for (int c : plan.geometry.reflex)
+        stars.push_back(exact_star_region(
+            poly.vertices, cycle, static_cast<int>(std::find(cycle.begin(), cycle.end(), c) - cycle.begin())));
+      for (std::size_t i = 0; i < stars.size(); ++i)
+        for (std::size_t j = 0; j < stars.size(); ++j) {
+          // Region to region, and piece vertex (as a one-point region) to region.
+          const std::vector<Point> from = i == j ? std::vector<Point>{poly.vertices[cycle[i % cycle.size()]]} : stars[i];
+          if (roadmap::common_point(from, stars[j])) continue;
+          const Path p = geo.shortest_path(from, stars[j]);
+          const auto [pair, d2] = brute_force_closest(from, stars[j]);
+          EXPECT_GE(p.length, std::sqrt(d2.get_d()) * (1 - 1e-12)) << file << " piece " << k;
+          if (!geo.visible(pair.first, pair.second)) continue;
+          ASSERT_EQ(p.points.size(), 2u) << file << " piece " << k;
+          const Rational dx = p.points[1].x - p.points[0].x, dy = p.points[1].y - p.points[0].y;
+          ASSERT_EQ(Rational(dx * dx + dy * dy), d2) << file << " piece " << k;
+          ++straight;
+        }
+    }
+  }
+  EXPECT_GT(straight, 100);
 }
 
 TEST(Roadmap, EveryMobileGuardOfEverySharedPolygonIsValid) {
