@@ -7,6 +7,8 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace guardspeed {
@@ -16,7 +18,22 @@ using Rational = mpq_class;
 /// An exact point of the plane.
 struct Point {
   Rational x, y;
+
+  Point() = default;
+  Point(Rational px, Rational py) : x(std::move(px)), y(std::move(py)) {}
+  Point(const Point&) = default;
+  Point& operator=(const Point&) = default;
+  // mpq_class's move constructor is not marked noexcept (it re-initialises the source; GMP
+  // aborts rather than throws when memory runs out, and since 6.2 mpz_init allocates nothing),
+  // so without these std::vector<Point> copied every coordinate, limbs and all, as it grew.
+  Point(Point&& o) noexcept : x(std::move(o.x)), y(std::move(o.y)) {}
+  Point& operator=(Point&& o) noexcept {
+    x = std::move(o.x);
+    y = std::move(o.y);
+    return *this;
+  }
 };
+static_assert(std::is_nothrow_move_constructible_v<Point>);
 inline bool operator==(const Point& a, const Point& b) { return a.x == b.x && a.y == b.y; }
 inline bool operator!=(const Point& a, const Point& b) { return !(a == b); }
 /// Lexicographic order (x, then y).
