@@ -14,10 +14,13 @@
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <mutex>
 
 #include "error.h"
@@ -85,24 +88,42 @@ void seed_once(unsigned seed) {
   });
 }
 
-/// The double nearest p, moved toward the piece's vertex mean until it lies in the piece
-/// exactly (a hub or spoke end on the boundary can round to a point just outside).
-std::pair<double, double> inside_double(const std::vector<Point>& ring, const Point& p) {
+/// A double state for the exact end p of a leg whose other end is `other`: p's double if it
+/// lies in the piece, else p moved a little toward `other` (the exact leg leaves p into the
+/// piece), the piece's vertex mean or one of its vertices, at the first step (1e-12, 1e-11, ...,
+/// 1e-1 of the way) whose point lies in the piece and is joined to p by a segment inside it, so
+/// that the exact end can be joined to the planner's path. An end on the piece's boundary can
+/// round to a double just outside it; a leg along an edge has no double inside it at all.
+std::optional<std::pair<double, double>> inside_double(const std::vector<Point>& ring, const Point& p,
+                                                       const Point& other) {
+  const double x = p.x.get_d(), y = p.y.get_d();
+  if (locate_in_polygon(ring, {Rational(x), Rational(y)}) >= 0 &&
+      segment_in_polygon(ring, p, {Rational(x), Rational(y)}))
+    return std::pair{x, y};
   double cx = 0, cy = 0;
   for (const Point& q : ring) {
     cx += q.x.get_d() / ring.size();
     cy += q.y.get_d() / ring.size();
   }
-  const double x = p.x.get_d(), y = p.y.get_d();
-  for (double step = 0; step < 1; step = step == 0 ? 1e-12 : step * 10) {
-    const double nx = x + step * (cx - x), ny = y + step * (cy - y);
-    if (locate_in_polygon(ring, {Rational(nx), Rational(ny)}) >= 0) return {nx, ny};
+  std::vector<std::pair<double, double>> targets = {{other.x.get_d(), other.y.get_d()}, {cx, cy}};
+  for (const Point& q : ring) targets.push_back({q.x.get_d(), q.y.get_d()});
+  for (const auto& [tx, ty] : targets) {
+    double step = 1e-12;
+    for (int k = 0; k < 12; ++k, step *= 10) {
+      const double nx = x + step * (tx - x), ny = y + step * (ty - y);
+      const Point s{Rational(nx), Rational(ny)};
+      if (locate_in_polygon(ring, s) >= 0 && segment_in_polygon(ring, p, s)) return std::pair{nx, ny};
+    }
   }
-  return {cx, cy};
+  return std::nullopt;
 }
 
 /// A planning problem in the piece: exact validity and motion checks, path-length objective.
+/// Null when an end has no double state joined to it inside the piece, or the two states are
+/// closer than the goal tolerance (too short a leg for a planner on doubles).
 std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, const Point& from, const Point& to) {
+  const auto start_d = inside_double(ring, from, to), goal_d = inside_double(ring, to, from);
+  if (!start_d || !goal_d) return nullptr;
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   const auto [x0, y0, x1, y1] = bounding_box(ring);
@@ -115,14 +136,16 @@ std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, cons
   const ob::SpaceInformationPtr si = ss->getSpaceInformation();
   ss->setStateValidityChecker(std::make_shared<InPiece>(si, ring));
   si->setMotionValidator(std::make_shared<ExactSegment>(si, ring));
+  const double tolerance = 1e-9 * std::max(x1 - x0, y1 - y0);
+  const auto [sx, sy] = *start_d;
+  const auto [gx, gy] = *goal_d;
+  if (std::hypot(gx - sx, gy - sy) <= tolerance) return nullptr;
   ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  const auto [sx, sy] = inside_double(ring, from);
-  const auto [gx, gy] = inside_double(ring, to);
   start[0] = sx;
   start[1] = sy;
   goal[0] = gx;
   goal[1] = gy;
-  ss->setStartAndGoalStates(start, goal, 1e-9 * std::max(x1 - x0, y1 - y0));
+  ss->setStartAndGoalStates(start, goal, tolerance);
   ss->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   return ss;
 }
@@ -139,14 +162,28 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
   }
   const auto t0 = std::chrono::steady_clock::now();  // set-up included, like the exact builder
   std::unique_ptr<og::SimpleSetup> setup = make_setup(ring, from, to);
+  if (!setup) {
+    leg.failure = "no planning problem on doubles (an end has no double state inside the piece, or the leg is too short)";
+    return leg;
+  }
   og::SimpleSetup& ss = *setup;
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
   ss.setPlanner(make_planner(options.planner, si));
-  ss.setup();
-  const ob::PlannerStatus status = ss.solve(options.budget_seconds);
+  ob::PlannerStatus status;
+  try {
+    ss.setup();
+    status = ss.solve(options.budget_seconds);
+  } catch (const ompl::Exception& e) {  // e.g. a degenerate informed-sampling ellipse
+    leg.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    leg.failure = std::string("OMPL: ") + e.what();
+    return leg;
+  }
   leg.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   leg.solved = status == ob::PlannerStatus::EXACT_SOLUTION;
-  if (!leg.solved) return leg;
+  if (!leg.solved) {
+    leg.failure = "no exact solution within the budget";
+    return leg;
+  }
   const og::PathGeometric& path = ss.getSolutionPath();
   // The planner's end states are doubles near from and to: join the exact ends to them, and
   // check the whole path exactly (a leg that fails the check counts as unsolved).
@@ -159,6 +196,7 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
   for (std::size_t k = 0; k + 1 < leg.path.points.size(); ++k) {
     if (!segment_in_polygon(ring, leg.path.points[k], leg.path.points[k + 1])) {
       leg.solved = false;
+      leg.failure = "the planner's path, joined to the exact ends, leaves the piece";
       return leg;
     }
     leg.path.length += segment_length(leg.path.points[k], leg.path.points[k + 1]);
@@ -187,6 +225,7 @@ bool write_ompl_benchmark_log(const std::vector<Point>& ring, const Point& from,
                               unsigned runs, const std::string& experiment, const std::string& path) {
   seed_once(1);
   std::unique_ptr<og::SimpleSetup> ss = make_setup(ring, from, to);
+  if (!ss) return false;
   ompl::tools::Benchmark bench(*ss, experiment);
   for (OmplPlanner p : all_ompl_planners()) bench.addPlanner(make_planner(p, ss->getSpaceInformation()));
   ompl::tools::Benchmark::Request request(budget_seconds, 4096.0, runs, 0.05, false, false, false);

@@ -22,6 +22,7 @@ struct OmplLeg {
   bool solved = false;  ///< an exact (not approximate) solution was found within the budget
   Path path;            ///< exact points (the planner's doubles, read exactly)
   double seconds = 0;   ///< wall time, problem set-up included
+  std::string failure;  ///< why it is not solved (empty when solved)
 };
 
 /// Plans one leg from `from` to `to` inside the piece `ring` (counter-clockwise, exact).

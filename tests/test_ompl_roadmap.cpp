@@ -61,6 +61,38 @@ TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {
   EXPECT_GE(legs, 8);
 }
 
+TEST(OmplRoadmap, LegsAlongAnEdgeArePlannedFromStatesInside) {
+  // A hub on an edge with its spoke running along that edge: no double lies on the leg inside
+  // the piece, so the planner's end states must be moved inside (they once rounded outside, or
+  // landed on the other end and crashed InformedRRT*'s sampler).
+  int legs = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/randsimple-1000-1.pol", "agplib/random-1000-1.pol"}) {
+    const Polygon poly = test::load(test::data_path(file));
+    const Report r = solve_polygon(poly, test::paper_plan());
+    for (std::size_t k = 0; k < r.mobile.size(); ++k)
+      for (const MobilePlan& m : r.mobile[k]) {
+        const std::vector<int>& cycle = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].vertices
+                                                                            : r.partition.pieces[k].vertices;
+        const auto ring = test::ring_of(poly, cycle);
+        for (const Spoke& s : m.roadmap.spokes) {
+          const Point &a = s.path.points.front(), &b = s.path.points.back();
+          const Point mid{(a.x + b.x) / 2, (a.y + b.y) / 2};
+          if (s.path.points.size() != 2 || locate_in_polygon(ring, a) != 0 || locate_in_polygon(ring, mid) != 0 ||
+              legs >= 6)
+            continue;
+          ++legs;
+          for (roadmap::OmplPlanner p : roadmap::all_ompl_planners()) {
+            const auto leg = roadmap::plan_ompl_leg(ring, a, b, OmplOptions{p, 0.05, 3});
+            const std::string where = std::string(file) + " piece " + std::to_string(k) + " " + roadmap::ompl_planner_name(p);
+            if (p != roadmap::OmplPlanner::kFmtStar) EXPECT_TRUE(leg.solved) << where << ": " << leg.failure;
+            expect_leg_valid(ring, leg, s.path.length, where);
+          }
+        }
+      }
+  }
+  EXPECT_GE(legs, 1);
+}
+
 TEST(OmplRoadmap, PipelineWithOmplNeverBeatsTheExactRoadmap) {
   SolveOptions o = test::paper_plan();
   o.ompl = OmplOptions{roadmap::OmplPlanner::kRrtStar, 0.05, 11};
