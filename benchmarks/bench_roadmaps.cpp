@@ -190,8 +190,9 @@ int main(int argc, char** argv) {
   csv << "planner,budget_s,legs,solved,len_ratio_median,len_ratio_p95,len_ratio_max,v_ratio_median,v_ratio_max,"
          "ms_per_leg,time_over_exact,bent_legs,bent_solved,bent_len_ratio_max,bent_ms_per_leg\n";
   const std::vector<double> budgets = quick ? std::vector<double>{0.01, 0.1} : std::vector<double>{0.01, 0.1, 1.0};
-  std::string fastest, fastest_bent;
-  double fastest_ms = 1e300, fastest_bent_ms = 1e300;
+  std::string fastest, fastest_bent, fastest_both;
+  double fastest_ms = 1e300, fastest_bent_ms = 1e300, fastest_both_ms = 1e300;
+  const double exact_ms_per_any = 1000 * (exact_all + exact_bent) / (legs + bent_legs);
   for (roadmap::OmplPlanner p : roadmap::all_ompl_planners())
     for (double budget : budgets) {
       std::cerr << "bench_roadmaps: " << roadmap::ompl_planner_name(p) << " " << budget << " s\n";
@@ -237,14 +238,21 @@ int main(int argc, char** argv) {
           << quantile(len_ratio, 0.95) << ',' << quantile(len_ratio, 1.0) << ',' << quantile(v_ratio, 0.5) << ','
           << quantile(v_ratio, 1.0) << ',' << ms << ',' << ms / exact_ms_per_leg << ',' << bent_legs << ','
           << bent_solved << ',' << quantile(bent_ratio, 1.0) << ',' << bent_ms << '\n';
-      if (solved == static_cast<int>(legs) && quantile(len_ratio, 1.0) <= 1.01 && ms < fastest_ms) {
+      const bool all_within = solved == static_cast<int>(legs) && quantile(len_ratio, 1.0) <= 1.01;
+      if (all_within && ms < fastest_ms) {
         fastest_ms = ms;
         fastest = roadmap::ompl_planner_name(p) + " at " + std::to_string(budget) + " s";
       }
-      if (bent_legs && bent_solved == static_cast<int>(bent_legs) && quantile(bent_ratio, 1.0) <= 1.01 &&
-          bent_ms < fastest_bent_ms) {
+      const bool bent_within =
+          bent_legs && bent_solved == static_cast<int>(bent_legs) && quantile(bent_ratio, 1.0) <= 1.01;
+      if (bent_within && bent_ms < fastest_bent_ms) {
         fastest_bent_ms = bent_ms;
         fastest_bent = roadmap::ompl_planner_name(p) + " at " + std::to_string(budget) + " s";
+      }
+      const double both_ms = 1000 * (seconds + bent_seconds) / (legs + bent_legs);
+      if (all_within && bent_within && both_ms < fastest_both_ms) {
+        fastest_both_ms = both_ms;
+        fastest_both = roadmap::ompl_planner_name(p) + " at " + std::to_string(budget) + " s";
       }
     }
   std::printf("\nlen = OMPL leg length / exact leg length; V = closed-form V_g* with OMPL legs / with exact legs\n");
@@ -259,6 +267,11 @@ int main(int argc, char** argv) {
   else
     std::printf("bent legs only: %s, %.2f ms per leg = %.0fx the exact builder\n", fastest_bent.c_str(),
                 fastest_bent_ms, fastest_bent_ms / exact_ms_per_bent);
+  if (fastest_both.empty())
+    std::printf("no planner and budget solved every leg, roadmap and bent, within 1%% of the exact length\n");
+  else
+    std::printf("every leg, roadmap and bent: %s, %.2f ms per leg = %.0fx the exact builder (%.4f ms per leg)\n",
+                fastest_both.c_str(), fastest_both_ms, fastest_both_ms / exact_ms_per_any, exact_ms_per_any);
 
   // OMPL's own log format for the first bent legs (every planner, 10 runs).
   for (std::size_t t = 0; t < std::min<std::size_t>(quick ? 1 : 3, bent_set.size()); ++t) {
