@@ -20,6 +20,32 @@ Rational parameter_on(const Point& p, const Point& q, const Point& x) {
   return ((x.x - p.x) * dx + (x.y - p.y) * dy) / (dx * dx + dy * dy);
 }
 
+/// The exact sign of (b - a) x (c - a) in integers: with every coordinate n/d (d > 0), each
+/// difference is (n1 d2 - n2 d1) / (d1 d2), so the sign is that of N1 D2 - N2 D1 for the two
+/// products N1/D1, N2/D2. No gcd, no canonicalisation, and scratch integers reused per thread,
+/// so it allocates only while they grow.
+int exact_orientation(const Point& a, const Point& b, const Point& c) {
+  thread_local mpz_class ux, uy, vx, vy, dux, duy, dvx, dvy, t;
+  const auto diff = [](mpz_class& num, mpz_class& den, const Rational& p, const Rational& q) {  // p - q
+    mpz_mul(num.get_mpz_t(), p.get_num_mpz_t(), q.get_den_mpz_t());
+    mpz_submul(num.get_mpz_t(), q.get_num_mpz_t(), p.get_den_mpz_t());
+    mpz_mul(den.get_mpz_t(), p.get_den_mpz_t(), q.get_den_mpz_t());
+  };
+  diff(ux, dux, b.x, a.x);
+  diff(uy, duy, b.y, a.y);
+  diff(vx, dvx, c.x, a.x);
+  diff(vy, dvy, c.y, a.y);
+  // ux/dux * vy/dvy - uy/duy * vx/dvx: compare ux vy duy dvx with uy vx dux dvy.
+  mpz_mul(ux.get_mpz_t(), ux.get_mpz_t(), vy.get_mpz_t());
+  mpz_mul(ux.get_mpz_t(), ux.get_mpz_t(), duy.get_mpz_t());
+  mpz_mul(ux.get_mpz_t(), ux.get_mpz_t(), dvx.get_mpz_t());
+  mpz_mul(t.get_mpz_t(), uy.get_mpz_t(), vx.get_mpz_t());
+  mpz_mul(t.get_mpz_t(), t.get_mpz_t(), dux.get_mpz_t());
+  mpz_mul(t.get_mpz_t(), t.get_mpz_t(), dvy.get_mpz_t());
+  const int cmp = mpz_cmp(ux.get_mpz_t(), t.get_mpz_t());
+  return cmp > 0 ? 1 : cmp < 0 ? -1 : 0;
+}
+
 }  // namespace
 
 int orientation_filter(const PointD& a, const PointD& b, const PointD& c) {
@@ -46,7 +72,7 @@ int orientation(const Point& a, const Point& b, const Point& c) {
     if (det > bound) return 1;
     if (det < -bound) return -1;
   }
-  return sign(cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y));
+  return exact_orientation(a, b, c);
 }
 
 namespace {
@@ -192,7 +218,7 @@ int locate_cached(const std::vector<Point>& ring, const std::vector<PointD>& rin
 /// orientation(a, b, c) with the doubles given: the filter, exact only where it cannot decide.
 int orient_cached(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c, const PointD& cd) {
   const int o = orientation_filter(ad, bd, cd);
-  return o != 2 ? o : sign(cross(b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y));
+  return o != 2 ? o : exact_orientation(a, b, c);
 }
 
 /// The index of the ring vertex equal to x, or -1 (equal points have equal doubles).

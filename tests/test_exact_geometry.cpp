@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <random>
+#include <tuple>
 
 #include "exact_geometry.h"
 #include "pipeline.h"
@@ -77,6 +78,35 @@ std::vector<Point> probe_points(const std::vector<Point>& ring, std::mt19937& rn
   std::uniform_real_distribution<double> uy(box.y0 - 0.1 * (box.y1 - box.y0), box.y1 + 0.1 * (box.y1 - box.y0));
   for (int k = 0; k < 12; ++k) out.push_back(Point{Rational(ux(rng)), Rational(uy(rng))});
   return out;
+}
+
+TEST(ExactGeometry, OrientationMatchesThePlainExactReference) {
+  // Wide rationals (AGPLIB-like), negative ones, integers; collinear triples built exactly, and
+  // near-collinear ones one part in 2^80 off the line, which no floating-point filter decides.
+  std::mt19937_64 rng(7);
+  auto wide = [&](bool negative) {
+    Rational v(mpz_class(static_cast<unsigned long>(rng() >> 1)) * mpz_class(static_cast<unsigned long>(rng() >> 1)),
+               mpz_class(static_cast<unsigned long>(rng() >> 1) | 1));
+    v.canonicalize();
+    return negative && (rng() & 1) ? Rational(-v) : v;
+  };
+  int zeros = 0, checked = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const bool neg = k % 2;
+    const Point a{wide(neg), wide(neg)}, b{wide(neg), wide(neg)};
+    const Rational t = wide(false) / wide(false);
+    Point c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)};
+    if (k % 3 == 1) c.y += Rational(1, mpz_class(1) << 80) * (b.x - a.x);  // just off the line
+    if (k % 3 == 2) c = Point{wide(neg), wide(neg)};
+    for (const auto& [p, q, r] : {std::tuple{a, b, c}, std::tuple{b, c, a}, std::tuple{c, b, a}}) {
+      const int want = ref_orient(p, q, r);
+      ASSERT_EQ(orientation(p, q, r), want) << k;
+      zeros += want == 0;
+      ++checked;
+    }
+  }
+  EXPECT_GT(zeros, checked / 4);  // the exact path is exercised, on both answers
+  EXPECT_LT(zeros, checked / 2);
 }
 
 TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
