@@ -237,6 +237,9 @@ int vertex_at(const std::vector<Point>& ring, const std::vector<PointD>& ringd, 
 int segment_contacts(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s, const Point& p,
                      const PointD& pd, const Point& q, const PointD& qd) {
   const int n = static_cast<int>(ring.size());
+  if (n < 3 || s == 0) return 2;  // not a proper ring: the full test
+  for (int k = 0; k < n; ++k)     // a repeated vertex (equal points have equal doubles): likewise
+    if (ringd[k].x == ringd[(k + 1) % n].x && ringd[k].y == ringd[(k + 1) % n].y) return 2;
   const auto orient = [&](int a, const Point& c, const PointD& cd, int b) {  // orientation(ring[a], ring[b], c)
     return s * orient_cached(ring[a], ringd[a], ring[b], ringd[b], c, cd);
   };
