@@ -54,7 +54,9 @@ double length_d(const Point& a, const PointD& ad, const Point& b, const PointD& 
 
 }  // namespace
 
-/// A region (a point, or a closed polygon) with its doubles.
+/// A region (a point, or a closed polygon) with its doubles. Its candidates for the point
+/// nearest some p: its vertices c < size(), then for c >= size() the foot of the perpendicular
+/// from p on edge c - size() (clamped to the edge).
 struct PieceGeodesics::Region {
   explicit Region(const std::vector<Point>& points) : pts(points) {
     d.reserve(pts.size());
@@ -65,15 +67,14 @@ struct PieceGeodesics::Region {
     return locate_in_polygon(pts, d, p, pd) >= 0;
   }
   std::size_t size() const { return pts.size(); }
-  /// The floating-point distance from p to candidate c of approach_candidates(pts, p): vertex c,
-  /// or for c >= size() the edge c - size().
+  /// The floating-point distance from p to candidate c (within distance_error of the exact one).
   double candidate_distance(const PointD& p, std::size_t c) const {
     if (c < size()) return distance_d(p, d[c]);
     const std::size_t k = c - size();
     return distance_to_segment_d(p, d[k], d[(k + 1) % size()]);
   }
   std::size_t candidates() const { return size() >= 2 ? 2 * size() : size(); }
-  /// Candidate c exactly (as approach_candidates builds it).
+  /// Candidate c for the point `from`, exactly.
   Point candidate(const Point& from, std::size_t c) const {
     if (c < size()) return pts[c];
     const std::size_t k = c - size();

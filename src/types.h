@@ -23,9 +23,9 @@ struct Point {
   Point(Rational px, Rational py) : x(std::move(px)), y(std::move(py)) {}
   Point(const Point&) = default;
   Point& operator=(const Point&) = default;
-  // mpq_class's move constructor is not marked noexcept (it re-initialises the source; GMP
-  // aborts rather than throws when memory runs out, and since 6.2 mpz_init allocates nothing),
-  // so without these std::vector<Point> copied every coordinate, limbs and all, as it grew.
+  // mpq_class's move constructor is not marked noexcept: it re-initialises the source to 0/1,
+  // which may allocate, but GMP aborts rather than throws when memory runs out. Without these,
+  // std::vector<Point> copied every coordinate, limbs and all, each time it grew.
   Point(Point&& o) noexcept : x(std::move(o.x)), y(std::move(o.y)) {}
   Point& operator=(Point&& o) noexcept {
     x = std::move(o.x);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "exact_geometry.h"
 
@@ -109,6 +110,12 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
   const double w = box.x1 - box.x0, h = box.y1 - box.y0;
   const double step = std::sqrt(w * h / grid);
   std::vector<std::vector<Point>> chains;
+  // A new chain with room for its points (growing a vector of exact points re-initialises each
+  // moved coordinate).
+  auto new_chain = [&chains](std::size_t expected) -> std::vector<Point>& {
+    chains.emplace_back().reserve(expected);
+    return chains.back();
+  };
   // The grid, as rows and columns.
   const int nx = std::max(2, static_cast<int>(std::ceil(w / step)) + 1);
   const int ny = std::max(2, static_cast<int>(std::ceil(h / step)) + 1);
@@ -116,12 +123,12 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
     return exact(box.x0 + w * i / (nx - 1), box.y0 + h * j / (ny - 1));
   };
   for (int j = 0; j < ny; ++j) {
-    chains.emplace_back();
-    for (int i = 0; i < nx; ++i) chains.back().push_back(grid_point(i, j));
+    std::vector<Point>& row = new_chain(nx);
+    for (int i = 0; i < nx; ++i) row.push_back(grid_point(i, j));
   }
   for (int i = 0; i < nx; ++i) {
-    chains.emplace_back();
-    for (int j = 0; j < ny; ++j) chains.back().push_back(grid_point(i, j));
+    std::vector<Point>& column = new_chain(ny);
+    for (int j = 0; j < ny; ++j) column.push_back(grid_point(i, j));
   }
   // The boundary, and a copy just inside it.
   for (int e = 0; e < m; ++e) {
@@ -131,6 +138,8 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
     const double inward = 0.01 * feature;
     const double nxv = -(b.y - a.y) / len, nyv = (b.x - a.x) / len;  // left normal: inside (CCW)
     std::vector<Point> on, in;
+    on.reserve(k + 1);
+    in.reserve(k);
     on.push_back(ring[e]);
     for (int s = 1; s < k; ++s) {
       const double t = static_cast<double>(s) / k;
@@ -148,8 +157,8 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
     for (int v = 0; v < m; ++v) {
       const PointD c = to_double(ring[v]);
       for (int j = -4; j <= 4; ++j) {
-        chains.emplace_back();
-        for (int i = -4; i <= 4; ++i) chains.back().push_back(exact(c.x + 0.5 * feature * i, c.y + 0.5 * feature * j));
+        std::vector<Point>& row = new_chain(9);
+        for (int i = -4; i <= 4; ++i) row.push_back(exact(c.x + 0.5 * feature * i, c.y + 0.5 * feature * j));
       }
     }
   // Circles round every reflex vertex (where sight is lost).
@@ -159,10 +168,10 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
     const int around = mobile ? 24 : 8;
     for (double f : {0.02, 0.1, 0.3}) {
       if (!mobile && f != 0.1) continue;
-      chains.emplace_back();
+      std::vector<Point>& circle = new_chain(around + 1);
       for (int s = 0; s <= around; ++s) {
         const double a = 2 * kPi * s / around;
-        chains.back().push_back(exact(c.x + f * feature * std::cos(a), c.y + f * feature * std::sin(a)));
+        circle.push_back(exact(c.x + f * feature * std::cos(a), c.y + f * feature * std::sin(a)));
       }
     }
   }
@@ -179,22 +188,22 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
                               0.02,  0.1, 0.25, 0.5,  0.75,  0.9,  0.98,  1,    1.05};
     const int along = 24;
     for (double o : offsets) {  // parallel lines
-      chains.emplace_back();
+      std::vector<Point>& line = new_chain(along + 1);
       for (int a = 0; a <= along; ++a) {
         const double t = len * a / along;
-        chains.back().push_back(exact(c.x + t * ux - o * r * uy, c.y + t * uy + o * r * ux));
+        line.push_back(exact(c.x + t * ux - o * r * uy, c.y + t * uy + o * r * ux));
       }
     }
     for (int a = 0; a <= along; ++a) {  // lines across
       const double t = len * a / along;
-      chains.emplace_back();
-      for (double o : offsets) chains.back().push_back(exact(c.x + t * ux - o * r * uy, c.y + t * uy + o * r * ux));
+      std::vector<Point>& line = new_chain(std::size(offsets));
+      for (double o : offsets) line.push_back(exact(c.x + t * ux - o * r * uy, c.y + t * uy + o * r * ux));
     }
     for (double f : {0.02, 0.25, 0.5, 0.75, 0.98, 1.0, 1.05}) {
-      chains.emplace_back();
+      std::vector<Point>& circle = new_chain(49);
       for (int a = 0; a <= 48; ++a) {
         const double ang = 2 * kPi * a / 48;
-        chains.back().push_back(exact(c.x + f * r * std::cos(ang), c.y + f * r * std::sin(ang)));
+        circle.push_back(exact(c.x + f * r * std::cos(ang), c.y + f * r * std::sin(ang)));
       }
     }
   }
@@ -214,11 +223,13 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
         const double len = dist(c, p);
         if (!(len > 0)) continue;
         const double ux = (c.x - p.x) / len, uy = (c.y - p.y) / len;
+        const std::size_t count =
+            diag > 1e-3 * feature ? static_cast<std::size_t>(std::log(diag / (1e-3 * feature)) / std::log(1.6)) + 2 : 1;
         for (double side : {-1.0, 0.0, 1.0}) {
-          chains.emplace_back();
+          std::vector<Point>& line = new_chain(count);
           for (double t = 1e-3 * feature; t < diag; t *= 1.6) {
             const double off = side * 1e-3 * t;
-            chains.back().push_back(exact(c.x + t * ux - off * uy, c.y + t * uy + off * ux));
+            line.push_back(exact(c.x + t * ux - off * uy, c.y + t * uy + off * ux));
           }
         }
       }

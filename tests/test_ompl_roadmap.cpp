@@ -84,7 +84,9 @@ TEST(OmplRoadmap, LegsAlongAnEdgeArePlannedFromStatesInside) {
           for (roadmap::OmplPlanner p : roadmap::all_ompl_planners()) {
             const auto leg = roadmap::plan_ompl_leg(ring, a, b, OmplOptions{p, 0.05, 3});
             const std::string where = std::string(file) + " piece " + std::to_string(k) + " " + roadmap::ompl_planner_name(p);
-            if (p != roadmap::OmplPlanner::kFmtStar) EXPECT_TRUE(leg.solved) << where << ": " << leg.failure;
+            if (p != roadmap::OmplPlanner::kFmtStar) {
+              EXPECT_TRUE(leg.solved) << where << ": " << leg.failure;
+            }
             expect_leg_valid(ring, leg, s.path.length, where);
           }
         }
