@@ -80,3 +80,7 @@ guardspeed_bad_cli(negative_start_piece "start-piece" simulate ${EX}/office.wkt 
 guardspeed_bad_cli(missing_start_piece "--start-piece 99 is not a piece of this plan" simulate ${EX}/office.wkt --start-piece 99)
 guardspeed_bad_cli(zero_steps "--steps must be between 1 and" simulate ${EX}/office.wkt --steps 0)
 guardspeed_bad_cli(bad_verify_samples "verify-samples must be between" verify ${EX}/office.wkt --verify-samples 3)
+guardspeed_bad_cli(bad_ompl_budget "--ompl-budget must be in \\(0, 3600\\] seconds" solve ${EX}/office.wkt --ompl-budget -1)
+guardspeed_bad_cli(nan_ompl_budget "--ompl-budget must be in" solve ${EX}/office.wkt --roadmap bitstar --ompl-budget nan)
+guardspeed_bad_cli(bad_roadmap "unknown roadmap builder 'astar'" solve ${EX}/office.wkt --roadmap astar)
+guardspeed_bad_cli(bad_solver "unknown solver 'newton'" solve ${EX}/office.wkt --solver newton)

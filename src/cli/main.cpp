@@ -171,10 +171,9 @@ struct PlanArgs {
     o.evader_speed = evader_speed;
     o.rule = parse_partition_rule(rule);
     o.solver = solvers::parse_solver_name(solver);
-    if (roadmap != "exact") {
-      if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
-      o.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
-    }
+    // Checked whatever the roadmap builder: a bad value is a bad option even where it is unused.
+    if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
+    if (roadmap != "exact") o.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
     if (!format.empty()) o.format = parse_format_name(format);
     if (verify_samples < 16 || verify_samples > 10000000)
       throw Error("--verify-samples must be between 16 and 10000000");
