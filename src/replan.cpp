@@ -4,6 +4,7 @@
 #include <atomic>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <cstdlib>
 #include <stdexcept>
@@ -153,7 +154,8 @@ namespace {
 struct CellState {
   GuardCell cell;
   CellCheck check;
-  int mobile = -1;  // index into the piece's mobile guards
+  int mobile = -1;                // index into the piece's mobile guards
+  std::optional<Shrunk> shrunk;   // smaller zones that verify, for a failing mobile guard
 };
 
 /// A piece's plan as computed, checked but not yet re-planned.
@@ -162,8 +164,8 @@ struct CheckedPiece {
   std::vector<CellState> cells;
 };
 
-/// Checks every guard cell of piece k. Reads the report only, so pieces can be checked in
-/// parallel.
+/// Checks every guard cell of piece k and, when re-planning is on, looks for smaller zones for
+/// each failing mobile guard. Reads the report only, so pieces can be checked in parallel.
 CheckedPiece check_piece(const Report& report, int k, const SolveOptions& options) {
   const std::vector<MobilePlan>& mobile = report.mobile[k];
   CheckedPiece out;
@@ -175,6 +177,7 @@ CheckedPiece check_piece(const Report& report, int k, const SolveOptions& option
     for (std::size_t i = 0; i < mobile.size(); ++i)
       if (c.kind == GuardKind::kMobile && mobile[i].part == c.part) s.mobile = static_cast<int>(i);
     s.check = check(c, options);
+    if (!s.check.ok() && options.replan && c.kind == GuardKind::kMobile) s.shrunk = shrink_zones(c, options);
     s.cell = std::move(c);
     accumulate(v.check, s.check);
     out.cells.push_back(std::move(s));
@@ -203,14 +206,12 @@ PieceVerification finish_piece(Report& report, int k, const SolveOptions& option
   bool recut = false;
   for (CellState& s : cells) {
     if (s.check.ok()) continue;
-    if (s.cell.kind == GuardKind::kMobile) {
-      if (std::optional<Shrunk> shrunk = shrink_zones(s.cell, options)) {
-        apply_scale(mobile[s.mobile], shrunk->scale);
-        s.check = shrunk->check;
-        v.radius_scale = std::min(v.radius_scale, shrunk->scale);
-        if (v.replan.empty()) v.replan = "smaller zones";
-        continue;
-      }
+    if (s.shrunk) {  // found by check_piece
+      apply_scale(mobile[s.mobile], s.shrunk->scale);
+      s.check = s.shrunk->check;
+      v.radius_scale = std::min(v.radius_scale, s.shrunk->scale);
+      if (v.replan.empty()) v.replan = "smaller zones";
+      continue;
     }
     recut = true;
   }
@@ -271,18 +272,21 @@ PieceVerification finish_piece(Report& report, int k, const SolveOptions& option
 
 void verify_report(Report& report, const SolveOptions& options, const ProgressFn& progress) {
   const int pieces = static_cast<int>(report.plans.size());
-  // Checking reads the report only and is independent per piece: one worker per core, pieces
-  // interleaved, results in piece order (the same on every run). Re-planning calls the solvers
-  // (Ipopt and OMPL are not re-entrant), so it runs afterwards, in order, on the failures alone.
+  // Checking, and looking for smaller zones where a check fails, read the report only and are
+  // independent per piece: one worker per core, each taking the next piece, results stored in
+  // piece order (the same on every run). Applying the results, and cutting pieces where no zone
+  // size verifies, call the solvers (Ipopt and OMPL are not re-entrant), so they run afterwards,
+  // in order, on the failures alone.
   std::vector<CheckedPiece> checked(pieces);
   const int workers = std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
   std::atomic<int> done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  std::atomic<int> next{0};
   auto work = [&](int w) {
     try {
       int reported = 0;
-      for (int k = w; k < pieces; k += workers) {
+      for (int k = next++; k < pieces; k = next++) {
         checked[k] = check_piece(report, k, options);
         const int n = ++done;
         if (w == 0 && progress && n / 2000 > reported) {  // worker 0 reports for all
