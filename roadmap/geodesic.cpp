@@ -87,14 +87,16 @@ struct PieceGeodesics::Region {
 
 double segment_length(const Point& a, const Point& b) { return length_d(a, to_double(a), b, to_double(b)); }
 
-std::optional<Point> common_point(const std::vector<Point>& a, const std::vector<Point>& b) {
-  auto contains = [](const std::vector<Point>& region, const Point& p) {
-    return region.size() == 1 ? region[0] == p : locate_in_polygon(region, p) >= 0;
-  };
-  for (const Point& p : a)
-    if (contains(b, p)) return p;
-  for (const Point& p : b)
-    if (contains(a, p)) return p;
+namespace {
+
+/// common_point, with `a_holds(p)` and `b_holds(p)` the closed containment tests of a and b.
+template <class InA, class InB>
+std::optional<Point> common_point_with(const std::vector<Point>& a, const std::vector<Point>& b, InA a_holds,
+                                       InB b_holds) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (b_holds(i, a[i])) return a[i];
+  for (std::size_t j = 0; j < b.size(); ++j)
+    if (a_holds(j, b[j])) return b[j];
   if (a.size() < 3 || b.size() < 3) return std::nullopt;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j) {
@@ -108,6 +110,17 @@ std::optional<Point> common_point(const std::vector<Point>& a, const std::vector
       return Point{p.x + t * ex, p.y + t * ey};
     }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Point> common_point(const std::vector<Point>& a, const std::vector<Point>& b) {
+  auto holds = [](const std::vector<Point>& region) {
+    return [&region](std::size_t, const Point& p) {
+      return region.size() == 1 ? region[0] == p : locate_in_polygon(region, p) >= 0;
+    };
+  };
+  return common_point_with(a, b, holds(a), holds(b));
 }
 
 PieceGeodesics::PieceGeodesics(std::vector<Point> ring)
@@ -169,8 +182,12 @@ Path PieceGeodesics::shortest_path(const Point& a, const Point& b) const {
 }
 
 Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vector<Point>& b) const {
-  if (auto p = common_point(a, b)) return Path{{*p}, 0};
   const Region ra(a), rb(b);
+  // A common point, with the regions' cached doubles in the containment tests (index i of the
+  // point tested is into the other region).
+  if (auto p = common_point_with(a, b, [&](std::size_t j, const Point& x) { return ra.contains(x, rb.d[j]); },
+                                 [&](std::size_t i, const Point& x) { return rb.contains(x, ra.d[i]); }))
+    return Path{{*p}, 0};
   const double err = distance_error(std::max(magnitude(ra.d), magnitude(rb.d)));
   // Fast path: no path is shorter than the Euclidean distance between the regions, so when the
   // closest pair (compared exactly, by squared distance) sees each other, it is the answer.
