@@ -12,7 +12,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Floating-point distances, to rule candidates out before any exact construction.
+// Floating-point distances (distance, distance_to_segment), to rule candidates out before any
+// exact construction.
 //
 // Error bound. Let M be the largest magnitude of any coordinate involved, in the normal range.
 // Each double is within 2^-52 M of its rational (GMP truncates), and the distance from a point
@@ -22,14 +23,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // the edge length is bounded by a few roundings of |p - a| <= 3M, because the difference b - a
 // is computed with relative error 2^-53. kDistanceSlack = 64 leaves more than a factor 2.
 constexpr double kDistanceSlack = 64 * 0x1p-52;
-
-double distance_d(const PointD& p, const PointD& a) { return std::hypot(a.x - p.x, a.y - p.y); }
-
-double distance_to_segment_d(const PointD& p, const PointD& a, const PointD& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  const double t = len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
 
 double magnitude(const std::vector<PointD>& pts) {
   double m = 0;
@@ -41,23 +34,10 @@ double magnitude(const std::vector<PointD>& pts) {
 /// infinity (rule nothing out) outside the normal range.
 double distance_error(double m) { return m > 1e-100 && m < 1e100 ? kDistanceSlack * m : kInf; }
 
-/// Euclidean length from the doubles when they are certainly accurate to 2^-40 relative
-/// (the inputs' truncation error, at most 2^-52 of each magnitude, is small against the
-/// difference), exactly otherwise.
-double length_d(const Point& a, const PointD& ad, const Point& b, const PointD& bd) {
-  const double dx = bd.x - ad.x, dy = bd.y - ad.y, len = std::hypot(dx, dy);
-  const double err = 0x1p-51 * (std::fabs(ad.x) + std::fabs(bd.x) + std::fabs(ad.y) + std::fabs(bd.y));
-  if (std::isfinite(len) && err <= 0x1p-40 * len) return len;
-  const double ex = Rational(b.x - a.x).get_d(), ey = Rational(b.y - a.y).get_d();
-  return std::hypot(ex, ey);
-}
-
-}  // namespace
-
 /// A region (a point, or a closed polygon) with its doubles. Its candidates for the point
 /// nearest some p: its vertices c < size(), then for c >= size() the foot of the perpendicular
 /// from p on edge c - size() (clamped to the edge).
-struct PieceGeodesics::Region {
+struct Region {
   explicit Region(const std::vector<Point>& points) : pts(points) {
     d.reserve(pts.size());
     for (const Point& p : pts) d.push_back(to_double(p));
@@ -69,9 +49,9 @@ struct PieceGeodesics::Region {
   std::size_t size() const { return pts.size(); }
   /// The floating-point distance from p to candidate c (within distance_error of the exact one).
   double candidate_distance(const PointD& p, std::size_t c) const {
-    if (c < size()) return distance_d(p, d[c]);
+    if (c < size()) return distance(p, d[c]);
     const std::size_t k = c - size();
-    return distance_to_segment_d(p, d[k], d[(k + 1) % size()]);
+    return distance_to_segment(d[k], d[(k + 1) % size()], p);
   }
   std::size_t candidates() const { return size() >= 2 ? 2 * size() : size(); }
   /// Candidate c for the point `from`, exactly.
@@ -85,18 +65,14 @@ struct PieceGeodesics::Region {
   std::vector<PointD> d;
 };
 
-double segment_length(const Point& a, const Point& b) { return length_d(a, to_double(a), b, to_double(b)); }
-
-namespace {
-
-/// common_point, with `a_holds(p)` and `b_holds(p)` the closed containment tests of a and b.
-template <class InA, class InB>
-std::optional<Point> common_point_with(const std::vector<Point>& a, const std::vector<Point>& b, InA a_holds,
-                                       InB b_holds) {
+/// A common point of two regions (see common_point), with their cached doubles in the
+/// containment tests.
+std::optional<Point> common_point_of(const Region& ra, const Region& rb) {
+  const std::vector<Point> &a = ra.pts, &b = rb.pts;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (b_holds(i, a[i])) return a[i];
+    if (rb.contains(a[i], ra.d[i])) return a[i];
   for (std::size_t j = 0; j < b.size(); ++j)
-    if (a_holds(j, b[j])) return b[j];
+    if (ra.contains(b[j], rb.d[j])) return b[j];
   if (a.size() < 3 || b.size() < 3) return std::nullopt;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j) {
@@ -112,15 +88,35 @@ std::optional<Point> common_point_with(const std::vector<Point>& a, const std::v
   return std::nullopt;
 }
 
+struct Approach {
+  double length = 0;
+  Point at;  ///< the point of the region reached
+  bool ok = false;
+};
+
+/// The nearest point of `region` visible from vertex u of `piece` along one straight segment.
+Approach straight_approach(const FilteredRing& piece, const Region& region, int u) {
+  const Point& from = piece.points()[u];
+  const PointD& fd = piece.points_d()[u];
+  if (region.contains(from, fd)) return {0, from, true};
+  const double err = distance_error(std::max({magnitude(region.d), std::fabs(fd.x), std::fabs(fd.y)}));
+  Approach best;
+  best.length = kInf;
+  for (std::size_t c = 0; c < region.candidates(); ++c) {
+    // Not built exactly when it is certainly no nearer than the best so far.
+    if (region.candidate_distance(fd, c) - err > best.length * (1 + 0x1p-38)) continue;
+    const Point p = region.candidate(from, c);
+    const PointD pd = to_double(p);
+    const double len = segment_length(from, fd, p, pd);
+    if (len < best.length && piece.contains_segment(from, fd, p, pd)) best = {len, p, true};
+  }
+  return best;
+}
+
 }  // namespace
 
 std::optional<Point> common_point(const std::vector<Point>& a, const std::vector<Point>& b) {
-  auto holds = [](const std::vector<Point>& region) {
-    return [&region](std::size_t, const Point& p) {
-      return region.size() == 1 ? region[0] == p : locate_in_polygon(region, p) >= 0;
-    };
-  };
-  return common_point_with(a, b, holds(a), holds(b));
+  return common_point_of(Region(a), Region(b));
 }
 
 PieceGeodesics::PieceGeodesics(std::vector<Point> ring)
@@ -138,7 +134,7 @@ void PieceGeodesics::build_vertex_graph() const {
     next_[i][i] = i;
     for (int j = i + 1; j < m_; ++j)
       if (j == i + 1 || (i == 0 && j == m_ - 1) || filtered_.contains_segment(ring[i], rd[i], ring[j], rd[j])) {
-        dist_[i][j] = dist_[j][i] = length_d(ring[i], rd[i], ring[j], rd[j]);
+        dist_[i][j] = dist_[j][i] = segment_length(ring[i], rd[i], ring[j], rd[j]);
         next_[i][j] = j;
         next_[j][i] = i;
       }
@@ -156,38 +152,16 @@ bool PieceGeodesics::visible(const Point& a, const Point& b) const {
   return filtered_.contains_segment(a, to_double(a), b, to_double(b));
 }
 
-PieceGeodesics::Approach PieceGeodesics::straight_approach(const Region& region, int u) const {
-  const Point& from = filtered_.points()[u];
-  const PointD& fd = filtered_.points_d()[u];
-  if (region.contains(from, fd)) return {0, from, true};
-  const double err = distance_error(std::max({magnitude(region.d), std::fabs(fd.x), std::fabs(fd.y)}));
-  Approach best;
-  best.length = kInf;
-  for (std::size_t c = 0; c < region.candidates(); ++c) {
-    // Not built exactly when it is certainly no nearer than the best so far.
-    if (region.candidate_distance(fd, c) - err > best.length * (1 + 0x1p-38)) continue;
-    const Point p = region.candidate(from, c);
-    const PointD pd = to_double(p);
-    const double len = length_d(from, fd, p, pd);
-    if (len < best.length && filtered_.contains_segment(from, fd, p, pd)) best = {len, p, true};
-  }
-  return best;
-}
-
 Path PieceGeodesics::shortest_path(const Point& a, const Point& b) const {
   if (a == b) return Path{{a}, 0};
   const PointD ad = to_double(a), bd = to_double(b);
-  if (filtered_.contains_segment(a, ad, b, bd)) return Path{{a, b}, length_d(a, ad, b, bd)};  // no path is shorter
+  if (filtered_.contains_segment(a, ad, b, bd)) return Path{{a, b}, segment_length(a, ad, b, bd)};  // no path is shorter
   return shortest_path(std::vector<Point>{a}, std::vector<Point>{b});
 }
 
 Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vector<Point>& b) const {
   const Region ra(a), rb(b);
-  // A common point, with the regions' cached doubles in the containment tests (index i of the
-  // point tested is into the other region).
-  if (auto p = common_point_with(a, b, [&](std::size_t j, const Point& x) { return ra.contains(x, rb.d[j]); },
-                                 [&](std::size_t i, const Point& x) { return rb.contains(x, ra.d[i]); }))
-    return Path{{*p}, 0};
+  if (auto p = common_point_of(ra, rb)) return Path{{*p}, 0};
   const double err = distance_error(std::max(magnitude(ra.d), magnitude(rb.d)));
   // Fast path: no path is shorter than the Euclidean distance between the regions, so when the
   // closest pair (compared exactly, by squared distance) sees each other, it is the answer.
@@ -216,7 +190,7 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
     if (closest) {
       const PointD pd = to_double(closest->first), qd = to_double(closest->second);
       if (filtered_.contains_segment(closest->first, pd, closest->second, qd))
-        return Path{{closest->first, closest->second}, length_d(closest->first, pd, closest->second, qd)};
+        return Path{{closest->first, closest->second}, segment_length(closest->first, pd, closest->second, qd)};
     }
   }
   build_vertex_graph();
@@ -230,15 +204,15 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
         const Point& p = from->pts[i];
         const Point q = to->candidate(p, c);
         const PointD qd = to_double(q);
-        const double len = length_d(p, from->d[i], q, qd);
+        const double len = segment_length(p, from->d[i], q, qd);
         if (len < best.length && filtered_.contains_segment(p, from->d[i], q, qd))
           best = from == &ra ? Path{{p, q}, len} : Path{{q, p}, len};
       }
   // Paths that bend at piece vertices: region a -> u -> ... -> w -> region b.
   std::vector<Approach> from_a(m_), to_b(m_);
   for (int u = 0; u < m_; ++u) {
-    from_a[u] = straight_approach(ra, u);
-    to_b[u] = straight_approach(rb, u);
+    from_a[u] = straight_approach(filtered_, ra, u);
+    to_b[u] = straight_approach(filtered_, rb, u);
   }
   int best_u = -1, best_w = -1;
   for (int u = 0; u < m_; ++u) {

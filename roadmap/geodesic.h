@@ -33,16 +33,6 @@ class PieceGeodesics {
   const std::vector<Point>& ring() const { return filtered_.points(); }
 
  private:
-  struct Approach {
-    double length = 0;
-    Point at;  ///< the point of the region reached
-    bool ok = false;
-  };
-  struct Region;  // a region with its doubles and their magnitude
-
-  /// The nearest point of `region` visible from piece vertex u along one straight segment.
-  Approach straight_approach(const Region& region, int u) const;
-
   /// Builds the visibility graph of the piece's vertices on first use (most legs are straight).
   void build_vertex_graph() const;
 
@@ -52,9 +42,6 @@ class PieceGeodesics {
   mutable std::vector<std::vector<double>> dist_;  // geodesic distances between piece vertices
   mutable std::vector<std::vector<int>> next_;     // next vertex on the shortest path
 };
-
-/// Euclidean length of a segment.
-double segment_length(const Point& a, const Point& b);
 
 /// A common point of two regions (as in shortest_path), if they meet (closed sets).
 std::optional<Point> common_point(const std::vector<Point>& a, const std::vector<Point>& b);

@@ -4,16 +4,11 @@
 #include <limits>
 
 #include "error.h"
+#include "exact_geometry.h"
 #include "ipopt_solver.h"
 #include "nlopt_solver.h"
 
 namespace guardspeed::solvers {
-
-namespace {
-double distance(const Point& a, const Point& b) {
-  return std::hypot(Rational(a.x - b.x).get_d(), Rational(a.y - b.y).get_d());
-}
-}  // namespace
 
 SpeedProgram make_speed_program(const std::vector<Point>& points, const std::vector<int>& reflex,
                                 const Roadmap& roadmap, double evader_speed) {
@@ -24,12 +19,12 @@ SpeedProgram make_speed_program(const std::vector<Point>& points, const std::vec
     p.corners.push_back(s.corner);
     double c = std::numeric_limits<double>::infinity();
     for (int k : reflex)
-      if (k != s.corner) c = std::min(c, distance(points[s.corner], points[k]));
+      if (k != s.corner) c = std::min(c, segment_length(points[s.corner], points[k]));
     p.clearance.push_back(c);
   }
   for (int j = 0; j < p.size(); ++j)
     for (int k = j + 1; k < p.size(); ++k)
-      p.pairs.push_back({j, k, distance(points[p.corners[j]], points[p.corners[k]])});
+      p.pairs.push_back({j, k, segment_length(points[p.corners[j]], points[p.corners[k]])});
   return p;
 }
 

@@ -228,18 +228,29 @@ int vertex_at(const std::vector<Point>& ring, const std::vector<PointD>& ringd, 
   return -1;
 }
 
+constexpr int kSignNotYet = 2;
+
+/// The ring's orientation for segment_contacts, or 0 when the contact tests do not apply: fewer
+/// than 3 vertices, zero area, or a repeated vertex (equal points have equal doubles; a double
+/// tie between distinct points is treated the same, conservatively).
+int contact_sign(const std::vector<Point>& ring, const std::vector<PointD>& ringd) {
+  const std::size_t n = ring.size();
+  if (n < 3) return 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (ringd[k].x == ringd[(k + 1) % n].x && ringd[k].y == ringd[(k + 1) % n].y) return 0;
+  return area_sign_cached(ring, ringd);
+}
+
 /// segment_in_polygon for a segment that touches the boundary only where the commonest
 /// contacts are: an end at a vertex, entering the polygon strictly inside its angle, or an end
 /// inside an edge, reaching it from the inner side. Exact orientations, no constructions.
 /// 1 inside, 0 not, 2 when another kind of contact (through a vertex, along an edge) needs the
 /// full exact test, 3 when nothing touches at all (inside exactly when p is).
-/// `s` is the ring's orientation (+1 counter-clockwise).
+/// `s` is contact_sign(ring, ringd).
 int segment_contacts(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s, const Point& p,
                      const PointD& pd, const Point& q, const PointD& qd) {
   const int n = static_cast<int>(ring.size());
-  if (n < 3 || s == 0) return 2;  // not a proper ring: the full test
-  for (int k = 0; k < n; ++k)     // a repeated vertex (equal points have equal doubles): likewise
-    if (ringd[k].x == ringd[(k + 1) % n].x && ringd[k].y == ringd[(k + 1) % n].y) return 2;
+  if (s == 0) return 2;  // not a proper ring (see contact_sign): the full test
   const auto orient = [&](int a, const Point& c, const PointD& cd, int b) {  // orientation(ring[a], ring[b], c)
     return s * orient_cached(ring[a], ringd[a], ring[b], ringd[b], c, cd);
   };
@@ -289,7 +300,8 @@ int segment_contacts(const std::vector<Point>& ring, const std::vector<PointD>& 
   return anchored ? 1 : 3;
 }
 
-/// segment_in_polygon with the ring's doubles and orientation `s` given.
+/// segment_in_polygon with the ring's doubles given, and its contact_sign `s`, or kSignNotYet
+/// to work it out only if the contact tests are reached.
 bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s, const Point& p,
                            const PointD& pd, const Point& q, const PointD& qd) {
   const auto locate = [&](const Point& x, const PointD& xd) { return locate_cached(ring, ringd, x, xd); };
@@ -297,6 +309,7 @@ bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<Poi
   const int f = segment_in_polygon_filtered(ringd, pd, qd);
   if (f == -1) return false;
   if (f == 2) return locate(p, pd) > 0;
+  if (s == kSignNotYet) s = contact_sign(ring, ringd);
   const int c = segment_contacts(ring, ringd, s, p, pd, q, qd);
   if (c == 0 || c == 1) return c == 1;
   if (c == 3) return locate(p, pd) > 0;
@@ -347,7 +360,7 @@ bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Po
   std::vector<PointD> ring_d;
   ring_d.reserve(ring.size());
   for (const Point& v : ring) ring_d.push_back(to_double(v));
-  return segment_inside_cached(ring, ring_d, area_sign_cached(ring, ring_d), p, to_double(p), q, to_double(q));
+  return segment_inside_cached(ring, ring_d, kSignNotYet, p, to_double(p), q, to_double(q));
 }
 
 Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
@@ -359,10 +372,25 @@ Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
   return Point{a.x + t * dx, a.y + t * dy};
 }
 
+double segment_length(const Point& a, const PointD& ad, const Point& b, const PointD& bd) {
+  const double dx = bd.x - ad.x, dy = bd.y - ad.y, len = std::hypot(dx, dy);
+  const double err = 0x1p-51 * (std::fabs(ad.x) + std::fabs(bd.x) + std::fabs(ad.y) + std::fabs(bd.y));
+  if (std::isfinite(len) && err <= 0x1p-40 * len) return len;
+  return std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
+}
+
+double distance(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double distance_to_segment(const PointD& a, const PointD& b, const PointD& x) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  const double t = len2 > 0 ? std::clamp(((x.x - a.x) * dx + (x.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(x.x - (a.x + t * dx), x.y - (a.y + t * dy));
+}
+
 FilteredRing::FilteredRing(std::vector<Point> ring) : ring_(std::move(ring)) {
   ring_d_.reserve(ring_.size());
   for (const Point& v : ring_) ring_d_.push_back(to_double(v));
-  if (ring_.size() >= 3) sign_ = area_sign_cached(ring_, ring_d_);
+  sign_ = contact_sign(ring_, ring_d_);
 }
 
 int FilteredRing::locate(const Point& p, const PointD& pd) const { return locate_cached(ring_, ring_d_, p, pd); }

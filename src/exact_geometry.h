@@ -45,6 +45,19 @@ bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Po
 /// The point of the closed segment [a, b] nearest to x (exact).
 Point nearest_on_segment(const Point& a, const Point& b, const Point& x);
 
+/// Euclidean length of a segment, to within 2^-40 relative: from the doubles when they are
+/// certainly that accurate (their truncation error is small against the difference), from the
+/// exact difference otherwise. `ad`, `bd` are to_double(a), to_double(b).
+double segment_length(const Point& a, const PointD& ad, const Point& b, const PointD& bd);
+inline double segment_length(const Point& a, const Point& b) {
+  return segment_length(a, to_double(a), b, to_double(b));
+}
+
+/// Floating-point distances (plain doubles, no exactness claimed).
+double distance(const PointD& a, const PointD& b);
+/// From x to the closed segment [a, b]: clamped foot of the perpendicular, then hypot.
+double distance_to_segment(const PointD& a, const PointD& b, const PointD& x);
+
 /// A ring with its floating-point coordinates cached, for many exact queries against it (the
 /// filters of orientation() run on the cached doubles; exact arithmetic only where they cannot
 /// decide). Same answers as locate_in_polygon and segment_in_polygon.
@@ -65,7 +78,7 @@ class FilteredRing {
  private:
   std::vector<Point> ring_;
   std::vector<PointD> ring_d_;
-  int sign_ = 1;  // the ring's orientation
+  int sign_ = 0;  // the ring's orientation for the contact tests (0: they do not apply)
 };
 
 /// The floating-point bounding box of a ring.

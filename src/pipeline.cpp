@@ -79,7 +79,7 @@ std::optional<Candidate> verified(const std::vector<Point>& points, const std::v
     Spoke s;
     s.corner = fixed.spokes[j].corner;
     s.path.points = {h, b[j]};
-    s.path.length = std::hypot(Rational(b[j].x - h.x).get_d(), Rational(b[j].y - h.y).get_d());
+    s.path.length = segment_length(h, b[j]);
     r.spokes.push_back(std::move(s));
   }
   const double ratio = solvers::solve_closed_form(solvers::make_speed_program(points, reflex, r, ve)).ratio;

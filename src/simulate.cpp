@@ -20,7 +20,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 Point exact(const PointD& p) { return Point{Rational(p.x), Rational(p.y)}; }
 
-double dist(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 /// The intruder's world: the polygon, for exact "stays inside" tests.
 struct World {
@@ -57,7 +56,7 @@ std::vector<Point> seek_candidates(const CellStrategy& cell) {
 /// itself when it is nearer).
 Point toward(const Point& from, const Point& to, double len) {
   const PointD a = to_double(from), b = to_double(to);
-  const double d = dist(a, b);
+  const double d = distance(a, b);
   if (d <= len) return to;
   return exact({a.x + (b.x - a.x) * len / d, a.y + (b.y - a.y) * len / d});
 }
@@ -69,7 +68,7 @@ struct BoundaryWalk {
   explicit BoundaryWalk(const std::vector<Point>& r) : ring(r) {
     cum.push_back(0);
     for (std::size_t i = 0; i < ring.size(); ++i)
-      cum.push_back(cum.back() + dist(to_double(ring[i]), to_double(ring[(i + 1) % ring.size()])));
+      cum.push_back(cum.back() + distance(to_double(ring[i]), to_double(ring[(i + 1) % ring.size()])));
   }
   Point at(double s) const {
     s = std::fmod(s, cum.back());
@@ -87,11 +86,13 @@ struct BoundaryWalk {
 }  // namespace
 
 IntruderModel parse_intruder_model(const std::string& name) {
-  if (name == "random-walk") return IntruderModel::kRandomWalk;
-  if (name == "shadow-seeker") return IntruderModel::kShadowSeeker;
-  if (name == "wall-hugger") return IntruderModel::kWallHugger;
-  if (name == "path") return IntruderModel::kPath;
-  throw Error("unknown intruder model '" + name + "' (random-walk, shadow-seeker, wall-hugger, path)");
+  std::string known;
+  for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kShadowSeeker, IntruderModel::kWallHugger,
+                          IntruderModel::kPath}) {
+    if (name == intruder_model_name(m)) return m;
+    known += (known.empty() ? "" : ", ") + intruder_model_name(m);
+  }
+  throw Error("unknown intruder model '" + name + "' (" + known + ")");
 }
 
 std::string intruder_model_name(IntruderModel model) {
@@ -223,7 +224,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
           double best = 1e300;
           for (const Point& p : cand) {
             const PointD pd = to_double(p);
-            const double d = dist(pd, xd);
+            const double d = distance(pd, xd);
             if (d < best && !cs.ring().contains_segment(p, pd, g, gd)) {
               best = d;
               seek_target = p;
@@ -252,7 +253,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
         double left = step;
         Point p = x;
         while (left > 0 && path_leg < path.size()) {
-          const double d = dist(to_double(p), to_double(path[path_leg]));
+          const double d = distance(to_double(p), to_double(path[path_leg]));
           if (d <= left) {
             left -= d;
             p = path[path_leg++];

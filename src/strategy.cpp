@@ -94,13 +94,6 @@ Shadow make_shadow(const std::vector<Point>& ring, int c, const Point& hub) {
 
 }  // namespace
 
-double distance_to_segment(const PointD& a, const PointD& b, const PointD& x) {
-  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-  double t = len2 > 0 ? ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2 : 0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(x.x - (a.x + t * dx), x.y - (a.y + t * dy));
-}
-
 CellStrategy::CellStrategy(GuardCell cell) : cell_(std::move(cell)), ring_(cell_.ring) {
   if (cell_.kind != GuardKind::kMobile) return;
   for (const Spoke& spoke : cell_.roadmap.spokes) {

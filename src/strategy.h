@@ -118,7 +118,4 @@ class PolygonStrategy {
   std::vector<std::vector<Neighbour>> adjacency_;
 };
 
-/// Euclidean distance from x to segment [a, b], in doubles.
-double distance_to_segment(const PointD& a, const PointD& b, const PointD& x);
-
 }  // namespace guardspeed

@@ -14,7 +14,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 Point exact(double x, double y) { return Point{Rational(x), Rational(y)}; }
 
-double dist(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 /// Smallest feature of a cell: its shortest edge, or the smallest distance between a vertex and
 /// an edge not incident to it.
@@ -23,7 +22,7 @@ double smallest_feature(const std::vector<Point>& ring) {
   double f = 1e300;
   for (int i = 0; i < m; ++i) {
     const PointD a = to_double(ring[i]), b = to_double(ring[(i + 1) % m]);
-    f = std::min(f, dist(a, b));
+    f = std::min(f, distance(a, b));
     for (int k = 0; k < m; ++k) {
       if (k == i || k == (i + 1) % m) continue;
       f = std::min(f, distance_to_segment(a, b, to_double(ring[k])));
@@ -133,7 +132,7 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
   // The boundary, and a copy just inside it.
   for (int e = 0; e < m; ++e) {
     const PointD a = to_double(ring[e]), b = to_double(ring[(e + 1) % m]);
-    const double len = dist(a, b);
+    const double len = distance(a, b);
     const int k = mobile ? std::max(8, static_cast<int>(len / step) + 1) : 4;
     const double inward = 0.01 * feature;
     const double nxv = -(b.y - a.y) / len, nyv = (b.x - a.x) / len;  // left normal: inside (CCW)
@@ -182,7 +181,7 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
     const double r = j < cell.radii.size() ? cell.radii[j] : 0;
     if (!(r > 0)) continue;
     const PointD c = to_double(s.corner), e = to_double(s.end);
-    const double len = dist(c, e);
+    const double len = distance(c, e);
     const double ux = len > 0 ? (e.x - c.x) / len : 1, uy = len > 0 ? (e.y - c.y) / len : 0;
     const double offsets[] = {-1.05, -1, -0.98, -0.9, -0.75, -0.5, -0.25, -0.1, -0.02, 0,
                               0.02,  0.1, 0.25, 0.5,  0.75,  0.9,  0.98,  1,    1.05};
@@ -220,7 +219,7 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
       if (orientation(ring[(v + m - 1) % m], ring[v], ring[(v + 1) % m]) >= 0) continue;
       const PointD c = to_double(ring[v]);
       for (const PointD& p : stands) {
-        const double len = dist(c, p);
+        const double len = distance(c, p);
         if (!(len > 0)) continue;
         const double ux = (c.x - p.x) / len, uy = (c.y - p.y) / len;
         const std::size_t count =

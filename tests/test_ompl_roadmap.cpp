@@ -19,7 +19,7 @@ void expect_leg_valid(const std::vector<Point>& ring, const roadmap::OmplLeg& le
   double len = 0;
   for (std::size_t k = 0; k + 1 < leg.path.points.size(); ++k) {
     EXPECT_TRUE(segment_in_polygon(ring, leg.path.points[k], leg.path.points[k + 1])) << where;
-    len += roadmap::segment_length(leg.path.points[k], leg.path.points[k + 1]);
+    len += segment_length(leg.path.points[k], leg.path.points[k + 1]);
   }
   EXPECT_NEAR(len, leg.path.length, 1e-9 * std::max(1.0, len)) << where;
   EXPECT_GE(leg.path.length, exact * (1 - 1e-9)) << where << ": shorter than the geodesic";
@@ -30,7 +30,7 @@ TEST(OmplRoadmap, LegAroundACornerIsNeverShorterThanTheGeodesic) {
   const Polygon l = test::polygon_from({{"0", "0"}, {"10", "0"}, {"10", "2"}, {"2", "2"}, {"2", "10"}, {"0", "10"}});
   const Point a{9, 1}, b{1, 9};
   const double exact = PieceGeodesics(l.vertices).shortest_path(a, b).length;
-  EXPECT_GT(exact, roadmap::segment_length(a, b) + 1);  // the straight line cuts the corner
+  EXPECT_GT(exact, segment_length(a, b) + 1);  // the straight line cuts the corner
   for (roadmap::OmplPlanner p : roadmap::all_ompl_planners()) {
     const auto leg = roadmap::plan_ompl_leg(l.vertices, a, b, OmplOptions{p, 0.2, 7});
     EXPECT_TRUE(leg.solved) << roadmap::ompl_planner_name(p);

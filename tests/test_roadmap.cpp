@@ -77,7 +77,7 @@ void expect_path_inside(const PieceGeodesics& g, const Path& path, const std::st
   double len = 0;
   for (std::size_t k = 0; k + 1 < path.points.size(); ++k) {
     EXPECT_TRUE(g.visible(path.points[k], path.points[k + 1])) << where;
-    len += roadmap::segment_length(path.points[k], path.points[k + 1]);
+    len += segment_length(path.points[k], path.points[k + 1]);
   }
   EXPECT_NEAR(len, path.length, 1e-9 * std::max(1.0, len)) << where;
 }
@@ -97,7 +97,7 @@ TEST(Geodesic, ShortestPathPropertiesOnMobilePieces) {
       for (std::size_t i = 0; i < pts.size(); ++i)
         for (std::size_t j = 0; j < pts.size(); ++j) {
           const Path p = g.shortest_path(pts[i], pts[j]);
-          const double straight = roadmap::segment_length(pts[i], pts[j]);
+          const double straight = segment_length(pts[i], pts[j]);
           EXPECT_GE(p.length, straight * (1 - 1e-12)) << file;
           if (g.visible(pts[i], pts[j])) {
             EXPECT_NEAR(p.length, straight, 1e-9 * std::max(1.0, straight)) << file;

@@ -315,16 +315,19 @@ int main(int argc, char** argv) {
   CLI::App* solve = app.add_subcommand(
       "solve", "Partition a floor plan into pieces, plan a guard for each, verify, report JSON/SVG");
   plan_args.add_to(solve, true);
-  solve->add_option("--json", json_path, "Write the JSON report here ('-' for stdout)");
-  solve->add_option("--svg", svg_path, "Write the SVG picture here ('-' for stdout)");
+  // --json and --svg, for solve ("Write") and verify ("Also write").
+  auto add_outputs = [&json_path, &svg_path](CLI::App* cmd, const std::string& verb) {
+    cmd->add_option("--json", json_path, verb + " the JSON report here ('-' for stdout)");
+    cmd->add_option("--svg", svg_path, verb + " the SVG picture here ('-' for stdout)");
+  };
+  add_outputs(solve, "Write");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
 
   CLI::App* verify = app.add_subcommand(
       "verify", "Plan as solve does, then print the verification of every piece's strategy (exit 2 if any "
                 "plan is unverified)");
   plan_args.add_to(verify, false);
-  verify->add_option("--json", json_path, "Also write the JSON report here ('-' for stdout)");
-  verify->add_option("--svg", svg_path, "Also write the SVG picture here ('-' for stdout)");
+  add_outputs(verify, "Also write");
 
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
