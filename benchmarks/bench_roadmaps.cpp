@@ -43,6 +43,10 @@ struct Sample {
   std::vector<std::vector<Point>> stars;
   Roadmap exact;
   double exact_ratio = 0;
+  /// The star region a spoke goes to.
+  const std::vector<Point>& star_of(const Spoke& spoke) const {
+    return stars[std::find(reflex.begin(), reflex.end(), spoke.corner) - reflex.begin()];
+  }
 };
 
 double quantile(std::vector<double> v, double q) {
@@ -149,9 +153,7 @@ int main(int argc, char** argv) {
       for (std::size_t j = 0; j < s.exact.spokes.size(); ++j) {
         const auto t0 = Clock::now();
         const roadmap::PieceGeodesics geo(cycle_points(s.points, s.cycle));
-        const int pos = static_cast<int>(std::find(s.reflex.begin(), s.reflex.end(), s.exact.spokes[j].corner) -
-                                         s.reflex.begin());
-        sink += geo.shortest_path(std::vector<Point>{s.exact.hub}, s.stars[pos]).length;
+        sink += geo.shortest_path(std::vector<Point>{s.exact.hub}, s.star_of(s.exact.spokes[j])).length;
         t_all += std::chrono::duration<double>(Clock::now() - t0).count();
       }
     const auto t0 = Clock::now();
@@ -204,8 +206,8 @@ int main(int argc, char** argv) {
         Roadmap r = s.exact;
         bool all_solved = true;
         for (Spoke& spoke : r.spokes) {
-          const auto leg = roadmap::plan_ompl_leg(ring, spoke.path.points.front(), spoke.path.points.back(),
-                                                  roadmap::OmplOptions{p, budget, 1});
+          const auto leg = roadmap::plan_ompl_leg_to_region(ring, spoke.path.points.front(), s.star_of(spoke),
+                                                            roadmap::OmplOptions{p, budget, 1});
           seconds += leg.seconds;
           if (!leg.solved) {
             all_solved = false;
@@ -256,12 +258,78 @@ int main(int argc, char** argv) {
       }
     }
   std::printf("\nlen = OMPL leg length / exact leg length; V = closed-form V_g* with OMPL legs / with exact legs\n");
-  if (fastest.empty())
-    std::printf("no planner and budget solved every leg within 1%% of the exact length\n");
+  std::printf("roadmap legs are spokes: from the hub to any point of the corner's star region, as the exact builder "
+              "solves them; bent legs are point to point\n");
+
+  // Time to come within 1% of the exact length: each planner stops as soon as its path is at most
+  // 1.01 times the exact leg (OMPL's cost threshold), capped at `cap`. On the spoke task and, for
+  // comparison, on the point-to-point task that is given the exact builder's spoke end as its goal.
+  const double cap = 0.1;
+  std::printf("\ntime to come within 1%% of the exact length (the planner stops there; capped at %.2f s)\n", cap);
+  std::printf("%-16s | %7s %9s %9s %9s %9s | %7s %9s %9s %9s %9s\n", "planner", "spokes", "ms med", "ms max",
+              "ms/leg", "vs exact", "p2p", "ms med", "ms max", "ms/leg", "vs exact");
+  std::ofstream csv1(out_dir + "/bench_roadmaps_time_to_1pct.csv");
+  csv1 << "planner,cap_s,legs,spokes_reached,spoke_ms_median,spoke_ms_max,spoke_ms_per_leg,spoke_time_over_exact,"
+          "p2p_reached,p2p_ms_median,p2p_ms_max,p2p_ms_per_leg,p2p_time_over_exact\n";
+  std::string fastest_1pct, fastest_1pct_p2p;
+  double fastest_1pct_ms = 1e300, fastest_1pct_p2p_ms = 1e300;
+  for (roadmap::OmplPlanner p : roadmap::all_ompl_planners()) {
+    std::cerr << "bench_roadmaps: time to 1% with " << roadmap::ompl_planner_name(p) << "\n";
+    std::vector<double> ms_spoke, ms_p2p;
+    double sum_spoke = 0, sum_p2p = 0;
+    for (const Sample& s : all) {
+      const auto ring = cycle_points(s.points, s.cycle);
+      for (const Spoke& spoke : s.exact.spokes) {
+        const double target = 1.01 * spoke.path.length;
+        const roadmap::OmplOptions o{p, cap, 1, target};
+        const auto a = roadmap::plan_ompl_leg_to_region(ring, s.exact.hub, s.star_of(spoke), o);
+        sum_spoke += a.seconds;
+        if (a.solved && a.path.length <= target) ms_spoke.push_back(1000 * a.seconds);
+        const auto b = roadmap::plan_ompl_leg(ring, s.exact.hub, spoke.path.points.back(), o);
+        sum_p2p += b.seconds;
+        if (b.solved && b.path.length <= target) ms_p2p.push_back(1000 * b.seconds);
+      }
+    }
+    const double spoke_ms = 1000 * sum_spoke / legs, p2p_ms = 1000 * sum_p2p / legs;
+    const std::string name = roadmap::ompl_planner_name(p);
+    std::printf("%-16s | %3zu/%-3zu %9.3f %9.3f %9.3f %8.0fx | %3zu/%-3zu %9.3f %9.3f %9.3f %8.0fx\n", name.c_str(),
+                ms_spoke.size(), legs, quantile(ms_spoke, 0.5), quantile(ms_spoke, 1.0), spoke_ms,
+                spoke_ms / exact_ms_per_leg, ms_p2p.size(), legs, quantile(ms_p2p, 0.5), quantile(ms_p2p, 1.0), p2p_ms,
+                p2p_ms / exact_ms_per_p2p);
+    csv1 << name << ',' << cap << ',' << legs << ',' << ms_spoke.size() << ',' << quantile(ms_spoke, 0.5) << ','
+         << quantile(ms_spoke, 1.0) << ',' << spoke_ms << ',' << spoke_ms / exact_ms_per_leg << ',' << ms_p2p.size()
+         << ',' << quantile(ms_p2p, 0.5) << ',' << quantile(ms_p2p, 1.0) << ',' << p2p_ms << ','
+         << p2p_ms / exact_ms_per_p2p << '\n';
+    if (ms_spoke.size() == legs && spoke_ms < fastest_1pct_ms) {
+      fastest_1pct_ms = spoke_ms;
+      fastest_1pct = name;
+    }
+    if (ms_p2p.size() == legs && p2p_ms < fastest_1pct_p2p_ms) {
+      fastest_1pct_p2p_ms = p2p_ms;
+      fastest_1pct_p2p = name;
+    }
+  }
+  std::printf("ms = wall time until the planner stops, set-up included; vs exact = over the exact builder's spoke "
+              "(%.4f ms) or its point-to-point leg (%.4f ms)\n\n",
+              exact_ms_per_leg, exact_ms_per_p2p);
+  if (fastest_1pct.empty())
+    std::printf("time to 1%%, spokes: no planner came within 1%% on every spoke in %.2f s, %.0fx the exact builder's "
+                "time per spoke\n",
+                cap, 1000 * cap / exact_ms_per_leg);
   else
-    std::printf("fastest planner solving every leg within 1%% of the exact length: %s, %.2f ms per leg = %.0fx the "
-                "exact builder, %.0fx the exact point-to-point leg\n",
-                fastest.c_str(), fastest_ms, fastest_ms / exact_ms_per_leg, fastest_ms / exact_ms_per_p2p);
+    std::printf("time to 1%%, spokes: fastest is %s, %.3f ms per spoke = %.0fx the exact builder\n",
+                fastest_1pct.c_str(), fastest_1pct_ms, fastest_1pct_ms / exact_ms_per_leg);
+  if (!fastest_1pct_p2p.empty())
+    std::printf("time to 1%%, point to point with the exact spoke end given: fastest is %s, %.3f ms per leg = %.0fx "
+                "the exact point-to-point leg\n",
+                fastest_1pct_p2p.c_str(), fastest_1pct_p2p_ms, fastest_1pct_p2p_ms / exact_ms_per_p2p);
+
+  if (fastest.empty())
+    std::printf("no planner and budget solved every spoke within 1%% of the exact length\n");
+  else
+    std::printf("fastest planner solving every spoke within 1%% of the exact length: %s, %.2f ms per leg = %.0fx the "
+                "exact builder\n",
+                fastest.c_str(), fastest_ms, fastest_ms / exact_ms_per_leg);
   if (fastest_bent.empty())
     std::printf("no planner and budget solved every bent leg within 1%% of the exact length\n");
   else
@@ -291,8 +359,8 @@ int main(int argc, char** argv) {
     const Sample& s = all[longest[t].second.first];
     const Spoke& spoke = s.exact.spokes[longest[t].second.second];
     const std::string path = out_dir + "/leg" + std::to_string(t) + ".log";
-    roadmap::write_ompl_benchmark_log(cycle_points(s.points, s.cycle), spoke.path.points.front(), spoke.path.points.back(),
-                                      0.1, quick ? 2 : 10, s.name, path);
+    roadmap::write_ompl_benchmark_log(cycle_points(s.points, s.cycle), spoke.path.points.front(), s.star_of(spoke), 0.1,
+                                      quick ? 2 : 10, s.name + " spoke to star region", path);
     std::printf("OMPL benchmark log: %s (%s, exact length %.6g)\n", path.c_str(), s.name.c_str(), spoke.path.length);
   }
   std::printf("CSV: %s/bench_roadmaps.csv\n", out_dir.c_str());

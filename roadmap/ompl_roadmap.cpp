@@ -3,6 +3,7 @@
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -18,10 +19,12 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
+#include <limits>
 #include <mutex>
+#include <optional>
 
 #include "error.h"
 #include "exact_geometry.h"
@@ -118,12 +121,73 @@ std::optional<std::pair<double, double>> inside_double(const std::vector<Point>&
   return std::nullopt;
 }
 
-/// A planning problem in the piece: exact validity and motion checks, path-length objective.
-/// Null when an end has no double state joined to it inside the piece, or the two states are
-/// closer than the goal tolerance (too short a leg for a planner on doubles).
-std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, const Point& from, const Point& to) {
-  const auto start_d = inside_double(ring, from, to), goal_d = inside_double(ring, to, from);
-  if (!start_d || !goal_d) return nullptr;
+/// How many goal states a planner may draw from a star region (PlannerInputStates and the
+/// informed samplers draw this many). OMPL's direct informed sampler keeps one ellipse per goal
+/// state and warns above 100, so 100 is the most it is meant to handle.
+constexpr unsigned kRegionGoalSamples = 100;
+
+/// The goal of a spoke: any point of its star region (a closed polygon inside the piece). A state
+/// satisfies it when it lies in the region, tested exactly; outside, its distance to the goal is
+/// the floating-point distance to the region's boundary, never below the threshold. Goal states
+/// are drawn uniformly in the region, by rejection from its bounding box with OMPL's seeded
+/// generator.
+class InRegion : public ob::GoalSampleableRegion {
+ public:
+  InRegion(const ob::SpaceInformationPtr& si, const std::vector<Point>& region)
+      : ob::GoalSampleableRegion(si), region_(region), box_(bounding_box(region)) {
+    for (const Point& p : region_) d_.push_back(to_double(p));
+    setThreshold(std::numeric_limits<double>::min());  // OMPL tests distance < threshold
+  }
+  double distanceGoal(const ob::State* s) const override {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    const PointD p{v->values[0], v->values[1]};
+    if (region_.size() >= 3 && locate_in_polygon(region_, d_, exact_of(s), p) >= 0) return 0;
+    const std::size_t m = d_.size(), edges = m >= 3 ? m : m - 1;
+    double best = distance(p, d_[0]);
+    for (std::size_t i = 0; i < edges; ++i) best = std::min(best, distance_to_segment(d_[i], d_[(i + 1) % m], p));
+    return std::max(best, std::numeric_limits<double>::min());
+  }
+  void sampleGoal(ob::State* s) const override {
+    auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    for (int t = 0; t < 10000 && region_.size() >= 3; ++t) {
+      const double x = rng_.uniformReal(box_.x0, box_.x1), y = rng_.uniformReal(box_.y0, box_.y1);
+      if (locate_in_polygon(region_, d_, {Rational(x), Rational(y)}, {x, y}) >= 0) {
+        v->values[0] = x;
+        v->values[1] = y;
+        return;
+      }
+    }
+    v->values[0] = d_[0].x;  // a region with no area in doubles: its corner (planners test it)
+    v->values[1] = d_[0].y;
+  }
+  unsigned int maxSampleCount() const override { return kRegionGoalSamples; }
+
+ private:
+  const std::vector<Point>& region_;
+  std::vector<PointD> d_;
+  BoxD box_;
+  mutable ompl::RNG rng_;  // seeded from OMPL's global seed
+};
+
+/// A leg's goal: a point, or any point of a region.
+struct LegGoal {
+  const Point* point = nullptr;
+  const std::vector<Point>* region = nullptr;
+};
+
+/// A planning problem in the piece: exact validity and motion checks, path-length objective
+/// (with `stop_at_length` as its cost threshold when positive). Null, with the reason in
+/// `failure`, when the start (or a point goal) has no double state joined to it inside the piece,
+/// or a point leg is shorter than the goal tolerance (too short for a planner on doubles).
+std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, const Point& from, const LegGoal& goal,
+                                            double stop_at_length, std::string* failure) {
+  const auto start_d = inside_double(ring, from, goal.point ? *goal.point : goal.region->front());
+  std::optional<std::pair<double, double>> goal_d;
+  if (goal.point) goal_d = inside_double(ring, *goal.point, from);
+  if (!start_d || (goal.point && !goal_d)) {
+    *failure = "no planning problem on doubles (an end has no double state inside the piece)";
+    return nullptr;
+  }
   auto space = std::make_shared<ob::RealVectorStateSpace>(2);
   ob::RealVectorBounds bounds(2);
   const auto [x0, y0, x1, y1] = bounding_box(ring);
@@ -136,39 +200,52 @@ std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, cons
   const ob::SpaceInformationPtr si = ss->getSpaceInformation();
   ss->setStateValidityChecker(std::make_shared<InPiece>(si, ring));
   si->setMotionValidator(std::make_shared<ExactSegment>(si, ring));
-  const double tolerance = 1e-9 * std::max(x1 - x0, y1 - y0);
-  const auto [sx, sy] = *start_d;
-  const auto [gx, gy] = *goal_d;
-  if (std::hypot(gx - sx, gy - sy) <= tolerance) return nullptr;
-  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  start[0] = sx;
-  start[1] = sy;
-  goal[0] = gx;
-  goal[1] = gy;
-  ss->setStartAndGoalStates(start, goal, tolerance);
-  ss->getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  ob::ScopedState<ob::RealVectorStateSpace> start(space);
+  start[0] = start_d->first;
+  start[1] = start_d->second;
+  if (goal.point) {
+    const double tolerance = 1e-9 * std::max(x1 - x0, y1 - y0);
+    const auto [gx, gy] = *goal_d;
+    if (std::hypot(gx - start[0], gy - start[1]) <= tolerance) {
+      *failure = "no planning problem on doubles (the leg is too short)";
+      return nullptr;
+    }
+    ob::ScopedState<ob::RealVectorStateSpace> g(space);
+    g[0] = gx;
+    g[1] = gy;
+    ss->setStartAndGoalStates(start, g, tolerance);
+  } else {
+    ss->setStartState(start);
+    ss->setGoal(std::make_shared<InRegion>(si, *goal.region));
+  }
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  if (stop_at_length > 0) objective->setCostThreshold(ob::Cost(stop_at_length));
+  ss->getProblemDefinition()->setOptimizationObjective(objective);
   return ss;
 }
 
-}  // namespace
-
-OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to, const OmplOptions& options) {
+/// Plans one leg and reads the planner's path back exactly: from `from`, through the planner's
+/// states, to the point goal (a region goal ends at the planner's last state, which must lie in
+/// the region). The whole path is checked exactly; a leg that fails the check is unsolved.
+OmplLeg plan_leg(const std::vector<Point>& ring, const Point& from, const LegGoal& goal, const OmplOptions& options) {
   seed_once(options.seed);
   OmplLeg leg;
-  if (from == to) {
+  if ((goal.point && from == *goal.point) || (goal.region && locate_in_polygon(*goal.region, from) >= 0)) {
     leg.solved = true;
     leg.path.points = {from};
     return leg;
   }
   const auto t0 = std::chrono::steady_clock::now();  // set-up included, like the exact builder
-  std::unique_ptr<og::SimpleSetup> setup = make_setup(ring, from, to);
-  if (!setup) {
-    leg.failure = "no planning problem on doubles (an end has no double state inside the piece, or the leg is too short)";
-    return leg;
-  }
+  std::unique_ptr<og::SimpleSetup> setup = make_setup(ring, from, goal, options.stop_at_length, &leg.failure);
+  if (!setup) return leg;
   og::SimpleSetup& ss = *setup;
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-  ss.setPlanner(make_planner(options.planner, si));
+  ob::PlannerPtr planner = make_planner(options.planner, si);
+  // OMPL 1.5.2's BIT* can prune the start and goal vertices of its solution when there are many
+  // goal states, then dereference them (a crash in bestPathFromGoalToStart; ompl/ompl#949, fixed by
+  // ompl/ompl#1070 after 1.5.2). Without graph pruning it does not.
+  if (goal.region && options.planner == OmplPlanner::kBitStar) planner->as<og::BITstar>()->setPruning(false);
+  ss.setPlanner(planner);
   ob::PlannerStatus status;
   try {
     ss.setup();
@@ -185,14 +262,17 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
     return leg;
   }
   const og::PathGeometric& path = ss.getSolutionPath();
-  // The planner's end states are doubles near from and to: join the exact ends to them, and
-  // check the whole path exactly (a leg that fails the check counts as unsolved).
   leg.path.points.push_back(from);
   for (std::size_t k = 0; k < path.getStateCount(); ++k) {
     const Point p = exact_of(path.getState(k));
     if (p != leg.path.points.back()) leg.path.points.push_back(p);
   }
-  if (to != leg.path.points.back()) leg.path.points.push_back(to);
+  if (goal.point && *goal.point != leg.path.points.back()) leg.path.points.push_back(*goal.point);
+  if (goal.region && locate_in_polygon(*goal.region, leg.path.points.back()) < 0) {
+    leg.solved = false;
+    leg.failure = "the planner's path ends outside the star region";
+    return leg;
+  }
   for (std::size_t k = 0; k + 1 < leg.path.points.size(); ++k) {
     if (!segment_in_polygon(ring, leg.path.points[k], leg.path.points[k + 1])) {
       leg.solved = false;
@@ -204,14 +284,27 @@ OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const P
   return leg;
 }
 
-Roadmap build_ompl_roadmap(const std::vector<Point>& ring, const Roadmap& exact, const OmplOptions& options,
+}  // namespace
+
+OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to, const OmplOptions& options) {
+  return plan_leg(ring, from, LegGoal{&to, nullptr}, options);
+}
+
+OmplLeg plan_ompl_leg_to_region(const std::vector<Point>& ring, const Point& from, const std::vector<Point>& region,
+                                const OmplOptions& options) {
+  return plan_leg(ring, from, LegGoal{nullptr, &region}, options);
+}
+
+Roadmap build_ompl_roadmap(const std::vector<Point>& ring, const Roadmap& exact, const std::vector<int>& reflex,
+                           const std::vector<std::vector<Point>>& star_regions, const OmplOptions& options,
                            int* fallbacks) {
   Roadmap out = exact;
   out.builder = ompl_planner_name(options.planner);
   int kept = 0;
   for (Spoke& s : out.spokes) {
-    const OmplLeg leg = plan_ompl_leg(ring, s.path.points.front(), s.path.points.back(), options);
-    if (leg.solved) {
+    const auto j = std::find(reflex.begin(), reflex.end(), s.corner) - reflex.begin();
+    const OmplLeg leg = plan_ompl_leg_to_region(ring, s.path.points.front(), star_regions.at(j), options);
+    if (leg.solved && leg.path.points.size() >= 2) {
       s.path = leg.path;
     } else {
       ++kept;
@@ -221,16 +314,32 @@ Roadmap build_ompl_roadmap(const std::vector<Point>& ring, const Roadmap& exact,
   return out;
 }
 
-bool write_ompl_benchmark_log(const std::vector<Point>& ring, const Point& from, const Point& to, double budget_seconds,
-                              unsigned runs, const std::string& experiment, const std::string& path) {
+namespace {
+
+bool write_log(const std::vector<Point>& ring, const Point& from, const LegGoal& goal, double budget_seconds,
+               unsigned runs, const std::string& experiment, const std::string& path) {
   seed_once(1);
-  std::unique_ptr<og::SimpleSetup> ss = make_setup(ring, from, to);
+  std::string failure;
+  std::unique_ptr<og::SimpleSetup> ss = make_setup(ring, from, goal, 0, &failure);
   if (!ss) return false;
   ompl::tools::Benchmark bench(*ss, experiment);
   for (OmplPlanner p : all_ompl_planners()) bench.addPlanner(make_planner(p, ss->getSpaceInformation()));
   ompl::tools::Benchmark::Request request(budget_seconds, 4096.0, runs, 0.05, false, false, false);
   bench.benchmark(request);
   return bench.saveResultsToFile(path.c_str());
+}
+
+}  // namespace
+
+bool write_ompl_benchmark_log(const std::vector<Point>& ring, const Point& from, const Point& to, double budget_seconds,
+                              unsigned runs, const std::string& experiment, const std::string& path) {
+  return write_log(ring, from, LegGoal{&to, nullptr}, budget_seconds, runs, experiment, path);
+}
+
+bool write_ompl_benchmark_log(const std::vector<Point>& ring, const Point& from, const std::vector<Point>& region,
+                              double budget_seconds, unsigned runs, const std::string& experiment,
+                              const std::string& path) {
+  return write_log(ring, from, LegGoal{nullptr, &region}, budget_seconds, runs, experiment, path);
 }
 
 OmplPlanner parse_ompl_planner(const std::string& name) {

@@ -119,8 +119,8 @@ MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector
   plan.roadmap = roadmap::build_exact_roadmap(points, cycle, g.reflex, stars, score);
   plan.exact_roadmap_ratio = score(plan.roadmap);
   if (options.ompl)
-    plan.roadmap = roadmap::build_ompl_roadmap(cycle_points(points, cycle), plan.roadmap, *options.ompl,
-                                               &plan.ompl_fallbacks);
+    plan.roadmap = roadmap::build_ompl_roadmap(cycle_points(points, cycle), plan.roadmap, g.reflex, stars,
+                                               *options.ompl, &plan.ompl_fallbacks);
   plan.program = solvers::make_speed_program(points, g.reflex, plan.roadmap, options.evader_speed);
   plan.speed = solvers::solve_speed(plan.program, options.solver);
   plan.closed_form_ratio = solvers::solve_closed_form(plan.program).ratio;

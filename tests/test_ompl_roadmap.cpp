@@ -1,10 +1,13 @@
 // OMPL roadmap builders (MODEL 4): legs inside the piece, never shorter than the exact leg.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "exact_geometry.h"
 #include "geodesic.h"
 #include "ompl_roadmap.h"
 #include "pipeline.h"
+#include "star_region.h"
 #include "test_support.h"
 
 namespace guardspeed {
@@ -38,6 +41,34 @@ TEST(OmplRoadmap, LegAroundACornerIsNeverShorterThanTheGeodesic) {
   }
 }
 
+/// A spoke planned to a region: as a leg, and it ends in the region.
+void expect_spoke_valid(const std::vector<Point>& ring, const std::vector<Point>& region, const roadmap::OmplLeg& leg,
+                        double exact, const std::string& where) {
+  expect_leg_valid(ring, leg, exact, where);
+  if (!leg.solved) return;
+  ASSERT_FALSE(leg.path.points.empty()) << where;
+  EXPECT_GE(locate_in_polygon(region, leg.path.points.back()), 0) << where << ": ends outside the star region";
+}
+
+TEST(OmplRoadmap, SpokeToARegionAroundACornerIsNeverShorterThanTheGeodesic) {
+  // The L again: from the bottom arm to any point of the top arm's square above y = 2. The nearest
+  // point is the reflex corner (2, 2), so every planner's leg is at least |(9, 1) - (2, 2)|.
+  const Polygon l = test::polygon_from({{"0", "0"}, {"10", "0"}, {"10", "2"}, {"2", "2"}, {"2", "10"}, {"0", "10"}});
+  const std::vector<Point> region = {{2, 2}, {2, 10}, {0, 10}, {0, 2}};
+  const Point a{9, 1};
+  const Path exact = PieceGeodesics(l.vertices).shortest_path(std::vector<Point>{a}, region);
+  EXPECT_EQ(exact.points.back(), (Point{2, 2}));
+  for (roadmap::OmplPlanner p : roadmap::all_ompl_planners()) {
+    const auto leg = roadmap::plan_ompl_leg_to_region(l.vertices, a, region, OmplOptions{p, 0.2, 7});
+    EXPECT_TRUE(leg.solved) << roadmap::ompl_planner_name(p) << ": " << leg.failure;
+    expect_spoke_valid(l.vertices, region, leg, exact.length, roadmap::ompl_planner_name(p));
+  }
+  // A hub already in the region needs no leg.
+  const auto none = roadmap::plan_ompl_leg_to_region(l.vertices, Point{1, 5}, region, OmplOptions{});
+  EXPECT_TRUE(none.solved);
+  EXPECT_EQ(none.path.points.size(), 1u);
+}
+
 TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {
   int legs = 0;
   for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-200-1.pol", "ipa_csv/mei-5.csv"}) {
@@ -50,10 +81,19 @@ TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {
         const auto ring = test::ring_of(poly, cycle);
         for (const Spoke& s : m.roadmap.spokes) {
           ++legs;
+          const int pos = static_cast<int>(std::find(cycle.begin(), cycle.end(), s.corner) - cycle.begin());
+          const std::vector<Point> star = exact_star_region(poly.vertices, cycle, pos);
           for (roadmap::OmplPlanner p : roadmap::all_ompl_planners()) {
+            const std::string where = std::string(file) + " " + roadmap::ompl_planner_name(p);
+            // Between the exact hub and spoke end, and from the hub to the star region (the spoke's task).
             const auto leg =
                 roadmap::plan_ompl_leg(ring, s.path.points.front(), s.path.points.back(), OmplOptions{p, 0.05, 3});
-            expect_leg_valid(ring, leg, s.path.length, std::string(file) + " " + roadmap::ompl_planner_name(p));
+            expect_leg_valid(ring, leg, s.path.length, where);
+            const auto spoke = roadmap::plan_ompl_leg_to_region(ring, s.path.points.front(), star, OmplOptions{p, 0.05, 3});
+            if (p != roadmap::OmplPlanner::kFmtStar) {
+              EXPECT_TRUE(spoke.solved) << where << ": " << spoke.failure;
+            }
+            expect_spoke_valid(ring, star, spoke, s.path.length, where + " to the star region");
           }
         }
       }
@@ -99,14 +139,24 @@ TEST(OmplRoadmap, PipelineWithOmplNeverBeatsTheExactRoadmap) {
   SolveOptions o = test::paper_plan();
   o.ompl = OmplOptions{roadmap::OmplPlanner::kRrtStar, 0.05, 11};
   const Report r = solve_file(test::data_path("agplib/randsimple-200-1.pol"), o);
-  int mobile = 0;
-  for (const auto& ms : r.mobile)
-    for (const MobilePlan& m : ms) {
+  const Polygon& poly = r.polygon;
+  int mobile = 0, planned = 0;
+  for (std::size_t k = 0; k < r.mobile.size(); ++k)
+    for (const MobilePlan& m : r.mobile[k]) {
       ++mobile;
       EXPECT_EQ(m.roadmap.builder, "rrtstar");
       EXPECT_GE(m.speed.ratio, m.exact_roadmap_ratio * (1 - 1e-9));
+      // Every spoke ends in its corner's star region, wherever the planner entered it.
+      const std::vector<int>& cycle = r.plans[k].plan == PlanKind::kSplit ? r.plans[k].parts[m.part].vertices
+                                                                          : r.partition.pieces[k].vertices;
+      for (const Spoke& s : m.roadmap.spokes) {
+        const int pos = static_cast<int>(std::find(cycle.begin(), cycle.end(), s.corner) - cycle.begin());
+        EXPECT_GE(locate_in_polygon(exact_star_region(poly.vertices, cycle, pos), s.path.points.back()), 0);
+        ++planned;
+      }
     }
   EXPECT_GT(mobile, 0);
+  EXPECT_GT(planned, 0);
 }
 
 }  // namespace
