@@ -71,13 +71,21 @@ class ExactSegment : public ob::MotionValidator {
   const std::vector<Point>& ring_;
 };
 
-ob::PlannerPtr make_planner(OmplPlanner p, const ob::SpaceInformationPtr& si) {
+/// The planner, set up for the goal: OMPL 1.5.2's BIT* can prune the start and goal vertices of
+/// its solution when there are many goal states, then dereference them (a crash in
+/// bestPathFromGoalToStart; ompl/ompl#949, fixed by ompl/ompl#1070 after 1.5.2). Without graph
+/// pruning it does not, so it runs without it toward a region.
+ob::PlannerPtr make_planner(OmplPlanner p, const ob::SpaceInformationPtr& si, bool region_goal) {
   switch (p) {
     case OmplPlanner::kPrmStar: return std::make_shared<og::PRMstar>(si);
     case OmplPlanner::kLazyPrmStar: return std::make_shared<og::LazyPRMstar>(si);
     case OmplPlanner::kRrtStar: return std::make_shared<og::RRTstar>(si);
     case OmplPlanner::kInformedRrtStar: return std::make_shared<og::InformedRRTstar>(si);
-    case OmplPlanner::kBitStar: return std::make_shared<og::BITstar>(si);
+    case OmplPlanner::kBitStar: {
+      auto bit = std::make_shared<og::BITstar>(si);
+      if (region_goal) bit->setPruning(false);
+      return bit;
+    }
     case OmplPlanner::kFmtStar: return std::make_shared<og::FMT>(si);
   }
   return nullptr;
@@ -240,12 +248,7 @@ OmplLeg plan_leg(const std::vector<Point>& ring, const Point& from, const LegGoa
   if (!setup) return leg;
   og::SimpleSetup& ss = *setup;
   const ob::SpaceInformationPtr si = ss.getSpaceInformation();
-  ob::PlannerPtr planner = make_planner(options.planner, si);
-  // OMPL 1.5.2's BIT* can prune the start and goal vertices of its solution when there are many
-  // goal states, then dereference them (a crash in bestPathFromGoalToStart; ompl/ompl#949, fixed by
-  // ompl/ompl#1070 after 1.5.2). Without graph pruning it does not.
-  if (goal.region && options.planner == OmplPlanner::kBitStar) planner->as<og::BITstar>()->setPruning(false);
-  ss.setPlanner(planner);
+  ss.setPlanner(make_planner(options.planner, si, goal.region != nullptr));
   ob::PlannerStatus status;
   try {
     ss.setup();
@@ -323,7 +326,8 @@ bool write_log(const std::vector<Point>& ring, const Point& from, const LegGoal&
   std::unique_ptr<og::SimpleSetup> ss = make_setup(ring, from, goal, 0, &failure);
   if (!ss) return false;
   ompl::tools::Benchmark bench(*ss, experiment);
-  for (OmplPlanner p : all_ompl_planners()) bench.addPlanner(make_planner(p, ss->getSpaceInformation()));
+  for (OmplPlanner p : all_ompl_planners())
+    bench.addPlanner(make_planner(p, ss->getSpaceInformation(), goal.region != nullptr));
   ompl::tools::Benchmark::Request request(budget_seconds, 4096.0, runs, 0.05, false, false, false);
   bench.benchmark(request);
   return bench.saveResultsToFile(path.c_str());
