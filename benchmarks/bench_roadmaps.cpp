@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     exact_bent = std::min(exact_bent, std::chrono::duration<double>(Clock::now() - t0).count());
     if (sink < 0) std::cerr << sink;
   }
-  // The exact builder on OMPL's own task: the same hub and spoke end, point to point.
+  // The exact builder point to point, between the same hub and spoke end (the time-to-1% table's p2p task).
   double exact_p2p = 1e300;
   for (int rep = 0; rep < reps; ++rep) {
     double t = 0, sink = 0;
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
 
   std::printf("%zu mobile pieces, %zu roadmap legs (seeded sample), %zu synthetic bent legs in the same pieces\n"
               "exact builder: %.4f ms per roadmap leg (hub to star region), %.4f ms per bent leg (set-up included)\n"
-              "exact shortest path on OMPL's own task (the same hub and spoke end, point to point): %.4f ms per leg\n\n",
+              "exact shortest path point to point, between the same hub and spoke end: %.4f ms per leg\n\n",
               all.size(), legs, bent_legs, exact_ms_per_leg, exact_ms_per_bent, exact_ms_per_p2p);
   if (exact_only) return 0;
   std::printf("%-16s %7s %8s %9s %9s %9s %9s %9s %9s %9s | %8s %9s %9s %9s\n", "planner", "budget", "success",
@@ -340,6 +340,21 @@ int main(int argc, char** argv) {
   else
     std::printf("every leg, roadmap and bent: %s, %.2f ms per leg = %.0fx the exact builder (%.4f ms per leg)\n",
                 fastest_both.c_str(), fastest_both_ms, fastest_both_ms / exact_ms_per_any, exact_ms_per_any);
+  // The goal: the exact builder at least 100x faster than the fastest planner that comes within 1%
+  // of the exact length on every spoke (run to its budget, or stopped there).
+  {
+    const double best = std::min(fastest_ms, fastest_1pct_ms);
+    if (best < 1e300) {
+      const double ratio = best / exact_ms_per_leg;
+      std::printf("goal (exact builder >= 100x faster than the fastest planner within 1%% on every spoke): %s, %.0fx\n",
+                  ratio >= 100 ? "met" : "NOT met", ratio);
+    } else {
+      std::printf("goal (exact builder >= 100x faster than the fastest planner within 1%% on every spoke): met, no "
+                  "planner came within 1%% on every spoke at any budget up to %g s (%.0fx the exact builder's time per "
+                  "spoke)\n",
+                  budgets.back(), 1000 * budgets.back() / exact_ms_per_leg);
+    }
+  }
 
   // OMPL's own log format for the first bent legs (every planner, 10 runs).
   for (std::size_t t = 0; t < std::min<std::size_t>(quick ? 1 : 3, bent_set.size()); ++t) {
