@@ -69,6 +69,22 @@ TEST(OmplRoadmap, SpokeToARegionAroundACornerIsNeverShorterThanTheGeodesic) {
   EXPECT_EQ(none.path.points.size(), 1u);
 }
 
+TEST(OmplRoadmap, BitStarSpokesToARegionDoNotCrash) {
+  // OMPL 1.5.2's BIT* with many goal states can prune its own solution's start and goal and then
+  // dereference them (ompl/ompl#949); without the workaround one of these ten spokes segfaults,
+  // whatever the seed (checked with seeds 1, 3 and 7).
+  const Polygon l = test::polygon_from({{"0", "0"}, {"10", "0"}, {"10", "2"}, {"2", "2"}, {"2", "10"}, {"0", "10"}});
+  const std::vector<Point> region = {{2, 2}, {2, 10}, {0, 10}, {0, 2}};
+  for (int i = 0; i < 10; ++i) {
+    const Point a{Rational(18 - i) / 2, 1};
+    const double exact = PieceGeodesics(l.vertices).shortest_path(std::vector<Point>{a}, region).length;
+    const auto leg = roadmap::plan_ompl_leg_to_region(l.vertices, a, region,
+                                                      OmplOptions{roadmap::OmplPlanner::kBitStar, 0.05, 3});
+    EXPECT_TRUE(leg.solved) << i << ": " << leg.failure;
+    expect_spoke_valid(l.vertices, region, leg, exact, "BIT* spoke " + std::to_string(i));
+  }
+}
+
 TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {
   int legs = 0;
   for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-200-1.pol", "ipa_csv/mei-5.csv"}) {
