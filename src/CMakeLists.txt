@@ -3,6 +3,7 @@
 add_library(guardspeed_core
   exact_geometry.cpp
   generate_polygon.cpp
+  group_quadrilaterals.cpp
   io/parse_number.cpp
   io/read_csv.cpp
   io/read_geojson.cpp
@@ -12,6 +13,7 @@ add_library(guardspeed_core
   io/read_wkt.cpp
   partition.cpp
   plan_guards.cpp
+  quadrilateralize.cpp
   star_region.cpp
   triangulate.cpp
   validate_polygon.cpp

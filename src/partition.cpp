@@ -279,6 +279,8 @@ std::vector<int> dual_tree_leaves(int n, const Triangulation& triangulation) {
 
 Partition partition_polygon(int n, const Triangulation& triangulation, PartitionRule rule,
                             int root_leaf) {
+  if (rule == PartitionRule::kOrthogonal)
+    throw Error("the orthogonal rule groups quadrilaterals, not triangles (group_quadrilaterals)");
   Cutter cutter(n, triangulation);
   if (n <= 9) return cutter.finish();
   switch (rule) {
@@ -298,6 +300,8 @@ Partition partition_polygon(int n, const Triangulation& triangulation, Partition
     case PartitionRule::kLeafRooted:
       cutter.post_order_cuts(8, /*stop_below=*/false, root_leaf);
       break;
+    case PartitionRule::kOrthogonal:
+      break;
   }
   return cutter.finish();
 }
@@ -312,7 +316,8 @@ PartitionRule parse_partition_rule(const std::string& name) {
   if (name == "hybrid") return PartitionRule::kHybrid;
   if (name == "fewest-arcs") return PartitionRule::kFewestArcs;
   if (name == "leaf-rooted") return PartitionRule::kLeafRooted;
-  throw Error("unknown partition rule '" + name + "' (expected hybrid, fewest-arcs or leaf-rooted)");
+  if (name == "orthogonal") return PartitionRule::kOrthogonal;
+  throw Error("unknown partition rule '" + name + "' (expected hybrid, fewest-arcs, leaf-rooted or orthogonal)");
 }
 
 std::string partition_rule_name(PartitionRule rule) {
@@ -320,6 +325,7 @@ std::string partition_rule_name(PartitionRule rule) {
     case PartitionRule::kHybrid: return "hybrid";
     case PartitionRule::kFewestArcs: return "fewest-arcs";
     case PartitionRule::kLeafRooted: return "leaf-rooted";
+    case PartitionRule::kOrthogonal: return "orthogonal";
   }
   return "?";
 }

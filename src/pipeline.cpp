@@ -10,7 +10,9 @@
 #include "joint_program.h"
 #include "star_region.h"
 #include "io/read_polygon.h"
+#include "group_quadrilaterals.h"
 #include "partition.h"
+#include "quadrilateralize.h"
 #include "plan_guards.h"
 #include "replan.h"
 #include "triangulate.h"
@@ -189,14 +191,24 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   const ProgressFn quiet;
   const ProgressFn& progress = n >= options.progress_min_vertices ? progress_in : quiet;
 
-  say(progress, "triangulating " + std::to_string(n) + " vertices");
   auto t0 = Clock::now();
-  report.triangulation = triangulate_polygon(polygon);
-  report.timings.triangulate_ms = ms_since(t0);
-
-  say(progress, "partitioning (" + partition_rule_name(options.rule) + " rule)");
-  t0 = Clock::now();
-  report.partition = partition_polygon(n, report.triangulation, options.rule);
+  if (options.rule == PartitionRule::kOrthogonal) {
+    say(progress, "quadrilateralizing " + std::to_string(n) + " vertices");
+    report.quadrilaterals = quadrilateralize(polygon.vertices);
+    report.triangulation = split_quadrilaterals(report.quadrilaterals);
+    report.timings.triangulate_ms = ms_since(t0);
+    say(progress, "grouping " + std::to_string(report.quadrilaterals.size()) + " quadrilaterals");
+    t0 = Clock::now();
+    report.partition = group_quadrilaterals(n, report.quadrilaterals);
+    report.orthogonal_bound = n / 4;
+  } else {
+    say(progress, "triangulating " + std::to_string(n) + " vertices");
+    report.triangulation = triangulate_polygon(polygon);
+    report.timings.triangulate_ms = ms_since(t0);
+    say(progress, "partitioning (" + partition_rule_name(options.rule) + " rule)");
+    t0 = Clock::now();
+    report.partition = partition_polygon(n, report.triangulation, options.rule);
+  }
   report.timings.partition_ms = ms_since(t0);
 
   const std::size_t pieces = report.partition.pieces.size();

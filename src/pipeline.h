@@ -1,6 +1,7 @@
 #pragma once
 /// @file pipeline.h
 /// The facade that wires the stages: read -> validate -> triangulate -> partition -> analyse/plan.
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -69,6 +70,10 @@ struct Report {
   double speed_ratio = 0;        ///< system V_g* / V_e: the maximum over pieces
   int guards_total = 0;
   int chvatal_bound = 0;         ///< floor(n / 3)
+  /// The orthogonal rule (MODEL 7) only: the convex quadrilaterals (counter-clockwise vertex
+  /// indices; quadrilateral k is triangles 2k and 2k + 1 of `triangulation`), and floor(n / 4).
+  std::vector<std::array<int, 4>> quadrilaterals;
+  int orthogonal_bound = 0;
   /// Per piece: the verdict of verification (MODEL 6), and what re-planning changed.
   std::vector<PieceVerification> verification;
   double paper_speed_ratio = 0;  ///< system V_g* / V_e before re-planning

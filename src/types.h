@@ -93,6 +93,7 @@ enum class PartitionRule {
   kHybrid,      ///< post-order rule while >= 12 edges remain, fewest-arcs rule for 10-11 (default)
   kFewestArcs,  ///< O'Rourke: always the side with the fewest arcs >= 5 (quadratic; for study)
   kLeafRooted,  ///< post-order from a leaf root only (can reach floor(n/3); for study)
+  kOrthogonal,  ///< orthogonal polygons: convex quadrilaterals in groups of 2-4 (MODEL 7)
 };
 
 /// Pieces plus the diagonals cut between them.

@@ -164,6 +164,10 @@ json report_to_json(const Report& r) {
                          {"replanned", r.count(VerifyStatus::kReplanned)},
                          {"skipped", r.count(VerifyStatus::kSkipped)}};
   out["bounds"] = {{"chvatal", r.chvatal_bound}};
+  if (r.rule == PartitionRule::kOrthogonal) {
+    out["bounds"]["orthogonal"] = r.orthogonal_bound;  // floor(n/4)
+    out["quadrilaterals"] = r.quadrilaterals;
+  }
   out["timings_ms"] = {{"read", r.timings.read_ms},
                        {"triangulate", r.timings.triangulate_ms},
                        {"partition", r.timings.partition_ms},

@@ -6,6 +6,7 @@ add_executable(guardspeed_tests
   test_partition.cpp
   test_star_region.cpp
   test_plan_guards.cpp
+  test_quadrilateralize.cpp
   test_invariants.cpp
   test_speed_program.cpp
   test_roadmap.cpp
@@ -48,6 +49,10 @@ guardspeed_bad_cli(nan_speed "evader-speed must be a positive" solve ${EX}/offic
 guardspeed_bad_cli(non_numeric_speed "evader-speed" solve ${EX}/office.wkt --evader-speed fast)
 guardspeed_bad_cli(bad_rule "unknown partition rule" solve ${EX}/office.wkt --partition-rule greedy)
 guardspeed_bad_cli(no_subcommand "subcommand")
+guardspeed_bad_cli(orthogonal_rule_on_a_slanted_polygon "the polygon is not orthogonal"
+                   solve ${EX}/office.wkt --partition-rule orthogonal)
+guardspeed_bad_cli(orthogonal_rule_with_a_straight_angle "vertex 10 \\(743, -87\\) is a straight angle"
+                   solve ${GUARDSPEED_DATA_DIR}/ipa_csv/mapbox-building.csv --partition-rule orthogonal)
 guardspeed_bad_cli(self_intersecting "self-intersecting boundary: edge 1-2 and edge 3-0 intersect"
                    solve ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.wkt)
 
@@ -59,6 +64,8 @@ function(guardspeed_cli_exit name code regex)
            -DGS=${GS} -DCODE=${code} "-DREGEX=${regex}" "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
 endfunction()
 set(RS200 ${GUARDSPEED_DATA_DIR}/agplib/randsimple-200-1.pol)
+guardspeed_cli_exit(orthogonal_rule 0 "guards: 23 .*floor\\(n/4\\) = 25; 49 convex quadrilaterals.*23 verified, 0 re-planned, 0 failed"
+                    solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal)
 guardspeed_cli_exit(verify_replans 0 "verification: 45 verified, 2 re-planned, 0 failed" verify ${RS200})
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
 guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)

@@ -93,7 +93,10 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   }
   out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", n = " << r.polygon.size()
       << " vertices)\n";
-  out << "  guards: " << r.guards_total << "   (floor(n/3) = " << r.chvatal_bound << ")\n";
+  out << "  guards: " << r.guards_total << "   (floor(n/3) = " << r.chvatal_bound;
+  if (r.rule == PartitionRule::kOrthogonal)
+    out << ", floor(n/4) = " << r.orthogonal_bound << "; " << r.quadrilaterals.size() << " convex quadrilaterals";
+  out << ")\n";
   if (mobile_guards == 0) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
@@ -144,7 +147,8 @@ struct PlanArgs {
                                         "geojson, csv, graphml");
     cmd->add_option("--partition-rule", rule,
                     "Diagonal rule: hybrid (default, linear), fewest-arcs (O'Rourke, quadratic), "
-                    "leaf-rooted (can reach floor(n/3); for study)");
+                    "leaf-rooted (can reach floor(n/3); for study), orthogonal (orthogonal polygons "
+                    "only: groups of convex quadrilaterals, against floor(n/4))");
     cmd->add_option("--solver", solver,
                     "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
                     "nlopt-cobyla, nlopt-ccsaq, nlopt-auglag");

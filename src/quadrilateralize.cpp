@@ -1,0 +1,161 @@
+#include "quadrilateralize.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "error.h"
+#include "exact_geometry.h"
+
+namespace guardspeed {
+
+namespace {
+
+/// Exact orientation of three ring vertices, with their cached doubles as the filter.
+struct Orienter {
+  const std::vector<Point>& p;
+  std::vector<PointD> d;
+  explicit Orienter(const std::vector<Point>& ring) : p(ring) {
+    d.reserve(ring.size());
+    for (const Point& x : ring) d.push_back(to_double(x));
+  }
+  int operator()(int a, int b, int c) const {
+    const int f = orientation_filter(d[a], d[b], d[c]);
+    return f != 2 ? f : orientation(p[a], p[b], p[c]);
+  }
+};
+
+/// The visibility graph of the ring's vertices: edges and diagonals (O'Rourke's in-cone test at
+/// both ends, and no contact with any edge not incident to them). Edges are first ruled out by
+/// their bounding boxes, widened by a margin that covers the doubles' rounding.
+std::vector<std::vector<char>> visibility(const std::vector<Point>& ring, const Orienter& o) {
+  const int n = static_cast<int>(ring.size());
+  const auto& d = o.d;
+  double mag = 0;
+  for (const PointD& x : d) mag = std::max({mag, std::fabs(x.x), std::fabs(x.y)});
+  const double margin = 4 * 0x1p-52 * mag + 1e-300;
+  std::vector<std::array<double, 4>> box(n);  // edge k = (k, k + 1)
+  for (int k = 0; k < n; ++k) {
+    const PointD &a = d[k], &b = d[(k + 1) % n];
+    box[k] = {std::min(a.x, b.x) - margin, std::min(a.y, b.y) - margin, std::max(a.x, b.x) + margin,
+              std::max(a.y, b.y) + margin};
+  }
+  auto prev = [n](int k) { return (k + n - 1) % n; };
+  auto next = [n](int k) { return (k + 1) % n; };
+  auto in_cone = [&](int i, int j) {
+    if (o(prev(i), i, next(i)) >= 0) return o(i, j, prev(i)) > 0 && o(j, i, next(i)) > 0;
+    return !(o(i, j, next(i)) >= 0 && o(j, i, prev(i)) >= 0);
+  };
+  auto touches = [&](int i, int j, int k) {  // closed segments [i, j] and edge k share a point
+    const int k1 = next(k);
+    const int o1 = o(i, j, k), o2 = o(i, j, k1);
+    if (o1 * o2 > 0) return false;
+    const int o3 = o(k, k1, i), o4 = o(k, k1, j);
+    if (o3 * o4 > 0) return false;
+    if (o1 != 0 || o2 != 0) return true;  // crossing, or an end of one on the other
+    // Collinear: they touch when an end of one lies on the other.
+    return on_segment(ring[i], ring[j], ring[k]) || on_segment(ring[i], ring[j], ring[k1]) ||
+           on_segment(ring[k], ring[k1], ring[i]);
+  };
+  std::vector<std::vector<char>> vis(n, std::vector<char>(n, 0));
+  for (int i = 0; i < n; ++i) vis[i][next(i)] = vis[next(i)][i] = 1;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;
+      if (!in_cone(i, j) || !in_cone(j, i)) continue;
+      const double x0 = std::min(d[i].x, d[j].x), y0 = std::min(d[i].y, d[j].y);
+      const double x1 = std::max(d[i].x, d[j].x), y1 = std::max(d[i].y, d[j].y);
+      bool clear = true;
+      for (int k = 0; k < n && clear; ++k) {
+        if (box[k][0] > x1 || box[k][2] < x0 || box[k][1] > y1 || box[k][3] < y0) continue;
+        const int k1 = next(k);
+        if (k == i || k == j || k1 == i || k1 == j) continue;
+        clear = !touches(i, j, k);
+      }
+      if (clear) vis[i][j] = vis[j][i] = 1;
+    }
+  return vis;
+}
+
+}  // namespace
+
+bool is_orthogonal(const std::vector<Point>& ring) {
+  const std::size_t n = ring.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point &a = ring[k], &b = ring[(k + 1) % n];
+    if (a.x != b.x && a.y != b.y) return false;
+  }
+  return n >= 4;
+}
+
+std::vector<std::array<int, 4>> quadrilateralize(const std::vector<Point>& ring) {
+  const int n = static_cast<int>(ring.size());
+  if (!is_orthogonal(ring)) throw Error("the polygon is not orthogonal (an edge is neither horizontal nor vertical)");
+  if (n > kMaxQuadrilateralizeVertices)
+    throw Error("the orthogonal partition takes at most " + std::to_string(kMaxQuadrilateralizeVertices) +
+                " vertices (this polygon has " + std::to_string(n) + ")");
+  const Orienter o(ring);
+  for (int k = 0; k < n; ++k)
+    if (o((k + n - 1) % n, k, (k + 1) % n) == 0)
+      throw Error("the orthogonal partition needs a corner at every vertex, and vertex " + std::to_string(k) + " (" +
+                  ring[k].x.get_str() + ", " + ring[k].y.get_str() + ") is a straight angle");
+  const std::vector<std::vector<char>> vis = visibility(ring, o);
+  std::vector<std::vector<int>> adj(n);  // visible vertices, increasing
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (vis[i][j]) adj[i].push_back(j);
+  // ok[i][j], i < j: the chain i..j closed by the edge or diagonal (i, j) is quadrilateralized.
+  std::vector<std::vector<char>> ok(n, std::vector<char>(n, 0));
+  // Strictly convex quadrilaterals first; polygons with collinear vertices far apart (von Koch
+  // curves) may have no such quadrilateralization, and then one straight angle is allowed.
+  bool strict = true;
+  auto convex = [&](int i, int a, int b, int j) {
+    const int s1 = o(i, a, b), s2 = o(a, b, j), s3 = o(b, j, i), s4 = o(j, i, a);
+    if (strict) return s1 > 0 && s2 > 0 && s3 > 0 && s4 > 0;
+    return s1 >= 0 && s2 >= 0 && s3 >= 0 && s4 >= 0 && s1 + s2 + s3 + s4 >= 3;
+  };
+  // The quadrilateral on (i, j) whose three sub-chains are done, if any: {a, b}, or {-1, -1}.
+  auto find_quad = [&](int i, int j) -> std::pair<int, int> {
+    for (int a : adj[i]) {
+      if (a <= i || a >= j) continue;
+      if ((a - i) % 2 == 0 || !ok[i][a]) continue;
+      for (auto it = std::upper_bound(adj[j].begin(), adj[j].end(), a); it != adj[j].end() && *it < j; ++it) {
+        const int b = *it;
+        if ((b - a) % 2 == 0 || (j - b) % 2 == 0 || !vis[a][b] || !ok[a][b] || !ok[b][j]) continue;
+        if (convex(i, a, b, j)) return {a, b};
+      }
+    }
+    return {-1, -1};
+  };
+  auto solve = [&] {
+    for (auto& row : ok) std::fill(row.begin(), row.end(), 0);
+    for (int i = 0; i + 1 < n; ++i) ok[i][i + 1] = 1;
+    for (int len = 3; len < n; len += 2)  // chains of len + 1 vertices, an even number
+      for (int i = 0; i + len < n; ++i) {
+        const int j = i + len;
+        if (vis[i][j] && find_quad(i, j).first >= 0) ok[i][j] = 1;
+      }
+    return n % 2 == 0 && ok[0][n - 1];
+  };
+  if (!solve()) {
+    strict = false;
+    if (!solve())
+      throw Error("no convex quadrilateralization found for this orthogonal polygon (" + std::to_string(n) +
+                  " vertices)");
+  }
+  std::vector<std::array<int, 4>> quads;
+  std::vector<std::pair<int, int>> todo = {{0, n - 1}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j == i + 1) continue;
+    const auto [a, b] = find_quad(i, j);
+    quads.push_back({i, a, b, j});
+    todo.push_back({b, j});
+    todo.push_back({a, b});
+    todo.push_back({i, a});
+  }
+  return quads;
+}
+
+}  // namespace guardspeed
