@@ -2,7 +2,10 @@
 // mobile pieces, the system speed (the paper's and the verified one), what verification did,
 // and the time taken. Prints a table, writes a CSV and an SVG plot of n_g against n.
 //
-//   bench_study [--csv FILE] [--svg FILE] [--sweep [--sweep-csv FILE]]
+//   bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]]
+//
+// Then, for the orthogonal ones, the orthogonal rule (MODEL 7): convex quadrilaterals in groups of
+// 2-4, n_g against floor(n/4) and against the triangle rule's n_g (own table and CSV).
 //
 // --sweep also starts the shadow-seeker in every piece with a mobile guard and lowers the guard's
 // speed factor from 1 in steps of 0.05 until its piece's guard loses sight of it (about 4
@@ -17,7 +20,9 @@
 #include <string>
 #include <vector>
 
+#include "error.h"
 #include "pipeline.h"
+#include "quadrilateralize.h"
 #include "simulate.h"
 #include "strategy.h"
 
@@ -30,6 +35,14 @@ struct Row {
   int n = 0, pieces = 0, guards = 0, paper_guards = 0, chvatal = 0, mobile_pieces = 0;
   int verified = 0, failed = 0, replanned = 0;
   double paper_ratio = 0, ratio = 0, plan_ms = 0, verify_ms = 0, total_ms = 0;
+};
+
+/// An orthogonal polygon under the orthogonal rule, beside the triangle rule's guard count.
+struct OrthogonalRow {
+  std::string file;
+  int n = 0, quads = 0, groups[5] = {0, 0, 0, 0, 0}, guards = 0, quarter = 0, triangle_guards = 0, third = 0;
+  int mobile = 0, verified = 0, failed = 0, replanned = 0;
+  double ratio = 0, plan_ms = 0, verify_ms = 0;
 };
 
 /// Every file under the shared polygon folders but the holed ones, sorted.
@@ -117,16 +130,17 @@ void write_plot(const std::vector<Row>& rows, std::ostream& out) {
 
 int main(int argc, char** argv) {
   std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg",
-              sweep_path = "benchmarks/study_sweep.csv";
+              sweep_path = "benchmarks/study_sweep.csv", orthogonal_path = "benchmarks/study_orthogonal.csv";
   bool sweep = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc) csv_path = argv[++i];
     else if (a == "--svg" && i + 1 < argc) svg_path = argv[++i];
     else if (a == "--sweep-csv" && i + 1 < argc) sweep_path = argv[++i];
+    else if (a == "--orthogonal-csv" && i + 1 < argc) orthogonal_path = argv[++i];
     else if (a == "--sweep") sweep = true;
     else {
-      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE] [--sweep [--sweep-csv FILE]]\n";
+      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]]\n";
       return 1;
     }
   }
@@ -138,6 +152,8 @@ int main(int argc, char** argv) {
   std::vector<double> breaks;  // per swept piece
   int lost_at_one = 0;
   std::vector<Row> rows;
+  std::vector<OrthogonalRow> orthogonal;
+  std::vector<std::string> orthogonal_skipped;
   for (const std::string& f : shared_files()) {
     std::cerr << "bench_study: " << f << "\n";
     const auto t0 = std::chrono::steady_clock::now();
@@ -161,6 +177,32 @@ int main(int argc, char** argv) {
     row.verify_ms = r.timings.verify_ms;
     row.total_ms = ms;
     rows.push_back(row);
+    if (is_orthogonal(r.polygon.vertices)) {
+      SolveOptions o;
+      o.rule = PartitionRule::kOrthogonal;
+      try {
+        const Report q = solve_polygon(r.polygon, o);
+        OrthogonalRow x;
+        x.file = f;
+        x.n = row.n;
+        x.quads = static_cast<int>(q.quadrilaterals.size());
+        for (const Piece& p : q.partition.pieces) ++x.groups[std::min<std::size_t>(4, p.triangles.size() / 2)];
+        x.guards = q.guards_total;
+        x.quarter = q.orthogonal_bound;
+        x.triangle_guards = row.guards;
+        x.third = row.chvatal;
+        for (const auto& m : q.mobile) x.mobile += !m.empty();
+        x.verified = q.count(VerifyStatus::kVerified);
+        x.failed = q.count(VerifyStatus::kFailed);
+        x.replanned = q.count(VerifyStatus::kReplanned);
+        x.ratio = q.speed_ratio;
+        x.plan_ms = q.timings.triangulate_ms + q.timings.partition_ms + q.timings.analyse_ms + q.timings.plan_ms;
+        x.verify_ms = q.timings.verify_ms;
+        orthogonal.push_back(x);
+      } catch (const Error& e) {
+        orthogonal_skipped.push_back(f + ": " + e.what());
+      }
+    }
     if (!sweep) continue;
     const PolygonStrategy strategy(r.polygon.vertices, guard_cells(r));
     for (int i = 0; i < strategy.size(); ++i) {
@@ -212,6 +254,36 @@ int main(int argc, char** argv) {
               total_bound ? static_cast<double>(total_guards) / total_bound : 0.0, total_mobile, total_pieces,
               total_pieces ? 100.0 * total_mobile / total_pieces : 0.0, total_v, total_f, total_r, total_plan,
               total_verify, total_plan > 0 ? total_verify / total_plan : 0.0);
+
+  std::ofstream ocsv(orthogonal_path);
+  ocsv << "file,n,quadrilaterals,groups_2,groups_3,groups_4,leftover,guards,floor_n_4,triangle_rule_guards,floor_n_3,"
+          "mobile_pieces,speed_ratio,verified,failed,replanned,plan_ms,verify_ms\n";
+  std::printf("\northogonal rule (MODEL 7): convex quadrilaterals in groups of 2-4, one guard each\n");
+  std::printf("%-40s %5s %5s %4s %4s %4s %3s %5s %10s %9s %10s %6s %8s %4s %4s %4s %8s %9s\n", "polygon", "n", "quads",
+              "n_2", "n_3", "n_4", "k'", "n_g", "floor(n/4)", "n_g tri", "floor(n/3)", "mobile", "V/Ve", "ver", "fail",
+              "repl", "plan ms", "verify ms");
+  int o_below = 0, o_guards = 0, o_quarter = 0, o_tri = 0, o_fewer = 0;
+  for (const OrthogonalRow& x : orthogonal) {
+    std::printf("%-40s %5d %5d %4d %4d %4d %3d %5d %10d %9d %10d %6d %8.4f %4d %4d %4d %8.1f %9.1f\n", x.file.c_str(),
+                x.n, x.quads, x.groups[2], x.groups[3], x.groups[4], x.groups[1], x.guards, x.quarter,
+                x.triangle_guards, x.third, x.mobile, x.ratio, x.verified, x.failed, x.replanned, x.plan_ms,
+                x.verify_ms);
+    ocsv << x.file << ',' << x.n << ',' << x.quads << ',' << x.groups[2] << ',' << x.groups[3] << ',' << x.groups[4]
+         << ',' << x.groups[1] << ',' << x.guards << ',' << x.quarter << ',' << x.triangle_guards << ',' << x.third
+         << ',' << x.mobile << ',' << x.ratio << ',' << x.verified << ',' << x.failed << ',' << x.replanned << ','
+         << x.plan_ms << ',' << x.verify_ms << '\n';
+    o_below += x.guards < x.quarter;
+    o_fewer += x.guards < x.triangle_guards;
+    o_guards += x.guards;
+    o_quarter += x.quarter;
+    o_tri += x.triangle_guards;
+  }
+  std::printf("%zu orthogonal polygons: n_g < floor(n/4) on %d; fewer guards than the triangle rule on %d; sum n_g %d "
+              "vs sum floor(n/4) %d (ratio %.3f) and the triangle rule's %d (ratio %.3f)\n",
+              orthogonal.size(), o_below, o_fewer, o_guards, o_quarter,
+              o_quarter ? static_cast<double>(o_guards) / o_quarter : 0.0, o_tri,
+              o_tri ? static_cast<double>(o_guards) / o_tri : 0.0);
+  for (const std::string& why : orthogonal_skipped) std::printf("  not under the orthogonal rule: %s\n", why.c_str());
   if (sweep) {
     int bins[5] = {0, 0, 0, 0, 0};  // 0.95 | 0.80-0.90 | 0.50-0.75 | 0.05-0.45 | never
     for (double b : breaks) ++bins[b >= 0.95 ? 0 : b >= 0.8 ? 1 : b >= 0.5 ? 2 : b > 0 ? 3 : 4];
@@ -227,6 +299,6 @@ int main(int argc, char** argv) {
   }
   std::ofstream svg(svg_path);
   write_plot(rows, svg);
-  std::cerr << "bench_study: wrote " << csv_path << " and " << svg_path << "\n";
+  std::cerr << "bench_study: wrote " << csv_path << ", " << orthogonal_path << " and " << svg_path << "\n";
   return 0;
 }
