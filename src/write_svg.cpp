@@ -138,6 +138,16 @@ void write_svg(const Report& r, std::ostream& out) {
   }
   out << "</g>\n<g id=\"boundary\">\n";
   draw_ring(out, f, v, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
+  if (!r.quadrilaterals.empty()) {  // the orthogonal rule: the quadrilaterals' inner sides
+    out << "</g>\n<g id=\"quadrilaterals\">\n";
+    const int n = static_cast<int>(v.size());
+    for (const auto& q : r.quadrilaterals)
+      for (int s = 0; s < 4; ++s) {
+        const int a = q[s], b = q[(s + 1) % 4];
+        if (a < b && (b - a) % n != 1 && !(a == 0 && b == n - 1))
+          draw_segment(out, f, v[a], v[b], "stroke=\"#7a8bbf\" stroke-width=\"0.5\" stroke-opacity=\"0.7\"");
+      }
+  }
   out << "</g>\n<g id=\"cut-diagonals\">\n";
   for (const Diagonal& d : r.partition.cuts)
     draw_segment(out, f, v[d.a], v[d.b], "stroke=\"#1f3fbf\" stroke-width=\"1\" stroke-dasharray=\"4,3\"");
@@ -249,6 +259,9 @@ void write_svg(const Report& r, std::ostream& out) {
   const std::string facts[] = {
       "n = " + std::to_string(n) + ", pieces = " + std::to_string(r.plans.size()),
       "guards = " + std::to_string(r.guards_total) + ", floor(n/3) = " + std::to_string(r.chvatal_bound),
+      r.quadrilaterals.empty() ? std::string()
+                               : std::to_string(r.quadrilaterals.size()) + " quadrilaterals, floor(n/4) = " +
+                                     std::to_string(r.orthogonal_bound),
       "mobile " + std::to_string(mobile_pieces) + ", split " + std::to_string(split_pieces),
       "V_g*/V_e = " + fmt_ratio(r.speed_ratio) +
           (r.speed_ratio != r.paper_speed_ratio ? " (paper " + fmt_ratio(r.paper_speed_ratio) + ")" : ""),
@@ -258,6 +271,7 @@ void write_svg(const Report& r, std::ostream& out) {
                 std::to_string(r.count(VerifyStatus::kReplanned)) + " re-planned, " +
                 std::to_string(r.count(VerifyStatus::kFailed)) + " failed"};
   for (const std::string& line : facts) {
+    if (line.empty()) continue;
     out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << line << "</text>\n";
     ly += 16;
   }
