@@ -8,6 +8,7 @@
 
 #include "error.h"
 #include "exact_geometry.h"
+#include "generate_polygon.h"
 #include "group_quadrilaterals.h"
 #include "pipeline.h"
 #include "quadrilateralize.h"
@@ -45,65 +46,115 @@ std::map<std::pair<int, int>, int> directed_sides(const std::vector<std::array<i
   return out;
 }
 
+/// The quadrilaterals tile the ring, are convex (at most one straight angle), number (n - 2) / 2,
+/// and their dual graph is a tree of degree at most 4.
+void expect_valid_quadrilaterals(const std::string& f, const std::vector<Point>& ring,
+                                 const std::vector<std::array<int, 4>>& quads) {
+  const int n = static_cast<int>(ring.size());
+  ASSERT_EQ(static_cast<int>(quads.size()), (n - 2) / 2) << f;  // n = 2q + 2
+  const FilteredRing piece(ring);
+  const auto& d = piece.points_d();
+  Rational area = 0;
+  std::vector<int> all(quads.size());
+  for (std::size_t k = 0; k < quads.size(); ++k) {
+    all[k] = static_cast<int>(k);
+    const auto& qd = quads[k];
+    int zeros = 0;
+    for (int s = 0; s < 4; ++s) {
+      const int o = orientation(ring[qd[s]], ring[qd[(s + 1) % 4]], ring[qd[(s + 2) % 4]]);
+      EXPECT_GE(o, 0) << f << ": quadrilateral " << k << " is not convex";
+      zeros += o == 0;
+      const int u = qd[s], v = qd[(s + 1) % 4];
+      const bool edge = (v - u + n) % n == 1;
+      if (!edge) EXPECT_TRUE(piece.contains_segment(ring[u], d[u], ring[v], d[v])) << f << ": side " << u << "-" << v;
+    }
+    EXPECT_LE(zeros, 1) << f << ": quadrilateral " << k << " is degenerate";
+    area += twice_signed_area(ring, std::vector<int>(qd.begin(), qd.end()));
+  }
+  EXPECT_EQ(area, twice_signed_area(ring)) << f << ": the quadrilaterals do not cover the polygon";
+  // Each polygon edge is a side of one quadrilateral, each other side of two, once each way.
+  const auto sides = directed_sides(quads, all);
+  for (const auto& [side, c] : sides) {
+    EXPECT_EQ(c, 1) << f;
+    const bool edge = side.second == (side.first + 1) % n;
+    EXPECT_EQ(sides.count({side.second, side.first}), edge ? 0u : 1u) << f;
+  }
+  EXPECT_EQ(sides.size(), 4 * quads.size()) << f;
+  // The dual graph is a tree of degree at most 4.
+  const auto adj = quadrilateral_dual_tree(n, quads);
+  std::size_t edges = 0;
+  for (const auto& a : adj) {
+    EXPECT_LE(a.size(), 4u) << f;
+    edges += a.size();
+  }
+  EXPECT_EQ(edges, 2 * (quads.size() - 1)) << f;
+  std::vector<char> seen(quads.size(), 0);
+  std::vector<int> st = {0};
+  seen[0] = 1;
+  std::size_t reached = 1;
+  while (!st.empty()) {
+    const int v = st.back();
+    st.pop_back();
+    for (int w : adj[v])
+      if (!seen[w]) {
+        seen[w] = 1;
+        ++reached;
+        st.push_back(w);
+      }
+  }
+  EXPECT_EQ(reached, quads.size()) << f << ": the dual graph is not connected";
+}
+
+/// The groups hold 2-4 quadrilaterals (at most one leftover of 1), each exactly once, their
+/// cycles are their quadrilaterals' boundaries, the guard-count identity of MODEL 7 holds, and a
+/// path is cut in threes. Returns whether n_g < floor(n/4).
+bool expect_valid_groups(const std::string& f, int n, const std::vector<std::array<int, 4>>& quads) {
+  const Partition p = group_quadrilaterals(n, quads);
+  std::vector<int> used(quads.size(), 0);
+  int sizes[5] = {0, 0, 0, 0, 0};
+  for (const Piece& piece : p.pieces) {
+    EXPECT_EQ(piece.triangles.size() % 2, 0u) << f;
+    std::vector<int> ks;
+    for (std::size_t t = 0; t + 1 < piece.triangles.size(); t += 2) {
+      EXPECT_EQ(piece.triangles[t + 1], piece.triangles[t] + 1) << f << ": a quadrilateral split between pieces";
+      ks.push_back(piece.triangles[t] / 2);
+      ++used[ks.back()];
+    }
+    const int size = static_cast<int>(ks.size());
+    EXPECT_TRUE(size >= 1 && size <= 4) << f << ": a group of " << size;
+    if (size < 1 || size > 4) return false;
+    ++sizes[size];
+    EXPECT_EQ(piece.leftover, size == 1) << f;
+    EXPECT_EQ(static_cast<int>(piece.vertices.size()), 2 * size + 2) << f;
+    // The piece's cycle is the boundary of its quadrilaterals.
+    const auto sides = directed_sides(quads, ks);
+    std::set<std::pair<int, int>> boundary, cycle;
+    for (const auto& [e, c] : sides)
+      if (!sides.count({e.second, e.first})) boundary.insert(e);
+    const int m = static_cast<int>(piece.vertices.size());
+    for (int k = 0; k < m; ++k) cycle.insert({piece.vertices[k], piece.vertices[(k + 1) % m]});
+    EXPECT_EQ(boundary, cycle) << f;
+  }
+  for (std::size_t k = 0; k < used.size(); ++k) EXPECT_EQ(used[k], 1) << f << ": quadrilateral " << k;
+  EXPECT_LE(sizes[1], 1) << f << ": more than one leftover";
+  EXPECT_EQ(p.cuts.size(), p.pieces.size() - 1) << f;
+  // MODEL 7: n_g < floor(n/4) exactly when n_3 + 2 n_4 >= k' + 1 (one guard per group).
+  const int ng = static_cast<int>(p.pieces.size());
+  EXPECT_EQ(ng < n / 4, sizes[3] + 2 * sizes[4] >= sizes[1] + 1) << f;
+  // A path of quadrilaterals is cut in threes.
+  const auto adj = quadrilateral_dual_tree(n, quads);
+  const bool path = std::all_of(adj.begin(), adj.end(), [](const std::vector<int>& a) { return a.size() <= 2; });
+  if (path && quads.size() > 4) {
+    EXPECT_GE(sizes[3], static_cast<int>(quads.size() - 4) / 3) << f;
+  }
+  return ng < n / 4;
+}
+
 TEST(Quadrilateralize, TilesEveryOrthogonalPolygonWithConvexQuadrilaterals) {
   ASSERT_GE(orthogonal_files().size(), 25u);
   for (const std::string& f : orthogonal_files()) {
     const Polygon poly = test::load(test::data_path(f));
-    const std::vector<Point>& ring = poly.vertices;
-    const int n = poly.size();
-    const auto quads = quadrilateralize(ring);
-    ASSERT_EQ(static_cast<int>(quads.size()), (n - 2) / 2) << f;  // n = 2q + 2
-    const FilteredRing piece(ring);
-    const auto& d = piece.points_d();
-    Rational area = 0;
-    std::vector<int> all(quads.size());
-    for (std::size_t k = 0; k < quads.size(); ++k) {
-      all[k] = static_cast<int>(k);
-      const auto& qd = quads[k];
-      int zeros = 0;
-      for (int s = 0; s < 4; ++s) {
-        const int o = orientation(ring[qd[s]], ring[qd[(s + 1) % 4]], ring[qd[(s + 2) % 4]]);
-        EXPECT_GE(o, 0) << f << ": quadrilateral " << k << " is not convex";
-        zeros += o == 0;
-        const int u = qd[s], v = qd[(s + 1) % 4];
-        const bool edge = (v - u + n) % n == 1;
-        if (!edge) EXPECT_TRUE(piece.contains_segment(ring[u], d[u], ring[v], d[v])) << f << ": side " << u << "-" << v;
-      }
-      EXPECT_LE(zeros, 1) << f << ": quadrilateral " << k << " is degenerate";
-      area += twice_signed_area(ring, std::vector<int>(qd.begin(), qd.end()));
-    }
-    EXPECT_EQ(area, twice_signed_area(ring)) << f << ": the quadrilaterals do not cover the polygon";
-    // Each polygon edge is a side of one quadrilateral, each other side of two, once each way.
-    const auto sides = directed_sides(quads, all);
-    for (const auto& [side, c] : sides) {
-      EXPECT_EQ(c, 1) << f;
-      const bool edge = side.second == (side.first + 1) % n;
-      EXPECT_EQ(sides.count({side.second, side.first}), edge ? 0u : 1u) << f;
-    }
-    EXPECT_EQ(sides.size(), 4 * quads.size()) << f;
-    // The dual graph is a tree of degree at most 4.
-    const auto adj = quadrilateral_dual_tree(n, quads);
-    std::size_t edges = 0;
-    for (const auto& a : adj) {
-      EXPECT_LE(a.size(), 4u) << f;
-      edges += a.size();
-    }
-    EXPECT_EQ(edges, 2 * (quads.size() - 1)) << f;
-    std::vector<char> seen(quads.size(), 0);
-    std::vector<int> st = {0};
-    seen[0] = 1;
-    std::size_t reached = 1;
-    while (!st.empty()) {
-      const int v = st.back();
-      st.pop_back();
-      for (int w : adj[v])
-        if (!seen[w]) {
-          seen[w] = 1;
-          ++reached;
-          st.push_back(w);
-        }
-    }
-    EXPECT_EQ(reached, quads.size()) << f << ": the dual graph is not connected";
+    expect_valid_quadrilaterals(f, poly.vertices, quadrilateralize(poly.vertices));
   }
 }
 
@@ -111,48 +162,21 @@ TEST(Quadrilateralize, GroupsHoldTwoToFourQuadrilateralsAndTileThePolygon) {
   int below_quarter = 0;
   for (const std::string& f : orthogonal_files()) {
     const Polygon poly = test::load(test::data_path(f));
-    const int n = poly.size();
-    const auto quads = quadrilateralize(poly.vertices);
-    const Partition p = group_quadrilaterals(n, quads);
-    std::vector<int> used(quads.size(), 0);
-    int sizes[5] = {0, 0, 0, 0, 0};
-    for (const Piece& piece : p.pieces) {
-      ASSERT_EQ(piece.triangles.size() % 2, 0u) << f;
-      std::vector<int> ks;
-      for (std::size_t t = 0; t < piece.triangles.size(); t += 2) {
-        EXPECT_EQ(piece.triangles[t + 1], piece.triangles[t] + 1) << f << ": a quadrilateral split between pieces";
-        ks.push_back(piece.triangles[t] / 2);
-        ++used[ks.back()];
-      }
-      const int size = static_cast<int>(ks.size());
-      ASSERT_TRUE(size >= 1 && size <= 4) << f << ": a group of " << size;
-      ++sizes[size];
-      EXPECT_EQ(piece.leftover, size == 1) << f;
-      EXPECT_EQ(static_cast<int>(piece.vertices.size()), 2 * size + 2) << f;
-      // The piece's cycle is the boundary of its quadrilaterals.
-      const auto sides = directed_sides(quads, ks);
-      std::set<std::pair<int, int>> boundary, cycle;
-      for (const auto& [e, c] : sides)
-        if (!sides.count({e.second, e.first})) boundary.insert(e);
-      const int m = static_cast<int>(piece.vertices.size());
-      for (int k = 0; k < m; ++k) cycle.insert({piece.vertices[k], piece.vertices[(k + 1) % m]});
-      EXPECT_EQ(boundary, cycle) << f;
-    }
-    for (std::size_t k = 0; k < used.size(); ++k) EXPECT_EQ(used[k], 1) << f << ": quadrilateral " << k;
-    EXPECT_LE(sizes[1], 1) << f << ": more than one leftover";
-    EXPECT_EQ(p.cuts.size(), p.pieces.size() - 1) << f;
-    // MODEL 7: n_g < floor(n/4) exactly when n_3 + 2 n_4 >= k' + 1 (one guard per group).
-    const int ng = static_cast<int>(p.pieces.size());
-    EXPECT_EQ(ng < n / 4, sizes[3] + 2 * sizes[4] >= sizes[1] + 1) << f;
-    below_quarter += ng < n / 4;
-    // A path of quadrilaterals is cut in threes.
-    const auto adj = quadrilateral_dual_tree(n, quads);
-    const bool path = std::all_of(adj.begin(), adj.end(), [](const std::vector<int>& a) { return a.size() <= 2; });
-    if (path && quads.size() > 4) {
-      EXPECT_GE(sizes[3], static_cast<int>(quads.size() - 4) / 3) << f;
-    }
+    below_quarter += expect_valid_groups(f, poly.size(), quadrilateralize(poly.vertices));
   }
   EXPECT_GT(below_quarter, 0);
+}
+
+TEST(Quadrilateralize, SeededRandomCombs) {
+  // Combs line their gaps up on one line: quadrilaterals with a straight angle where needed.
+  for (int teeth : {2, 3, 5, 8, 13, 40})
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const Polygon comb = random_comb_polygon(teeth, seed);
+      const std::string label = "comb " + std::to_string(teeth) + " seed " + std::to_string(seed);
+      const auto quads = quadrilateralize(comb.vertices);
+      expect_valid_quadrilaterals(label, comb.vertices, quads);
+      expect_valid_groups(label, comb.size(), quads);
+    }
 }
 
 TEST(Quadrilateralize, SmallCasesAndBadInput) {
