@@ -1,6 +1,8 @@
 // bench_scaling: time of each stage (read, validate, triangulate, partition, analyse) on the
 // shared AGPLIB polygons (20 to 2500 vertices) and on generated polygons up to 100,000 vertices,
-// against CGAL's constrained triangulation alone, all measured in this one run.
+// against CGAL's constrained triangulation alone, all measured in this one run. Then the
+// orthogonal rule (MODEL 7) on the orthogonal ones up to its 5000-vertex cap: quadrilateralize,
+// group, analyse, against the triangle rule's triangulate + partition.
 //
 // usage: bench_scaling [--quick] [--csv FILE]
 //   --quick   fewer repetitions and no 100,000-vertex fixtures (a smoke run)
@@ -11,14 +13,17 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cgal_cdt_baseline.h"
 #include "generate_polygon.h"
 #include "io/read_polygon.h"
+#include "group_quadrilaterals.h"
 #include "partition.h"
 #include "plan_guards.h"
+#include "quadrilateralize.h"
 #include "triangulate.h"
 #include "validate_polygon.h"
 
@@ -82,6 +87,38 @@ Row measure(const Fixture& fx, int reps) {
   return row;
 }
 
+/// The orthogonal rule on an orthogonal fixture: quadrilaterals, groups, guards and stage times.
+struct OrthogonalRow {
+  std::string name;
+  int n = 0, quads = 0, groups = 0, guards = 0;
+  double quadrilateralize = 0, group = 0, analyse = 0;
+};
+
+std::optional<OrthogonalRow> measure_orthogonal(const Fixture& fx, int reps) {
+  const Polygon polygon = fx.path.empty() ? validate_polygon([&] {
+    RawPolygon raw;
+    raw.ring = fx.make().vertices;
+    raw.source = fx.name;
+    return raw;
+  }())
+                                          : validate_polygon(read_polygon(fx.path));
+  if (!is_orthogonal(polygon.vertices) || polygon.size() > kMaxQuadrilateralizeVertices) return std::nullopt;
+  OrthogonalRow row;
+  row.name = fx.name;
+  row.n = polygon.size();
+  std::vector<std::array<int, 4>> quads;
+  row.quadrilateralize = best_ms(reps, [&] { quads = quadrilateralize(polygon.vertices); });
+  Partition part;
+  row.group = best_ms(reps, [&] { part = group_quadrilaterals(polygon.size(), quads); });
+  row.analyse = best_ms(reps, [&] {
+    row.guards = 0;
+    for (const Piece& p : part.pieces) row.guards += guard_count(plan_piece(polygon.vertices, p.vertices));
+  });
+  row.quads = static_cast<int>(quads.size());
+  row.groups = static_cast<int>(part.pieces.size());
+  return row;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,6 +163,21 @@ int main(int argc, char** argv) {
                 r.total() / r.cdt, 1000 * r.total() / r.n);
   std::printf("times in ms, best of repetitions; ratio = pipeline / CGAL CDT alone; "
               "read = parse from file (generated polygons: none)\n");
+
+  std::printf("\northogonal rule (MODEL 7) on the orthogonal fixtures (at most %d vertices)\n",
+              kMaxQuadrilateralizeVertices);
+  std::printf("%-24s %7s %6s %6s %6s %7s %9s %8s %8s %9s %7s\n", "fixture", "n", "quads", "groups", "n_g",
+              "n/4", "quadrilat", "group", "analyse", "tri+part", "ratio");
+  for (std::size_t k = 0; k < fixtures.size(); ++k) {
+    std::cerr << "bench_scaling: orthogonal rule on " << fixtures[k].name << "\n";
+    const auto o = measure_orthogonal(fixtures[k], quick ? 1 : 3);
+    if (!o) continue;
+    const double tri = rows[k].triangulate + rows[k].partition;
+    std::printf("%-24s %7d %6d %6d %6d %7d %9.2f %8.2f %8.2f %9.2f %7.1f\n", o->name.c_str(), o->n, o->quads,
+                o->groups, o->guards, o->n / 4, o->quadrilateralize, o->group, o->analyse, tri,
+                (o->quadrilateralize + o->group) / tri);
+  }
+  std::printf("times in ms, best of repetitions; ratio = (quadrilateralize + group) / (triangulate + partition)\n");
   if (!csv_path.empty()) {
     std::ofstream csv(csv_path);
     csv << "fixture,n,pieces,read_ms,validate_ms,triangulate_ms,partition_ms,analyse_ms,pipeline_ms,cgal_cdt_ms,ratio\n";
