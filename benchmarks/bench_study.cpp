@@ -45,6 +45,15 @@ struct OrthogonalRow {
   double ratio = 0, plan_ms = 0, verify_ms = 0;
 };
 
+/// Pieces with a mobile guard, and verification's verdicts, of one report.
+void count_verdicts(const Report& r, int& mobile, int& verified, int& failed, int& replanned) {
+  mobile = 0;
+  for (const auto& m : r.mobile) mobile += !m.empty();
+  verified = r.count(VerifyStatus::kVerified);
+  failed = r.count(VerifyStatus::kFailed);
+  replanned = r.count(VerifyStatus::kReplanned);
+}
+
 /// Every file under the shared polygon folders but the holed ones, sorted.
 std::vector<std::string> shared_files() {
   std::vector<std::string> out;
@@ -166,10 +175,7 @@ int main(int argc, char** argv) {
     row.guards = r.guards_total;
     row.paper_guards = r.paper_guards_total;
     row.chvatal = r.chvatal_bound;
-    for (const auto& m : r.mobile) row.mobile_pieces += !m.empty();
-    row.verified = r.count(VerifyStatus::kVerified);
-    row.failed = r.count(VerifyStatus::kFailed);
-    row.replanned = r.count(VerifyStatus::kReplanned);
+    count_verdicts(r, row.mobile_pieces, row.verified, row.failed, row.replanned);
     row.paper_ratio = r.paper_speed_ratio;
     row.ratio = r.speed_ratio;
     row.plan_ms = r.timings.read_ms + r.timings.triangulate_ms + r.timings.partition_ms + r.timings.analyse_ms +
@@ -191,10 +197,7 @@ int main(int argc, char** argv) {
         x.quarter = q.orthogonal_bound;
         x.triangle_guards = row.guards;
         x.third = row.chvatal;
-        for (const auto& m : q.mobile) x.mobile += !m.empty();
-        x.verified = q.count(VerifyStatus::kVerified);
-        x.failed = q.count(VerifyStatus::kFailed);
-        x.replanned = q.count(VerifyStatus::kReplanned);
+        count_verdicts(q, x.mobile, x.verified, x.failed, x.replanned);
         x.ratio = q.speed_ratio;
         x.plan_ms = q.timings.triangulate_ms + q.timings.partition_ms + q.timings.analyse_ms + q.timings.plan_ms;
         x.verify_ms = q.timings.verify_ms;
