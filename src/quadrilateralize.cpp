@@ -88,6 +88,14 @@ bool is_orthogonal(const std::vector<Point>& ring) {
   return n >= 4;
 }
 
+bool orthogonal_rule_applies(const std::vector<Point>& ring) {
+  const std::size_t n = ring.size();
+  if (!is_orthogonal(ring) || n > static_cast<std::size_t>(kMaxQuadrilateralizeVertices)) return false;
+  for (std::size_t k = 0; k < n; ++k)
+    if (orientation(ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]) == 0) return false;
+  return true;
+}
+
 std::vector<std::array<int, 4>> quadrilateralize(const std::vector<Point>& ring) {
   const int n = static_cast<int>(ring.size());
   if (!is_orthogonal(ring)) throw Error("the polygon is not orthogonal (an edge is neither horizontal nor vertical)");

@@ -15,6 +15,10 @@ constexpr int kMaxQuadrilateralizeVertices = 5000;
 /// True when every edge of the ring is horizontal or vertical (exactly).
 bool is_orthogonal(const std::vector<Point>& ring);
 
+/// True when quadrilateralize() takes the ring: orthogonal, a corner (no straight angle) at every
+/// vertex, at most kMaxQuadrilateralizeVertices vertices.
+bool orthogonal_rule_applies(const std::vector<Point>& ring);
+
 /// A convex quadrilateralization of the counter-clockwise ring by its diagonals: q = (n - 2) / 2
 /// quadrilaterals, each four polygon-vertex indices in counter-clockwise order, tiling the
 /// polygon; ordered as found from the edge (n - 1, 0) inwards. All are strictly convex when such

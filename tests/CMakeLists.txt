@@ -66,6 +66,8 @@ endfunction()
 set(RS200 ${GUARDSPEED_DATA_DIR}/agplib/randsimple-200-1.pol)
 guardspeed_cli_exit(orthogonal_rule 0 "guards: 23 .*floor\\(n/4\\) = 25; 49 convex quadrilaterals.*23 verified, 0 re-planned, 0 failed"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal)
+guardspeed_cli_exit(orthogonal_hint 0 "floor\\(n/3\\) = 33\\)\n  \\(an orthogonal polygon: --partition-rule orthogonal"
+                    solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol)
 guardspeed_cli_exit(orthogonal_rule_json 0 "\"bounds\": {[^}]*\"orthogonal\": 25"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal --json -)
 guardspeed_cli_exit(verify_replans 0 "verification: 45 verified, 2 re-planned, 0 failed" verify ${RS200})

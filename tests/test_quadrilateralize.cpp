@@ -199,6 +199,10 @@ TEST(Quadrilateralize, SmallCasesAndBadInput) {
   EXPECT_THROW(quadrilateralize(tri.vertices), Error);
   const Polygon straight = test::polygon_from({{"0", "0"}, {"2", "0"}, {"4", "0"}, {"4", "2"}, {"0", "2"}});
   EXPECT_THROW(quadrilateralize(straight.vertices), Error);
+  EXPECT_TRUE(orthogonal_rule_applies(l.vertices));
+  EXPECT_TRUE(orthogonal_rule_applies(rect.vertices));
+  EXPECT_FALSE(orthogonal_rule_applies(tri.vertices));
+  EXPECT_FALSE(orthogonal_rule_applies(straight.vertices));
 }
 
 TEST(Quadrilateralize, PipelineVerifiesEveryOrthogonalPolygon) {

@@ -11,6 +11,7 @@
 #include "io/read_polygon.h"
 #include "partition.h"
 #include "pipeline.h"
+#include "quadrilateralize.h"
 #include "plan_guards.h"
 #include "simulate.h"
 #include "strategy.h"
@@ -97,6 +98,10 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   if (r.rule == PartitionRule::kOrthogonal)
     out << ", floor(n/4) = " << r.orthogonal_bound << "; " << r.quadrilaterals.size() << " convex quadrilaterals";
   out << ")\n";
+  if (r.rule != PartitionRule::kOrthogonal && orthogonal_rule_applies(r.polygon.vertices))
+    out << "  (an orthogonal polygon: --partition-rule orthogonal plans groups of convex quadrilaterals, against "
+           "floor(n/4) = "
+        << r.polygon.size() / 4 << ")\n";
   if (mobile_guards == 0) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
