@@ -3,6 +3,7 @@
 /// Stage 3 for orthogonal polygons (MODEL 7): a convex quadrilateralization by diagonals, which
 /// every orthogonal polygon has (Kahn, Klawe and Kleitman).
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "types.h"
@@ -14,6 +15,11 @@ constexpr int kMaxQuadrilateralizeVertices = 5000;
 
 /// True when every edge of the ring is horizontal or vertical (exactly).
 bool is_orthogonal(const std::vector<Point>& ring);
+
+/// The diagonals of a simple counter-clockwise ring as quadrilateralize() finds them: pairs
+/// (i, j), i < j, not adjacent, whose closed segment meets the boundary only at its ends. The
+/// same set as piece_diagonals() (plan_guards.h), which is O(n^3); this prunes with a grid.
+std::vector<std::pair<int, int>> ring_diagonals(const std::vector<Point>& ring);
 
 /// True when quadrilateralize() takes the ring: orthogonal, a corner (no straight angle) at every
 /// vertex, at most kMaxQuadrilateralizeVertices vertices.

@@ -11,6 +11,7 @@
 #include "generate_polygon.h"
 #include "group_quadrilaterals.h"
 #include "pipeline.h"
+#include "plan_guards.h"
 #include "quadrilateralize.h"
 #include "test_support.h"
 
@@ -177,6 +178,25 @@ TEST(Quadrilateralize, SeededRandomCombs) {
       expect_valid_quadrilaterals(label, comb.vertices, quads);
       expect_valid_groups(label, comb.size(), quads);
     }
+}
+
+TEST(Quadrilateralize, DiagonalsMatchTheCubicTest) {
+  // The grid-pruned visibility step against plan_guards' plain O(n^3) diagonal test, on every
+  // shared polygon of at most 150 vertices (orthogonal or not) and on seeded combs.
+  int rings = 0;
+  auto check = [&](const std::string& label, const std::vector<Point>& ring) {
+    ++rings;
+    std::vector<int> all(ring.size());
+    for (std::size_t k = 0; k < ring.size(); ++k) all[k] = static_cast<int>(k);
+    EXPECT_EQ(ring_diagonals(ring), piece_diagonals(ring, all)) << label;
+  };
+  for (const std::string& f : test::shared_simple_polygons()) {
+    const Polygon p = test::load(test::data_path(f));
+    if (p.size() <= 150) check(f, p.vertices);
+  }
+  for (int teeth : {3, 10, 40})
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) check("comb", random_comb_polygon(teeth, seed).vertices);
+  EXPECT_GE(rings, 30);
 }
 
 TEST(Quadrilateralize, SmallCasesAndBadInput) {
