@@ -205,7 +205,8 @@ std::vector<std::array<int, 4>> quadrilateralize(const std::vector<Point>& ring)
   // ok[i][j], i < j: the chain i..j closed by the edge or diagonal (i, j) is quadrilateralized.
   std::vector<std::vector<char>> ok(n, std::vector<char>(n, 0));
   // Strictly convex quadrilaterals first; polygons with collinear vertices far apart (von Koch
-  // curves) may have no such quadrilateralization, and then one straight angle is allowed.
+  // curves, office-like plans) may have no such quadrilateralization (the program is exhaustive),
+  // and then one straight angle is allowed.
   bool strict = true;
   auto convex = [&](int i, int a, int b, int j) {
     const int s1 = o(i, a, b), s2 = o(a, b, j), s3 = o(b, j, i), s4 = o(j, i, a);
