@@ -6,6 +6,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
@@ -236,6 +237,9 @@ std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, cons
 /// states, to the point goal (a region goal ends at the planner's last state, which must lie in
 /// the region). The whole path is checked exactly; a leg that fails the check is unsolved.
 OmplLeg plan_leg(const std::vector<Point>& ring, const Point& from, const LegGoal& goal, const OmplOptions& options) {
+  if (options.iterations > 0 && options.planner == OmplPlanner::kPrmStar)
+    throw Error("an iteration count does not make prmstar repeat (it checks its roadmap in a second thread); give "
+                "it a time budget");
   seed_once(options.seed);
   OmplLeg leg;
   if ((goal.point && from == *goal.point) || (goal.region && locate_in_polygon(*goal.region, from) >= 0)) {
@@ -252,7 +256,12 @@ OmplLeg plan_leg(const std::vector<Point>& ring, const Point& from, const LegGoa
   ob::PlannerStatus status;
   try {
     ss.setup();
-    status = ss.solve(options.budget_seconds);
+    if (options.iterations > 0) {
+      ob::IterationTerminationCondition iterations(options.iterations);
+      status = ss.solve(iterations);
+    } else {
+      status = ss.solve(options.budget_seconds);
+    }
   } catch (const ompl::Exception& e) {  // e.g. a degenerate informed-sampling ellipse
     leg.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     leg.failure = std::string("OMPL: ") + e.what();

@@ -19,6 +19,10 @@ struct OmplOptions {
   /// Stop as soon as a path at most this long (OMPL's cost) is found; 0 uses the whole budget.
   /// The benchmark sets it to measure the time a planner takes to come within 1% of the exact leg.
   double stop_at_length = 0;
+  /// When > 0, stop after this many planner iterations instead of at the time budget, so that a
+  /// run repeats exactly for a seed (the budget is then not used). Not for PRM*, which checks
+  /// its roadmap in a second thread (plan_ompl_leg throws Error).
+  unsigned iterations = 0;
 };
 
 struct OmplLeg {

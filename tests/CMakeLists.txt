@@ -64,6 +64,14 @@ function(guardspeed_cli_exit name code regex)
            -DGS=${GS} -DCODE=${code} "-DREGEX=${regex}" "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_code.cmake)
 endfunction()
 set(RS200 ${GUARDSPEED_DATA_DIR}/agplib/randsimple-200-1.pol)
+# An iteration count makes an OMPL run repeat exactly (a time budget need not).
+string(REPLACE ";" "|" repeat_args "solve;${GUARDSPEED_DATA_DIR}/agplib/randsimple-500-1.pol;--roadmap;informedrrtstar;--ompl-iterations;300;--no-verify")
+add_test(NAME cli.ompl_iterations_repeat COMMAND ${CMAKE_COMMAND} -DGS=${GS} "-DARGS=${repeat_args}"
+         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/repeat -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_repeat.cmake)
+guardspeed_bad_cli(ompl_iterations_with_prmstar "--ompl-iterations does not make prmstar repeat"
+                   solve ${EX}/office.wkt --roadmap prmstar --ompl-iterations 100)
+guardspeed_bad_cli(negative_ompl_iterations "--ompl-iterations must be between 0"
+                   solve ${EX}/office.wkt --ompl-iterations -5)
 guardspeed_cli_exit(orthogonal_rule 0 "guards: 23 .*floor\\(n/4\\) = 25; 49 convex quadrilaterals.*23 verified, 0 re-planned, 0 failed"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal)
 guardspeed_cli_exit(orthogonal_hint 0 "floor\\(n/3\\) = 33\\)\n  \\(an orthogonal polygon: --partition-rule orthogonal"

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "error.h"
 #include "exact_geometry.h"
 #include "geodesic.h"
 #include "ompl_roadmap.h"
@@ -83,6 +84,22 @@ TEST(OmplRoadmap, BitStarSpokesToARegionDoNotCrash) {
     EXPECT_TRUE(leg.solved) << i << ": " << leg.failure;
     expect_spoke_valid(l.vertices, region, leg, exact, "BIT* spoke " + std::to_string(i));
   }
+}
+
+TEST(OmplRoadmap, AnIterationCountReplacesTheTimeBudget) {
+  // Around the L's corner one RRT* iteration cannot reach the other arm; a few thousand do, even
+  // with a time budget far too small to matter. PRM* is refused (a second thread checks its
+  // roadmap, so a count would not make it repeat).
+  const Polygon l = test::polygon_from({{"0", "0"}, {"10", "0"}, {"10", "2"}, {"2", "2"}, {"2", "10"}, {"0", "10"}});
+  const std::vector<Point> region = {{2, 2}, {2, 10}, {0, 10}, {0, 2}};
+  OmplOptions o{roadmap::OmplPlanner::kRrtStar, 1e-9, 5};
+  o.iterations = 1;
+  EXPECT_FALSE(roadmap::plan_ompl_leg_to_region(l.vertices, Point{9, 1}, region, o).solved);
+  o.iterations = 5000;
+  const auto leg = roadmap::plan_ompl_leg_to_region(l.vertices, Point{9, 1}, region, o);
+  EXPECT_TRUE(leg.solved) << leg.failure;
+  o.planner = roadmap::OmplPlanner::kPrmStar;
+  EXPECT_THROW(roadmap::plan_ompl_leg_to_region(l.vertices, Point{9, 1}, region, o), Error);
 }
 
 TEST(OmplRoadmap, EveryPlannersLegsLieInTheirPieces) {

@@ -138,6 +138,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
 struct PlanArgs {
   std::string file, format, rule = "hybrid", solver = "closed-form", roadmap = "exact";
   double evader_speed = 1.0, ompl_budget = 0.1;
+  long long ompl_iterations = 0;
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false;
   int verify_samples = 2000;
@@ -161,6 +162,9 @@ struct PlanArgs {
                     "Roadmap builder: exact (default: geodesic legs), or an OMPL planner for comparison: "
                     "prmstar, lazyprmstar, rrtstar, informedrrtstar, bitstar, fmtstar");
     cmd->add_option("--ompl-budget", ompl_budget, "Planning time per leg for OMPL builders, seconds (default 0.1)");
+    cmd->add_option("--ompl-iterations", ompl_iterations,
+                    "Stop each OMPL leg after N planner iterations instead of the time budget, so that runs "
+                    "repeat exactly for a seed (not for prmstar)");
     cmd->add_option("--seed", seed, "Random seed for OMPL builders and simulated intruders (default 1)");
     cmd->add_flag("--joint", joint,
                   "Also solve the joint program: hub and spoke ends move inside their regions (Ipopt, "
@@ -182,7 +186,15 @@ struct PlanArgs {
     o.solver = solvers::parse_solver_name(solver);
     // Checked whatever the roadmap builder: a bad value is a bad option even where it is unused.
     if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
-    if (roadmap != "exact") o.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
+    if (ompl_iterations < 0 || ompl_iterations > 100000000)
+      throw Error("--ompl-iterations must be between 0 (use the time budget) and 100000000");
+    if (roadmap != "exact") {
+      o.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
+      o.ompl->iterations = static_cast<unsigned>(ompl_iterations);
+      if (o.ompl->iterations > 0 && o.ompl->planner == roadmap::OmplPlanner::kPrmStar)
+        throw Error("--ompl-iterations does not make prmstar repeat (it checks its roadmap in a second thread); "
+                    "use --ompl-budget");
+    }
     if (!format.empty()) o.format = parse_format_name(format);
     if (verify_samples < 16 || verify_samples > 10000000)
       throw Error("--verify-samples must be between 16 and 10000000");
