@@ -56,11 +56,11 @@ struct Row {
   double total() const { return read + validate + triangulate + partition + analyse; }
 };
 
-Row measure(const Fixture& fx, int reps) {
+/// Times the stages on `fx`; `polygon` receives the validated polygon.
+Row measure(const Fixture& fx, int reps, Polygon& polygon) {
   Row row;
   row.name = fx.name;
   RawPolygon raw;
-  Polygon polygon;
   if (!fx.path.empty()) {
     row.read = best_ms(reps, [&] { raw = read_polygon(fx.path); });
     row.validate = best_ms(reps, [&] { polygon = validate_polygon(raw); });
@@ -94,17 +94,11 @@ struct OrthogonalRow {
   double quadrilateralize = 0, group = 0, analyse = 0;
 };
 
-std::optional<OrthogonalRow> measure_orthogonal(const Fixture& fx, int reps) {
-  const Polygon polygon = fx.path.empty() ? validate_polygon([&] {
-    RawPolygon raw;
-    raw.ring = fx.make().vertices;
-    raw.source = fx.name;
-    return raw;
-  }())
-                                          : validate_polygon(read_polygon(fx.path));
-  if (!is_orthogonal(polygon.vertices) || polygon.size() > kMaxQuadrilateralizeVertices) return std::nullopt;
+/// The orthogonal rule on a fixture's polygon, when it takes it.
+std::optional<OrthogonalRow> measure_orthogonal(const std::string& name, const Polygon& polygon, int reps) {
+  if (!orthogonal_rule_applies(polygon.vertices)) return std::nullopt;
   OrthogonalRow row;
-  row.name = fx.name;
+  row.name = name;
   row.n = polygon.size();
   std::vector<std::array<int, 4>> quads;
   row.quadrilateralize = best_ms(reps, [&] { quads = quadrilateralize(polygon.vertices); });
@@ -148,10 +142,13 @@ int main(int argc, char** argv) {
   }
 
   std::vector<Row> rows;
+  std::vector<std::optional<OrthogonalRow>> orthogonal;  // per fixture, under the orthogonal rule
   for (const Fixture& fx : fixtures) {
     std::cerr << "bench_scaling: " << fx.name << "\n";
     const int reps = quick ? 1 : (fx.name.find("100000") != std::string::npos ? 3 : 7);
-    rows.push_back(measure(fx, reps));
+    Polygon polygon;
+    rows.push_back(measure(fx, reps, polygon));
+    orthogonal.push_back(measure_orthogonal(fx.name, polygon, quick ? 1 : 3));
   }
 
   std::printf("%-24s %7s %6s %8s %8s %8s %8s %8s %9s %9s %7s %8s\n", "fixture", "n", "pieces",
@@ -169,8 +166,7 @@ int main(int argc, char** argv) {
   std::printf("%-24s %7s %6s %6s %6s %7s %9s %8s %8s %9s %7s\n", "fixture", "n", "quads", "groups", "n_g",
               "n/4", "quadrilat", "group", "analyse", "tri+part", "ratio");
   for (std::size_t k = 0; k < fixtures.size(); ++k) {
-    std::cerr << "bench_scaling: orthogonal rule on " << fixtures[k].name << "\n";
-    const auto o = measure_orthogonal(fixtures[k], quick ? 1 : 3);
+    const auto& o = orthogonal[k];
     if (!o) continue;
     const double tri = rows[k].triangulate + rows[k].partition;
     std::printf("%-24s %7d %6d %6d %6d %7d %9.2f %8.2f %8.2f %9.2f %7.1f\n", o->name.c_str(), o->n, o->quads,

@@ -237,9 +237,7 @@ std::unique_ptr<og::SimpleSetup> make_setup(const std::vector<Point>& ring, cons
 /// states, to the point goal (a region goal ends at the planner's last state, which must lie in
 /// the region). The whole path is checked exactly; a leg that fails the check is unsolved.
 OmplLeg plan_leg(const std::vector<Point>& ring, const Point& from, const LegGoal& goal, const OmplOptions& options) {
-  if (options.iterations > 0 && options.planner == OmplPlanner::kPrmStar)
-    throw Error("an iteration count does not make prmstar repeat (it checks its roadmap in a second thread); give "
-                "it a time budget");
+  check_ompl_options(options);
   seed_once(options.seed);
   OmplLeg leg;
   if ((goal.point && from == *goal.point) || (goal.region && locate_in_polygon(*goal.region, from) >= 0)) {
@@ -297,6 +295,12 @@ OmplLeg plan_leg(const std::vector<Point>& ring, const Point& from, const LegGoa
 }
 
 }  // namespace
+
+void check_ompl_options(const OmplOptions& options) {
+  if (options.iterations > 0 && options.planner == OmplPlanner::kPrmStar)
+    throw Error("--ompl-iterations does not make prmstar repeat (it checks its roadmap in a second thread); use "
+                "--ompl-budget");
+}
 
 OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to, const OmplOptions& options) {
   return plan_leg(ring, from, LegGoal{&to, nullptr}, options);

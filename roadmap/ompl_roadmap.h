@@ -21,7 +21,7 @@ struct OmplOptions {
   double stop_at_length = 0;
   /// When > 0, stop after this many planner iterations instead of at the time budget, so that a
   /// run repeats exactly for a seed (the budget is then not used). Not for PRM*, which checks
-  /// its roadmap in a second thread (plan_ompl_leg throws Error).
+  /// its roadmap in a second thread (check_ompl_options).
   unsigned iterations = 0;
 };
 
@@ -31,6 +31,10 @@ struct OmplLeg {
   double seconds = 0;   ///< wall time, problem set-up included
   std::string failure;  ///< why it is not solved (empty when solved)
 };
+
+/// Throws Error when the options cannot do what they promise: an iteration count for PRM* (a
+/// second thread checks its roadmap, so a count would not make its runs repeat).
+void check_ompl_options(const OmplOptions& options);
 
 /// Plans one leg from `from` to `to` inside the piece `ring` (counter-clockwise, exact).
 OmplLeg plan_ompl_leg(const std::vector<Point>& ring, const Point& from, const Point& to,

@@ -61,7 +61,6 @@ Partition group_quadrilaterals(int n, const std::vector<std::array<int, 4>>& qua
       }
   }
   const bool path = std::all_of(adj.begin(), adj.end(), [](const std::vector<int>& a) { return a.size() <= 2; });
-  std::vector<char> taken(q, 0);
   int remaining = q;
   if (path) {
     // `order` runs along the path from the end `root`; threes from the far end.
@@ -74,6 +73,7 @@ Partition group_quadrilaterals(int n, const std::vector<std::array<int, 4>>& qua
   } else {
     // Post-order is the reverse of the pre-order. size[v]: v's subtree without the parts cut.
     std::vector<int> size(q, 1);
+    std::vector<char> taken(q, 0);
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
       const int v = *it;
       if (v == root || remaining <= 4) continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "error.h"
@@ -178,25 +179,30 @@ std::vector<std::pair<int, int>> ring_diagonals(const std::vector<Point>& ring) 
   return out;
 }
 
-bool orthogonal_rule_applies(const std::vector<Point>& ring) {
-  const std::size_t n = ring.size();
-  if (!is_orthogonal(ring) || n > static_cast<std::size_t>(kMaxQuadrilateralizeVertices)) return false;
-  for (std::size_t k = 0; k < n; ++k)
-    if (orientation(ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]) == 0) return false;
-  return true;
+namespace {
+
+/// Why quadrilateralize() does not take the ring (the Error's message), or nothing when it does.
+std::optional<std::string> refusal(const std::vector<Point>& ring, const Orienter& o) {
+  const int n = static_cast<int>(ring.size());
+  if (!is_orthogonal(ring)) return "the polygon is not orthogonal (an edge is neither horizontal nor vertical)";
+  if (n > kMaxQuadrilateralizeVertices)
+    return "the orthogonal partition takes at most " + std::to_string(kMaxQuadrilateralizeVertices) +
+           " vertices (this polygon has " + std::to_string(n) + ")";
+  for (int k = 0; k < n; ++k)
+    if (o((k + n - 1) % n, k, (k + 1) % n) == 0)
+      return "the orthogonal partition needs a corner at every vertex, and vertex " + std::to_string(k) + " (" +
+             ring[k].x.get_str() + ", " + ring[k].y.get_str() + ") is a straight angle";
+  return std::nullopt;
 }
+
+}  // namespace
+
+bool orthogonal_rule_applies(const std::vector<Point>& ring) { return !refusal(ring, Orienter(ring)); }
 
 std::vector<std::array<int, 4>> quadrilateralize(const std::vector<Point>& ring) {
   const int n = static_cast<int>(ring.size());
-  if (!is_orthogonal(ring)) throw Error("the polygon is not orthogonal (an edge is neither horizontal nor vertical)");
-  if (n > kMaxQuadrilateralizeVertices)
-    throw Error("the orthogonal partition takes at most " + std::to_string(kMaxQuadrilateralizeVertices) +
-                " vertices (this polygon has " + std::to_string(n) + ")");
   const Orienter o(ring);
-  for (int k = 0; k < n; ++k)
-    if (o((k + n - 1) % n, k, (k + 1) % n) == 0)
-      throw Error("the orthogonal partition needs a corner at every vertex, and vertex " + std::to_string(k) + " (" +
-                  ring[k].x.get_str() + ", " + ring[k].y.get_str() + ") is a straight angle");
+  if (auto why = refusal(ring, o)) throw Error(*why);
   const std::vector<std::vector<char>> vis = visibility(ring, o);
   std::vector<std::vector<int>> adj(n);  // visible vertices, increasing
   for (int i = 0; i < n; ++i)

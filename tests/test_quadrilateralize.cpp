@@ -67,7 +67,9 @@ void expect_valid_quadrilaterals(const std::string& f, const std::vector<Point>&
       zeros += o == 0;
       const int u = qd[s], v = qd[(s + 1) % 4];
       const bool edge = (v - u + n) % n == 1;
-      if (!edge) EXPECT_TRUE(piece.contains_segment(ring[u], d[u], ring[v], d[v])) << f << ": side " << u << "-" << v;
+      if (!edge) {
+        EXPECT_TRUE(piece.contains_segment(ring[u], d[u], ring[v], d[v])) << f << ": side " << u << "-" << v;
+      }
     }
     EXPECT_LE(zeros, 1) << f << ": quadrilateral " << k << " is degenerate";
     area += twice_signed_area(ring, std::vector<int>(qd.begin(), qd.end()));

@@ -191,9 +191,7 @@ struct PlanArgs {
     if (roadmap != "exact") {
       o.ompl = roadmap::OmplOptions{roadmap::parse_ompl_planner(roadmap), ompl_budget, seed};
       o.ompl->iterations = static_cast<unsigned>(ompl_iterations);
-      if (o.ompl->iterations > 0 && o.ompl->planner == roadmap::OmplPlanner::kPrmStar)
-        throw Error("--ompl-iterations does not make prmstar repeat (it checks its roadmap in a second thread); "
-                    "use --ompl-budget");
+      roadmap::check_ompl_options(*o.ompl);  // before any planning
     }
     if (!format.empty()) o.format = parse_format_name(format);
     if (verify_samples < 16 || verify_samples > 10000000)
