@@ -33,25 +33,32 @@ using namespace guardspeed;
 struct Row {
   std::string file;
   int n = 0, pieces = 0, guards = 0, paper_guards = 0, chvatal = 0, mobile_pieces = 0;
-  int verified = 0, failed = 0, replanned = 0;
+  int verified = 0, failed = 0, replanned = 0, unproved = 0, subcells = 0;
   double paper_ratio = 0, ratio = 0, plan_ms = 0, verify_ms = 0, total_ms = 0;
+  int& mobile_count() { return mobile_pieces; }
 };
 
 /// An orthogonal polygon under the orthogonal rule, beside the triangle rule's guard count.
 struct OrthogonalRow {
   std::string file;
   int n = 0, quads = 0, groups[5] = {0, 0, 0, 0, 0}, guards = 0, quarter = 0, triangle_guards = 0, third = 0;
-  int mobile = 0, verified = 0, failed = 0, replanned = 0;
+  int mobile = 0, verified = 0, failed = 0, replanned = 0, unproved = 0, subcells = 0;
   double ratio = 0, plan_ms = 0, verify_ms = 0;
+  int& mobile_count() { return mobile; }
 };
 
-/// Pieces with a mobile guard, and verification's verdicts, of one report.
-void count_verdicts(const Report& r, int& mobile, int& verified, int& failed, int& replanned) {
-  mobile = 0;
-  for (const auto& m : r.mobile) mobile += !m.empty();
-  verified = r.count(VerifyStatus::kVerified);
-  failed = r.count(VerifyStatus::kFailed);
-  replanned = r.count(VerifyStatus::kReplanned);
+/// Pieces with a mobile guard, and the proof's verdicts, of one report (`verified` counts the
+/// proved pieces).
+template <class R>
+void count_verdicts(const Report& r, R& row) {
+  row.mobile_count() = 0;
+  for (const auto& m : r.mobile) row.mobile_count() += !m.empty();
+  row.verified = r.count(VerifyStatus::kProved);
+  row.failed = r.count(VerifyStatus::kFailed);
+  row.unproved = r.count(VerifyStatus::kUnproved);
+  row.replanned = r.replanned();
+  row.subcells = 0;
+  for (const PieceVerification& v : r.verification) row.subcells += v.check.subcells;
 }
 
 /// Every file under the shared polygon folders but the holed ones, sorted.
@@ -175,7 +182,7 @@ int main(int argc, char** argv) {
     row.guards = r.guards_total;
     row.paper_guards = r.paper_guards_total;
     row.chvatal = r.chvatal_bound;
-    count_verdicts(r, row.mobile_pieces, row.verified, row.failed, row.replanned);
+    count_verdicts(r, row);
     row.paper_ratio = r.paper_speed_ratio;
     row.ratio = r.speed_ratio;
     row.plan_ms = r.timings.read_ms + r.timings.triangulate_ms + r.timings.partition_ms + r.timings.analyse_ms +
@@ -197,7 +204,7 @@ int main(int argc, char** argv) {
         x.quarter = q.orthogonal_bound;
         x.triangle_guards = row.guards;
         x.third = row.chvatal;
-        count_verdicts(q, x.mobile, x.verified, x.failed, x.replanned);
+        count_verdicts(q, x);
         x.ratio = q.speed_ratio;
         x.plan_ms = q.timings.triangulate_ms + q.timings.partition_ms + q.timings.analyse_ms + q.timings.plan_ms;
         x.verify_ms = q.timings.verify_ms;
@@ -226,20 +233,26 @@ int main(int argc, char** argv) {
                                           : std::filesystem::path(csv_path).parent_path());
   std::ofstream csv(csv_path);
   csv << "file,n,pieces,guards,paper_guards,floor_n_3,mobile_pieces,mobile_share,paper_speed_ratio,speed_ratio,"
-         "verified,failed,replanned,plan_ms,verify_ms,total_ms\n";
-  std::printf("%-44s %6s %6s %5s %5s %9s %7s %10s %10s %4s %4s %4s %9s %9s\n", "polygon", "n", "pieces", "n_g",
-              "paper", "floor(n/3)", "mobile", "paper V/Ve", "V/Ve", "ver", "fail", "repl", "plan ms", "verify ms");
+         "proved,failed,unproved,replanned,subcells,plan_ms,verify_ms,total_ms\n";
+  std::printf("%-44s %6s %6s %5s %5s %9s %7s %10s %10s %4s %4s %4s %4s %7s %9s %9s %7s\n", "polygon", "n", "pieces",
+              "n_g", "paper", "floor(n/3)", "mobile", "paper V/Ve", "V/Ve", "prov", "fail", "unpr", "repl", "subcell",
+              "plan ms", "prove ms", "ratio");
   int total_guards = 0, total_bound = 0, total_pieces = 0, total_mobile = 0, total_v = 0, total_f = 0, total_r = 0;
+  int total_u = 0, total_sub = 0;
   double total_plan = 0, total_verify = 0;
   int below = 0;
   for (const Row& r : rows) {
     const double share = r.pieces ? static_cast<double>(r.mobile_pieces) / r.pieces : 0;
     csv << r.file << "," << r.n << "," << r.pieces << "," << r.guards << "," << r.paper_guards << "," << r.chvatal << ","
         << r.mobile_pieces << "," << share << "," << r.paper_ratio << "," << r.ratio << "," << r.verified << ","
-        << r.failed << "," << r.replanned << "," << r.plan_ms << "," << r.verify_ms << "," << r.total_ms << "\n";
-    std::printf("%-44s %6d %6d %5d %5d %9d %6.1f%% %10.4f %10.4f %4d %4d %4d %9.1f %9.1f\n", r.file.c_str(), r.n,
-                r.pieces, r.guards, r.paper_guards, r.chvatal, 100 * share, r.paper_ratio, r.ratio, r.verified,
-                r.failed, r.replanned, r.plan_ms, r.verify_ms);
+        << r.failed << "," << r.unproved << "," << r.replanned << "," << r.subcells << "," << r.plan_ms << ","
+        << r.verify_ms << "," << r.total_ms << "\n";
+    std::printf("%-44s %6d %6d %5d %5d %9d %6.1f%% %10.4f %10.4f %4d %4d %4d %4d %7d %9.1f %9.1f %7.2f\n",
+                r.file.c_str(), r.n, r.pieces, r.guards, r.paper_guards, r.chvatal, 100 * share, r.paper_ratio, r.ratio,
+                r.verified, r.failed, r.unproved, r.replanned, r.subcells, r.plan_ms, r.verify_ms,
+                r.plan_ms > 0 ? r.verify_ms / r.plan_ms : 0.0);
+    total_u += r.unproved;
+    total_sub += r.subcells;
     total_guards += r.guards;
     total_bound += r.chvatal;
     total_pieces += r.pieces;
@@ -252,18 +265,19 @@ int main(int argc, char** argv) {
     below += r.guards < r.chvatal;
   }
   std::printf("%d polygons: n_g < floor(n/3) on %d; sum n_g %d vs sum floor(n/3) %d (ratio %.3f); %d of %d pieces "
-              "mobile (%.1f%%); pieces verified %d, failed %d, re-planned %d; plan %.0f ms, verify %.0f ms (%.1fx)\n",
+              "mobile (%.1f%%); pieces proved %d, failed %d, unproved %d, re-planned %d, %d proof sub-cells; plan "
+              "%.0f ms, prove %.0f ms (proof/plan %.2fx)\n",
               static_cast<int>(rows.size()), below, total_guards, total_bound,
               total_bound ? static_cast<double>(total_guards) / total_bound : 0.0, total_mobile, total_pieces,
-              total_pieces ? 100.0 * total_mobile / total_pieces : 0.0, total_v, total_f, total_r, total_plan,
-              total_verify, total_plan > 0 ? total_verify / total_plan : 0.0);
+              total_pieces ? 100.0 * total_mobile / total_pieces : 0.0, total_v, total_f, total_u, total_r, total_sub,
+              total_plan, total_verify, total_plan > 0 ? total_verify / total_plan : 0.0);
 
   std::ofstream ocsv(orthogonal_path);
   ocsv << "file,n,quadrilaterals,groups_2,groups_3,groups_4,leftover,guards,floor_n_4,triangle_rule_guards,floor_n_3,"
-          "mobile_pieces,speed_ratio,verified,failed,replanned,plan_ms,verify_ms\n";
+          "mobile_pieces,speed_ratio,proved,failed,replanned,plan_ms,verify_ms\n";
   std::printf("\northogonal rule (MODEL 7): convex quadrilaterals in groups of 2-4, one guard each\n");
   std::printf("%-40s %5s %5s %4s %4s %4s %3s %5s %10s %9s %10s %6s %8s %4s %4s %4s %8s %9s\n", "polygon", "n", "quads",
-              "n_2", "n_3", "n_4", "k'", "n_g", "floor(n/4)", "n_g tri", "floor(n/3)", "mobile", "V/Ve", "ver", "fail",
+              "n_2", "n_3", "n_4", "k'", "n_g", "floor(n/4)", "n_g tri", "floor(n/3)", "mobile", "V/Ve", "prov", "fail",
               "repl", "plan ms", "verify ms");
   int o_below = 0, o_guards = 0, o_quarter = 0, o_tri = 0, o_fewer = 0;
   for (const OrthogonalRow& x : orthogonal) {

@@ -24,6 +24,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+constexpr double kFeasibilityMargin = 0x1p-42;
+
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
@@ -167,6 +169,12 @@ MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector
     }
     plan.joint = report;
   }
+  // The solvers meet the constraints r_j + r_k <= |C_j - C_k| in floating point, so a binding
+  // pair may overlap by a rounding error in exact arithmetic, and the map would jump there.
+  // Radii 2^-42 smaller make every constraint hold exactly (the prover checks it), at a speed
+  // 2^-42 higher.
+  for (double& r : plan.speed.radii) r *= 1 - kFeasibilityMargin;
+  plan.speed.ratio /= 1 - kFeasibilityMargin;
   return plan;
 }
 
@@ -255,6 +263,11 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     report.verification.assign(pieces, PieceVerification{});
   }
   return report;
+}
+
+int Report::replanned() const {
+  return static_cast<int>(std::count_if(verification.begin(), verification.end(),
+                                        [](const PieceVerification& v) { return !v.replan.empty(); }));
 }
 
 int Report::count(VerifyStatus status) const {

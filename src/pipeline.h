@@ -79,8 +79,13 @@ struct Report {
   double paper_speed_ratio = 0;  ///< system V_g* / V_e before re-planning
   int paper_guards_total = 0;    ///< guard count before re-planning
   StageTimings timings;
+  /// The hand-over premises of MODEL 6 across the cells' diagonals (check_handover): "" when
+  /// they hold, else what fails; checked with the pieces.
+  std::string handover;
   /// Pieces with the given verdict.
   int count(VerifyStatus status) const;
+  /// Pieces that re-planning changed (smaller zones or more guards).
+  int replanned() const;
 };
 
 /// Called with a short message at each stage (and every few thousand pieces).

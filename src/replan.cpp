@@ -6,11 +6,13 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <tuple>
 
 #include "exact_geometry.h"
+#include "prove_strategy.h"
 #include "plan_guards.h"
 #include "star_region.h"
 
@@ -27,39 +29,52 @@ struct Shrunk {
   CellCheck check;
 };
 
-/// A common radius scale s in [1/1024, 1/2] that verifies: the largest found by halving and 8
-/// bisection steps, then 5% steps down until a ten times denser grid confirms it.
+/// The largest common radius scale s < 1 the prover accepts, to within 0.5%: halving from 1/2
+/// down to 1/1024 until one is proved, then bisection (geometric) of the bracket [s, 2s] until
+/// its ends are within a factor 1.005. Every scale tried is proved or refuted, so the answer is
+/// a proved plan and no scale above it by more than 0.5% was proved.
 std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
-  SolveOptions dense = options;
-  dense.verify_options.grid_samples = 10 * options.verify_options.grid_samples;
-  // The cell with every radius scaled by s, checked with `o`.
-  const auto at = [&](double s, const SolveOptions& o) {
+  // The cell with every radius scaled by s.
+  const auto at = [&](double s) {
     GuardCell d = c;
     for (double& r : d.radii) r *= s;
     d.speed_ratio = c.speed_ratio / s;
-    return check(d, o);
+    return check(d, options);
   };
   double lo = 0, hi = 1;
+  std::optional<CellCheck> found;
   for (double s = 0.5; s >= 1.0 / 1024; s /= 2) {
-    if (at(s, options).ok()) {
+    CellCheck k = at(s);
+    if (k.ok()) {
       lo = s;
+      found = std::move(k);
       break;
     }
     hi = s;
   }
-  if (lo == 0) return std::nullopt;
-  for (int i = 0; i < 8; ++i) {  // to 1/256 of the bracket; the 5% steps below are coarser
-    const double mid = (lo + hi) / 2;
-    if (at(mid, options).ok()) lo = mid;
-    else hi = mid;
+  if (!found) return std::nullopt;
+  while (hi / lo > 1.005) {
+    const double mid = std::sqrt(lo * hi);
+    CellCheck k = at(mid);
+    if (k.ok()) {
+      lo = mid;
+      found = std::move(k);
+    } else {
+      hi = mid;
+    }
   }
-  // The bisection stops where the region that loses sight has just shrunk below the sampling:
-  // step 5% further in, and confirm on a grid ten times denser (other points), as often as
-  // needed.
-  for (double s = lo * 0.95; s >= 1.0 / 1024; s *= 0.95)
-    if (at(s, dense).ok()) return Shrunk{s, at(s, options)};
-  return std::nullopt;
+  return Shrunk{lo, std::move(*found)};
 }
+
+}  // namespace
+
+std::optional<double> largest_proved_radius_scale(const GuardCell& cell, const SolveOptions& options) {
+  const std::optional<Shrunk> s = shrink_zones(cell, options);
+  if (!s) return std::nullopt;
+  return s->scale;
+}
+
+namespace {
 
 void apply_scale(MobilePlan& m, double s) {
   for (double& r : m.speed.radii) r *= s;
@@ -182,8 +197,9 @@ CheckedPiece check_piece(const Report& report, int k, const SolveOptions& option
     accumulate(v.check, s.check);
     out.cells.push_back(std::move(s));
   }
-  const bool all_ok = std::all_of(out.cells.begin(), out.cells.end(), [](const CellState& s) { return s.check.ok(); });
-  v.status = v.check.samples == 0 || all_ok ? VerifyStatus::kVerified : VerifyStatus::kFailed;
+  v.status = v.check.proof == ProofVerdict::kProved     ? VerifyStatus::kProved
+             : v.check.proof == ProofVerdict::kFailed ? VerifyStatus::kFailed
+                                                      : VerifyStatus::kUnproved;
   return out;
 }
 
@@ -194,12 +210,9 @@ PieceVerification finish_piece(Report& report, int k, const SolveOptions& option
   std::vector<MobilePlan>& mobile = report.mobile[k];
   PieceVerification v = std::move(checked.verdict);
   std::vector<CellState>& cells = checked.cells;
-  if (v.status == VerifyStatus::kVerified) return v;
+  if (v.status == VerifyStatus::kProved) return v;
   v.paper_check = v.check;
-  if (!options.replan) {
-    v.status = VerifyStatus::kFailed;
-    return v;
-  }
+  if (!options.replan) return v;
   // 1. Smaller zones for each failing mobile guard; 2. more guards where that does not verify.
   std::vector<Side> sides;  // the final parts, when the piece is cut further
   std::vector<Diagonal> cuts;
@@ -264,7 +277,7 @@ PieceVerification finish_piece(Report& report, int k, const SolveOptions& option
   } else {
     for (const CellState& s : cells) accumulate(v.check, s.check);
   }
-  v.status = VerifyStatus::kReplanned;
+  v.status = v.check.ok() ? VerifyStatus::kProved : VerifyStatus::kUnproved;
   return v;
 }
 
@@ -307,10 +320,11 @@ void verify_report(Report& report, const SolveOptions& options, const ProgressFn
   report.verification.assign(pieces, PieceVerification{});
   int replanning = 0;
   for (int k = 0; k < pieces; ++k) {
-    if (checked[k].verdict.status != VerifyStatus::kVerified && progress && ++replanning % 50 == 0)
+    if (checked[k].verdict.status != VerifyStatus::kProved && progress && ++replanning % 50 == 0)
       progress("  re-planned " + std::to_string(replanning) + " pieces");
     report.verification[k] = finish_piece(report, k, options, std::move(checked[k]));
   }
+  report.handover = check_handover(report.polygon.size(), guard_cells(report));
   report.guards_total = 0;
   report.speed_ratio = 0;
   for (int k = 0; k < pieces; ++k) {

@@ -65,6 +65,10 @@ class CellStrategy {
   RoadmapPosition advance(const RoadmapPosition& from, const RoadmapPosition& to, double step) const;
   /// Length of spoke j.
   double spoke_length(int j) const { return lengths_[j].back(); }
+  /// Arc length along spoke j at each point of its path (0 at the hub).
+  const std::vector<double>& spoke_arc_lengths(int j) const { return lengths_[j]; }
+  /// The pocket of spoke j with cached doubles (empty when its ray has no length).
+  const FilteredRing& pocket(int j) const { return pockets_[j]; }
 
  private:
   GuardCell cell_;

@@ -47,16 +47,23 @@ bool CellCheck::lipschitz_ok() const { return lipschitz_ratio <= bound * (1 + 1e
 
 std::string verify_status_name(VerifyStatus status) {
   switch (status) {
-    case VerifyStatus::kVerified: return "verified";
+    case VerifyStatus::kProved: return "proved";
     case VerifyStatus::kFailed: return "failed";
-    case VerifyStatus::kReplanned: return "replanned";
+    case VerifyStatus::kUnproved: return "unproved";
     case VerifyStatus::kSkipped: return "skipped";
   }
   return "?";
 }
 
 void accumulate(CellCheck& total, const CellCheck& cell) {
-  const bool first = total.samples == 0;
+  const bool first = total.cells++ == 0;
+  const auto rank = [](ProofVerdict v) { return v == ProofVerdict::kFailed ? 2 : v == ProofVerdict::kUnproved ? 1 : 0; };
+  if (first || rank(cell.proof) > rank(total.proof)) {
+    total.proof = cell.proof;
+    total.reason = cell.reason;
+  }
+  total.subcells += cell.subcells;
+  total.sampled = total.sampled || cell.sampled;
   total.samples += cell.samples;
   total.violations += cell.violations;
   // Keep the cell whose ratio is the largest share of its own bound (static cells: bound 0).
@@ -238,10 +245,28 @@ std::vector<std::vector<Point>> cell_samples(const CellStrategy& strategy, const
 }
 
 CellCheck verify_cell(const CellStrategy& strategy, const VerifyOptions& options) {
+  CellProof proof = prove_cell(strategy, options.proof);
+  CellCheck check;
+  if (proof.verdict == ProofVerdict::kUnproved) check = sample_cell(strategy, options);
+  check.proof = proof.verdict;
+  check.reason = proof.reason;
+  check.subcells = proof.subcells;
+  check.bound = strategy.cell().speed_ratio;
+  if (proof.verdict != ProofVerdict::kUnproved) {
+    check.lipschitz_ratio = proof.lipschitz;
+    check.counterexample = proof.counterexample;
+    check.counterexample_guard = proof.counterexample_guard;
+  }
+  check.certificate = std::move(proof.certificate);
+  return check;
+}
+
+CellCheck sample_cell(const CellStrategy& strategy, const VerifyOptions& options) {
   const GuardCell& cell = strategy.cell();
   const std::vector<Point>& ring = cell.ring;
   const FilteredRing& fring = strategy.ring();
   CellCheck check;
+  check.sampled = true;
   check.bound = cell.speed_ratio;
   const BoxD box = bounding_box(ring);
   const double scale = std::hypot(box.x1 - box.x0, box.y1 - box.y0);

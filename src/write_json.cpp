@@ -58,14 +58,25 @@ json guard_json(const Guard& guard, bool split, const std::vector<MobilePlan>& m
   return g;
 }
 
-json verification_json(VerifyStatus status, const CellCheck& c) {
-  return {{"status", verify_status_name(status)},
-          {"samples", c.samples},
-          {"violations", c.violations},
-          {"lipschitz_ratio", c.lipschitz_ratio},
-          {"lipschitz_bound", c.bound},
-          {"counterexample", c.counterexample ? point_json(*c.counterexample) : json(nullptr)},
-          {"counterexample_guard", c.counterexample_guard ? point_json(*c.counterexample_guard) : json(nullptr)}};
+json verification_json(VerifyStatus status, const CellCheck& c, const std::string& replan) {
+  json v = {{"status", verify_status_name(status)},
+            {"replanned", replan.empty() ? json(nullptr) : json(replan)},
+            {"certificate", {{"subcells", c.subcells}}},
+            {"reason", c.reason.empty() ? json(nullptr) : json(c.reason)},
+            {"lipschitz_ratio", c.lipschitz_ratio},
+            {"lipschitz_bound", c.bound},
+            {"counterexample", c.counterexample ? point_json(*c.counterexample) : json(nullptr)},
+            {"counterexample_guard", c.counterexample_guard ? point_json(*c.counterexample_guard) : json(nullptr)}};
+  // The sampled check runs where the proof gave up; its verdict is reported beside.
+  if (c.sampled)
+    v["sampled"] = {{"samples", c.samples}, {"violations", c.violations}, {"ok", c.samples_ok()}};
+  return v;
+}
+
+VerifyStatus proof_status(const CellCheck& c) {
+  return c.proof == ProofVerdict::kProved   ? VerifyStatus::kProved
+         : c.proof == ProofVerdict::kFailed ? VerifyStatus::kFailed
+                                            : VerifyStatus::kUnproved;
 }
 
 }  // namespace
@@ -132,13 +143,13 @@ json report_to_json(const Report& r) {
     }
     if (k < r.verification.size()) {
       const PieceVerification& v = r.verification[k];
-      p["verification"] = verification_json(v.status, v.check);
-      if (v.status == VerifyStatus::kReplanned) {
+      p["verification"] = verification_json(v.status, v.check, v.replan);
+      if (!v.replan.empty()) {
         p["paper_speed_ratio"] = v.paper_speed_ratio;
         p["paper_guards"] = v.paper_guards;
         p["replan"] = v.replan;
         p["radius_scale"] = v.radius_scale;
-        p["paper_verification"] = verification_json(VerifyStatus::kFailed, v.paper_check);
+        p["paper_verification"] = verification_json(proof_status(v.paper_check), v.paper_check, "");
       }
       if (!plan.replan_cuts.empty()) {
         json cuts = json::array();
@@ -159,10 +170,14 @@ json report_to_json(const Report& r) {
   out["guards_total"] = r.guards_total;
   out["paper_speed_ratio"] = r.paper_speed_ratio;
   out["paper_guards_total"] = r.paper_guards_total;
-  out["verification"] = {{"verified", r.count(VerifyStatus::kVerified)},
+  out["verification"] = {{"proved", r.count(VerifyStatus::kProved)},
                          {"failed", r.count(VerifyStatus::kFailed)},
-                         {"replanned", r.count(VerifyStatus::kReplanned)},
-                         {"skipped", r.count(VerifyStatus::kSkipped)}};
+                         {"unproved", r.count(VerifyStatus::kUnproved)},
+                         {"skipped", r.count(VerifyStatus::kSkipped)},
+                         {"replanned", r.replanned()},
+                         {"handover", r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())
+                                          ? json(nullptr)
+                                          : r.handover.empty() ? json("proved") : json(r.handover)}};
   out["bounds"] = {{"chvatal", r.chvatal_bound}};
   if (r.rule == PartitionRule::kOrthogonal) {
     out["bounds"]["orthogonal"] = r.orthogonal_bound;  // floor(n/4)

@@ -209,7 +209,7 @@ void write_svg(const Report& r, std::ostream& out) {
   for (std::size_t k = 0; k < r.verification.size(); ++k) {
     const PieceVerification& pv = r.verification[k];
     const bool failed = pv.status == VerifyStatus::kFailed;
-    const CellCheck* c = failed ? &pv.check : pv.status == VerifyStatus::kReplanned ? &pv.paper_check : nullptr;
+    const CellCheck* c = failed ? &pv.check : !pv.replan.empty() ? &pv.paper_check : nullptr;
     if (!c || !c->counterexample) continue;
     const PointD x = f.map(*c->counterexample);
     const std::string colour = failed ? "#d00000" : "#ff6f00";
@@ -267,9 +267,9 @@ void write_svg(const Report& r, std::ostream& out) {
           (r.speed_ratio != r.paper_speed_ratio ? " (paper " + fmt_ratio(r.paper_speed_ratio) + ")" : ""),
       r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())
           ? std::string("not verified (--no-verify)")
-          : std::to_string(r.count(VerifyStatus::kVerified)) + " verified, " +
-                std::to_string(r.count(VerifyStatus::kReplanned)) + " re-planned, " +
-                std::to_string(r.count(VerifyStatus::kFailed)) + " failed"};
+          : std::to_string(r.count(VerifyStatus::kProved)) + " proved (" + std::to_string(r.replanned()) +
+                " re-planned), " + std::to_string(r.count(VerifyStatus::kFailed)) + " failed, " +
+                std::to_string(r.count(VerifyStatus::kUnproved)) + " unproved"};
   for (const std::string& line : facts) {
     if (line.empty()) continue;
     out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << line << "</text>\n";

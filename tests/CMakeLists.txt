@@ -72,13 +72,13 @@ guardspeed_bad_cli(ompl_iterations_with_prmstar "--ompl-iterations does not make
                    solve ${EX}/office.wkt --roadmap prmstar --ompl-iterations 100)
 guardspeed_bad_cli(negative_ompl_iterations "--ompl-iterations must be between 0"
                    solve ${EX}/office.wkt --ompl-iterations -5)
-guardspeed_cli_exit(orthogonal_rule 0 "guards: 23 .*floor\\(n/4\\) = 25; 49 convex quadrilaterals.*23 verified, 0 re-planned, 0 failed"
+guardspeed_cli_exit(orthogonal_rule 0 "guards: 23 .*floor\\(n/4\\) = 25; 49 convex quadrilaterals.*23 of 23 pieces proved \\(0 re-planned\\), 0 failed, 0 unproved"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal)
 guardspeed_cli_exit(orthogonal_hint 0 "floor\\(n/3\\) = 33\\)\n  \\(an orthogonal polygon: --partition-rule orthogonal"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol)
 guardspeed_cli_exit(orthogonal_rule_json 0 "\"bounds\": {[^}]*\"orthogonal\": 25"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal --json -)
-guardspeed_cli_exit(verify_replans 0 "verification: 45 verified, 2 re-planned, 0 failed" verify ${RS200})
+guardspeed_cli_exit(verify_replans 0 "verification: 47 of 47 pieces proved \\(2 re-planned\\), 0 failed, 0 unproved; [0-9]+ proof sub-cells; hand-over proved" verify ${RS200})
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
 guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
 guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"

@@ -14,54 +14,8 @@
 namespace guardspeed {
 namespace {
 
-int ref_orient(const Point& a, const Point& b, const Point& c) {
-  return sgn(Rational((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)));
-}
-
-bool ref_on_segment(const Point& a, const Point& b, const Point& p) {
-  return ref_orient(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
-         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
-}
-
-/// +1 inside, 0 on the boundary, -1 outside: crossing number with exact arithmetic only.
-int ref_locate(const std::vector<Point>& ring, const Point& p) {
-  bool in = false;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
-    if (ref_on_segment(a, b, p)) return 0;
-    if ((a.y > p.y) != (b.y > p.y)) {
-      const Rational x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-      if (p.x < x) in = !in;
-    }
-  }
-  return in ? 1 : -1;
-}
-
-/// The closed segment lies in the closed polygon: both ends do, and so does the midpoint of every
-/// piece between consecutive boundary contacts.
-bool ref_segment_inside(const std::vector<Point>& ring, const Point& p, const Point& q) {
-  if (ref_locate(ring, p) < 0 || ref_locate(ring, q) < 0) return false;
-  std::vector<Rational> ts{0, 1};
-  const Rational dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
-  if (len2 == 0) return true;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
-    for (const Point* v : {&a, &b})  // vertices on the segment
-      if (ref_on_segment(p, q, *v)) ts.push_back(((v->x - p.x) * dx + (v->y - p.y) * dy) / len2);
-    const Rational ex = b.x - a.x, ey = b.y - a.y, den = dx * ey - dy * ex;
-    if (den == 0) continue;
-    const Rational t = ((a.x - p.x) * ey - (a.y - p.y) * ex) / den;
-    const Rational u = ((a.x - p.x) * dy - (a.y - p.y) * dx) / den;
-    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) ts.push_back(t);
-  }
-  std::sort(ts.begin(), ts.end());
-  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
-    if (ts[k] == ts[k + 1]) continue;
-    const Rational m = (ts[k] + ts[k + 1]) / 2;
-    if (ref_locate(ring, Point{p.x + m * dx, p.y + m * dy}) < 0) return false;
-  }
-  return true;
-}
+using test::reference_locate;
+using test::reference_segment_inside;
 
 /// Test points for a ring: vertices, edge points (exact fractions), points on edge extensions,
 /// and seeded random points in and around its box.
@@ -99,7 +53,7 @@ TEST(ExactGeometry, OrientationMatchesThePlainExactReference) {
     if (k % 3 == 1) c.y += Rational(1, mpz_class(1) << 80) * (b.x - a.x);  // just off the line
     if (k % 3 == 2) c = Point{wide(neg), wide(neg)};
     for (const auto& [p, q, r] : {std::tuple{a, b, c}, std::tuple{b, c, a}, std::tuple{c, b, a}}) {
-      const int want = ref_orient(p, q, r);
+      const int want = test::reference_orientation(p, q, r);
       ASSERT_EQ(orientation(p, q, r), want) << k;
       zeros += want == 0;
       ++checked;
@@ -124,14 +78,14 @@ TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
       ++rings;
       const std::vector<Point> probes = probe_points(ring, rng);
       for (const Point& p : probes) {
-        const int want = ref_locate(ring, p);
+        const int want = reference_locate(ring, p);
         ASSERT_EQ(locate_in_polygon(ring, p), want) << file << " piece " << k;
         ASSERT_EQ(fr.locate(p), want) << file << " piece " << k;
         ++located;
       }
       for (std::size_t i = 0; i < probes.size(); ++i)
         for (std::size_t j = i + 1; j < probes.size(); j += 2) {
-          const bool want = ref_segment_inside(ring, probes[i], probes[j]);
+          const bool want = reference_segment_inside(ring, probes[i], probes[j]);
           ASSERT_EQ(segment_in_polygon(ring, probes[i], probes[j]), want) << file << " piece " << k << " " << i << "-" << j;
           ASSERT_EQ(fr.contains_segment(probes[i], to_double(probes[i]), probes[j], to_double(probes[j])), want)
               << file << " piece " << k << " " << i << "-" << j;

@@ -158,9 +158,11 @@ TEST(Invariants, ReportCarriesVerificationAndReplanning) {
   // randsimple-200-1: two pieces fail at the paper's speed and are re-planned with smaller zones.
   const auto j = report_to_json(solve_file(test::data_path("agplib/randsimple-200-1.pol"), {}));
   const auto& counts = j["verification"];
-  EXPECT_EQ(counts["verified"].get<int>() + counts["replanned"].get<int>() + counts["failed"].get<int>() +
+  EXPECT_EQ(counts["proved"].get<int>() + counts["unproved"].get<int>() + counts["failed"].get<int>() +
                 counts["skipped"].get<int>(),
             static_cast<int>(j["pieces"].size()));
+  EXPECT_EQ(counts["proved"], static_cast<int>(j["pieces"].size()));
+  EXPECT_EQ(counts["handover"], "proved");
   EXPECT_EQ(counts["failed"], 0);
   EXPECT_EQ(counts["replanned"], 2);
   EXPECT_GT(j["speed_ratio"].get<double>(), j["paper_speed_ratio"].get<double>());
@@ -169,17 +171,18 @@ TEST(Invariants, ReportCarriesVerificationAndReplanning) {
   int replanned = 0;
   for (const auto& piece : j["pieces"]) {
     const auto& v = piece["verification"];
-    for (const char* key : {"status", "samples", "violations", "lipschitz_ratio", "counterexample"})
+    for (const char* key : {"status", "replanned", "certificate", "lipschitz_ratio", "counterexample"})
       EXPECT_TRUE(v.contains(key)) << key;
-    EXPECT_GT(v["samples"].get<int>(), 0);
-    if (v["status"] == "replanned") {
+    EXPECT_EQ(v["status"], "proved");
+    EXPECT_GT(v["certificate"]["subcells"].get<int>(), 0);
+    EXPECT_FALSE(v.contains("sampled"));  // the sampled check runs only where a proof gives up
+    if (!v["replanned"].is_null()) {
       ++replanned;
-      EXPECT_EQ(v["violations"], 0);
       EXPECT_TRUE(v["counterexample"].is_null());
       EXPECT_GT(piece["speed_ratio"].get<double>(), piece["paper_speed_ratio"].get<double>());
       EXPECT_EQ(piece["replan"], "smaller zones");
       EXPECT_LT(piece["radius_scale"].get<double>(), 1.0);
-      EXPECT_GT(piece["paper_verification"]["violations"].get<int>(), 0);
+      EXPECT_EQ(piece["paper_verification"]["status"], "failed");
       EXPECT_EQ(piece["paper_verification"]["counterexample"].size(), 2u);
       // The reported radii are the shrunk ones: max_j d_j / r_j is the verified ratio.
       double worst = 0;
@@ -189,7 +192,6 @@ TEST(Invariants, ReportCarriesVerificationAndReplanning) {
             worst = std::max(worst, spoke["length"].get<double>() / spoke["radius"].get<double>());
       EXPECT_NEAR(worst, piece["speed_ratio"].get<double>(), 1e-9 * piece["speed_ratio"].get<double>());
     } else {
-      EXPECT_EQ(v["status"], "verified");
       EXPECT_FALSE(piece.contains("paper_speed_ratio"));
     }
   }

@@ -43,7 +43,7 @@ TEST(Simulate, HexagonHoldsAtFactorOneAndTheShadowSeekerBreaksItBelow) {
   // H1: two disjoint star regions, V_g* = 2/5 V_e, and a verified plan.
   const Report r = solve_polygon(
       polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "1"}, {"3", "1"}, {"0", "4"}}), {});
-  ASSERT_EQ(r.verification[0].status, VerifyStatus::kVerified);
+  ASSERT_EQ(r.verification[0].status, VerifyStatus::kProved);
   const PolygonStrategy s = strategy_of(r);
   for (unsigned seed : {1u, 2u, 3u}) {
     const SimulationResult run = simulate(s, 1.0, seeded(IntruderModel::kShadowSeeker, 1500, seed));

@@ -17,6 +17,90 @@ SolveOptions paper_plan() {
   return o;
 }
 
+int reference_orientation(const Point& a, const Point& b, const Point& c) {
+  return sgn(Rational((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)));
+}
+
+bool reference_on_segment(const Point& a, const Point& b, const Point& p) {
+  return reference_orientation(a, b, p) == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) &&
+         std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+}
+
+/// +1 inside, 0 on the boundary, -1 outside: crossing number with exact arithmetic only.
+int reference_locate(const std::vector<Point>& ring, const Point& p) {
+  bool in = false;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    if (reference_on_segment(a, b, p)) return 0;
+    if ((a.y > p.y) != (b.y > p.y)) {
+      const Rational x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+      if (p.x < x) in = !in;
+    }
+  }
+  return in ? 1 : -1;
+}
+
+/// The closed segment lies in the closed polygon: both ends do, and so does the midpoint of every
+/// piece between consecutive boundary contacts.
+bool reference_segment_inside(const std::vector<Point>& ring, const Point& p, const Point& q) {
+  if (reference_locate(ring, p) < 0 || reference_locate(ring, q) < 0) return false;
+  std::vector<Rational> ts{0, 1};
+  const Rational dx = q.x - p.x, dy = q.y - p.y, len2 = dx * dx + dy * dy;
+  if (len2 == 0) return true;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point &a = ring[i], &b = ring[(i + 1) % ring.size()];
+    for (const Point* v : {&a, &b})  // vertices on the segment
+      if (reference_on_segment(p, q, *v)) ts.push_back(((v->x - p.x) * dx + (v->y - p.y) * dy) / len2);
+    const Rational ex = b.x - a.x, ey = b.y - a.y, den = dx * ey - dy * ex;
+    if (den == 0) continue;
+    const Rational t = ((a.x - p.x) * ey - (a.y - p.y) * ex) / den;
+    const Rational u = ((a.x - p.x) * dy - (a.y - p.y) * dx) / den;
+    if (t >= 0 && t <= 1 && u >= 0 && u <= 1) ts.push_back(t);
+  }
+  std::sort(ts.begin(), ts.end());
+  for (std::size_t k = 0; k + 1 < ts.size(); ++k) {
+    if (ts[k] == ts[k + 1]) continue;
+    const Rational m = (ts[k] + ts[k + 1]) / 2;
+    if (reference_locate(ring, Point{p.x + m * dx, p.y + m * dy}) < 0) return false;
+  }
+  return true;
+}
+
+
+bool separated(const std::vector<Point>& a, const std::vector<Point>& b) {
+  // Two convex polygons (counter-clockwise) have disjoint interiors exactly when some edge line
+  // of one has the other wholly on its outer side (or on it).
+  for (const auto* pair : {&a, &b}) {
+    const std::vector<Point>& p = *pair;
+    const std::vector<Point>& q = pair == &a ? b : a;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      bool all_out = true;
+      for (const Point& v : q) all_out = all_out && reference_orientation(p[i], p[(i + 1) % p.size()], v) <= 0;
+      if (all_out) return true;
+    }
+  }
+  return false;
+}
+
+bool in_hull(const std::vector<Point>& set, const Point& x) {
+  // x is a convex combination of at most three points of the set (Caratheodory), or on a
+  // segment between two, or one of them.
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    if (set[i] == x) return true;
+    for (std::size_t j = i + 1; j < set.size(); ++j) {
+      if (reference_on_segment(set[i], set[j], x)) return true;
+      for (std::size_t k = j + 1; k < set.size(); ++k) {
+        const int o = reference_orientation(set[i], set[j], set[k]);
+        if (o == 0) continue;
+        const int s1 = reference_orientation(set[i], set[j], x), s2 = reference_orientation(set[j], set[k], x),
+                  s3 = reference_orientation(set[k], set[i], x);
+        if (s1 * o >= 0 && s2 * o >= 0 && s3 * o >= 0) return true;
+      }
+    }
+  }
+  return false;
+}
+
 std::string data_path(const std::string& relative) {
   return std::string(GUARDSPEED_DATA_DIR) + "/" + relative;
 }

@@ -34,6 +34,18 @@ Triangulation fan_triangulation(int n);
 /// The cycle 0, 1, ..., n-1 (a whole polygon as one piece).
 std::vector<int> iota_cycle(int n);
 
+/// Plain exact predicates, independent of src/exact_geometry: orientation sign, a point on a
+/// closed segment, a point in a closed ring (+1 in, 0 on, -1 out), a closed segment in a closed
+/// ring.
+int reference_orientation(const Point& a, const Point& b, const Point& c);
+bool reference_on_segment(const Point& a, const Point& b, const Point& p);
+int reference_locate(const std::vector<Point>& ring, const Point& p);
+bool reference_segment_inside(const std::vector<Point>& ring, const Point& p, const Point& q);
+/// Two convex counter-clockwise polygons with disjoint interiors.
+bool separated(const std::vector<Point>& a, const std::vector<Point>& b);
+/// x lies in the convex hull of a finite set.
+bool in_hull(const std::vector<Point>& set, const Point& x);
+
 /// Exact points of a piece.
 std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle);
 

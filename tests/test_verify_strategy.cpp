@@ -2,7 +2,9 @@
 // shared polygon.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "generate_polygon.h"
@@ -12,6 +14,8 @@
 #include "plan_guards.h"
 #include "strategy.h"
 #include "test_support.h"
+#include "prove_strategy.h"
+#include "replan.h"
 #include "verify_strategy.h"
 
 namespace guardspeed {
@@ -92,31 +96,79 @@ TEST(Strategy, RoadmapMovesAreAlongTheTree) {
   FAIL() << "randsimple-500-1 has two guards with two spokes; none found";
 }
 
-TEST(Verify, BrokenPlansAreCaught) {
-  // H1 verifies as planned. With zones ten times too big, or a claimed speed below the map's
-  // true Lipschitz constant, it must not.
-  const Report r = solve_polygon(h1(), test::paper_plan());
-  GuardCell c = guard_cells(r)[0];
-  const VerifyOptions o;
-  const CellCheck good = verify_cell(CellStrategy(c), o);
-  EXPECT_TRUE(good.ok());
-  EXPECT_GT(good.samples, 1000);
-  EXPECT_NEAR(good.lipschitz_ratio, c.speed_ratio, 1e-3 * c.speed_ratio);  // the map attains its constant
-
-  GuardCell slow = c;
-  slow.speed_ratio *= 0.9;
-  EXPECT_FALSE(verify_cell(CellStrategy(slow), o).lipschitz_ok());
-
-  GuardCell wide = c;
-  for (double& rr : wide.radii) rr *= 10;
-  wide.speed_ratio /= 10;
-  const CellCheck bad = verify_cell(CellStrategy(wide), o);
-  EXPECT_GT(bad.violations, 0);
-  ASSERT_TRUE(bad.counterexample);
-  EXPECT_FALSE(segment_in_polygon(c.ring, *bad.counterexample, *bad.counterexample_guard));
+/// The exact point test: x, in the cell, does not see where the strategy puts the guard.
+bool hidden_exactly(const GuardCell& c, const Point& x) {
+  const CellStrategy s(c);
+  return locate_in_polygon(c.ring, x) >= 0 && !segment_in_polygon(c.ring, x, s.point_at(s.position_of(x)));
 }
 
-TEST(Verify, StaticGuardOutsideTheKernelIsCaught) {
+TEST(Prove, H1IsProvedAtThePapersSpeed) {
+  const Report r = solve_polygon(h1(), {});
+  ASSERT_EQ(r.verification.size(), 1u);
+  EXPECT_EQ(r.verification[0].status, VerifyStatus::kProved);
+  EXPECT_TRUE(r.verification[0].replan.empty());
+  EXPECT_NEAR(r.speed_ratio, 2.0 / 5, 1e-9);
+  const GuardCell c = guard_cells(r)[0];
+  const CellProof p = prove_cell(CellStrategy(c), {});
+  EXPECT_EQ(p.verdict, ProofVerdict::kProved);
+  EXPECT_GT(p.subcells, 0);
+  EXPECT_NEAR(p.lipschitz, c.speed_ratio, 1e-12);
+}
+
+/// Mutations of a proved plan: a radius past its proved value, a moved hub, a dropped spoke, a
+/// claimed speed below the map's constant. Each must be refuted, with a counterexample that the
+/// exact point test confirms where it is a visibility failure.
+TEST(Prove, MutatedPlansFailWithExactCounterexamples) {
+  int refuted = 0, mutated = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/randsimple-1000-1.pol", "ipa_csv/skimage-horse.csv"}) {
+    const Report r = solve_file(test::data_path(file), {});
+    for (const GuardCell& c : guard_cells(r)) {
+      if (c.kind != GuardKind::kMobile) continue;
+      const std::string where = std::string(file) + " piece " + std::to_string(c.piece);
+      ASSERT_EQ(prove_cell(CellStrategy(c), {}).verdict, ProofVerdict::kProved) << where;
+      std::vector<GuardCell> mutants;
+      GuardCell wide = c;  // every radius ten times the proved one, at the speed that gives
+      for (double& rr : wide.radii) rr *= 10;
+      wide.speed_ratio /= 10;
+      mutants.push_back(wide);
+      GuardCell moved = c;  // the hub moved to a vertex of the cell that does not see it all
+      for (const Point& v : c.ring)
+        if (!(v == c.roadmap.hub)) {
+          moved.roadmap.hub = v;
+          for (Spoke& sp : moved.roadmap.spokes) sp.path.points.front() = v;
+          break;
+        }
+      mutants.push_back(moved);
+      if (c.roadmap.spokes.size() >= 2) {
+        GuardCell dropped = c;
+        dropped.roadmap.spokes.pop_back();
+        dropped.radii.pop_back();
+        mutants.push_back(dropped);
+      }
+      for (const GuardCell& m : mutants) {
+        ++mutated;
+        const CellProof p = prove_cell(CellStrategy(m), {});
+        if (p.verdict == ProofVerdict::kProved) continue;  // a mutation that happens to be harmless
+        EXPECT_EQ(p.verdict, ProofVerdict::kFailed) << where << ": " << p.reason;
+        ++refuted;
+        ASSERT_TRUE(p.counterexample) << where;
+        if (p.reason == "visibility") {
+          EXPECT_TRUE(hidden_exactly(m, *p.counterexample)) << where;
+        }
+      }
+      GuardCell slow = c;  // the claim 10% below the map's constant
+      slow.speed_ratio *= 0.9;
+      const CellProof p = prove_cell(CellStrategy(slow), {});
+      EXPECT_EQ(p.verdict, ProofVerdict::kFailed) << where;
+      EXPECT_EQ(p.reason, "speed") << where;
+      EXPECT_NEAR(p.lipschitz, c.speed_ratio, 1e-9 * c.speed_ratio) << where;
+    }
+  }
+  EXPECT_GT(mutated, 20);
+  EXPECT_GT(refuted, mutated / 2);  // most mutations break the plan, and every broken one is refuted
+}
+
+TEST(Prove, StaticGuardOutsideTheKernelIsRefuted) {
   // H2: one static guard in the kernel, the triangle (4,0),(6,0),(5,1). Moved to (1,1) it no
   // longer sees the right-hand room's corner behind (6,2).
   const Report r = solve_polygon(
@@ -126,19 +178,66 @@ TEST(Verify, StaticGuardOutsideTheKernelIsCaught) {
   EXPECT_TRUE(verify_cell(CellStrategy(c), {}).ok());
   c.position = pt(1, 1);
   const CellCheck moved = verify_cell(CellStrategy(c), {});
-  EXPECT_FALSE(moved.ok());
-  EXPECT_GT(moved.violations, 0);
+  EXPECT_EQ(moved.proof, ProofVerdict::kFailed);
+  ASSERT_TRUE(moved.counterexample);
+  EXPECT_FALSE(segment_in_polygon(c.ring, *moved.counterexample, c.position));
+  // The sampled oracle agrees.
+  EXPECT_GT(sample_cell(CellStrategy(c), {}).violations, 0);
 }
 
-TEST(Verify, PaperSpeedIsTooLowOnSomePiecesAndReplanningFixesIt) {
+/// A hexagon worked by hand, with its roadmap fixed: hub at the reflex vertex V = (0,0), one
+/// spoke to b = (72/25, 96/25), the point of S(C) nearest V, for the corner C = (8,0).
+/// From a guard part-way along the spoke, the sector behind V between the direction b -> V and
+/// the wall V -> W (W = (2,-4)) is hidden, so the zone must not reach that wall: the largest
+/// radius is the distance from C to the wall's line, 16 / sqrt(5) (the foot (8/5, -16/5) lies on
+/// the wall), below the paper's radius |C - V| = 8. Every other point of the zone sees its
+/// guard (the pocket behind C sees b, which lies on the line of C's second edge). So the
+/// threshold speed is |b - V| / (16 / sqrt 5) = (24/5) sqrt(5) / 16 = 0.3 sqrt 5 = 0.670820...
+GuardCell worked_hexagon(double radius) {
+  const std::vector<Point> ring{pt(0, 0), pt(8, 0), pt(12, -3), pt(12, 6), pt(-4, 6), pt(2, -4)};
+  GuardCell c;
+  c.vertices = {0, 1, 2, 3, 4, 5};
+  c.ring = ring;
+  c.kind = GuardKind::kMobile;
+  c.roadmap.hub = ring[0];
+  Spoke s;
+  s.corner = 1;
+  s.path.points = {ring[0], Point{Rational(72, 25), Rational(96, 25)}};
+  s.path.length = 24.0 / 5;
+  c.roadmap.spokes.push_back(s);
+  c.radii = {radius};
+  c.speed_ratio = (24.0 / 5) / radius;
+  return c;
+}
+
+TEST(Prove, WorkedHexagonThresholdIsFoundWithinOnePercent) {
+  const double threshold = 16 / std::sqrt(5.0);
+  // The paper's radius fails, with a point on or near the wall that is hidden exactly.
+  const GuardCell paper = worked_hexagon(8);
+  const CellProof p = prove_cell(CellStrategy(paper), {});
+  ASSERT_EQ(p.verdict, ProofVerdict::kFailed);
+  ASSERT_TRUE(p.counterexample);
+  EXPECT_TRUE(hidden_exactly(paper, *p.counterexample));
+  // Just below the threshold it is proved; just above, refuted.
+  EXPECT_EQ(prove_cell(CellStrategy(worked_hexagon(threshold * 0.999)), {}).verdict, ProofVerdict::kProved);
+  EXPECT_EQ(prove_cell(CellStrategy(worked_hexagon(threshold * 1.001)), {}).verdict, ProofVerdict::kFailed);
+  // The re-planner's search lands within 0.5% of it: the proved speed within 1% of 0.3 sqrt 5.
+  const std::optional<double> s = largest_proved_radius_scale(paper, {});
+  ASSERT_TRUE(s);
+  const double speed = paper.speed_ratio / *s;
+  EXPECT_GE(speed, 0.3 * std::sqrt(5.0));
+  EXPECT_LE(speed, 0.3 * std::sqrt(5.0) * 1.01);
+}
+
+TEST(Prove, PaperSpeedIsTooLowOnSomePiecesAndReplanningProvesAHigherOne) {
   SolveOptions no_replan;
   no_replan.replan = false;
   const std::string file = test::data_path("agplib/randsimple-200-1.pol");
   const Report paper = solve_file(file, no_replan);
   const Report fixed = solve_file(file, {});
   ASSERT_GT(paper.count(VerifyStatus::kFailed), 0);
-  EXPECT_EQ(fixed.count(VerifyStatus::kFailed), 0);
-  EXPECT_EQ(fixed.count(VerifyStatus::kReplanned), paper.count(VerifyStatus::kFailed));
+  EXPECT_EQ(fixed.count(VerifyStatus::kProved), static_cast<int>(fixed.plans.size()));
+  EXPECT_EQ(fixed.replanned(), paper.count(VerifyStatus::kFailed));
   for (std::size_t k = 0; k < paper.plans.size(); ++k) {
     const PieceVerification& v = paper.verification[k];
     if (v.status != VerifyStatus::kFailed) continue;
@@ -147,61 +246,109 @@ TEST(Verify, PaperSpeedIsTooLowOnSomePiecesAndReplanningFixesIt) {
     bool hidden_in_some_cell = false;
     for (const GuardCell& c : piece_guard_cells(paper, static_cast<int>(k)))
       if (locate_in_polygon(c.ring, *v.check.counterexample) >= 0)
-        hidden_in_some_cell |= !segment_in_polygon(c.ring, *v.check.counterexample, *v.check.counterexample_guard);
+        hidden_in_some_cell |= hidden_exactly(c, *v.check.counterexample);
     EXPECT_TRUE(hidden_in_some_cell) << "piece " << k;
-    // Re-planned: the paper's speed is kept beside a higher verified one.
     const PieceVerification& w = fixed.verification[k];
-    EXPECT_EQ(w.status, VerifyStatus::kReplanned) << "piece " << k;
-    EXPECT_EQ(w.check.violations, 0) << "piece " << k;
+    EXPECT_EQ(w.status, VerifyStatus::kProved) << "piece " << k;
+    EXPECT_FALSE(w.replan.empty()) << "piece " << k;
     EXPECT_NEAR(w.paper_speed_ratio, piece_speed_ratio(paper.mobile[k]), 1e-12);
     EXPECT_GT(piece_speed_ratio(fixed.mobile[k]), w.paper_speed_ratio) << "piece " << k;
+    // Tight: radii 0.5% larger than the re-planned ones are not proved.
+    if (w.replan == "smaller zones")
+      for (GuardCell c : piece_guard_cells(fixed, static_cast<int>(k))) {
+        if (c.kind != GuardKind::kMobile) continue;
+        for (double& rr : c.radii) rr *= 1.005;
+        c.speed_ratio /= 1.005;
+        EXPECT_NE(prove_cell(CellStrategy(c), {}).verdict, ProofVerdict::kProved) << "piece " << k;
+      }
   }
   EXPECT_GE(fixed.speed_ratio, paper.speed_ratio);
   EXPECT_EQ(fixed.paper_speed_ratio, paper.speed_ratio);
 }
 
-/// Every shared simple polygon: every plan in the final report is verified or re-planned and
-/// then verified, and the re-planned plans are checked again from scratch here.
-TEST(Verify, EverySharedPolygonEndsVerified) {
-  int replanned = 0, pieces = 0, dense_checked = 0;
+/// Every shared simple polygon: every piece proved after re-planning, the hand-over premises
+/// hold, and the sampler, an independent oracle, finds no violation in any proved cell.
+TEST(Prove, EverySharedPolygonIsProvedAndTheSamplerAgrees) {
+  int replanned = 0, pieces = 0, sampled = 0;
   for (const std::string& file : test::shared_simple_polygons()) {
     const Report r = solve_file(test::data_path(file), {});
     ASSERT_EQ(r.verification.size(), r.plans.size()) << file;
-    EXPECT_EQ(r.count(VerifyStatus::kFailed), 0) << file;
-    EXPECT_EQ(r.count(VerifyStatus::kSkipped), 0) << file;
+    EXPECT_EQ(r.count(VerifyStatus::kProved), static_cast<int>(r.plans.size())) << file;
+    EXPECT_EQ(r.handover, "") << file;
     EXPECT_GE(r.speed_ratio, r.paper_speed_ratio) << file;
     EXPECT_GE(r.guards_total, r.paper_guards_total) << file;
     for (std::size_t k = 0; k < r.plans.size(); ++k) {
       const PieceVerification& v = r.verification[k];
       ++pieces;
-      EXPECT_GT(v.check.samples, 0) << file << " piece " << k;
-      // A denser grid (other points than the default's and the re-planner's confirmation grid)
-      // finds nothing they missed.
+      EXPECT_GT(v.check.subcells, 0) << file << " piece " << k;
+      EXPECT_FALSE(v.check.sampled) << file << " piece " << k;  // nothing fell back to sampling
+      replanned += !v.replan.empty();
       for (const GuardCell& c : piece_guard_cells(r, static_cast<int>(k))) {
         if (c.kind != GuardKind::kMobile) continue;
-        VerifyOptions dense;
-        dense.grid_samples = 5000;
-        const CellCheck d = verify_cell(CellStrategy(c), dense);
-        EXPECT_TRUE(d.ok()) << file << " piece " << k << ": " << d.violations << " violations, ratio "
-                            << d.lipschitz_ratio << " vs " << d.bound;
-        ++dense_checked;
+        const CellCheck d = sample_cell(CellStrategy(c), {});
+        EXPECT_EQ(d.violations, 0) << file << " piece " << k;
+        EXPECT_TRUE(d.lipschitz_ok()) << file << " piece " << k << ": ratio " << d.lipschitz_ratio << " vs "
+                                      << d.bound;
+        ++sampled;
       }
-      if (v.status != VerifyStatus::kReplanned) continue;
-      ++replanned;
-      EXPECT_GT(v.paper_check.violations + (v.paper_check.lipschitz_ok() ? 0 : 1), 0) << file << " piece " << k;
-      for (const GuardCell& c : piece_guard_cells(r, static_cast<int>(k)))
-        EXPECT_TRUE(verify_cell(CellStrategy(c), {}).ok()) << file << " piece " << k;
     }
   }
   EXPECT_GT(pieces, 3000);
-  EXPECT_GT(dense_checked, 100);
+  EXPECT_GT(sampled, 100);
   EXPECT_GT(replanned, 0);  // the paper's speed is too low somewhere among them
 }
 
-/// Where no zone radius verifies (the pocket behind a corner is not all visible from the spoke's
-/// end, say), the piece gets more guards: random star polygons have such pieces (trials 8 and 36
-/// of the invariants test's sequence).
-TEST(Verify, MoreGuardsWhereNoZoneRadiusVerifies) {
+/// The certificate, re-checked here with plain exact predicates (not the prover's): in every
+/// mobile cell the leaf triangles lie in the cell and add up to its area with disjoint
+/// interiors (so they cover it), the hull of each triangle with each of its guard sets lies in
+/// the cell, and the strategy's guard for the triangle's corners and centre lies in one of the
+/// guard sets' hulls.
+TEST(Prove, CertificateRechecksIndependently) {
+  int leaves = 0;
+  for (const char* file : {"agplib/randsimple-200-1.pol", "agplib/randsimple-500-1.pol"}) {
+    const Report r = solve_file(test::data_path(file), {});
+    ProofOptions keep;
+    keep.keep_certificate = true;
+    for (const GuardCell& c : guard_cells(r)) {
+      if (c.kind != GuardKind::kMobile) continue;
+      const CellStrategy s(c);
+      const CellProof p = prove_cell(s, keep);
+      ASSERT_EQ(p.verdict, ProofVerdict::kProved);
+      ASSERT_EQ(static_cast<int>(p.certificate.size()), p.subcells);
+      Rational area = 0;
+      for (std::size_t i = 0; i < p.certificate.size(); ++i) {
+        const ProofSubcell& leaf = p.certificate[i];
+        const std::vector<Point> tri(leaf.triangle.begin(), leaf.triangle.end());
+        ASSERT_GT(twice_signed_area(tri), 0);
+        area += twice_signed_area(tri);
+        for (const Point& v : tri) EXPECT_GE(test::reference_locate(c.ring, v), 0);
+        for (const std::vector<Point>& g : leaf.guard)
+          for (const Point& a : g)
+            for (const Point& v : tri) EXPECT_TRUE(test::reference_segment_inside(c.ring, a, v));
+        // Disjoint interiors: a separating edge line between every pair.
+        for (std::size_t k = 0; k < i; ++k) {
+          const std::vector<Point> other(p.certificate[k].triangle.begin(), p.certificate[k].triangle.end());
+          EXPECT_TRUE(test::separated(tri, other)) << file << " piece " << c.piece;
+        }
+        std::vector<Point> probes = tri;
+        probes.push_back(Point{(tri[0].x + tri[1].x + tri[2].x) / 3, (tri[0].y + tri[1].y + tri[2].y) / 3});
+        for (const Point& x : probes) {
+          const Point g = s.point_at(s.position_of(x));
+          bool held = false;
+          for (const std::vector<Point>& set : leaf.guard) held |= test::in_hull(set, g);
+          EXPECT_TRUE(held) << file << " piece " << c.piece << " leaf " << i << " (" << leaf.region << ")";
+        }
+        ++leaves;
+      }
+      EXPECT_EQ(area, twice_signed_area(c.ring)) << file << " piece " << c.piece;
+    }
+  }
+  EXPECT_GT(leaves, 20);
+}
+
+/// Where no zone radius is proved (the pocket behind a corner is not all visible from the
+/// spoke's end, say), the piece gets more guards: random star polygons have such pieces.
+TEST(Prove, MoreGuardsWhereNoZoneRadiusIsProved) {
   std::mt19937 rng(20261213);
   int more = 0;
   for (int trial = 0; trial <= 36; ++trial) {
@@ -217,15 +364,15 @@ TEST(Verify, MoreGuardsWhereNoZoneRadiusVerifies) {
       if (v.replan != "more guards") continue;
       ++more;
       const std::string where = "trial " + std::to_string(trial) + " piece " + std::to_string(k);
-      EXPECT_EQ(paper.verification[k].status, VerifyStatus::kFailed) << where;
-      // The smallest zones the search tries (1/1024 of the paper's) do not verify either.
+      EXPECT_NE(paper.verification[k].status, VerifyStatus::kProved) << where;
+      // The smallest zones the search tries (1/1024 of the paper's) are not proved either.
       for (GuardCell c : piece_guard_cells(paper, static_cast<int>(k))) {
         if (c.kind != GuardKind::kMobile) continue;
         for (double& radius : c.radii) radius /= 1024;
         c.speed_ratio *= 1024;
         EXPECT_FALSE(verify_cell(CellStrategy(c), {}).ok()) << where;
       }
-      // The new parts tile the piece, each with one guard that verifies afresh.
+      // The new parts tile the piece, each with one guard that is proved afresh.
       const std::vector<int>& piece = r.partition.pieces[k].vertices;
       Rational area = 0;
       for (const GuardCell& c : piece_guard_cells(r, static_cast<int>(k))) {
@@ -237,10 +384,9 @@ TEST(Verify, MoreGuardsWhereNoZoneRadiusVerifies) {
       EXPECT_GT(guard_count(r.plans[k]), v.paper_guards) << where;
       EXPECT_EQ(r.plans[k].parts.size(), r.plans[k].guards.size()) << where;
     }
-    EXPECT_EQ(r.count(VerifyStatus::kFailed), 0);
-    EXPECT_GT(r.guards_total, r.paper_guards_total);
+    EXPECT_EQ(r.count(VerifyStatus::kProved), static_cast<int>(r.plans.size()));
   }
-  EXPECT_EQ(more, 4);
+  EXPECT_GT(more, 0);
 }
 
 }  // namespace

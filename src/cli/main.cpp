@@ -16,6 +16,7 @@
 #include "simulate.h"
 #include "strategy.h"
 #include "write_animation.h"
+#include "write_certificate.h"
 #include "write_json.h"
 #include "write_svg.h"
 
@@ -41,46 +42,60 @@ void write_output(const std::string& path, Writer&& writer) {
 }
 
 void print_verdict_line(const Report& r, std::ostream& out) {
-  const int verified = r.count(VerifyStatus::kVerified), failed = r.count(VerifyStatus::kFailed);
-  const int replanned = r.count(VerifyStatus::kReplanned);
+  const int proved = r.count(VerifyStatus::kProved), failed = r.count(VerifyStatus::kFailed);
+  const int unproved = r.count(VerifyStatus::kUnproved), replanned = r.replanned();
   if (r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())) {
     out << "  verification: skipped (--no-verify): V_g* is the paper's value, not checked (exit 2)\n";
     return;
   }
-  out << "  verification: " << verified << " verified, " << replanned << " re-planned, " << failed << " failed\n";
+  int subcells = 0;
+  for (const PieceVerification& v : r.verification) subcells += v.check.subcells;
+  out << "  verification: " << proved << " of " << r.plans.size() << " pieces proved (" << replanned
+      << " re-planned), " << failed << " failed, " << unproved << " unproved; " << subcells << " proof sub-cells"
+      << (r.handover.empty() ? "; hand-over proved" : "; hand-over NOT proved: " + r.handover) << "\n";
   if (replanned)
-    out << "  re-planning: paper V_g*/V_e " << r.paper_speed_ratio << " -> verified " << r.speed_ratio << ", guards "
+    out << "  re-planning: paper V_g*/V_e " << r.paper_speed_ratio << " -> proved " << r.speed_ratio << ", guards "
         << r.paper_guards_total << " -> " << r.guards_total << "\n";
   if (failed)
     out << "  warning: " << failed << " piece(s) failed verification; their speed does not keep the intruder in "
         << "sight (exit 2)\n";
+  if (unproved)
+    out << "  warning: " << unproved << " piece(s) could not be proved; see their sampled check (exit 2)\n";
 }
 
 /// One line per piece that is not trivially verified (mobile, split or re-planned), then the verdict.
 void print_verification(const Report& r, std::ostream& out) {
   out << "guardspeed verify: " << r.path << " (n = " << r.polygon.size() << ", " << r.plans.size() << " pieces)\n";
-  out << "  piece  edges  plan      status     samples  violations  lipschitz  bound      paper V/Ve  V/Ve       guards\n";
+  out << "  piece  edges  plan      status     sub-cells  lipschitz  bound      paper V/Ve  V/Ve       guards\n";
   char line[256];
   for (std::size_t k = 0; k < r.plans.size(); ++k) {
     const PieceVerification& v = r.verification[k];
-    if (r.plans[k].plan == PlanKind::kStatic && v.status == VerifyStatus::kVerified) continue;
-    std::snprintf(line, sizeof line, "  %5zu  %5zu  %-8s  %-9s  %7d  %10d  %9.6f  %9.6f  %10.6f  %9.6f  %d -> %d\n", k,
+    if (r.plans[k].plan == PlanKind::kStatic && v.status == VerifyStatus::kProved) continue;
+    std::snprintf(line, sizeof line, "  %5zu  %5zu  %-8s  %-9s  %9d  %9.6f  %9.6f  %10.6f  %9.6f  %d -> %d\n", k,
                   r.partition.pieces[k].vertices.size(), plan_kind_name(r.plans[k].plan).c_str(),
-                  verify_status_name(v.status).c_str(), v.check.samples,
-                  v.status == VerifyStatus::kReplanned ? v.paper_check.violations : v.check.violations,
-                  v.check.lipschitz_ratio, v.check.bound, v.paper_speed_ratio, piece_speed_ratio(r.mobile[k]),
-                  v.paper_guards, guard_count(r.plans[k]));
+                  verify_status_name(v.status).c_str(), v.check.subcells, v.check.lipschitz_ratio, v.check.bound,
+                  v.paper_speed_ratio, piece_speed_ratio(r.mobile[k]), v.paper_guards, guard_count(r.plans[k]));
     out << line;
-    if (v.status == VerifyStatus::kReplanned || v.status == VerifyStatus::kFailed) {
-      const CellCheck& c = v.status == VerifyStatus::kReplanned ? v.paper_check : v.check;
+    const bool replanned = !v.replan.empty();
+    if (replanned || v.status != VerifyStatus::kProved) {
+      const CellCheck& c = replanned ? v.paper_check : v.check;
+      const std::string what = c.reason == "jump"  ? " is where the map jumps; the guard would be at ("
+                               : c.reason == "speed" ? " is where the map is faster than the claim; the guard at ("
+                                                     : " is hidden from the guard at (";
       if (c.counterexample)
-        out << "         counterexample: intruder at (" << c.counterexample->x.get_d() << ", "
-            << c.counterexample->y.get_d() << ") is hidden from the guard at (" << c.counterexample_guard->x.get_d()
-            << ", " << c.counterexample_guard->y.get_d() << ")"
-            << (v.status == VerifyStatus::kReplanned ? "; re-planned: " + v.replan : std::string()) << "\n";
+        out << "         counterexample (" << c.reason << "): intruder at (" << c.counterexample->x.get_d() << ", "
+            << c.counterexample->y.get_d() << ")" << what << c.counterexample_guard->x.get_d() << ", "
+            << c.counterexample_guard->y.get_d() << ")" << (replanned ? "; re-planned: " + v.replan : std::string())
+            << "\n";
+      else if (!c.reason.empty())
+        out << "         not proved (" << c.reason << ")" << (replanned ? "; re-planned: " + v.replan : std::string())
+            << (c.sampled ? "; sampled check: " + std::to_string(c.violations) + " violations in " +
+                                std::to_string(c.samples) + " samples"
+                          : std::string())
+            << "\n";
     }
   }
-  out << "  all static pieces not listed are verified\n";
+  out << "  all static pieces not listed are proved (kernel test)\n";
   print_verdict_line(r, out);
 }
 
@@ -174,8 +189,8 @@ struct PlanArgs {
     cmd->add_flag("--no-replan", no_replan,
                   "Report pieces that fail verification as failed instead of re-planning them");
     cmd->add_option("--verify-samples", verify_samples,
-                    "Grid points per mobile piece for verification (default 2000; boundary, reflex-vertex "
-                    "and shadow-ray samples come on top)");
+                    "Grid points per mobile piece for the sampled check, which runs where the proof gives up "
+                    "(default 2000; boundary, reflex-vertex and shadow-ray samples come on top)");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -317,10 +332,11 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
   return (r.first_loss || r.first_own_loss) && o.speed_factor >= 1 ? kExitUnverified : 0;
 }
 
-/// Exit status of a run: 2 when any plan in the final report is unverified (failed, or not
-/// checked because of --no-verify).
+/// Exit status of a run: 2 when any plan in the final report is not proved (failed, unproved,
+/// or not checked because of --no-verify), or the hand-over premises fail.
 int verdict_exit(const Report& r) {
-  return r.count(VerifyStatus::kFailed) + r.count(VerifyStatus::kSkipped) > 0 ? kExitUnverified : 0;
+  return r.count(VerifyStatus::kProved) < static_cast<int>(r.plans.size()) || !r.handover.empty() ? kExitUnverified
+                                                                                                 : 0;
 }
 
 int main(int argc, char** argv) {
@@ -347,6 +363,10 @@ int main(int argc, char** argv) {
                 "plan is unverified)");
   plan_args.add_to(verify, false);
   add_outputs(verify, "Also write");
+  std::string certificate_path;
+  verify->add_option("--certificate", certificate_path,
+                     "Write every guard cell's proof here (JSON: each sub-cell, its guard set, the test it passed; "
+                     "'-' for stdout)");
 
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
@@ -374,7 +394,10 @@ int main(int argc, char** argv) {
     Report report = solve_file(plan_args.file, options, report_progress);
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
-    const bool stdout_taken = json_path == "-" || svg_path == "-";
+    if (!certificate_path.empty())
+      write_output(certificate_path,
+                   [&](std::ostream& o) { write_certificate(report, options.verify_options.proof, o); });
+    const bool stdout_taken = json_path == "-" || svg_path == "-" || certificate_path == "-";
     std::ostream& out = stdout_taken ? std::cerr : std::cout;
     if (simulate_cmd->parsed()) {
       const int verdict = verdict_exit(report);

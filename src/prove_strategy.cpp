@@ -1,0 +1,628 @@
+#include "prove_strategy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <numeric>
+
+#include "exact_geometry.h"
+
+namespace guardspeed {
+
+std::string proof_verdict_name(ProofVerdict v) {
+  switch (v) {
+    case ProofVerdict::kProved: return "proved";
+    case ProofVerdict::kFailed: return "failed";
+    case ProofVerdict::kUnproved: return "unproved";
+  }
+  return "?";
+}
+
+std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& ring) {
+  std::vector<std::array<Point, 3>> out;
+  std::vector<int> idx(ring.size());
+  std::iota(idx.begin(), idx.end(), 0);
+  // An ear: a convex corner whose triangle holds no other remaining vertex (closed). Where none
+  // is convex (only straight corners left on a chain), drop a straight corner (zero area).
+  while (idx.size() > 3) {
+    const int m = static_cast<int>(idx.size());
+    int ear = -1;
+    for (int pass = 0; pass < 2 && ear < 0; ++pass)
+      for (int i = 0; i < m && ear < 0; ++i) {
+        const Point &a = ring[idx[(i + m - 1) % m]], &b = ring[idx[i]], &c = ring[idx[(i + 1) % m]];
+        const int o = orientation(a, b, c);
+        if (pass == 0 ? o <= 0 : o != 0) continue;
+        bool empty = true;
+        for (int k = 0; k < m && empty && o > 0; ++k) {
+          if (k == i || k == (i + m - 1) % m || k == (i + 1) % m) continue;
+          const Point& p = ring[idx[k]];
+          if (orientation(a, b, p) >= 0 && orientation(b, c, p) >= 0 && orientation(c, a, p) >= 0) empty = false;
+        }
+        if (empty) ear = i;
+      }
+    if (ear < 0) ear = 0;  // not simple: give up on ears (the proof then fails its hull tests)
+    const Point &a = ring[idx[(ear + m - 1) % m]], &b = ring[idx[ear]], &c = ring[idx[(ear + 1) % m]];
+    if (orientation(a, b, c) > 0) out.push_back({a, b, c});
+    idx.erase(idx.begin() + ear);
+  }
+  if (idx.size() == 3 && orientation(ring[idx[0]], ring[idx[1]], ring[idx[2]]) > 0)
+    out.push_back({ring[idx[0]], ring[idx[1]], ring[idx[2]]});
+  return out;
+}
+
+namespace {
+
+double dist_d(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+/// Squared distance from x to the closed segment [a, b], exactly.
+Rational squared_distance(const Point& a, const Point& b, const Point& x) {
+  const Point f = nearest_on_segment(a, b, x);
+  const Rational dx = x.x - f.x, dy = x.y - f.y;
+  return dx * dx + dy * dy;
+}
+
+/// A point common to two closed segments that intersect (exact).
+Point common_point(const Point& a, const Point& b, const Point& c, const Point& d) {
+  for (const Point* p : {&a, &b})
+    if (on_segment(c, d, *p)) return *p;
+  for (const Point* p : {&c, &d})
+    if (on_segment(a, b, *p)) return *p;
+  // A proper crossing: a + t (b - a) with t = ((c - a) x (d - c)) / ((b - a) x (d - c)).
+  const Rational ux = b.x - a.x, uy = b.y - a.y, vx = d.x - c.x, vy = d.y - c.y;
+  const Rational t = ((c.x - a.x) * vy - (c.y - a.y) * vx) / (ux * vy - uy * vx);
+  return Point{a.x + t * ux, a.y + t * uy};
+}
+
+/// A point common to two closed polygons, if they meet.
+std::optional<Point> rings_meet(const std::vector<Point>& a, const std::vector<Point>& b) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      const Point &p = a[i], &q = a[(i + 1) % a.size()], &r = b[k], &s = b[(k + 1) % b.size()];
+      if (segments_intersect(p, q, r, s)) return common_point(p, q, r, s);
+    }
+  if (locate_in_polygon(b, a[0]) >= 0) return a[0];
+  if (locate_in_polygon(a, b[0]) >= 0) return b[0];
+  return std::nullopt;
+}
+
+/// Convex hull (counter-clockwise, no repeated or collinear points), exact.
+std::vector<Point> convex_hull(std::vector<Point> pts) {
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return pts;
+  std::vector<Point> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// One triangle of the cover, with its doubles in the cell's frame.
+struct Tri {
+  std::array<Point, 3> p;
+  std::array<PointD, 3> d;
+  int depth = 0;
+  int pocket = -2;  // inside pocket j (j >= 0), outside every pocket (-1), or not known (-2)
+};
+
+/// Cuts the pocket `pocket` (corner, then its side of the ray, then the ray's end, or corner,
+/// end, then its side) off the ring `rest` along its ray. False when it is not a side of it.
+bool cut_pocket(std::vector<Point>& rest, const std::vector<Point>& pocket, const Point& corner, const Point& end) {
+  const auto find = [&rest](const Point& p) {
+    return static_cast<int>(std::find(rest.begin(), rest.end(), p) - rest.begin());
+  };
+  if (find(end) == static_cast<int>(rest.size())) {
+    bool placed = false;
+    for (std::size_t i = 0; i < rest.size() && !placed; ++i)
+      if (on_segment(rest[i], rest[(i + 1) % rest.size()], end)) {
+        rest.insert(rest.begin() + static_cast<long>(i) + 1, end);
+        placed = true;
+      }
+    if (!placed) return false;
+  }
+  const int m = static_cast<int>(rest.size()), c = find(corner), e = find(end);
+  if (c == m || e == m || c == e) return false;
+  std::vector<Point> forward, backward;  // rest's vertices strictly between corner and end, each way
+  for (int i = (c + 1) % m; i != e; i = (i + 1) % m) forward.push_back(rest[i]);
+  for (int i = (e + 1) % m; i != c; i = (i + 1) % m) backward.push_back(rest[i]);
+  const int q = static_cast<int>(pocket.size());
+  std::vector<Point> drop;
+  if (q >= 3 && pocket[0] == corner && pocket[q - 1] == end &&
+      std::equal(pocket.begin() + 1, pocket.end() - 1, forward.begin(), forward.end()))
+    drop = forward;
+  else if (q >= 3 && pocket[0] == corner && pocket[1] == end &&
+           std::equal(pocket.begin() + 2, pocket.end(), backward.begin(), backward.end()))
+    drop = backward;
+  else
+    return false;
+  std::vector<Point> kept;
+  for (Point& p : rest)
+    if (std::find(drop.begin(), drop.end(), p) == drop.end()) kept.push_back(std::move(p));
+  rest = std::move(kept);
+  return rest.size() >= 3;
+}
+
+/// Is x (double) inside the closed triangle, by floating-point orientation (approximate).
+bool inside_tri_d(const std::array<PointD, 3>& t, const PointD& x) {
+  auto o = [](const PointD& a, const PointD& b, const PointD& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  };
+  return o(t[0], t[1], x) >= 0 && o(t[1], t[2], x) >= 0 && o(t[2], t[0], x) >= 0;
+}
+
+/// Floating-point distance between two closed segments (approximate; the caller adds margins).
+double segment_segment_d(const PointD& a, const PointD& b, const PointD& c, const PointD& d) {
+  auto o = [](const PointD& p, const PointD& q, const PointD& r) {
+    return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+  };
+  const double o1 = o(a, b, c), o2 = o(a, b, d), o3 = o(c, d, a), o4 = o(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return 0;
+  return std::min({distance_to_segment(c, d, a), distance_to_segment(c, d, b), distance_to_segment(a, b, c),
+                   distance_to_segment(a, b, d)});
+}
+
+/// What the proof knows of one spoke: its shadow ray, zone and pocket, in the cell's frame.
+struct SpokeData {
+  PointD c, e;          // the ray's corner and end
+  double len = 0;       // the ray's length
+  double r = 0;         // the zone's radius
+  double L = 0;         // the spoke's length
+  Point end;            // b_j
+  BoxD pocket_box{0, 0, -1, -1};
+  bool has_pocket = false;
+};
+
+class Prover {
+ public:
+  Prover(const CellStrategy& s, const ProofOptions& o) : s_(s), o_(o), cell_(s.cell()) {}
+
+  CellProof run() {
+    if (cell_.kind == GuardKind::kStatic) return prove_static();
+    if (!premises()) return out_;
+    cover();
+    return out_;
+  }
+
+ private:
+  const CellStrategy& s_;
+  const ProofOptions& o_;
+  const GuardCell& cell_;
+  CellProof out_;
+  Point origin_;
+  double eta_ = 0;  // margin on every floating-point distance
+  std::vector<SpokeData> spokes_;
+  std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
+
+  PointD frame(const Point& p) const { return {Rational(p.x - origin_.x).get_d(), Rational(p.y - origin_.y).get_d()}; }
+
+  CellProof& fail(const std::string& reason, const Point& x, const Point& g) {
+    out_.verdict = ProofVerdict::kFailed;
+    out_.reason = reason;
+    out_.counterexample = x;
+    out_.counterexample_guard = g;
+    return out_;
+  }
+
+  CellProof prove_static() {
+    // A point sees all of a simple polygon exactly when it lies on the inner side of (or on)
+    // every edge's line (the kernel). Where it lies strictly outside one edge's line, the
+    // midpoint of that edge is hidden from it: the line of sight reaches it from outside.
+    const std::vector<Point>& ring = cell_.ring;
+    out_.subcells = 1;
+    out_.tested = 1;
+    for (std::size_t e = 0; e < ring.size(); ++e) {
+      const Point &a = ring[e], &b = ring[(e + 1) % ring.size()];
+      if (orientation(a, b, cell_.position) < 0)
+        return fail("visibility", Point{(a.x + b.x) / 2, (a.y + b.y) / 2}, cell_.position);
+    }
+    out_.verdict = ProofVerdict::kProved;
+    return out_;
+  }
+
+  /// Radii, roadmap, speed, pockets and zone overlaps. False when the proof ends here.
+  bool premises() {
+    const std::vector<Point>& ring = cell_.ring;
+    origin_ = ring[0];
+    double extent = 0, magnitude = 0;
+    for (const Point& p : ring) {
+      const PointD f = frame(p), a = to_double(p);
+      extent = std::max({extent, std::fabs(f.x), std::fabs(f.y)});
+      magnitude = std::max({magnitude, std::fabs(a.x), std::fabs(a.y)});
+    }
+    // The map evaluates distances in absolute doubles; both its rounding and ours stay far
+    // below 1e-9 of the largest coordinate for rays longer than 1e-4 of the cell (shorter rays
+    // are bounded through their corner, below).
+    eta_ = 2e-9 * std::max(extent, magnitude);
+    const Roadmap& rm = cell_.roadmap;
+    const int k = static_cast<int>(rm.spokes.size());
+    if (static_cast<int>(cell_.radii.size()) != k) {
+      out_.verdict = ProofVerdict::kFailed;
+      out_.reason = "radius";
+      return false;
+    }
+    if (s_.ring().locate(rm.hub) < 0) {
+      fail("roadmap", rm.hub, rm.hub);
+      return false;
+    }
+    for (const Spoke& sp : rm.spokes)
+      for (std::size_t i = 1; i < sp.path.points.size(); ++i) {
+        const Point &a = sp.path.points[i - 1], &b = sp.path.points[i];
+        if (!s_.ring().contains_segment(a, to_double(a), b, to_double(b))) {
+          fail("roadmap", b, a);
+          return false;
+        }
+      }
+    for (int j = 0; j < k; ++j) {
+      const Shadow& sh = s_.shadows()[j];
+      SpokeData d;
+      d.c = frame(sh.corner);
+      d.e = frame(sh.end);
+      d.len = dist_d(d.c, d.e);
+      d.r = cell_.radii[j];
+      d.L = s_.spoke_length(j);
+      d.end = rm.spokes[j].path.points.back();
+      if (!(d.r > 0) || !std::isfinite(d.r)) {
+        fail("radius", sh.corner, d.end);
+        return false;
+      }
+      if (!s_.pocket(j).empty()) {
+        d.has_pocket = true;
+        d.pocket_box = {1e300, 1e300, -1e300, -1e300};
+        for (const Point& p : sh.pocket) {
+          const PointD f = frame(p);
+          d.pocket_box = {std::min(d.pocket_box.x0, f.x), std::min(d.pocket_box.y0, f.y),
+                          std::max(d.pocket_box.x1, f.x), std::max(d.pocket_box.y1, f.y)};
+        }
+      }
+      out_.lipschitz = std::max(out_.lipschitz, d.L / d.r);
+      spokes_.push_back(d);
+    }
+    // Speed: in zone j the guard's arc length is d_j (1 - delta / r_j), and delta is
+    // 1-Lipschitz, so the map moves at most d_j / r_j times as fast as the intruder. The arc
+    // lengths are doubles: 1e-9 relative covers their rounding.
+    if (out_.lipschitz > cell_.speed_ratio * (1 + 1e-9)) {
+      int worst = 0;
+      for (int j = 0; j < k; ++j)
+        if (spokes_[j].L / spokes_[j].r > spokes_[worst].L / spokes_[worst].r) worst = j;
+      fail("speed", s_.shadows()[worst].corner, spokes_[worst].end);
+      return false;
+    }
+    // Continuity. Pockets map to their spoke ends: two pockets that meet make g jump there.
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b)
+        if (spokes_[a].has_pocket && spokes_[b].has_pocket)
+          if (auto p = rings_meet(s_.shadows()[a].pocket, s_.shadows()[b].pocket)) {
+            fail("jump", *p, spokes_[a].end);
+            return false;
+          }
+    // Two zones within r_j + r_k of each other have a tie line where g jumps between spokes,
+    // unless the overlap lies outside the cell or in pockets: exactly separated pairs are
+    // done; the others are settled triangle by triangle.
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b) {
+        const Shadow &sa = s_.shadows()[a], &sb = s_.shadows()[b];
+        Rational d2;
+        if (segments_intersect(sa.corner, sa.end, sb.corner, sb.end)) {
+          d2 = 0;
+        } else {
+          d2 = std::min({squared_distance(sb.corner, sb.end, sa.corner), squared_distance(sb.corner, sb.end, sa.end),
+                         squared_distance(sa.corner, sa.end, sb.corner), squared_distance(sa.corner, sa.end, sb.end)});
+        }
+        const Rational reach = Rational(spokes_[a].r) + Rational(spokes_[b].r);
+        if (d2 < reach * reach) overlapping_.emplace_back(a, b);
+      }
+    return true;
+  }
+
+  /// [lo, hi] bounds on the distance from points of t to ray j (margins included).
+  std::pair<double, double> distance_range(const Tri& t, const SpokeData& d) const {
+    const double margin = d.len < 1e-4 * (eta_ / 2e-9) ? d.len + eta_ : eta_;
+    const bool point = d.len < 1e-4 * (eta_ / 2e-9);
+    double hi = 0;
+    for (const PointD& v : t.d) hi = std::max(hi, point ? dist_d(v, d.c) : distance_to_segment(d.c, d.e, v));
+    double lo;
+    if (inside_tri_d(t.d, d.c) || (!point && inside_tri_d(t.d, d.e))) {
+      lo = 0;
+    } else {
+      lo = 1e300;
+      for (int i = 0; i < 3; ++i) {
+        const PointD &a = t.d[i], &b = t.d[(i + 1) % 3];
+        lo = std::min(lo, point ? distance_to_segment(a, b, d.c) : segment_segment_d(a, b, d.c, d.e));
+      }
+    }
+    return {std::max(0.0, lo - margin), hi + margin};
+  }
+
+  /// Exact: is every point of t at distance >= r_j from ray j? (Decides the cases the
+  /// floating-point range leaves open, so that a zone that only touches a corner is settled.)
+  bool exactly_outside_zone(const Tri& t, int j) const {
+    const Shadow& sh = s_.shadows()[j];
+    const Rational r(spokes_[j].r);
+    const Rational r2 = r * r;
+    const auto in_tri = [&t](const Point& p) {
+      return orientation(t.p[0], t.p[1], p) >= 0 && orientation(t.p[1], t.p[2], p) >= 0 &&
+             orientation(t.p[2], t.p[0], p) >= 0;
+    };
+    if (in_tri(sh.corner) || in_tri(sh.end)) return false;
+    for (int e = 0; e < 3; ++e) {
+      const Point &a = t.p[e], &b = t.p[(e + 1) % 3];
+      if (segments_intersect(a, b, sh.corner, sh.end)) return false;
+      if (squared_distance(sh.corner, sh.end, a) < r2) return false;
+      if (squared_distance(a, b, sh.corner) < r2 || squared_distance(a, b, sh.end) < r2) return false;
+    }
+    return true;
+  }
+
+  bool box_meets(const BoxD& b, const Tri& t) const {
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    for (const PointD& v : t.d) {
+      x0 = std::min(x0, v.x), y0 = std::min(y0, v.y), x1 = std::max(x1, v.x), y1 = std::max(y1, v.y);
+    }
+    return !(x1 + eta_ < b.x0 || b.x1 + eta_ < x0 || y1 + eta_ < b.y0 || b.y1 + eta_ < y0);
+  }
+
+  /// Exact: is the triangle inside pocket j; does it meet it.
+  std::pair<bool, bool> pocket_relation(const Tri& t, int j) const {
+    const FilteredRing& pk = s_.pocket(j);
+    int in = 0;
+    for (const Point& v : t.p) in += pk.locate(v) >= 0;
+    if (in == 3) {
+      bool all = true;
+      for (int i = 0; i < 3 && all; ++i)
+        all = pk.contains_segment(t.p[i], to_double(t.p[i]), t.p[(i + 1) % 3], to_double(t.p[(i + 1) % 3]));
+      if (all) return {true, true};
+    }
+    if (in > 0) return {false, true};
+    const std::vector<Point>& ring = pk.points();
+    for (const Point& v : ring)
+      if (orientation(t.p[0], t.p[1], v) >= 0 && orientation(t.p[1], t.p[2], v) >= 0 &&
+          orientation(t.p[2], t.p[0], v) >= 0)
+        return {false, true};
+    for (std::size_t i = 0; i < ring.size(); ++i)
+      for (int e = 0; e < 3; ++e)
+        if (segments_intersect(ring[i], ring[(i + 1) % ring.size()], t.p[e], t.p[(e + 1) % 3])) return {false, true};
+    return {false, false};
+  }
+
+  /// Spoke j between arc lengths a0 <= a1, as one straight piece per leg of its path (a piece
+  /// that bent round a corner would have a hull cutting that corner).
+  void spoke_stretch(int j, double a0, double a1, std::vector<std::vector<Point>>& out) const {
+    const std::vector<double>& cum = s_.spoke_arc_lengths(j);
+    const std::vector<Point>& pts = cell_.roadmap.spokes[j].path.points;
+    if (cum.size() < 2) {
+      out.push_back({s_.point_at({j, a0})});
+      return;
+    }
+    for (std::size_t i = 1; i < cum.size(); ++i) {
+      if (cum[i] < a0 && i + 1 < cum.size()) continue;
+      const Point from = cum[i - 1] >= a0 ? pts[i - 1] : s_.point_at({j, a0});
+      const bool last = cum[i] >= a1 || i + 1 == cum.size();
+      const Point to = last ? s_.point_at({j, a1}) : pts[i];
+      out.push_back({from, to});
+      if (last) break;
+    }
+  }
+
+  /// Exact check of one intruder position; true (and the proof failed) when it is hidden.
+  bool hidden(const Point& x) {
+    const RoadmapPosition pos = s_.position_of(x);
+    const Point g = s_.point_at(pos);
+    if (s_.ring().contains_segment(x, to_double(x), g, to_double(g))) return false;
+    fail("visibility", x, g);
+    return true;
+  }
+
+  /// Exact: x in the cell, outside every pocket, strictly inside zones a and b.
+  bool tie_witness(const Point& x, int a, int b) {
+    if (s_.ring().locate(x) < 0) return false;
+    for (std::size_t j = 0; j < spokes_.size(); ++j)
+      if (spokes_[j].has_pocket && s_.pocket(static_cast<int>(j)).locate(x) >= 0) return false;
+    for (int j : {a, b}) {
+      const Shadow& sh = s_.shadows()[j];
+      const Rational r(spokes_[j].r);
+      if (!(squared_distance(sh.corner, sh.end, x) < r * r)) return false;
+    }
+    out_.verdict = ProofVerdict::kFailed;
+    out_.reason = "jump";
+    out_.counterexample = x;
+    out_.counterexample_guard = s_.point_at({b, spokes_[b].L});
+    return true;
+  }
+
+  void split(const Tri& t, std::deque<Tri>& queue) const {
+    int e = 0;
+    double best = -1;
+    for (int i = 0; i < 3; ++i) {
+      const double l = dist_d(t.d[i], t.d[(i + 1) % 3]);
+      if (l > best) best = l, e = i;
+    }
+    const int a = e, b = (e + 1) % 3, c = (e + 2) % 3;
+    const Point m{(t.p[a].x + t.p[b].x) / 2, (t.p[a].y + t.p[b].y) / 2};
+    const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
+    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, t.depth + 1, t.pocket});
+    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, t.depth + 1, t.pocket});
+  }
+
+  /// The first triangles: the pockets' and the rest's, each triangulated on its own, so that
+  /// no triangle straddles a ray (else the whole cell, and pocket tests per triangle).
+  std::deque<Tri> first_triangles() const {
+    std::deque<Tri> queue;
+    const auto add = [&](const std::vector<Point>& ring, int pocket) {
+      for (const std::array<Point, 3>& t : triangulate_ring(ring))
+        queue.push_back(Tri{t, {frame(t[0]), frame(t[1]), frame(t[2])}, 0, pocket});
+    };
+    std::vector<Point> rest = cell_.ring;
+    bool cut = true;
+    for (std::size_t j = 0; j < spokes_.size() && cut; ++j)
+      if (spokes_[j].has_pocket)
+        cut = cut_pocket(rest, s_.shadows()[j].pocket, s_.shadows()[j].corner, s_.shadows()[j].end);
+    if (!cut) {
+      add(cell_.ring, -2);
+      return queue;
+    }
+    add(rest, -1);
+    for (std::size_t j = 0; j < spokes_.size(); ++j)
+      if (spokes_[j].has_pocket) add(s_.shadows()[j].pocket, static_cast<int>(j));
+    return queue;
+  }
+
+  void cover() {
+    std::deque<Tri> queue = first_triangles();
+    const int k = static_cast<int>(spokes_.size());
+    std::vector<std::vector<Point>> guard;  // groups: straight stretches of spokes, single points
+    std::vector<std::pair<double, double>> range(k);
+    while (!queue.empty()) {
+      Tri t = std::move(queue.front());
+      queue.pop_front();
+      if (++out_.tested > o_.max_subcells || t.depth > o_.max_depth) {
+        out_.verdict = ProofVerdict::kUnproved;
+        out_.reason = "limit";
+        return;
+      }
+      out_.depth = std::max(out_.depth, t.depth);
+      guard.clear();
+      std::string region;
+      int zone_spoke = -1;
+      double zone_a0 = 0, zone_a1 = 0;
+      int inside_pocket = t.pocket >= 0 ? t.pocket : -1;
+      if (inside_pocket >= 0) {
+        guard.assign(1, {spokes_[inside_pocket].end});
+        region = "pocket " + std::to_string(inside_pocket);
+      }
+      for (int j = 0; j < k && inside_pocket < 0 && t.pocket == -2; ++j) {
+        if (!spokes_[j].has_pocket || !box_meets(spokes_[j].pocket_box, t)) continue;
+        const auto [in, meets] = pocket_relation(t, j);
+        if (in) {
+          inside_pocket = j;
+          guard.assign(1, {spokes_[j].end});
+          region = "pocket " + std::to_string(j);
+        } else if (meets) {
+          guard.push_back({spokes_[j].end});
+          region += (region.empty() ? "" : " + ") + std::string("pocket ") + std::to_string(j);
+        }
+      }
+      bool ambiguous = false;
+      if (inside_pocket < 0) {
+        bool in_some_zone = false, within_one_zone = false;
+        std::vector<bool> active(k, false);
+        for (int j = 0; j < k; ++j) {
+          range[j] = distance_range(t, spokes_[j]);
+          const SpokeData& d = spokes_[j];
+          if (range[j].first >= d.r) continue;
+          if (range[j].first + 2 * eta_ + (d.len < 1e-4 * (eta_ / 2e-9) ? d.len : 0) >= d.r &&
+              exactly_outside_zone(t, j))
+            continue;
+          active[j] = true;
+          in_some_zone = true;
+          if (range[j].second < d.r) within_one_zone = true;
+          // Arc lengths d_j (1 - delta / r_j) over the range, widened for the map's rounding.
+          const double t0 = range[j].first / d.r, t1 = std::min(1.0, range[j].second / d.r);
+          const double a0 = std::max(0.0, d.L * (1 - t1) - 1e-9 * d.L), a1 = std::min(d.L, d.L * (1 - t0) + 1e-9 * d.L);
+          spoke_stretch(j, a0, a1, guard);
+          region += (region.empty() ? "" : " + ") + std::string("zone ") + std::to_string(j);
+          zone_spoke = j, zone_a0 = a0, zone_a1 = a1;
+        }
+        if (!in_some_zone) {
+          guard.push_back({cell_.roadmap.hub});
+          region += (region.empty() ? "" : " + ") + std::string("hub");
+        } else if (!within_one_zone) {
+          guard.push_back({cell_.roadmap.hub});
+        }
+        for (const auto& [a, b] : overlapping_)
+          if (active[a] && active[b]) ambiguous = true;
+        if (ambiguous) {
+          const Point x{(t.p[0].x + t.p[1].x + t.p[2].x) / 3, (t.p[0].y + t.p[1].y + t.p[2].y) / 3};
+          for (const auto& [a, b] : overlapping_)
+            if (active[a] && active[b] && tie_witness(x, a, b)) return;
+          split(t, queue);
+          continue;
+        }
+      }
+      // For each group of the guard set, the hull of the triangle and the group, side by side
+      // inside the cell.
+      bool ok = true;
+      for (std::size_t g = 0; g < guard.size() && ok; ++g) {
+        std::vector<Point> pts(guard[g]);
+        pts.insert(pts.end(), t.p.begin(), t.p.end());
+        const std::vector<Point> hull = convex_hull(std::move(pts));
+        for (std::size_t i = 0; i < hull.size() && ok; ++i) {
+          const Point &a = hull[i], &b = hull[(i + 1) % hull.size()];
+          bool own = false;  // a side of the triangle itself: inside the cell by construction
+          for (int e = 0; e < 3 && !own; ++e) own = (a == t.p[e] && b == t.p[(e + 1) % 3]);
+          if (!own) ok = s_.ring().contains_segment(a, to_double(a), b, to_double(b));
+        }
+      }
+      if (ok) {
+        ++out_.subcells;
+        if (o_.keep_certificate) {
+          ProofSubcell leaf;
+          leaf.triangle = t.p;
+          leaf.guard = guard;
+          leaf.region = region;
+          if (region.rfind("zone ", 0) == 0 && region.find('+') == std::string::npos)
+            leaf.spoke = zone_spoke, leaf.along0 = zone_a0, leaf.along1 = zone_a1;
+          out_.certificate.push_back(std::move(leaf));
+        }
+        continue;
+      }
+      const Point centre{(t.p[0].x + t.p[1].x + t.p[2].x) / 3, (t.p[0].y + t.p[1].y + t.p[2].y) / 3};
+      if (hidden(centre)) return;
+      for (const Point& v : t.p)
+        if (hidden(v)) return;
+      split(t, queue);
+    }
+    out_.verdict = ProofVerdict::kProved;
+  }
+};
+
+}  // namespace
+
+CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options) {
+  return Prover(strategy, options).run();
+}
+
+std::string check_handover(int polygon_size, const std::vector<GuardCell>& cells) {
+  // Directed edges of every cell: a polygon edge belongs to one cell, in the polygon's
+  // direction; a diagonal to two, once each way.
+  std::map<std::pair<int, int>, std::vector<int>> owners;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::vector<int>& v = cells[i].vertices;
+    for (std::size_t e = 0; e < v.size(); ++e) owners[{v[e], v[(e + 1) % v.size()]}].push_back(static_cast<int>(i));
+  }
+  std::vector<int> parent(cells.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto find = [&parent](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  int diagonals = 0, boundary = 0;
+  for (const auto& [edge, who] : owners) {
+    const auto [a, b] = edge;
+    if (who.size() != 1) return "edge " + std::to_string(a) + "-" + std::to_string(b) + " belongs to several cells";
+    if (b == (a + 1) % polygon_size) {
+      ++boundary;
+      continue;
+    }
+    const auto back = owners.find({b, a});
+    if (back == owners.end())
+      return "diagonal " + std::to_string(a) + "-" + std::to_string(b) + " has a cell on one side only";
+    if (a > b) continue;
+    ++diagonals;
+    const int x = find(who[0]), y = find(back->second[0]);
+    if (x == y) return "the cells and their diagonals form a cycle";
+    parent[x] = y;
+  }
+  if (boundary != polygon_size) return "the cells do not cover the polygon's boundary once";
+  if (diagonals != static_cast<int>(cells.size()) - 1) return "the cells are not connected by their diagonals";
+  return "";
+}
+
+}  // namespace guardspeed

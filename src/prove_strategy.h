@@ -1,0 +1,75 @@
+#pragma once
+/// @file prove_strategy.h
+/// Stage 7, verify, as a proof: that a guard following its position map g (MODEL 6) sees the
+/// intruder everywhere in its cell and never moves faster than its speed, or a counterexample.
+///
+/// The proof covers the cell by triangles. For each triangle T it bounds, with certified
+/// floating-point margins, the set G(T) of guard positions g(x) for x in T (a spoke end, a
+/// stretch of a spoke, the hub), and tests exactly that the convex hull of T and G(T) lies in the
+/// cell: then every point of T sees every point of G(T) (the cell is simply connected, so a
+/// hull whose sides lie in it lies in it). A triangle that fails is bisected; a triangle whose
+/// centre or corners do not see their guard (exact test) is a counterexample. The map's speed
+/// and continuity are proved from its premises: radii positive, the roadmap inside the cell,
+/// pockets disjoint, and no two zones overlapping outside the pockets (exactly, or triangle by
+/// triangle).
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "strategy.h"
+
+namespace guardspeed {
+
+struct ProofOptions {
+  int max_depth = 48;        ///< bisections of one triangle before the proof gives up there
+  int max_subcells = 40000;  ///< triangles tested per cell before the proof gives up
+  bool keep_certificate = false;  ///< record every leaf triangle and its guard set
+};
+
+enum class ProofVerdict {
+  kProved,    ///< every position of the cell sees its guard, and the map is continuous
+  kFailed,    ///< a counterexample, checked exactly
+  kUnproved,  ///< neither within the limits of ProofOptions
+};
+std::string proof_verdict_name(ProofVerdict v);
+
+/// One leaf of a proof: a triangle of the cell and the guard positions of its points.
+struct ProofSubcell {
+  std::array<Point, 3> triangle;  ///< counter-clockwise
+  /// Sets whose union holds g(x) for every x of the triangle; the hull of the triangle and each
+  /// set lies in the cell (single points, or straight stretches of a spoke).
+  std::vector<std::vector<Point>> guard;
+  std::string region;             ///< "pocket j", "hub", "zone j", or a combination
+  int spoke = -1;                 ///< the spoke of a zone leaf (-1 otherwise)
+  double along0 = 0, along1 = 0;  ///< its guard's arc-length range on that spoke
+};
+
+/// The outcome of prove_cell.
+struct CellProof {
+  ProofVerdict verdict = ProofVerdict::kUnproved;
+  std::string reason;     ///< empty when proved: "visibility", "jump", "speed", "roadmap", "radius", "limit"
+  int subcells = 0;       ///< leaf triangles of the proof (1 for a static guard: the kernel test)
+  int tested = 0;         ///< triangles tested, leaves and split ones
+  int depth = 0;          ///< deepest bisection used
+  double lipschitz = 0;   ///< the map's constant max_j d_j / r_j (0 for a static guard)
+  std::optional<Point> counterexample;        ///< an intruder position that breaks the claim
+  std::optional<Point> counterexample_guard;  ///< where the guard is then (or a second position)
+  std::vector<ProofSubcell> certificate;      ///< with keep_certificate
+};
+
+/// Proves (or refutes) the strategy of one guard cell against the speed ratio it claims.
+CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options);
+
+/// The premises of the whole-polygon hand-over (MODEL 6): the cells meet only along diagonals,
+/// each diagonal between exactly two cells, and the cells and diagonals form a tree. Then the
+/// regions beyond two diagonals of a cell meet only through that cell, and a guard that follows
+/// g_i of the point of the diagonal nearest the intruder keeps the constant of g_i. Returns the
+/// empty string when they hold, else what fails.
+std::string check_handover(int polygon_size, const std::vector<GuardCell>& cells);
+
+/// An exact ear-clipping triangulation of a simple ring (counter-clockwise); zero-area ears of
+/// straight vertices are dropped.
+std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& ring);
+
+}  // namespace guardspeed

@@ -1,0 +1,85 @@
+#include "write_certificate.h"
+
+#include "prove_strategy.h"
+#include "strategy.h"
+
+namespace guardspeed {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+/// An exact point as two rational strings ("p/q" or "p").
+json exact_json(const Point& p) { return json::array({p.x.get_str(), p.y.get_str()}); }
+
+json exact_ring(const std::vector<Point>& ring) {
+  json out = json::array();
+  for (const Point& p : ring) out.push_back(exact_json(p));
+  return out;
+}
+
+}  // namespace
+
+json certificate_to_json(const Report& report, const ProofOptions& options_in) {
+  ProofOptions options = options_in;
+  options.keep_certificate = true;
+  json cells = json::array();
+  for (const GuardCell& c : guard_cells(report)) {
+    const CellStrategy s(c);
+    const CellProof proof = prove_cell(s, options);
+    json cell = {{"piece", c.piece},
+                 {"part", c.part},
+                 {"vertices", c.vertices},
+                 {"ring", exact_ring(c.ring)},
+                 {"kind", c.kind == GuardKind::kStatic ? "static" : "mobile"},
+                 {"speed_ratio", c.speed_ratio},
+                 {"verdict", proof_verdict_name(proof.verdict)},
+                 {"reason", proof.reason.empty() ? json(nullptr) : json(proof.reason)}};
+    if (c.kind == GuardKind::kStatic) {
+      cell["guard"] = exact_json(c.position);
+      cell["test"] = "kernel: the guard is on the inner side of (or on) every edge's line";
+    } else {
+      cell["hub"] = exact_json(c.roadmap.hub);
+      json spokes = json::array();
+      for (std::size_t j = 0; j < c.roadmap.spokes.size(); ++j) {
+        const Shadow& sh = s.shadows()[j];
+        spokes.push_back({{"corner", c.roadmap.spokes[j].corner},
+                          {"path", exact_ring(c.roadmap.spokes[j].path.points)},
+                          {"length", s.spoke_length(static_cast<int>(j))},
+                          {"radius", c.radii[j]},
+                          {"ray", exact_ring({sh.corner, sh.end})},
+                          {"pocket", exact_ring(sh.pocket)}});
+      }
+      cell["spokes"] = spokes;
+      cell["lipschitz"] = proof.lipschitz;
+      cell["test"] = "each sub-cell: the convex hull of its triangle and each of its guard sets lies in the cell";
+      json leaves = json::array();
+      for (const ProofSubcell& leaf : proof.certificate) {
+        json groups = json::array();
+        for (const std::vector<Point>& g : leaf.guard) groups.push_back(exact_ring(g));
+        json l = {{"triangle", exact_ring({leaf.triangle.begin(), leaf.triangle.end()})},
+                  {"guard", groups},
+                  {"region", leaf.region}};
+        if (leaf.spoke >= 0) l["along"] = {leaf.spoke, leaf.along0, leaf.along1};
+        leaves.push_back(l);
+      }
+      cell["subcells"] = leaves;
+    }
+    if (proof.counterexample) {
+      cell["counterexample"] = exact_json(*proof.counterexample);
+      cell["counterexample_guard"] = exact_json(*proof.counterexample_guard);
+    }
+    cells.push_back(cell);
+  }
+  return {{"schema", "guardspeed-certificate/1"},
+          {"input", report.path},
+          {"polygon", exact_ring(report.polygon.vertices)},
+          {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
+          {"cells", cells}};
+}
+
+void write_certificate(const Report& report, const ProofOptions& options, std::ostream& out) {
+  out << certificate_to_json(report, options).dump(1) << '\n';
+}
+
+}  // namespace guardspeed
