@@ -314,6 +314,25 @@ int main(int argc, char** argv) {
                 breaks.size(), lost_at_one, bins[0], bins[1], bins[2], bins[3], bins[4],
                 hit.empty() ? 0.0 : hit[hit.size() / 2]);
   }
+  // The proof's cost on the largest plan: solve with and without it, best of three each, in
+  // this run.
+  {
+    const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
+    SolveOptions skip;
+    skip.verify = false;
+    double with = 1e300, without = 1e300;
+    for (int rep = 0; rep < 3; ++rep) {
+      for (const bool prove : {false, true}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Report r = solve_file(big, prove ? SolveOptions{} : skip);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        (prove ? with : without) = std::min(prove ? with : without, ms);
+      }
+    }
+    std::printf("\nagplib/randsimple-2500-1.pol: solve %.1f ms with the proof (and re-planning), %.1f ms with "
+                "--no-verify: %.2fx (goal <= 10x)\n",
+                with, without, with / without);
+  }
   std::ofstream svg(svg_path);
   write_plot(rows, svg);
   std::cerr << "bench_study: wrote " << csv_path << ", " << orthogonal_path << " and " << svg_path << "\n";

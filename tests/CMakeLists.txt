@@ -79,6 +79,8 @@ guardspeed_cli_exit(orthogonal_hint 0 "floor\\(n/3\\) = 33\\)\n  \\(an orthogona
 guardspeed_cli_exit(orthogonal_rule_json 0 "\"bounds\": {[^}]*\"orthogonal\": 25"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal --json -)
 guardspeed_cli_exit(verify_replans 0 "verification: 47 of 47 pieces proved \\(2 re-planned\\), 0 failed, 0 unproved; [0-9]+ proof sub-cells; hand-over proved" verify ${RS200})
+guardspeed_cli_exit(verify_certificate 0 "\"schema\": \"guardspeed-certificate/1\".*\"subcells\": \\[.*\"triangle\""
+                    verify ${RS200} --certificate -)
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
 guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
 guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"
