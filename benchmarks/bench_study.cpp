@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "error.h"
+#include "merge_cells.h"
 #include "pipeline.h"
 #include "quadrilateralize.h"
 #include "simulate.h"
@@ -29,6 +30,14 @@
 namespace {
 
 using namespace guardspeed;
+
+/// One polygon's partition merged into cells: guards and proved speed ratio, greedy [0],
+/// optimal [1], exhaustive [2] (-1: not run).
+struct MergeRow {
+  std::string file;
+  int n = 0, third = 0, paper = 0, guards[3] = {-1, -1, -1}, mobile_cells[3] = {0, 0, 0}, unproved = 0, over_cap = 0;
+  double paper_ratio = 0, ratio[3] = {0, 0, 0}, ms[3] = {0, 0, 0};
+};
 
 struct Row {
   std::string file;
@@ -168,13 +177,43 @@ int main(int argc, char** argv) {
   std::vector<double> breaks;  // per swept piece
   int lost_at_one = 0;
   std::vector<Row> rows;
+  std::vector<MergeRow> merges;
   std::vector<OrthogonalRow> orthogonal;
   std::vector<std::string> orthogonal_skipped;
   for (const std::string& f : shared_files()) {
     std::cerr << "bench_study: " << f << "\n";
     const auto t0 = std::chrono::steady_clock::now();
-    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, {});
+    SolveOptions partition_only;
+    partition_only.merge = MergeMethod::kNone;
+    const Report r = solve_file(std::string(GUARDSPEED_DATA_DIR) + "/" + f, partition_only);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    {  // The same plan merged into cells: greedy, optimal, and exhaustive where small.
+      MergeRow mr;
+      mr.file = f;
+      mr.n = r.polygon.size();
+      mr.third = r.chvatal_bound;
+      mr.paper = r.guards_total;
+      mr.paper_ratio = r.speed_ratio;
+      for (const MergeMethod method : {MergeMethod::kGreedy, MergeMethod::kOptimal, MergeMethod::kExhaustive}) {
+        if (method == MergeMethod::kExhaustive && (mr.n > 60 || r.plans.size() > 16)) continue;
+        Report q = r;
+        SolveOptions o;
+        o.merge = method;
+        const auto m0 = std::chrono::steady_clock::now();
+        merge_report(q, o);
+        const double mms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - m0).count();
+        const int i = method == MergeMethod::kGreedy ? 0 : method == MergeMethod::kOptimal ? 1 : 2;
+        mr.guards[i] = q.guards_total;
+        mr.ratio[i] = q.speed_ratio;
+        mr.ms[i] = mms;
+        for (const MergedCell& c : q.cells) {
+          mr.unproved += !c.check.ok();
+          mr.over_cap += c.speed_ratio > q.speed_cap;
+          mr.mobile_cells[i] += c.merged() && c.guards.size() == 1 && c.guards[0].kind == GuardKind::kMobile;
+        }
+      }
+      merges.push_back(mr);
+    }
     Row row;
     row.file = f;
     row.n = r.polygon.size();
@@ -314,6 +353,33 @@ int main(int argc, char** argv) {
                 breaks.size(), lost_at_one, bins[0], bins[1], bins[2], bins[3], bins[4],
                 hit.empty() ? 0.0 : hit[hit.size() / 2]);
   }
+  std::printf("\nmerged cells (merge_cells): the partition's pieces merged where one proved guard holds the union, "
+              "speed capped at the partition's own system ratio\n");
+  std::printf("%-44s %6s %9s %6s %8s %6s %8s %6s %8s %5s %7s %9s\n", "polygon", "n", "floor(n/3)", "paper", "V/Ve",
+              "greedy", "V/Ve", "optim", "V/Ve", "exh", "mobile", "merge ms");
+  long sum_paper = 0, sum_greedy = 0, sum_opt = 0, sum_third = 0, exh_cmp = 0, exh_equal = 0, unproved = 0, over = 0;
+  std::ofstream mcsv(std::filesystem::path(csv_path).replace_filename("study_merge.csv"));
+  mcsv << "file,n,floor_n_3,paper_guards,paper_speed_ratio,greedy_guards,greedy_speed_ratio,optimal_guards,"
+          "optimal_speed_ratio,exhaustive_guards,optimal_mobile_cells,optimal_merge_ms\n";
+  for (const MergeRow& m : merges) {
+    std::printf("%-44s %6d %9d %6d %8.4f %6d %8.4f %6d %8.4f %5s %7d %9.1f\n", m.file.c_str(), m.n, m.third, m.paper,
+                m.paper_ratio, m.guards[0], m.ratio[0], m.guards[1], m.ratio[1],
+                m.guards[2] < 0 ? "-" : std::to_string(m.guards[2]).c_str(), m.mobile_cells[1], m.ms[1]);
+    mcsv << m.file << ',' << m.n << ',' << m.third << ',' << m.paper << ',' << m.paper_ratio << ',' << m.guards[0] << ','
+         << m.ratio[0] << ',' << m.guards[1] << ',' << m.ratio[1] << ',' << m.guards[2] << ',' << m.mobile_cells[1]
+         << ',' << m.ms[1] << '\n';
+    sum_paper += m.paper, sum_greedy += m.guards[0], sum_opt += m.guards[1], sum_third += m.third;
+    if (m.guards[2] >= 0) ++exh_cmp, exh_equal += m.guards[2] == m.guards[1];
+    unproved += m.unproved;
+    over += m.over_cap;
+  }
+  std::printf("%zu polygons: guards summed: paper %ld, greedy %ld (%.3f of paper), optimal %ld (%.3f of paper; "
+              "floor(n/3) summed %ld); optimal = exhaustive on %ld of %ld small plans; cells not proved %ld, "
+              "above the cap %ld\n",
+              merges.size(), sum_paper, sum_greedy, sum_paper ? static_cast<double>(sum_greedy) / sum_paper : 0.0,
+              sum_opt, sum_paper ? static_cast<double>(sum_opt) / sum_paper : 0.0, sum_third, exh_equal, exh_cmp,
+              unproved, over);
+
   // The proof's cost on the largest plan: solve with and without it, best of three each, in
   // this run.
   {
@@ -332,6 +398,19 @@ int main(int argc, char** argv) {
     std::printf("\nagplib/randsimple-2500-1.pol: solve %.1f ms with the proof (and re-planning), %.1f ms with "
                 "--no-verify: %.2fx (goal <= 10x)\n",
                 with, without, with / without);
+    SolveOptions unmerged;
+    unmerged.merge = MergeMethod::kNone;
+    double merged_ms = 1e300, unmerged_ms = 1e300;
+    for (int rep = 0; rep < 3; ++rep)
+      for (const bool merge : {false, true}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const Report r = solve_file(big, merge ? SolveOptions{} : unmerged);
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        (merge ? merged_ms : unmerged_ms) = std::min(merge ? merged_ms : unmerged_ms, ms);
+      }
+    std::printf("agplib/randsimple-2500-1.pol: solve %.1f ms merged (default), %.1f ms with --no-merge: %.2fx (goal "
+                "<= 3x)\n",
+                merged_ms, unmerged_ms, merged_ms / unmerged_ms);
   }
   std::ofstream svg(svg_path);
   write_plot(rows, svg);

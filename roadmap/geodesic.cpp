@@ -102,13 +102,23 @@ Approach straight_approach(const FilteredRing& piece, const Region& region, int 
   const double err = distance_error(std::max({magnitude(region.d), std::fabs(fd.x), std::fabs(fd.y)}));
   Approach best;
   best.length = kInf;
-  for (std::size_t c = 0; c < region.candidates(); ++c) {
-    // Not built exactly when it is certainly no nearer than the best so far.
-    if (region.candidate_distance(fd, c) - err > best.length * (1 + 0x1p-38)) continue;
+  // Nearest candidates first, so that the first visible one bounds the rest: a candidate is not
+  // built exactly when it is certainly no nearer than the best so far. Equal lengths go to the
+  // lower candidate index, as in index order.
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(region.candidates());
+  for (std::size_t c = 0; c < region.candidates(); ++c) order.emplace_back(region.candidate_distance(fd, c), c);
+  std::sort(order.begin(), order.end());
+  std::size_t best_c = 0;
+  for (const auto& [d, c] : order) {
+    if (d - err > best.length * (1 + 0x1p-38)) break;
     const Point p = region.candidate(from, c);
     const PointD pd = to_double(p);
     const double len = segment_length(from, fd, p, pd);
-    if (len < best.length && piece.contains_segment(from, fd, p, pd)) best = {len, p, true};
+    if ((len < best.length || (len == best.length && c < best_c)) && piece.contains_segment(from, fd, p, pd)) {
+      best = {len, p, true};
+      best_c = c;
+    }
   }
   return best;
 }

@@ -11,7 +11,9 @@
 #include "star_region.h"
 #include "io/read_polygon.h"
 #include "group_quadrilaterals.h"
+#include "merge_cells.h"
 #include "partition.h"
+#include "prove_strategy.h"
 #include "quadrilateralize.h"
 #include "plan_guards.h"
 #include "replan.h"
@@ -187,6 +189,11 @@ double piece_speed_ratio(const std::vector<MobilePlan>& mobile) {
 void check_options(const SolveOptions& options) {
   if (!std::isfinite(options.evader_speed) || options.evader_speed <= 0)
     throw Error("--evader-speed must be a positive finite number");
+  if (options.max_speed_ratio && !(*options.max_speed_ratio >= 0 && *options.max_speed_ratio <= 1e12))
+    throw Error("--max-speed-ratio must be a number from 0 to 1e12");
+  if (options.merge_group < 1 || options.merge_group > 12) throw Error("--merge-group must be between 1 and 12");
+  if (options.max_speed_ratio && !options.verify)
+    throw Error("--max-speed-ratio needs verification (it caps proved speeds); drop --no-verify");
 }
 
 Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
@@ -259,10 +266,22 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     t0 = Clock::now();
     verify_report(report, options, progress);
     report.timings.verify_ms = ms_since(t0);
+    say(progress, "merging pieces into cells (" + merge_method_name(options.merge) + ")");
+    t0 = Clock::now();
+    merge_report(report, options, progress);
+    report.handover = check_handover(report.polygon.size(), guard_cells(report));
+    report.timings.merge_ms = ms_since(t0);
   } else {
     report.verification.assign(pieces, PieceVerification{});
   }
   return report;
+}
+
+bool Report::proved() const {
+  if (!handover.empty() || verification.size() != plans.size()) return false;
+  if (!cells.empty())
+    return std::all_of(cells.begin(), cells.end(), [](const MergedCell& c) { return c.check.ok(); });
+  return count(VerifyStatus::kProved) == static_cast<int>(plans.size());
 }
 
 int Report::replanned() const {

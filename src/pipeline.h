@@ -7,11 +7,20 @@
 #include <string>
 
 #include "ompl_roadmap.h"
+#include "strategy.h"
 #include "speed_program.h"
 #include "types.h"
 #include "verify_strategy.h"
 
 namespace guardspeed {
+
+/// How guard cells are formed from the partition's pieces (merge_cells.h).
+enum class MergeMethod {
+  kNone,        ///< one cell per piece (the paper's partition)
+  kGreedy,      ///< grow cells by adjacent pieces while the union stays feasible
+  kOptimal,     ///< fewest cells: a tree dynamic program over connected sets of pieces
+  kExhaustive,  ///< fewest cells over every way to cut the piece tree (small instances only)
+};
 
 struct SolveOptions {
   double evader_speed = 1.0;                   ///< V_e, > 0 and finite
@@ -29,6 +38,15 @@ struct SolveOptions {
   bool verify = true;
   bool replan = true;
   VerifyOptions verify_options;
+  /// Merge pieces into guard cells (after verification; needs it).
+  MergeMethod merge = MergeMethod::kOptimal;
+  /// Cap on a merged mobile cell's V_g*/V_e; unset: the partition's own system ratio. Pieces
+  /// above the cap get static guards instead.
+  std::optional<double> max_speed_ratio;
+  int merge_group = 6;          ///< pieces per cell the optimal merge considers
+  bool merge_mobile = true;     ///< try a mobile guard on unions without a kernel
+  int merge_mobile_group = 3;   ///< ... of at most this many pieces
+  int merge_max_reflex = 3;     ///< ... with at most this many reflex vertices
 };
 
 /// What the joint program did for one mobile guard.
@@ -52,7 +70,18 @@ struct MobilePlan {
 };
 
 struct StageTimings {
-  double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0, verify_ms = 0;
+  double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0, verify_ms = 0, merge_ms = 0;
+};
+
+/// A guard cell of the delivered plan: one piece with its own proved plan (one guard or more), or
+/// a union of adjacent pieces held by one guard, static or mobile, proved.
+struct MergedCell {
+  std::vector<int> pieces;       ///< partition piece ids, ascending
+  std::vector<int> vertices;     ///< the union's boundary, counter-clockwise
+  std::vector<GuardCell> guards; ///< one per guard, each with the sub-polygon it watches
+  double speed_ratio = 0;        ///< the largest V_g*/V_e of its guards
+  CellCheck check;               ///< its proof (a single piece: the piece's verification)
+  bool merged() const { return pieces.size() > 1; }
 };
 
 /// Everything one run computed, handed to the writers.
@@ -78,6 +107,17 @@ struct Report {
   std::vector<PieceVerification> verification;
   double paper_speed_ratio = 0;  ///< system V_g* / V_e before re-planning
   int paper_guards_total = 0;    ///< guard count before re-planning
+  /// The delivered plan's cells (empty without verification: the pieces are the cells), and the
+  /// partition's own plan beside it: its guard count and system ratio after re-planning.
+  std::vector<MergedCell> cells;
+  int partition_guards_total = 0;
+  double partition_speed_ratio = 0;
+  double speed_cap = 0;          ///< the cap merged mobile cells were held to
+  MergeMethod merge = MergeMethod::kNone;
+  long merge_candidates = 0;     ///< sets of pieces the merge tested
+  long merge_mobile_tried = 0;   ///< of which with a mobile guard
+  /// True when every cell of the delivered plan is proved (and the hand-over premises hold).
+  bool proved() const;
   StageTimings timings;
   /// The hand-over premises of MODEL 6 across the cells' diagonals (check_handover): "" when
   /// they hold, else what fails; checked with the pieces.

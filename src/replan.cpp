@@ -324,7 +324,6 @@ void verify_report(Report& report, const SolveOptions& options, const ProgressFn
       progress("  re-planned " + std::to_string(replanning) + " pieces");
     report.verification[k] = finish_piece(report, k, options, std::move(checked[k]));
   }
-  report.handover = check_handover(report.polygon.size(), guard_cells(report));
   report.guards_total = 0;
   report.speed_ratio = 0;
   for (int k = 0; k < pieces; ++k) {

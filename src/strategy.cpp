@@ -212,6 +212,10 @@ std::vector<GuardCell> piece_guard_cells(const Report& report, int k) {
 
 std::vector<GuardCell> guard_cells(const Report& report) {
   std::vector<GuardCell> cells;
+  if (!report.cells.empty()) {
+    for (const MergedCell& c : report.cells) cells.insert(cells.end(), c.guards.begin(), c.guards.end());
+    return cells;
+  }
   for (int k = 0; k < static_cast<int>(report.plans.size()); ++k)
     for (GuardCell& c : piece_guard_cells(report, k)) cells.push_back(std::move(c));
   return cells;

@@ -16,6 +16,7 @@ struct Report;
 struct GuardCell {
   int piece = 0;             ///< partition piece
   int part = 0;              ///< part of a split piece (0 otherwise)
+  std::vector<int> pieces;   ///< the pieces of the delivered cell it belongs to (merge_cells)
   std::vector<int> vertices; ///< counter-clockwise polygon-vertex indices
   std::vector<Point> ring;   ///< the same, as points
   GuardKind kind = GuardKind::kStatic;
@@ -91,7 +92,8 @@ GuardCell mobile_guard_cell(const std::vector<Point>& points, int piece, const s
 /// The guard cells of piece k of a report (one, or one per part of a split piece).
 std::vector<GuardCell> piece_guard_cells(const Report& report, int k);
 
-/// All guard cells of a report, in piece order (parts in order within a split piece).
+/// All guard cells of a report: of its delivered cells (report.cells) when merged, else in piece
+/// order (parts in order within a split piece).
 std::vector<GuardCell> guard_cells(const Report& report);
 
 /// The whole-polygon strategy of MODEL 6: the guard of cell i follows g_i(x) while the intruder

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "io/read_polygon.h"
+#include "merge_cells.h"
 #include "partition.h"
 #include "plan_guards.h"
 
@@ -71,6 +72,30 @@ json verification_json(VerifyStatus status, const CellCheck& c, const std::strin
   if (c.sampled)
     v["sampled"] = {{"samples", c.samples}, {"violations", c.violations}, {"ok", c.samples_ok()}};
   return v;
+}
+
+/// A guard of a delivered cell: static (its position) or mobile (hub, spokes with radii).
+json guard_cell_json(const GuardCell& g) {
+  json j = {{"vertices", g.vertices}};
+  if (g.kind == GuardKind::kStatic) {
+    j["kind"] = "static";
+    j["position"] = point_json(g.position);
+    return j;
+  }
+  j["kind"] = "mobile";
+  j["hub"] = point_json(g.roadmap.hub);
+  json spokes = json::array();
+  for (std::size_t k = 0; k < g.roadmap.spokes.size(); ++k) {
+    const Spoke& s = g.roadmap.spokes[k];
+    spokes.push_back({{"corner", s.corner},
+                      {"end", point_json(s.path.points.back())},
+                      {"path", ring_json(s.path.points)},
+                      {"length", s.path.length},
+                      {"radius", g.radii[k]}});
+  }
+  j["spokes"] = spokes;
+  j["speed_ratio"] = g.speed_ratio;
+  return j;
 }
 
 VerifyStatus proof_status(const CellCheck& c) {
@@ -168,6 +193,31 @@ json report_to_json(const Report& r) {
   out["speed_ratio"] = r.speed_ratio;
   out["guard_speed"] = r.speed_ratio * r.evader_speed;
   out["guards_total"] = r.guards_total;
+  out["partition_guards_total"] = r.cells.empty() ? r.guards_total : r.partition_guards_total;
+  if (!r.cells.empty()) {
+    json cells = json::array();
+    for (std::size_t i = 0; i < r.cells.size(); ++i) {
+      const MergedCell& c = r.cells[i];
+      json guards = json::array();
+      for (const GuardCell& g : c.guards) guards.push_back(guard_cell_json(g));
+      const VerifyStatus status = proof_status(c.check);
+      cells.push_back({{"id", i},
+                       {"pieces", c.pieces},
+                       {"vertices", c.vertices},
+                       {"plan", c.guards.size() > 1 ? "split"
+                                : c.guards.at(0).kind == GuardKind::kStatic ? "static"
+                                                                            : "mobile"},
+                       {"guards", guards},
+                       {"speed_ratio", c.speed_ratio},
+                       {"verification", {{"status", verify_status_name(status)},
+                                         {"certificate", {{"subcells", c.check.subcells}}}}}});
+    }
+    out["cells"] = cells;
+    out["merge"] = {{"method", merge_method_name(r.merge)},
+                    {"speed_cap", r.speed_cap},
+                    {"partition_speed_ratio", r.partition_speed_ratio},
+                    {"candidates", r.merge_candidates}};
+  }
   out["paper_speed_ratio"] = r.paper_speed_ratio;
   out["paper_guards_total"] = r.paper_guards_total;
   out["verification"] = {{"proved", r.count(VerifyStatus::kProved)},
@@ -188,7 +238,8 @@ json report_to_json(const Report& r) {
                        {"partition", r.timings.partition_ms},
                        {"analyse", r.timings.analyse_ms},
                        {"plan", r.timings.plan_ms},
-                       {"verify", r.timings.verify_ms}};
+                       {"verify", r.timings.verify_ms},
+                       {"merge", r.timings.merge_ms}};
   return out;
 }
 

@@ -162,16 +162,19 @@ void write_svg(const Report& r, std::ostream& out) {
       out << "<circle cx=\"" << fmt(d.x) << "\" cy=\"" << fmt(d.y) << "\" r=\"" << fmt(mark * 0.6)
           << "\"/>\n";
     }
-  out << "</g>\n<g id=\"static-guards\" fill=\"#0d47a1\" stroke=\"white\" stroke-width=\"0.8\">\n";
-  for (const PiecePlan& plan : r.plans)
-    for (const Guard& g : plan.guards)
-      if (g.position) {
-        const PointD d = f.map(*g.position);
-        out << "<rect x=\"" << fmt(d.x - mark) << "\" y=\"" << fmt(d.y - mark) << "\" width=\""
-            << fmt(2 * mark) << "\" height=\"" << fmt(2 * mark) << "\"/>\n";
-      }
-  out << "</g>\n<g id=\"mobile-guards\">\n";
+  // The delivered plan's cells: unions of pieces held by one guard, outlined.
+  out << "</g>\n<g id=\"cells\" fill=\"none\" stroke=\"#111\" stroke-width=\"2.2\" stroke-opacity=\"0.8\">\n";
+  for (const MergedCell& c : r.cells)
+    if (c.merged()) draw_ring(out, f, cycle_points(v, c.vertices), "");
   const std::vector<GuardCell> cells = guard_cells(r);
+  out << "</g>\n<g id=\"static-guards\" fill=\"#0d47a1\" stroke=\"white\" stroke-width=\"0.8\">\n";
+  for (const GuardCell& g : cells)
+    if (g.kind == GuardKind::kStatic) {
+      const PointD d = f.map(g.position);
+      out << "<rect x=\"" << fmt(d.x - mark) << "\" y=\"" << fmt(d.y - mark) << "\" width=\"" << fmt(2 * mark)
+          << "\" height=\"" << fmt(2 * mark) << "\"/>\n";
+    }
+  out << "</g>\n<g id=\"mobile-guards\">\n";
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cells[i].kind != GuardKind::kMobile) continue;
     const CellStrategy strategy(cells[i]);
@@ -258,7 +261,11 @@ void write_svg(const Report& r, std::ostream& out) {
   }
   const std::string facts[] = {
       "n = " + std::to_string(n) + ", pieces = " + std::to_string(r.plans.size()),
-      "guards = " + std::to_string(r.guards_total) + ", floor(n/3) = " + std::to_string(r.chvatal_bound),
+      "guards = " + std::to_string(r.guards_total) +
+          (r.cells.empty() ? std::string()
+                           : " in " + std::to_string(r.cells.size()) + " cells (partition " +
+                                 std::to_string(r.partition_guards_total) + ")") +
+          ", floor(n/3) = " + std::to_string(r.chvatal_bound),
       r.quadrilaterals.empty() ? std::string()
                                : std::to_string(r.quadrilaterals.size()) + " quadrilaterals, floor(n/4) = " +
                                      std::to_string(r.orthogonal_bound),

@@ -3,6 +3,7 @@
 // the kernel is the intersection of the star regions, n_g < floor(n/3), output is deterministic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -151,7 +152,22 @@ TEST(Invariants, ReportHasTheSchemaFields) {
       EXPECT_TRUE(piece.contains("split_diagonal"));
     }
   }
-  EXPECT_EQ(j["guards_total"], guards);
+  EXPECT_EQ(j["partition_guards_total"], guards);
+  // The delivered cells: every piece in one, their guards the total.
+  int cell_guards = 0;
+  std::vector<int> covered;
+  for (const auto& cell : j["cells"]) {
+    for (const char* key : {"id", "pieces", "vertices", "plan", "guards", "speed_ratio", "verification"})
+      EXPECT_TRUE(cell.contains(key)) << key;
+    EXPECT_EQ(cell["verification"]["status"], "proved");
+    cell_guards += static_cast<int>(cell["guards"].size());
+    for (const auto& p : cell["pieces"]) covered.push_back(p.get<int>());
+  }
+  std::sort(covered.begin(), covered.end());
+  EXPECT_EQ(covered.size(), j["pieces"].size());
+  for (std::size_t i = 0; i < covered.size(); ++i) EXPECT_EQ(covered[i], static_cast<int>(i));
+  EXPECT_EQ(j["guards_total"], cell_guards);
+  EXPECT_LE(cell_guards, guards);
 }
 
 TEST(Invariants, ReportCarriesVerificationAndReplanning) {
@@ -166,7 +182,8 @@ TEST(Invariants, ReportCarriesVerificationAndReplanning) {
   EXPECT_EQ(counts["failed"], 0);
   EXPECT_EQ(counts["replanned"], 2);
   EXPECT_GT(j["speed_ratio"].get<double>(), j["paper_speed_ratio"].get<double>());
-  EXPECT_EQ(j["paper_guards_total"], j["guards_total"]);
+  EXPECT_EQ(j["paper_guards_total"], j["partition_guards_total"]);
+  EXPECT_LT(j["guards_total"].get<int>(), j["partition_guards_total"].get<int>());
   EXPECT_TRUE(j["timings_ms"].contains("verify"));
   int replanned = 0;
   for (const auto& piece : j["pieces"]) {

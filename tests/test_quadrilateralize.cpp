@@ -238,7 +238,8 @@ TEST(Quadrilateralize, PipelineVerifiesEveryOrthogonalPolygon) {
     EXPECT_EQ(r.orthogonal_bound, r.polygon.size() / 4) << f;
     EXPECT_EQ(r.count(VerifyStatus::kFailed), 0) << f;
     EXPECT_EQ(r.plans.size(), r.partition.pieces.size()) << f;
-    EXPECT_GE(r.guards_total, static_cast<int>(r.partition.pieces.size())) << f;
+    EXPECT_GE(r.partition_guards_total, static_cast<int>(r.partition.pieces.size())) << f;
+    EXPECT_LE(r.guards_total, r.partition_guards_total) << f;  // merged cells never need more
   }
   EXPECT_GE(polygons, 25);
 }

@@ -275,8 +275,9 @@ TEST(Prove, EverySharedPolygonIsProvedAndTheSamplerAgrees) {
     ASSERT_EQ(r.verification.size(), r.plans.size()) << file;
     EXPECT_EQ(r.count(VerifyStatus::kProved), static_cast<int>(r.plans.size())) << file;
     EXPECT_EQ(r.handover, "") << file;
-    EXPECT_GE(r.speed_ratio, r.paper_speed_ratio) << file;
-    EXPECT_GE(r.guards_total, r.paper_guards_total) << file;
+    EXPECT_GE(r.partition_speed_ratio, r.paper_speed_ratio) << file;  // re-planning only raises speeds
+    EXPECT_GE(r.partition_guards_total, r.paper_guards_total) << file;  // re-planning only adds guards
+    EXPECT_LE(r.guards_total, r.partition_guards_total) << file;        // merging only removes them
     for (std::size_t k = 0; k < r.plans.size(); ++k) {
       const PieceVerification& v = r.verification[k];
       ++pieces;

@@ -1,6 +1,7 @@
 // guardspeed command line: the only place that prints and exits.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include "error.h"
 #include "exact_geometry.h"
 #include "io/read_polygon.h"
+#include "merge_cells.h"
 #include "partition.h"
 #include "pipeline.h"
 #include "quadrilateralize.h"
@@ -54,8 +56,9 @@ void print_verdict_line(const Report& r, std::ostream& out) {
       << " re-planned), " << failed << " failed, " << unproved << " unproved; " << subcells << " proof sub-cells"
       << (r.handover.empty() ? "; hand-over proved" : "; hand-over NOT proved: " + r.handover) << "\n";
   if (replanned)
-    out << "  re-planning: paper V_g*/V_e " << r.paper_speed_ratio << " -> proved " << r.speed_ratio << ", guards "
-        << r.paper_guards_total << " -> " << r.guards_total << "\n";
+    out << "  re-planning: paper V_g*/V_e " << r.paper_speed_ratio << " -> proved "
+        << (r.cells.empty() ? r.speed_ratio : r.partition_speed_ratio) << ", guards " << r.paper_guards_total << " -> "
+        << (r.cells.empty() ? r.guards_total : r.partition_guards_total) << " (the partition, before merging)\n";
   if (failed)
     out << "  warning: " << failed << " piece(s) failed verification; their speed does not keep the intruder in "
         << "sight (exit 2)\n";
@@ -105,11 +108,15 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   for (std::size_t k = 0; k < r.plans.size(); ++k) {
     ++counts[static_cast<int>(r.plans[k].plan)];
     leftover += r.partition.pieces[k].leftover;
-    for (const Guard& g : r.plans[k].guards) mobile_guards += g.kind == GuardKind::kMobile;
   }
+  for (const GuardCell& g : guard_cells(r)) mobile_guards += g.kind == GuardKind::kMobile;
   out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", n = " << r.polygon.size()
       << " vertices)\n";
-  out << "  guards: " << r.guards_total << "   (floor(n/3) = " << r.chvatal_bound;
+  out << "  guards: " << r.guards_total << "   (";
+  if (!r.cells.empty())
+    out << r.cells.size() << " cells merged " << merge_method_name(r.merge) << " from " << r.plans.size()
+        << " pieces, which need " << r.partition_guards_total << "; ";
+  out << "floor(n/3) = " << r.chvatal_bound;
   if (r.rule == PartitionRule::kOrthogonal)
     out << ", floor(n/4) = " << r.orthogonal_bound << "; " << r.quadrilaterals.size() << " convex quadrilaterals";
   out << ")\n";
@@ -155,8 +162,9 @@ struct PlanArgs {
   double evader_speed = 1.0, ompl_budget = 0.1;
   long long ompl_iterations = 0;
   unsigned seed = 1;
-  bool joint = false, no_verify = false, no_replan = false, progress = false;
-  int verify_samples = 2000;
+  bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
+  int verify_samples = 2000, merge_group = 6;
+  std::string merge = "optimal", max_speed_ratio;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
     cmd->add_option("FILE", file,
@@ -191,6 +199,14 @@ struct PlanArgs {
     cmd->add_option("--verify-samples", verify_samples,
                     "Grid points per mobile piece for the sampled check, which runs where the proof gives up "
                     "(default 2000; boundary, reflex-vertex and shadow-ray samples come on top)");
+    cmd->add_flag("--no-merge", no_merge, "Deliver the paper's partition: one cell per piece (same as --merge none)");
+    cmd->add_option("--merge", merge,
+                    "How pieces merge into guard cells: optimal (default: fewest guards, a tree dynamic program), "
+                    "greedy, exhaustive (small plans only), none");
+    cmd->add_option("--merge-group", merge_group, "Pieces per cell the optimal merge considers (1-12, default 6)");
+    cmd->add_option("--max-speed-ratio", max_speed_ratio,
+                    "Cap on any guard's proved V_g*/V_e (default: the partition's own system ratio); pieces "
+                    "above it get static guards");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -211,12 +227,26 @@ struct PlanArgs {
     if (!format.empty()) o.format = parse_format_name(format);
     if (verify_samples < 16 || verify_samples > 10000000)
       throw Error("--verify-samples must be between 16 and 10000000");
-    check_options(o);
     if (progress) o.progress_min_vertices = 0;
     o.joint = joint;
     o.verify = !no_verify;
     o.replan = !no_replan;
     o.verify_options.grid_samples = verify_samples;
+    o.merge = no_merge || no_verify ? MergeMethod::kNone : parse_merge_method(merge);
+    o.merge_group = merge_group;
+    if (!max_speed_ratio.empty()) {
+      std::size_t used = 0;
+      double v = 0;
+      try {
+        v = std::stod(max_speed_ratio, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != max_speed_ratio.size() || !std::isfinite(v))
+        throw Error("--max-speed-ratio must be a number from 0 to 1e12");
+      o.max_speed_ratio = v;
+    }
+    check_options(o);
     return o;
   }
 };
@@ -247,6 +277,10 @@ struct SimulateArgs {
 int first_cell_of(const PolygonStrategy& s, int piece) {
   for (int i = 0; i < s.size(); ++i)
     if (s.cell(i).cell().piece == piece) return i;
+  for (int i = 0; i < s.size(); ++i) {  // a piece merged into a larger cell
+    const std::vector<int>& in = s.cell(i).cell().pieces;
+    if (std::find(in.begin(), in.end(), piece) != in.end()) return i;
+  }
   throw Error("--start-piece " + std::to_string(piece) + " is not a piece of this plan");
 }
 
@@ -274,7 +308,10 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     std::vector<int> swept;
     for (int i = 0; i < strategy.size(); ++i) {
       const GuardCell& c = strategy.cell(i).cell();
-      if (c.kind == GuardKind::kMobile && (args.start_piece < 0 || c.piece == args.start_piece)) swept.push_back(i);
+      if (c.kind == GuardKind::kMobile &&
+          (args.start_piece < 0 || c.piece == args.start_piece ||
+           std::find(c.pieces.begin(), c.pieces.end(), args.start_piece) != c.pieces.end()))
+        swept.push_back(i);
     }
     if (swept.empty()) out << "  no piece has a mobile guard: every guard is static, nothing to sweep\n";
     for (std::size_t n = 0; n < swept.size(); ++n) {
@@ -334,10 +371,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
 
 /// Exit status of a run: 2 when any plan in the final report is not proved (failed, unproved,
 /// or not checked because of --no-verify), or the hand-over premises fail.
-int verdict_exit(const Report& r) {
-  return r.count(VerifyStatus::kProved) < static_cast<int>(r.plans.size()) || !r.handover.empty() ? kExitUnverified
-                                                                                                 : 0;
-}
+int verdict_exit(const Report& r) { return r.proved() ? 0 : kExitUnverified; }
 
 int main(int argc, char** argv) {
   CLI::App app{"guardspeed: how fast must guards move to keep an intruder in sight in a floor plan"};

@@ -1,0 +1,516 @@
+#include "merge_cells.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
+
+#include "error.h"
+#include "exact_geometry.h"
+#include "plan_guards.h"
+#include "prove_strategy.h"
+#include "replan.h"
+#include "star_region.h"
+#include "strategy.h"
+
+namespace guardspeed {
+
+MergeMethod parse_merge_method(const std::string& name) {
+  if (name == "none") return MergeMethod::kNone;
+  if (name == "greedy") return MergeMethod::kGreedy;
+  if (name == "optimal") return MergeMethod::kOptimal;
+  if (name == "exhaustive") return MergeMethod::kExhaustive;
+  throw Error("unknown merge method '" + name + "' (none, greedy, optimal, exhaustive)");
+}
+
+std::string merge_method_name(MergeMethod method) {
+  switch (method) {
+    case MergeMethod::kNone: return "none";
+    case MergeMethod::kGreedy: return "greedy";
+    case MergeMethod::kOptimal: return "optimal";
+    case MergeMethod::kExhaustive: return "exhaustive";
+  }
+  return "?";
+}
+
+std::vector<int> union_cycle(const Partition& partition, const std::vector<int>& ids) {
+  // The union's boundary: every directed edge of its pieces whose reverse is not also there.
+  std::vector<std::pair<int, int>> edges;
+  for (int id : ids) {
+    const std::vector<int>& v = partition.pieces[id].vertices;
+    for (std::size_t e = 0; e < v.size(); ++e) edges.emplace_back(v[e], v[(e + 1) % v.size()]);
+  }
+  std::sort(edges.begin(), edges.end());
+  std::map<int, int> next;
+  for (const auto& [a, b] : edges)
+    if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(b, a))) {
+      if (next.count(a)) return {};  // a vertex with two ways out: not one simple boundary
+      next[a] = b;
+    }
+  if (next.empty()) return {};
+  std::vector<int> cycle{next.begin()->first};
+  while (true) {
+    const auto it = next.find(cycle.back());
+    if (it == next.end()) return {};
+    if (it->second == cycle.front()) break;
+    cycle.push_back(it->second);
+    if (cycle.size() > next.size()) return {};
+  }
+  if (cycle.size() != next.size()) return {};  // more than one boundary: not connected
+  return cycle;
+}
+
+std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<int>& cycle) {
+  // Clip a box by every edge's inner half-plane in floating point (in a frame at the first
+  // vertex), take the centroid of what is left, and prove it exactly.
+  const int m = static_cast<int>(cycle.size());
+  const Point& o = points[cycle[0]];
+  std::vector<PointD> v(m);
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  for (int i = 0; i < m; ++i) {
+    v[i] = {Rational(points[cycle[i]].x - o.x).get_d(), Rational(points[cycle[i]].y - o.y).get_d()};
+    x0 = std::min(x0, v[i].x), y0 = std::min(y0, v[i].y), x1 = std::max(x1, v[i].x), y1 = std::max(y1, v[i].y);
+  }
+  std::vector<PointD> poly{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, next;
+  for (int i = 0; i < m && poly.size() >= 3; ++i) {
+    const PointD a = v[i], b = v[(i + 1) % m];
+    const auto side = [&](const PointD& p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
+    next.clear();
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const PointD &p = poly[k], &q = poly[(k + 1) % poly.size()];
+      const double sp = side(p), sq = side(q);
+      if (sp >= 0) next.push_back(p);
+      if ((sp >= 0) != (sq >= 0)) {
+        const double t = sp / (sp - sq);
+        next.push_back({p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)});
+      }
+    }
+    poly.swap(next);
+  }
+  if (poly.size() < 3) return std::nullopt;
+  double area = 0, cx = 0, cy = 0;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const PointD &p = poly[k], &q = poly[(k + 1) % poly.size()];
+    const double w = p.x * q.y - q.x * p.y;
+    area += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
+  }
+  if (!(std::fabs(area) > 1e-18 * (x1 - x0) * (y1 - y0))) return std::nullopt;
+  const Point c{o.x + Rational(cx / (3 * area)), o.y + Rational(cy / (3 * area))};
+  for (int i = 0; i < m; ++i)
+    if (orientation(points[cycle[i]], points[cycle[(i + 1) % m]], c) < 0) return std::nullopt;
+  return c;
+}
+
+namespace {
+
+/// What one cell of the plan would be: its guards (as guard cells), their number, its speed.
+struct Option {
+  bool feasible = false;
+  std::vector<int> pieces;
+  std::vector<int> vertices;
+  std::vector<GuardCell> guards;
+  int count = 0;
+  double ratio = 0;
+  CellCheck check;
+  bool mobile_tried = false;
+};
+
+class Merger {
+ public:
+  Merger(const Report& r, const SolveOptions& o, double cap) : r_(r), o_(o), cap_(cap), n_(r.polygon.size()) {
+    const int k = static_cast<int>(r.partition.pieces.size());
+    adjacent_.resize(k);
+    std::map<std::pair<int, int>, int> owner;
+    for (int p = 0; p < k; ++p) {
+      const std::vector<int>& v = r.partition.pieces[p].vertices;
+      for (std::size_t e = 0; e < v.size(); ++e) owner[{v[e], v[(e + 1) % v.size()]}] = p;
+    }
+    for (const auto& [edge, p] : owner) {
+      const auto it = owner.find({edge.second, edge.first});
+      if (it != owner.end() && it->second != p) adjacent_[p].push_back(it->second);
+    }
+    for (auto& a : adjacent_) {
+      std::sort(a.begin(), a.end());
+      a.erase(std::unique(a.begin(), a.end()), a.end());
+    }
+  }
+
+  int pieces() const { return static_cast<int>(adjacent_.size()); }
+  const std::vector<int>& adjacent(int p) const { return adjacent_[p]; }
+
+  /// The cell made of `ids` (sorted), memoised; with `mobile` false a union is tried with a
+  /// static guard only (cheap), and may be tried with a mobile one later.
+  const Option& option(const std::vector<int>& ids, bool mobile = true) {
+    auto it = memo_.find(ids);
+    if (it == memo_.end()) {
+      Option o = ids.size() == 1 ? single(ids[0]) : merged_static(ids);
+      o.pieces = ids;
+      it = memo_.emplace(ids, std::move(o)).first;
+    }
+    Option& o = it->second;
+    if (mobile && !o.feasible && !o.mobile_tried && ids.size() > 1) {
+      o.mobile_tried = true;
+      merged_mobile(o);
+      ++mobile_tried_;
+    }
+    return o;
+  }
+
+  /// Whether a mobile guard could be tried on `ids` at all (size and cap).
+  bool mobile_allowed(const std::vector<int>& ids) const {
+    return o_.merge_mobile && ids.size() > 1 && static_cast<int>(ids.size()) <= o_.merge_mobile_group && cap_ > 0;
+  }
+  long mobile_tried() const { return mobile_tried_; }
+
+  long tested() const { return static_cast<long>(memo_.size()); }
+
+ private:
+  const Report& r_;
+  const SolveOptions& o_;
+  double cap_;
+  int n_;
+  std::vector<std::vector<int>> adjacent_;
+  std::map<std::vector<int>, Option> memo_;
+  long mobile_tried_ = 0;
+
+  /// A piece on its own: its proved plan, or (its speed above the cap) static guards on parts.
+  Option single(int k) {
+    Option o;
+    o.vertices = r_.partition.pieces[k].vertices;
+    o.guards = piece_guard_cells(r_, k);
+    o.count = static_cast<int>(o.guards.size());
+    o.ratio = piece_speed_ratio(r_.mobile[k]);
+    o.check = k < static_cast<int>(r_.verification.size()) ? r_.verification[k].check : CellCheck{};
+    o.feasible = true;
+    if (o.ratio <= cap_) return o;
+    // Above the cap: static guards on the fewest kernel-holding parts cut along diagonals.
+    std::vector<std::vector<int>> parts;
+    static_parts(o.vertices, parts);
+    o.guards.clear();
+    CellCheck total;
+    for (const std::vector<int>& part : parts) {
+      const std::optional<Point> at = kernel_point_of(part);
+      GuardCell c = static_guard_cell(r_.polygon.vertices, k, static_cast<int>(o.guards.size()), part, *at);
+      accumulate(total, verify_cell(CellStrategy(c), o_.verify_options));
+      o.guards.push_back(std::move(c));
+    }
+    o.count = static_cast<int>(o.guards.size());
+    o.ratio = 0;
+    o.check = total;
+    return o;
+  }
+
+  std::optional<Point> kernel_point_of(const std::vector<int>& cycle) const {
+    if (auto p = kernel_point_fast(r_.polygon.vertices, cycle)) return p;
+    return analyse_piece(r_.polygon.vertices, cycle).kernel_point;
+  }
+
+  /// The fewest parts with kernels that `cycle` can be cut into along its diagonals.
+  void static_parts(const std::vector<int>& cycle, std::vector<std::vector<int>>& out) const {
+    if (cycle.size() <= 5 || kernel_point_of(cycle)) {
+      out.push_back(cycle);
+      return;
+    }
+    std::vector<std::vector<int>> best;
+    for (const auto& d : piece_diagonals(r_.polygon.vertices, cycle)) {
+      auto [a, b] = split_cycle(cycle, d.first, d.second);
+      std::vector<std::vector<int>> mine;
+      static_parts(a, mine);
+      if (!best.empty() && mine.size() + 1 >= best.size()) continue;
+      static_parts(b, mine);
+      if (best.empty() || mine.size() < best.size()) best = std::move(mine);
+      if (best.size() == 2) break;
+    }
+    out.insert(out.end(), best.begin(), best.end());
+  }
+
+  /// A union of two or more pieces with one static guard, where its kernel is found fast.
+  Option merged_static(const std::vector<int>& ids) {
+    Option o;
+    o.vertices = union_cycle(r_.partition, ids);
+    if (o.vertices.empty()) {
+      o.mobile_tried = true;  // not a cell at all
+      return o;
+    }
+    if (const std::optional<Point> at = kernel_point_fast(r_.polygon.vertices, o.vertices)) set_static(o, ids, *at);
+    return o;
+  }
+
+  void set_static(Option& o, const std::vector<int>& ids, const Point& at) const {
+    GuardCell c = static_guard_cell(r_.polygon.vertices, ids[0], 0, o.vertices, at);
+    o.check = verify_cell(CellStrategy(c), o_.verify_options);
+    if (!o.check.ok()) return;
+    o.guards.assign(1, std::move(c));
+    o.count = 1;
+    o.ratio = 0;
+    o.feasible = true;
+  }
+
+  /// The same union with one mobile guard over its reflex vertices, proved at a speed within the
+  /// cap (with smaller zones if needed), or a static one where exact analysis finds a kernel the
+  /// floating-point clip missed.
+  void merged_mobile(Option& o) const {
+    const std::vector<int>& ids = o.pieces;
+    if (!mobile_allowed(ids)) return;
+    const std::vector<Point>& pts = r_.polygon.vertices;
+    const PieceGeometry g = analyse_piece(pts, o.vertices);
+    if (!g.kernel_empty()) {
+      set_static(o, ids, *g.kernel_point);
+      return;
+    }
+    if (static_cast<int>(g.reflex.size()) > o_.merge_max_reflex) return;
+    SolveOptions plain = o_;
+    plain.ompl.reset();
+    plain.joint = false;
+    MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain);
+    if (!(m.speed.ratio <= cap_)) return;  // a proof can only raise it
+    GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
+    CellCheck check = verify_cell(CellStrategy(c), o_.verify_options);
+    if (!check.ok()) {
+      // The smallest radii the cap allows first: if they are not proved, none is.
+      const auto at = [&](double s) {
+        GuardCell d = c;
+        for (double& rr : d.radii) rr *= s;
+        d.speed_ratio = c.speed_ratio / s;
+        return d;
+      };
+      double lo = c.speed_ratio / cap_, hi = 1;
+      CellCheck low = verify_cell(CellStrategy(at(lo)), o_.verify_options);
+      if (!low.ok()) return;
+      while (hi / lo > 1.005) {  // the largest proved scale, to within 0.5%
+        const double mid = std::sqrt(lo * hi);
+        CellCheck k = verify_cell(CellStrategy(at(mid)), o_.verify_options);
+        if (k.ok()) lo = mid, low = std::move(k);
+        else hi = mid;
+      }
+      c = at(lo);
+      check = std::move(low);
+    }
+    o.check = std::move(check);
+    o.ratio = c.speed_ratio;
+    o.guards.assign(1, std::move(c));
+    o.count = 1;
+    o.feasible = true;
+  }
+};
+
+/// Lexicographic cost of a plan: guards, then the largest speed ratio.
+struct Cost {
+  int guards = 0;
+  double ratio = 0;
+  bool operator<(const Cost& o) const { return guards != o.guards ? guards < o.guards : ratio < o.ratio; }
+};
+
+/// Cells of the greedy merge: each cell takes adjacent pieces while the union stays feasible and
+/// the guard count falls, in piece order, until nothing changes.
+std::vector<std::vector<int>> greedy(Merger& m) {
+  const int k = m.pieces();
+  std::vector<int> cell_of(k);
+  std::iota(cell_of.begin(), cell_of.end(), 0);
+  std::vector<std::vector<int>> cells(k);
+  for (int p = 0; p < k; ++p) cells[p] = {p};
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int c = 0; c < k; ++c) {
+      if (cells[c].empty()) continue;
+      for (bool grew = true; grew;) {
+        grew = false;
+        std::vector<int> near;
+        for (int p : cells[c])
+          for (int q : m.adjacent(p))
+            if (cell_of[q] != c) near.push_back(cell_of[q]);
+        std::sort(near.begin(), near.end());
+        near.erase(std::unique(near.begin(), near.end()), near.end());
+        for (int d : near) {
+          std::vector<int> u = cells[c];
+          u.insert(u.end(), cells[d].begin(), cells[d].end());
+          std::sort(u.begin(), u.end());
+          if (static_cast<int>(u.size()) > 64) continue;
+          const Option& o = m.option(u);
+          if (!o.feasible || o.count >= m.option(cells[c]).count + m.option(cells[d]).count) continue;
+          for (int p : cells[d]) cell_of[p] = c;
+          cells[c] = u;
+          cells[d].clear();
+          grew = changed = true;
+          break;
+        }
+      }
+    }
+  }
+  std::vector<std::vector<int>> out;
+  for (auto& c : cells)
+    if (!c.empty()) out.push_back(c);
+  return out;
+}
+
+/// Fewest cells: root the piece tree; for every piece v, the best plan of its subtree is the
+/// best over the connected sets S of at most `limit` pieces with v on top (S's guards plus the
+/// best plans of the subtrees hanging off S).
+std::vector<std::vector<int>> optimal(Merger& m, int limit) {
+  const int k = m.pieces();
+  std::vector<int> parent(k, -1), order;
+  std::vector<std::vector<int>> children(k);
+  std::vector<bool> seen(k, false);
+  for (int root = 0; root < k; ++root) {  // a forest, in case
+    if (seen[root]) continue;
+    std::vector<int> stack{root};
+    seen[root] = true;
+    while (!stack.empty()) {
+      const int v = stack.back();
+      stack.pop_back();
+      order.push_back(v);
+      for (int u : m.adjacent(v))
+        if (!seen[u]) {
+          seen[u] = true;
+          parent[u] = v;
+          children[v].push_back(u);
+          stack.push_back(u);
+        }
+    }
+  }
+  std::vector<Cost> best(k);
+  std::vector<std::vector<int>> best_set(k), best_hanging(k);
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    const int v = *it;
+    // Every connected set S with v on top, of at most `limit` pieces, with the subtrees hanging
+    // off it: each frontier piece is in S, or hangs off it.
+    std::vector<std::pair<std::vector<int>, std::vector<int>>> sets;
+    std::vector<int> set{v}, hanging;
+    std::function<void(std::vector<int>)> grow = [&](std::vector<int> frontier) {
+      if (frontier.empty() || static_cast<int>(set.size()) == limit) {
+        std::vector<int> ids = set, h = hanging;
+        std::sort(ids.begin(), ids.end());
+        h.insert(h.end(), frontier.begin(), frontier.end());
+        sets.emplace_back(std::move(ids), std::move(h));
+        return;
+      }
+      const int c = frontier.back();
+      frontier.pop_back();
+      hanging.push_back(c);
+      grow(frontier);
+      hanging.pop_back();
+      set.push_back(c);
+      std::vector<int> f = frontier;
+      f.insert(f.end(), children[c].begin(), children[c].end());
+      grow(f);
+      set.pop_back();
+    };
+    grow(children[v]);
+    bool have = false;
+    const auto consider = [&](const std::pair<std::vector<int>, std::vector<int>>& sh, const Option& o) {
+      if (!o.feasible) return;
+      Cost c{o.count, o.ratio};
+      for (int h : sh.second) c = Cost{c.guards + best[h].guards, std::max(c.ratio, best[h].ratio)};
+      if (!have || c < best[v]) {
+        have = true;
+        best[v] = c;
+        best_set[v] = sh.first;
+        best_hanging[v] = sh.second;
+      }
+    };
+    // Static guards first (cheap); then a mobile guard only where it could save a guard.
+    for (const auto& sh : sets) consider(sh, m.option(sh.first, false));
+    for (const auto& sh : sets) {
+      if (!m.mobile_allowed(sh.first)) continue;
+      int bound = 1;
+      for (int h : sh.second) bound += best[h].guards;
+      if (have && bound >= best[v].guards) continue;
+      consider(sh, m.option(sh.first, true));
+    }
+  }
+  std::vector<std::vector<int>> out;
+  std::vector<int> stack;
+  for (int v = 0; v < k; ++v)
+    if (parent[v] < 0) stack.push_back(v);
+  while (!stack.empty()) {
+    const int v = stack.back();
+    stack.pop_back();
+    out.push_back(best_set[v]);
+    for (int h : best_hanging[v]) stack.push_back(h);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Fewest cells over every subset of the piece tree's edges (at most 24 pieces).
+std::vector<std::vector<int>> exhaustive(Merger& m) {
+  const int k = m.pieces();
+  if (k > 24) throw Error("--merge exhaustive takes at most 24 pieces (this plan has " + std::to_string(k) + ")");
+  std::vector<std::pair<int, int>> edges;
+  for (int p = 0; p < k; ++p)
+    for (int q : m.adjacent(p))
+      if (p < q) edges.emplace_back(p, q);
+  std::optional<Cost> best;
+  std::vector<std::vector<int>> best_cells;
+  for (unsigned long mask = 0; mask < (1ul << edges.size()); ++mask) {
+    std::vector<int> parent(k);
+    std::iota(parent.begin(), parent.end(), 0);
+    const std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      if (mask >> e & 1) parent[find(edges[e].first)] = find(edges[e].second);
+    std::map<int, std::vector<int>> groups;
+    for (int p = 0; p < k; ++p) groups[find(p)].push_back(p);
+    Cost c;
+    bool ok = true;
+    std::vector<std::vector<int>> cells;
+    for (auto& [root, ids] : groups) {
+      const Option& o = m.option(ids);
+      if (!o.feasible) {
+        ok = false;
+        break;
+      }
+      c = Cost{c.guards + o.count, std::max(c.ratio, o.ratio)};
+      cells.push_back(ids);
+    }
+    if (ok && (!best || c < *best)) {
+      best = c;
+      best_cells = cells;
+    }
+  }
+  std::sort(best_cells.begin(), best_cells.end());
+  return best_cells;
+}
+
+}  // namespace
+
+void merge_report(Report& report, const SolveOptions& options, const ProgressFn& progress) {
+  const int k = static_cast<int>(report.partition.pieces.size());
+  report.partition_guards_total = report.guards_total;
+  report.partition_speed_ratio = report.speed_ratio;
+  const double cap = options.max_speed_ratio ? *options.max_speed_ratio : report.speed_ratio;
+  report.speed_cap = cap;
+  report.merge = options.merge;
+  Merger m(report, options, cap);
+  std::vector<std::vector<int>> groups;
+  switch (options.merge) {
+    case MergeMethod::kNone:
+      for (int p = 0; p < k; ++p) groups.push_back({p});
+      break;
+    case MergeMethod::kGreedy: groups = greedy(m); break;
+    case MergeMethod::kOptimal: groups = optimal(m, options.merge_group); break;
+    case MergeMethod::kExhaustive: groups = exhaustive(m); break;
+  }
+  if (progress) progress("  merged " + std::to_string(k) + " pieces into " + std::to_string(groups.size()) + " cells");
+  report.cells.clear();
+  report.guards_total = 0;
+  report.speed_ratio = 0;
+  for (const std::vector<int>& ids : groups) {
+    const Option& o = m.option(ids);
+    MergedCell c;
+    c.pieces = ids;
+    c.vertices = o.vertices;
+    c.guards = o.guards;
+    for (GuardCell& g : c.guards) g.pieces = ids;
+    c.speed_ratio = o.ratio;
+    c.check = o.check;
+    report.guards_total += static_cast<int>(c.guards.size());
+    report.speed_ratio = std::max(report.speed_ratio, c.speed_ratio);
+    report.cells.push_back(std::move(c));
+  }
+  report.merge_candidates = m.tested();
+  report.merge_mobile_tried = m.mobile_tried();
+}
+
+}  // namespace guardspeed

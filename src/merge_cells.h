@@ -1,0 +1,37 @@
+#pragma once
+/// @file merge_cells.h
+/// Stage 8, merge: adjacent partition pieces whose union one guard can hold, proved, become one
+/// guard cell, so that the plan uses fewer guards than the paper's one per piece.
+///
+/// A cell is a connected set of pieces (along their cut diagonals); its union is a simple
+/// polygon, a union of triangles of the triangulation, so the hand-over of MODEL 6 still
+/// applies between cells. A set of two or more pieces is *feasible* when its union has a kernel
+/// (a static guard, speed 0) or, where mobile merging is on, when a hub-and-spoke guard over its
+/// reflex vertices is proved (prove_strategy) at a speed ratio no higher than the cap. A single
+/// piece keeps its own proved plan (which may use more than one guard).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pipeline.h"
+
+namespace guardspeed {
+
+/// The union of pieces `ids` of `partition` (connected along cut diagonals): its boundary,
+/// counter-clockwise, starting at its smallest vertex; empty when they are not connected.
+std::vector<int> union_cycle(const Partition& partition, const std::vector<int>& ids);
+
+/// A point of the kernel of the sub-polygon `cycle` away from its boundary, proved exactly to see
+/// all of it, or nullopt (no kernel, or one too thin to find in floating point).
+std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<int>& cycle);
+
+MergeMethod parse_merge_method(const std::string& name);
+std::string merge_method_name(MergeMethod method);
+
+/// Forms the cells of a verified report in place (report.cells, guards_total, speed_ratio),
+/// keeping the pieces' own plans in report.plans for comparison (partition_guards_total).
+/// The cap on a merged mobile cell's V_g*/V_e is options.max_speed_ratio, else the partition's
+/// own system ratio (merging then never raises the system speed).
+void merge_report(Report& report, const SolveOptions& options, const ProgressFn& progress = {});
+
+}  // namespace guardspeed
