@@ -21,11 +21,13 @@
 #include <vector>
 
 #include "error.h"
+#include "guard_front.h"
 #include "merge_cells.h"
 #include "pipeline.h"
 #include "quadrilateralize.h"
 #include "simulate.h"
 #include "strategy.h"
+#include "write_front.h"
 
 namespace {
 
@@ -380,17 +382,47 @@ int main(int argc, char** argv) {
               sum_opt, sum_paper ? static_cast<double>(sum_opt) / sum_paper : 0.0, sum_third, exh_equal, exh_cmp,
               unproved, over);
 
+  // The guards-versus-speed front on five polygons of 200-2500 vertices (guard_front).
+  {
+    std::printf("\nguards against proved V_g*/V_e (the front; each point is solve --max-speed-ratio R)\n");
+    std::ofstream fcsv(std::filesystem::path(csv_path).replace_filename("study_front.csv"));
+    fcsv << "file,max_speed_ratio,guards,speed_ratio,mobile_guards,partition_guards,partition_speed_ratio\n";
+    for (const char* name : {"agplib/randsimple-200-1.pol", "agplib/randsimple-500-1.pol", "ipa_csv/skimage-horse.csv",
+                             "agplib/randsimple-1000-1.pol", "agplib/randsimple-2500-1.pol"}) {
+      SolveOptions o;
+      o.merge = MergeMethod::kNone;
+      const std::string path = std::string(GUARDSPEED_DATA_DIR) + "/" + name;
+      if (!std::filesystem::exists(path)) continue;
+      const Report r = solve_file(path, o);
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::vector<FrontPoint> front = guard_speed_front(r, SolveOptions{});
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%s (n = %d; partition %d guards at %.4f; %.0f ms):", name, r.polygon.size(), r.guards_total,
+                  r.speed_ratio, ms);
+      for (const FrontPoint& p : front) {
+        std::printf("  %d @ %.4f", p.guards, p.speed_ratio);
+        fcsv << name << ',' << p.cap << ',' << p.guards << ',' << p.speed_ratio << ',' << p.mobile << ','
+             << r.guards_total << ',' << r.speed_ratio << '\n';
+      }
+      std::printf("\n");
+      std::ofstream fsvg(std::filesystem::path(csv_path).replace_filename(
+          std::string("study_front_") + std::filesystem::path(name).stem().string() + ".svg"));
+      write_front_svg(name, front, r.guards_total, r.speed_ratio, fsvg);
+    }
+  }
+
   // The proof's cost on the largest plan: solve with and without it, best of three each, in
   // this run.
   {
     const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
-    SolveOptions skip;
+    SolveOptions skip, proof;
     skip.verify = false;
+    proof.merge = MergeMethod::kNone;  // the proof alone; merging is timed below
     double with = 1e300, without = 1e300;
     for (int rep = 0; rep < 3; ++rep) {
       for (const bool prove : {false, true}) {
         const auto t0 = std::chrono::steady_clock::now();
-        const Report r = solve_file(big, prove ? SolveOptions{} : skip);
+        const Report r = solve_file(big, prove ? proof : skip);
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
         (prove ? with : without) = std::min(prove ? with : without, ms);
       }

@@ -82,6 +82,19 @@ guardspeed_cli_exit(orthogonal_rule_json 0 "\"bounds\": {[^}]*\"orthogonal\": 25
 guardspeed_cli_exit(verify_replans 0 "verification: 47 of 47 pieces proved \\(2 re-planned\\), 0 failed, 0 unproved; [0-9]+ proof sub-cells; hand-over proved" verify ${RS200})
 guardspeed_cli_exit(verify_certificate 0 "\"schema\": \"guardspeed-certificate/1\".*\"subcells\": \\[.*\"triangle\""
                     verify ${RS200} --certificate -)
+guardspeed_cli_exit(no_merge 0 "guards: 47 .*47 cells merged none" solve ${RS200} --no-merge)
+guardspeed_cli_exit(merge_office 0 "guards: (1[01]|[0-9]) .*from 16 pieces, which need 17"
+                    solve ${EX}/office.wkt)
+guardspeed_cli_exit(front 0 "guards +V_g\\*/V_e.*\n +[0-9]+ +0\\.000000 +0 .*solve --max-speed-ratio 0\n"
+                    front ${RS200} --csv ${CMAKE_CURRENT_BINARY_DIR}/front.csv --svg ${CMAKE_CURRENT_BINARY_DIR}/front.svg)
+guardspeed_cli_exit(front_json 0 "\"schema\": \"guardspeed-front/1\"" front ${EX}/office.wkt --json -)
+guardspeed_bad_cli(bad_max_speed_ratio "--max-speed-ratio must be a number from 0 to 1e12"
+                   solve ${EX}/office.wkt --max-speed-ratio -1)
+guardspeed_bad_cli(nan_max_speed_ratio "--max-speed-ratio must be a number from 0 to 1e12"
+                   solve ${EX}/office.wkt --max-speed-ratio nan)
+guardspeed_bad_cli(bad_merge "unknown merge method 'best'" solve ${EX}/office.wkt --merge best)
+guardspeed_bad_cli(cap_without_proof "--max-speed-ratio needs verification" solve ${EX}/office.wkt --no-verify --max-speed-ratio 1)
+guardspeed_bad_cli(front_two_stdout "only one of --csv, --json and --svg can be '-'" front ${EX}/office.wkt --csv - --json -)
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
 guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
 guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"

@@ -9,6 +9,7 @@
 
 #include "exact_geometry.h"
 #include "generate_polygon.h"
+#include "guard_front.h"
 #include "merge_cells.h"
 #include "pipeline.h"
 #include "prove_strategy.h"
@@ -180,6 +181,43 @@ TEST(Merge, OptimalEqualsExhaustiveOnSmallPlansAndBeatsGreedy) {
   }
   EXPECT_GT(compared, 15);
   RecordProperty("greedy_worse", greedy_worse);
+}
+
+}  // namespace
+}  // namespace guardspeed
+
+namespace guardspeed {
+namespace {
+
+TEST(Front, PointsAreNonDominatedProvedAndReproducedBySolve) {
+  const std::string file = test::data_path("agplib/randsimple-200-1.pol");
+  SolveOptions partition;
+  partition.merge = MergeMethod::kNone;
+  const Report r = solve_file(file, partition);
+  const std::vector<FrontPoint> front = guard_speed_front(r, {});
+  ASSERT_GE(front.size(), 3u);
+  EXPECT_EQ(front.front().speed_ratio, 0.0);  // all static first
+  EXPECT_EQ(front.front().mobile, 0);
+  for (std::size_t i = 1; i < front.size(); ++i) {
+    EXPECT_LT(front[i].guards, front[i - 1].guards);  // each faster point saves guards
+    EXPECT_GT(front[i].speed_ratio, front[i - 1].speed_ratio);
+  }
+  for (const FrontPoint& p : front) {
+    EXPECT_TRUE(p.proved);
+    EXPECT_LE(p.speed_ratio, p.cap);
+    EXPECT_LE(p.guards, r.guards_total + (p.cap < r.speed_ratio ? r.guards_total : 0));
+    SolveOptions o;
+    o.max_speed_ratio = p.cap;
+    const Report q = solve_file(file, o);  // the same plan from solve
+    EXPECT_EQ(q.guards_total, p.guards) << "cap " << p.cap;
+    EXPECT_EQ(q.speed_ratio, p.speed_ratio) << "cap " << p.cap;
+  }
+  // The partition's own plan is not better than the front at its speed.
+  for (const FrontPoint& p : front) {
+    if (p.speed_ratio <= r.speed_ratio) {
+      EXPECT_LE(p.guards, r.guards_total);
+    }
+  }
 }
 
 }  // namespace

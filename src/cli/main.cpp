@@ -19,6 +19,8 @@
 #include "strategy.h"
 #include "write_animation.h"
 #include "write_certificate.h"
+#include "write_front.h"
+#include "guard_front.h"
 #include "write_json.h"
 #include "write_svg.h"
 
@@ -402,6 +404,15 @@ int main(int argc, char** argv) {
                      "Write every guard cell's proof here (JSON: each sub-cell, its guard set, the test it passed; "
                      "'-' for stdout)");
 
+  CLI::App* front_cmd = app.add_subcommand(
+      "front", "The trade-off between guards and speed: the Pareto front of (guards, proved V_g*/V_e), each point "
+               "a plan that solve --max-speed-ratio R reproduces");
+  plan_args.add_to(front_cmd, false);
+  std::string front_csv, front_json, front_svg;
+  front_cmd->add_option("--csv", front_csv, "Write the front as CSV here ('-' for stdout)");
+  front_cmd->add_option("--json", front_json, "Write the front as JSON here ('-' for stdout)");
+  front_cmd->add_option("--svg", front_svg, "Write a plot of the front here ('-' for stdout)");
+
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
                   "is lost at speed factor >= 1)");
@@ -425,6 +436,35 @@ int main(int argc, char** argv) {
   try {
     const SolveOptions options = plan_args.options();
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
+    if (front_cmd->parsed()) {
+      if (options.max_speed_ratio) throw Error("front sweeps --max-speed-ratio itself; drop it");
+      int dashes = (front_csv == "-") + (front_json == "-") + (front_svg == "-");
+      if (dashes > 1) throw Error("only one of --csv, --json and --svg can be '-' (stdout)");
+      SolveOptions partition = options;
+      partition.merge = MergeMethod::kNone;
+      const Report r = solve_file(plan_args.file, partition, report_progress);
+      const std::vector<FrontPoint> front =
+          guard_speed_front(r, options, 8, plan_args.progress ? report_progress : ProgressFn{});
+      std::ostream& out = dashes ? std::cerr : std::cout;
+      out << "guardspeed front: " << r.path << " (n = " << r.polygon.size() << "; the paper's partition: "
+          << r.guards_total << " guards at V_g*/V_e " << r.speed_ratio << ")\n";
+      out << "  guards   V_g*/V_e   mobile   cells   reproduce with\n";
+      char line[160];
+      for (const FrontPoint& p : front) {
+        std::snprintf(line, sizeof line, "  %6d   %8.6f   %6d   %5d   solve --max-speed-ratio %.17g\n", p.guards,
+                      p.speed_ratio, p.mobile, p.cells, p.cap);
+        out << line;
+      }
+      if (!front_csv.empty()) write_output(front_csv, [&](std::ostream& o) { write_front_csv(front, o); });
+      if (!front_json.empty())
+        write_output(front_json,
+                     [&](std::ostream& o) { write_front_json(r.path, front, r.guards_total, r.speed_ratio, o); });
+      if (!front_svg.empty())
+        write_output(front_svg,
+                     [&](std::ostream& o) { write_front_svg(r.path, front, r.guards_total, r.speed_ratio, o); });
+      const bool all = std::all_of(front.begin(), front.end(), [](const FrontPoint& p) { return p.proved; });
+      return all && r.handover.empty() ? 0 : kExitUnverified;
+    }
     Report report = solve_file(plan_args.file, options, report_progress);
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });

@@ -1,0 +1,52 @@
+#include "guard_front.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "merge_cells.h"
+
+namespace guardspeed {
+
+std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOptions& options, int max_caps,
+                                          const ProgressFn& progress) {
+  std::vector<double> speeds;
+  for (const auto& mobile : partition.mobile)
+    if (!mobile.empty()) speeds.push_back(piece_speed_ratio(mobile));
+  std::sort(speeds.begin(), speeds.end());
+  speeds.erase(std::unique(speeds.begin(), speeds.end()), speeds.end());
+  std::vector<double> caps{0};
+  const int take = std::min<int>(max_caps, static_cast<int>(speeds.size()));
+  for (int i = 0; i < take; ++i)  // spread over the range, the largest always in
+    caps.push_back(speeds[take == 1 ? speeds.size() - 1 : (speeds.size() - 1) * i / (take - 1)]);
+  caps.push_back(partition.speed_ratio);
+  caps.push_back(1e12);
+  std::sort(caps.begin(), caps.end());
+  caps.erase(std::unique(caps.begin(), caps.end()), caps.end());
+  std::vector<FrontPoint> all;
+  for (const double cap : caps) {
+    if (progress) progress("front: cap " + std::to_string(cap));
+    Report q = partition;
+    SolveOptions o = options;
+    o.max_speed_ratio = cap;
+    merge_report(q, o);
+    FrontPoint p;
+    p.cap = cap;
+    p.guards = q.guards_total;
+    p.speed_ratio = q.speed_ratio;
+    p.cells = static_cast<int>(q.cells.size());
+    for (const GuardCell& g : guard_cells(q)) p.mobile += g.kind == GuardKind::kMobile;
+    p.proved = std::all_of(q.cells.begin(), q.cells.end(), [](const MergedCell& c) { return c.check.ok(); });
+    all.push_back(p);
+  }
+  // Non-dominated: no other point has at most as many guards and a lower speed, or fewer guards
+  // and at most the speed. Slowest first.
+  std::sort(all.begin(), all.end(), [](const FrontPoint& a, const FrontPoint& b) {
+    return a.speed_ratio != b.speed_ratio ? a.speed_ratio < b.speed_ratio : a.guards < b.guards;
+  });
+  std::vector<FrontPoint> front;
+  for (const FrontPoint& p : all)
+    if (front.empty() || p.guards < front.back().guards) front.push_back(p);
+  return front;
+}
+
+}  // namespace guardspeed
