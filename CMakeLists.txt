@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(guardspeed VERSION 0.1.0 LANGUAGES CXX)
+project(guardspeed VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,9 +17,13 @@ endif()
 option(GUARDSPEED_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GUARDSPEED_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
-# Shared polygon instances used by tests and benchmarks (read-only, outside the repo).
-set(GUARDSPEED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data/polygons"
-    CACHE PATH "Directory holding the shared polygon instances")
+# Polygon instances used by tests and benchmarks: the repository's own copy (tests/data/polygons,
+# origins and licences in its SOURCES.md); point elsewhere for a larger set.
+set(GUARDSPEED_DATA_DIR "${CMAKE_SOURCE_DIR}/tests/data/polygons"
+    CACHE PATH "Directory holding the polygon instances for tests and benchmarks")
+
+# Static stage libraries go into one shared library (guardspeed::guardspeed) as well.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 include(cmake/dependencies.cmake)
 
@@ -28,6 +32,8 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_subdirectory(src)
 add_subdirectory(roadmap)
 add_subdirectory(solvers)
+
+include(cmake/install.cmake)
 
 if(GUARDSPEED_BUILD_TESTS)
   enable_testing()

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "exact_geometry.h"
 #include "geodesic.h"
 #include "ompl_roadmap.h"
@@ -58,6 +59,7 @@ double quantile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  guardspeed::bench::require_data("bench_roadmaps");
   int wanted = 30;
   bool quick = false, exact_only = false;
   std::string out_dir = "bench_roadmaps_out";

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "cgal_cdt_baseline.h"
 #include "generate_polygon.h"
 #include "io/read_polygon.h"
@@ -116,6 +117,7 @@ std::optional<OrthogonalRow> measure_orthogonal(const std::string& name, const P
 }  // namespace
 
 int main(int argc, char** argv) {
+  guardspeed::bench::require_data("bench_scaling");
   bool quick = false;
   std::string csv_path;
   for (int i = 1; i < argc; ++i) {

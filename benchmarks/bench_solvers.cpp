@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "pipeline.h"
 #include "speed_program.h"
 
@@ -33,6 +34,7 @@ const char* kFiles[] = {
 }  // namespace
 
 int main(int argc, char** argv) {
+  guardspeed::bench::require_data("bench_solvers");
   std::string csv_path;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {

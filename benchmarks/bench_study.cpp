@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "error.h"
 #include "guard_front.h"
 #include "merge_cells.h"
@@ -156,6 +157,7 @@ void write_plot(const std::vector<Row>& rows, std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  guardspeed::bench::require_data("bench_study");
   std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg",
               sweep_path = "benchmarks/study_sweep.csv", orthogonal_path = "benchmarks/study_orthogonal.csv";
   bool sweep = false;

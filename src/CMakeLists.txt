@@ -19,7 +19,8 @@ add_library(guardspeed_core
   validate_polygon.cpp
 )
 add_library(guardspeed::core ALIAS guardspeed_core)
-target_include_directories(guardspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/version.h @ONLY)
+target_include_directories(guardspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(guardspeed_core
   PUBLIC ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL LibLZMA::LibLZMA)
@@ -29,6 +30,19 @@ add_library(guardspeed_app guard_front.cpp merge_cells.cpp pipeline.cpp prove_st
                            write_certificate.cpp write_front.cpp
                            write_animation.cpp write_json.cpp write_svg.cpp)
 target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_roadmap guardspeed_solvers Threads::Threads)
+
+# The installed library: every stage in one shared library, libguardspeed.so, whose interface is
+# the plain data of the headers (GMP rationals, nlohmann::json); CGAL, OMPL, Ipopt and NLopt stay
+# inside it.
+add_library(guardspeed_library SHARED library_version.cpp)
+target_link_libraries(guardspeed_library PRIVATE
+  -Wl,--whole-archive guardspeed_app guardspeed_roadmap guardspeed_solvers guardspeed_core -Wl,--no-whole-archive)
+target_link_libraries(guardspeed_library INTERFACE ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json)
+target_include_directories(guardspeed_library INTERFACE $<INSTALL_INTERFACE:include>)
+target_include_directories(guardspeed_library PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/roadmap
+                                                      ${PROJECT_SOURCE_DIR}/solvers ${PROJECT_BINARY_DIR}/generated)
+set_target_properties(guardspeed_library PROPERTIES OUTPUT_NAME guardspeed EXPORT_NAME guardspeed
+                                                    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
 add_executable(guardspeed cli/main.cpp)
 target_link_libraries(guardspeed PRIVATE guardspeed_app CLI11::CLI11)

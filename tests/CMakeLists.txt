@@ -28,6 +28,8 @@ set(GS $<TARGET_FILE:guardspeed>)
 set(EX ${CMAKE_SOURCE_DIR}/examples)
 add_test(NAME cli.help COMMAND ${GS} --help)
 set_tests_properties(cli.help PROPERTIES PASS_REGULAR_EXPRESSION "solve")
+add_test(NAME cli.version COMMAND ${GS} --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^guardspeed ${PROJECT_VERSION}\n$")
 add_test(NAME cli.solve_help COMMAND ${GS} solve --help)
 set_tests_properties(cli.solve_help PROPERTIES PASS_REGULAR_EXPRESSION "--evader-speed.*--json.*--svg")
 add_test(NAME cli.solve_example COMMAND ${GS} solve ${EX}/office.wkt --json ${CMAKE_CURRENT_BINARY_DIR}/office.json
@@ -119,3 +121,9 @@ guardspeed_bad_cli(bad_ompl_budget "--ompl-budget must be in \\(0, 3600\\] secon
 guardspeed_bad_cli(nan_ompl_budget "--ompl-budget must be in" solve ${EX}/office.wkt --roadmap bitstar --ompl-budget nan)
 guardspeed_bad_cli(bad_roadmap "unknown roadmap builder 'astar'" solve ${EX}/office.wkt --roadmap astar)
 guardspeed_bad_cli(bad_solver "unknown solver 'newton'" solve ${EX}/office.wkt --solver newton)
+
+# The installed package, used by a project of its own (find_package, and pkg-config).
+add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
+         -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
+         -DPLAN=${EX}/office.wkt -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)

@@ -74,7 +74,7 @@ TEST(ReadPolygon, AgplibRationalsWiderThan64BitsAreExact) {
 }
 
 TEST(ReadPolygon, SharedFilesHaveTheirVertexCounts) {
-  // Counts from ../shared/data/polygons/SOURCES.md.
+  // Counts from tests/data/polygons/SOURCES.md.
   const std::vector<std::pair<std::string, int>> expected = {
       {"agplib/min-8-1.pol", 8},          {"agplib/randsimple-1000-1.pol", 1000},
       {"agplib/StSerninH.pol", 232},      {"ipa_csv/mapbox-building.csv", 15},

@@ -17,6 +17,7 @@
 #include "plan_guards.h"
 #include "simulate.h"
 #include "strategy.h"
+#include "version.h"
 #include "write_animation.h"
 #include "write_certificate.h"
 #include "write_front.h"
@@ -378,7 +379,7 @@ int verdict_exit(const Report& r) { return r.proved() ? 0 : kExitUnverified; }
 int main(int argc, char** argv) {
   CLI::App app{"guardspeed: how fast must guards move to keep an intruder in sight in a floor plan"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "guardspeed 0.2.0");
+  app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
   PlanArgs plan_args;
   std::string json_path, svg_path;

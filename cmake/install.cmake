@@ -1,0 +1,31 @@
+# cmake --install: the CLI, libguardspeed.so, the public headers under include/guardspeed/, a CMake
+# package (find_package(guardspeed) -> guardspeed::guardspeed) and a pkg-config file.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(GUARDSPEED_PUBLIC_HEADERS
+  src/guardspeed.h src/error.h src/types.h src/exact_geometry.h src/strategy.h src/prove_strategy.h
+  src/verify_strategy.h src/pipeline.h src/replan.h src/merge_cells.h src/guard_front.h src/write_json.h
+  src/write_svg.h roadmap/ompl_roadmap.h solvers/speed_program.h)
+list(TRANSFORM GUARDSPEED_PUBLIC_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/)
+install(FILES ${GUARDSPEED_PUBLIC_HEADERS} ${PROJECT_BINARY_DIR}/generated/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed)
+
+install(TARGETS guardspeed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS guardspeed_library EXPORT guardspeedTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT guardspeedTargets NAMESPACE guardspeed:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guardspeed)
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/guardspeedConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/guardspeedConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guardspeed)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/guardspeedConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/guardspeedConfig.cmake ${PROJECT_BINARY_DIR}/guardspeedConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guardspeed)
+
+# Relocatable: the prefix is found from the .pc file's own place.
+file(RELATIVE_PATH GUARDSPEED_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(${PROJECT_SOURCE_DIR}/cmake/guardspeed.pc.in ${PROJECT_BINARY_DIR}/guardspeed.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/guardspeed.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
