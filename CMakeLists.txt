@@ -16,6 +16,7 @@ endif()
 
 option(GUARDSPEED_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GUARDSPEED_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(GUARDSPEED_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 # Polygon instances used by tests and benchmarks: the repository's own copy (tests/data/polygons,
 # origins and licences in its SOURCES.md); point elsewhere for a larger set.

@@ -47,6 +47,17 @@ if(GUARDSPEED_BUILD_BENCHMARKS)
   guardspeed_require(benchmark_FOUND libbenchmark-dev "Google Benchmark")
 endif()
 
+if(GUARDSPEED_BUILD_PYTHON)
+  # The system interpreter (Debian's python3-dev), not one that happens to be first on PATH.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.8 QUIET COMPONENTS Interpreter Development.Module)
+  guardspeed_require(Python3_FOUND python3-dev "Python 3 (interpreter and headers)")
+  find_package(pybind11 2.6 CONFIG QUIET)
+  guardspeed_require(pybind11_FOUND pybind11-dev "pybind11")
+endif()
+
 # OMPL 1.5 exports variables, not targets: wrap them in one imported target.
 if(NOT TARGET guardspeed_ompl)
   add_library(guardspeed_ompl INTERFACE)

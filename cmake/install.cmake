@@ -17,6 +17,12 @@ install(TARGETS guardspeed_library EXPORT guardspeedTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT guardspeedTargets NAMESPACE guardspeed:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guardspeed)
 
+if(GUARDSPEED_BUILD_PYTHON)
+  set(GUARDSPEED_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
+      CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
+  install(TARGETS guardspeed_python LIBRARY DESTINATION ${GUARDSPEED_PYTHON_DIR})
+endif()
+
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/guardspeedConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/guardspeedConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/guardspeed)

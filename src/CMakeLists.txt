@@ -44,6 +44,14 @@ target_include_directories(guardspeed_library PRIVATE ${CMAKE_CURRENT_SOURCE_DIR
 set_target_properties(guardspeed_library PROPERTIES OUTPUT_NAME guardspeed EXPORT_NAME guardspeed
                                                     VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 
+if(GUARDSPEED_BUILD_PYTHON)
+  # `import guardspeed`: the stages linked in statically, so the module needs no libguardspeed.so.
+  pybind11_add_module(guardspeed_python MODULE NO_EXTRAS python/guardspeed_module.cpp)
+  target_link_libraries(guardspeed_python PRIVATE guardspeed_app)
+  set_target_properties(guardspeed_python PROPERTIES OUTPUT_NAME guardspeed
+                                                     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+endif()
+
 add_executable(guardspeed cli/main.cpp)
 target_link_libraries(guardspeed PRIVATE guardspeed_app CLI11::CLI11)
 set_target_properties(guardspeed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -122,6 +122,15 @@ guardspeed_bad_cli(nan_ompl_budget "--ompl-budget must be in" solve ${EX}/office
 guardspeed_bad_cli(bad_roadmap "unknown roadmap builder 'astar'" solve ${EX}/office.wkt --roadmap astar)
 guardspeed_bad_cli(bad_solver "unknown solver 'newton'" solve ${EX}/office.wkt --solver newton)
 
+# The Python module, through pytest (Debian's python3-pytest) on the system interpreter.
+if(GUARDSPEED_BUILD_PYTHON)
+  add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>"
+    TIMEOUT 600)
+endif()
+
 # The installed package, used by a project of its own (find_package, and pkg-config).
 add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer

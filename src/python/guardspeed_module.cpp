@@ -1,0 +1,109 @@
+// The Python module `guardspeed`: solve a floor plan file or a list of points; the report comes
+// back as the same dict the JSON report holds. Errors in the input raise ValueError.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "error.h"
+#include "io/read_polygon.h"
+#include "merge_cells.h"
+#include "partition.h"
+#include "pipeline.h"
+#include "validate_polygon.h"
+#include "version.h"
+#include "write_json.h"
+
+namespace py = pybind11;
+using namespace guardspeed;
+
+namespace {
+
+py::object to_python(const nlohmann::ordered_json& j) {
+  switch (j.type()) {
+    case nlohmann::ordered_json::value_t::null: return py::none();
+    case nlohmann::ordered_json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::ordered_json::value_t::number_integer: return py::int_(j.get<long long>());
+    case nlohmann::ordered_json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case nlohmann::ordered_json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::ordered_json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::ordered_json::value_t::array: {
+      py::list out;
+      for (const auto& v : j) out.append(to_python(v));
+      return std::move(out);
+    }
+    case nlohmann::ordered_json::value_t::object: {
+      py::dict out;
+      for (auto it = j.begin(); it != j.end(); ++it) out[py::str(it.key())] = to_python(it.value());
+      return std::move(out);
+    }
+    default: return py::none();
+  }
+}
+
+SolveOptions options_from(double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
+                          const std::string& partition_rule, bool verify) {
+  SolveOptions o;
+  o.evader_speed = evader_speed;
+  o.rule = parse_partition_rule(partition_rule);
+  o.verify = verify;
+  o.merge = verify ? parse_merge_method(merge) : MergeMethod::kNone;
+  o.max_speed_ratio = max_speed_ratio;
+  check_options(o);
+  return o;
+}
+
+template <class F>
+py::object guarded(F&& f) {
+  try {
+    return to_python(report_to_json(f()));
+  } catch (const Error& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+}  // namespace
+
+PYBIND11_MODULE(guardspeed, m) {
+  m.doc() = "guardspeed: how fast guards must move to keep an intruder in sight in a floor plan (proved)";
+  m.attr("__version__") = GUARDSPEED_VERSION;
+  m.def(
+      "solve",
+      [](const std::string& path, double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
+         const std::string& partition_rule, bool verify, std::optional<std::string> format) {
+        return guarded([&] {
+          SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify);
+          if (format) o.format = parse_format_name(*format);
+          py::gil_scoped_release release;
+          return solve_file(path, o);
+        });
+      },
+      py::arg("path"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
+      py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
+      py::arg("format") = py::none(),
+      "Plans and proves the floor plan in `path` (pol, poly, wkt, geojson, csv, graphml[.xz]); returns the "
+      "report as a dict (the JSON report's fields).");
+  m.def(
+      "solve_polygon",
+      [](const std::vector<std::pair<double, double>>& points, double evader_speed, const std::string& merge,
+         std::optional<double> max_speed_ratio, const std::string& partition_rule, bool verify) {
+        return guarded([&] {
+          const SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify);
+          RawPolygon raw;
+          raw.source = "<points>";
+          for (const auto& [x, y] : points) {
+            if (!std::isfinite(x) || !std::isfinite(y)) throw Error("<points>: a coordinate is not a finite number");
+            raw.ring.emplace_back(Rational(x), Rational(y));
+          }
+          Polygon polygon = validate_polygon(std::move(raw));
+          py::gil_scoped_release release;
+          return solve_polygon(std::move(polygon), o);
+        });
+      },
+      py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
+      py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
+      "Plans and proves the simple polygon with vertices `points` ([(x, y), ...], either orientation, each "
+      "double taken exactly); returns the report as a dict.");
+}

@@ -1,0 +1,61 @@
+"""The Python module: solve a file and a list of points, errors as ValueError (run by ctest)."""
+import json
+import math
+import os
+import subprocess
+
+import pytest
+
+import guardspeed
+
+OFFICE = os.environ["GUARDSPEED_OFFICE"]
+CLI = os.environ["GUARDSPEED_CLI"]
+
+
+def test_version_is_the_cli_version():
+    out = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "guardspeed " + guardspeed.__version__
+
+
+def test_solve_returns_the_json_report():
+    r = guardspeed.solve(OFFICE, evader_speed=2.0)
+    assert r["schema"] == "guardspeed-report/1"
+    assert r["evader_speed"] == 2.0
+    assert r["guards_total"] <= r["partition_guards_total"]
+    assert math.isclose(r["guard_speed"], 2.0 * r["speed_ratio"])
+    assert r["verification"]["handover"] == "proved"
+    assert all(c["verification"]["status"] == "proved" for c in r["cells"])
+    # The same report the CLI writes (timings aside).
+    cli = json.loads(subprocess.run([CLI, "solve", OFFICE, "--evader-speed", "2", "--json", "-"],
+                                    capture_output=True, text=True, check=True).stdout)
+    for key in ("guards_total", "speed_ratio", "partition_guards_total", "cells", "pieces"):
+        assert r[key] == cli[key], key
+
+
+def test_solve_polygon_takes_points_in_either_orientation():
+    h1 = [(0, 0), (10, 0), (10, 6), (6, 1), (3, 1), (0, 4)]  # ORACLES H1: V_g*/V_e = 2/5
+    a = guardspeed.solve_polygon(h1)
+    b = guardspeed.solve_polygon(list(reversed(h1)))
+    assert math.isclose(a["speed_ratio"], 0.4, rel_tol=1e-9)
+    assert a["speed_ratio"] == b["speed_ratio"] and a["guards_total"] == b["guards_total"] == 1
+    static = guardspeed.solve_polygon(h1, max_speed_ratio=0)
+    assert static["speed_ratio"] == 0 and static["guards_total"] >= 2
+
+
+@pytest.mark.parametrize("points, message", [
+    ([(0, 0), (1, 0)], "3"),
+    ([(0, 0), (1, 1), (1, 0), (0, 1)], "intersect"),
+    ([(0, 0), (1, 0), (float("nan"), 1)], "finite"),
+])
+def test_bad_polygons_raise_value_error(points, message):
+    with pytest.raises(ValueError, match=message):
+        guardspeed.solve_polygon(points)
+
+
+def test_bad_options_and_files_raise_value_error():
+    with pytest.raises(ValueError, match="evader-speed"):
+        guardspeed.solve(OFFICE, evader_speed=-1)
+    with pytest.raises(ValueError, match="unknown merge method"):
+        guardspeed.solve(OFFICE, merge="best")
+    with pytest.raises(ValueError, match="cannot open"):
+        guardspeed.solve(os.path.join(os.path.dirname(OFFICE), "no-such-plan.wkt"))
