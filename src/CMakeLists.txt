@@ -27,7 +27,7 @@ target_link_libraries(guardspeed_core
 
 # The facade and the report writers sit above the core, the roadmap and the solvers.
 add_library(guardspeed_app guard_front.cpp merge_cells.cpp pipeline.cpp prove_strategy.cpp replan.cpp simulate.cpp strategy.cpp verify_strategy.cpp
-                           write_certificate.cpp write_front.cpp
+                           write_certificate.cpp write_front.cpp write_geojson.cpp
                            write_animation.cpp write_json.cpp write_svg.cpp)
 target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_roadmap guardspeed_solvers Threads::Threads)
 

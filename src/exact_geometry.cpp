@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <tuple>
 
 namespace guardspeed {
@@ -378,6 +380,23 @@ double segment_length(const Point& a, const PointD& ad, const Point& b, const Po
   if (std::isfinite(len) && err <= 0x1p-40 * len) return len;
   return std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
 }
+
+double nearest_double(const Rational& q) {
+  const double t = q.get_d();  // truncated toward zero
+  if (!std::isfinite(t) || Rational(t) == q) return t;
+  const double away = std::nextafter(t, q > 0 ? HUGE_VAL : -HUGE_VAL);
+  if (!std::isfinite(away)) return t;
+  // Compare |q - t| with |away - q| exactly: q against the midpoint.
+  const Rational mid = (Rational(t) + Rational(away)) / 2;
+  const int c = cmp(abs(Rational(q)), abs(mid));
+  if (c < 0) return t;
+  if (c > 0) return away;
+  std::int64_t bits = 0;  // a tie: the even one
+  std::memcpy(&bits, &t, sizeof bits);
+  return (bits & 1) ? away : t;
+}
+
+PointD nearest_double(const Point& p) { return {nearest_double(p.x), nearest_double(p.y)}; }
 
 double distance(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 

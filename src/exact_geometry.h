@@ -53,6 +53,12 @@ inline double segment_length(const Point& a, const Point& b) {
   return segment_length(a, to_double(a), b, to_double(b));
 }
 
+/// The double nearest to an exact rational (ties to even), for output: GMP's get_d truncates
+/// toward zero, so 49/5 would print as 9.799999999999999. Stages keep using to_double (its error
+/// bound is what the filters assume).
+double nearest_double(const Rational& q);
+PointD nearest_double(const Point& p);
+
 /// Floating-point distances (plain doubles, no exactness claimed).
 double distance(const PointD& a, const PointD& b);
 /// From x to the closed segment [a, b]: clamped foot of the perpendicular, then hypot.

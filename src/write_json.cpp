@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "exact_geometry.h"
 #include "io/read_polygon.h"
 #include "merge_cells.h"
 #include "partition.h"
@@ -13,7 +14,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json point_json(const Point& p) { return json::array({p.x.get_d(), p.y.get_d()}); }
+json point_json(const Point& p) { return json::array({nearest_double(p.x), nearest_double(p.y)}); }
 
 json ring_json(const std::vector<Point>& ring) {
   json out = json::array();

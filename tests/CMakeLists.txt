@@ -96,7 +96,13 @@ guardspeed_bad_cli(nan_max_speed_ratio "--max-speed-ratio must be a number from 
                    solve ${EX}/office.wkt --max-speed-ratio nan)
 guardspeed_bad_cli(bad_merge "unknown merge method 'best'" solve ${EX}/office.wkt --merge best)
 guardspeed_bad_cli(cap_without_proof "--max-speed-ratio needs verification" solve ${EX}/office.wkt --no-verify --max-speed-ratio 1)
-guardspeed_bad_cli(front_two_stdout "only one of --csv, --json and --svg can be '-'" front ${EX}/office.wkt --csv - --json -)
+guardspeed_bad_cli(front_two_stdout "only one output can be '-'" front ${EX}/office.wkt --csv - --json -)
+guardspeed_bad_cli(output_is_the_input "--json would overwrite the floor plan being read" solve ${EX}/office.wkt --json ${EX}/office.wkt)
+guardspeed_bad_cli(two_outputs_one_file "given for both --json and --svg" solve ${EX}/office.wkt --json ${CMAKE_CURRENT_BINARY_DIR}/same.out --svg ${CMAKE_CURRENT_BINARY_DIR}/same.out)
+guardspeed_bad_cli(full_disk "/dev/full: write failed" solve ${EX}/office.wkt --svg /dev/full)
+add_test(NAME cli.stdin COMMAND sh -c "$<TARGET_FILE:guardspeed> solve - --format wkt < ${EX}/office.wkt")
+set_tests_properties(cli.stdin PROPERTIES PASS_REGULAR_EXPRESSION "guardspeed solve: <stdin> \\(wkt, n = 72")
+guardspeed_bad_cli(stdin_without_format "standard input needs --format" solve -)
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
 guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
 guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"
@@ -127,7 +133,7 @@ if(GUARDSPEED_BUILD_PYTHON)
   add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_SCHEMA=${PROJECT_SOURCE_DIR}/docs/report.schema.json"
     TIMEOUT 600)
 endif()
 

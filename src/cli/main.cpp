@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -17,9 +18,11 @@
 #include "plan_guards.h"
 #include "simulate.h"
 #include "strategy.h"
+#include "validate_polygon.h"
 #include "version.h"
 #include "write_animation.h"
 #include "write_certificate.h"
+#include "write_geojson.h"
 #include "write_front.h"
 #include "guard_front.h"
 #include "write_json.h"
@@ -33,6 +36,35 @@ constexpr int kExitBadInput = 1;
 constexpr int kExitUnverified = 2;
 constexpr int kExitInternal = 3;
 
+/// Solves FILE, or standard input for "-" (which needs --format; at most 512 MiB are read).
+Report solve_input(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
+  if (file != "-") return solve_file(file, options, progress);
+  if (!options.format) throw Error("<stdin>: reading the floor plan from standard input needs --format");
+  constexpr std::size_t kMaxBytes = 512u << 20;
+  std::string text;
+  char buffer[1 << 16];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+    if (text.size() > kMaxBytes) throw Error("<stdin>: input is larger than 512 MiB");
+  }
+  Polygon polygon = validate_polygon(parse_polygon_text(text, *options.format, "<stdin>"));
+  Report r = solve_polygon(std::move(polygon), options, progress);
+  r.path = "<stdin>";
+  r.format = *options.format;
+  return r;
+}
+
+/// True when two paths name the same file (the same inode if both exist, else the same path).
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ea, eb;
+  const bool xa = std::filesystem::exists(a, ea), xb = std::filesystem::exists(b, eb);
+  if (xa && xb) {
+    std::error_code e;
+    return std::filesystem::equivalent(a, b, e);
+  }
+  return std::filesystem::weakly_canonical(a, ea) == std::filesystem::weakly_canonical(b, eb);
+}
+
 /// Writes to `path`, or to stdout for "-".
 template <class Writer>
 void write_output(const std::string& path, Writer&& writer) {
@@ -43,6 +75,9 @@ void write_output(const std::string& path, Writer&& writer) {
   std::ofstream out(path);
   if (!out) throw Error(path + ": cannot write output file");
   writer(out);
+  out.flush();
+  out.close();
+  if (!out) throw Error(path + ": write failed (disk full?)");
   if (!out) throw Error(path + ": write failed");
 }
 
@@ -382,15 +417,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
   PlanArgs plan_args;
-  std::string json_path, svg_path;
+  std::string json_path, svg_path, geojson_path;
   bool quiet = false;
   CLI::App* solve = app.add_subcommand(
       "solve", "Partition a floor plan into pieces, plan a guard for each, verify, report JSON/SVG");
   plan_args.add_to(solve, true);
   // --json and --svg, for solve ("Write") and verify ("Also write").
-  auto add_outputs = [&json_path, &svg_path](CLI::App* cmd, const std::string& verb) {
+  auto add_outputs = [&json_path, &svg_path, &geojson_path](CLI::App* cmd, const std::string& verb) {
     cmd->add_option("--json", json_path, verb + " the JSON report here ('-' for stdout)");
     cmd->add_option("--svg", svg_path, verb + " the SVG picture here ('-' for stdout)");
+    cmd->add_option("--geojson", geojson_path,
+                    verb + " the plan as GeoJSON here: pieces, cells, guards, hubs, spokes, pockets, zones "
+                           "('-' for stdout)");
   };
   add_outputs(solve, "Write");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
@@ -414,12 +452,16 @@ int main(int argc, char** argv) {
   front_cmd->add_option("--json", front_json, "Write the front as JSON here ('-' for stdout)");
   front_cmd->add_option("--svg", front_svg, "Write a plot of the front here ('-' for stdout)");
 
+  for (CLI::App* cmd : {verify, front_cmd})
+    cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
+
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
                   "is lost at speed factor >= 1)");
   plan_args.add_to(simulate_cmd, false);
   SimulateArgs sim_args;
   sim_args.add_to(simulate_cmd);
+  simulate_cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
 
   try {
     app.parse(argc, argv);
@@ -435,18 +477,39 @@ int main(int argc, char** argv) {
   }
 
   try {
+    // Outputs are checked before any work: at most one on stdout, no two on one file, none on the
+    // floor plan itself.
+    {
+      std::vector<std::pair<std::string, std::string>> outputs{
+          {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--certificate", certificate_path},
+          {"--csv", front_csv}, {"--json", front_json}, {"--svg", front_svg}, {"--animation", sim_args.animation}};
+      int dashes = 0;
+      for (std::size_t i = 0; i < outputs.size(); ++i) {
+        const std::string& p = outputs[i].second;
+        if (p.empty()) continue;
+        if (p == "-") {
+          if (++dashes > 1) throw Error("only one output can be '-' (stdout)");
+          continue;
+        }
+        for (std::size_t k = 0; k < i; ++k)
+          if (!outputs[k].second.empty() && outputs[k].second != "-" && same_file(outputs[k].second, p))
+            throw Error(p + ": given for both " + outputs[k].first + " and " + outputs[i].first);
+        if (plan_args.file != "-" && same_file(plan_args.file, p))
+          throw Error(p + ": " + outputs[i].first + " would overwrite the floor plan being read");
+      }
+    }
     const SolveOptions options = plan_args.options();
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
     if (front_cmd->parsed()) {
       if (options.max_speed_ratio) throw Error("front sweeps --max-speed-ratio itself; drop it");
-      int dashes = (front_csv == "-") + (front_json == "-") + (front_svg == "-");
-      if (dashes > 1) throw Error("only one of --csv, --json and --svg can be '-' (stdout)");
+      const bool dashes = front_csv == "-" || front_json == "-" || front_svg == "-";
       SolveOptions partition = options;
       partition.merge = MergeMethod::kNone;
-      const Report r = solve_file(plan_args.file, partition, report_progress);
+      const Report r = solve_input(plan_args.file, partition, report_progress);
       const std::vector<FrontPoint> front =
           guard_speed_front(r, options, 8, plan_args.progress ? report_progress : ProgressFn{});
-      std::ostream& out = dashes ? std::cerr : std::cout;
+      std::ostream null_stream(nullptr);
+      std::ostream& out = quiet ? null_stream : dashes ? std::cerr : std::cout;
       out << "guardspeed front: " << r.path << " (n = " << r.polygon.size() << "; the paper's partition: "
           << r.guards_total << " guards at V_g*/V_e " << r.speed_ratio << ")\n";
       out << "  guards   V_g*/V_e   mobile   cells   reproduce with\n";
@@ -466,21 +529,23 @@ int main(int argc, char** argv) {
       const bool all = std::all_of(front.begin(), front.end(), [](const FrontPoint& p) { return p.proved; });
       return all && r.handover.empty() ? 0 : kExitUnverified;
     }
-    Report report = solve_file(plan_args.file, options, report_progress);
+    Report report = solve_input(plan_args.file, options, report_progress);
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
+    if (!geojson_path.empty()) write_output(geojson_path, [&](std::ostream& o) { write_geojson(report, o); });
     if (!certificate_path.empty())
       write_output(certificate_path,
                    [&](std::ostream& o) { write_certificate(report, options.verify_options.proof, o); });
-    const bool stdout_taken = json_path == "-" || svg_path == "-" || certificate_path == "-";
-    std::ostream& out = stdout_taken ? std::cerr : std::cout;
+    const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || certificate_path == "-";
+    std::ostream null_stream(nullptr);
+    std::ostream& out = quiet ? null_stream : stdout_taken ? std::cerr : std::cout;
     if (simulate_cmd->parsed()) {
       const int verdict = verdict_exit(report);
-      const int sim = run_simulate(report, plan_args, sim_args, stdout_taken ? std::cerr : std::cout);
+      const int sim = run_simulate(report, plan_args, sim_args, out);
       return verdict ? verdict : sim;
     }
     if (verify->parsed()) {
-      print_verification(report, out);
+      if (!quiet) print_verification(report, out);
     } else if (!quiet) {
       print_summary(report, json_path, svg_path, out);
     }

@@ -51,7 +51,7 @@ const json& polygon_geometry(const json& doc, const std::string& where) {
   if (!doc.is_object() || !doc.contains("type") || !doc["type"].is_string())
     throw Error(where + ": not a GeoJSON object (no \"type\")");
   const std::string type = doc["type"];
-  if (type == "Polygon") return doc;
+  if (type == "Polygon" || type == "MultiPolygon") return doc;
   if (type == "Feature") {
     if (!doc.contains("geometry") || doc["geometry"].is_null())
       throw Error(where + ": GeoJSON Feature has no geometry");
@@ -65,7 +65,7 @@ const json& polygon_geometry(const json& doc, const std::string& where) {
                   std::to_string(doc["features"].size()) + " features; expected exactly one");
     return polygon_geometry(doc["features"][0], where);
   }
-  throw Error(where + ": GeoJSON geometry '" + type + "' is not supported (expected Polygon)");
+  throw Error(where + ": GeoJSON geometry '" + type + "' is not supported (expected Polygon or a one-part MultiPolygon)");
 }
 
 }  // namespace
@@ -82,7 +82,15 @@ std::vector<Point> parse_geojson(const std::string& text, const std::string& whe
   const json& geometry = polygon_geometry(doc, where);
   if (!geometry.contains("coordinates") || !geometry["coordinates"].is_array())
     throw Error(where + ": GeoJSON Polygon has no coordinates array");
-  const json& rings = geometry["coordinates"];
+  const json* parts = &geometry["coordinates"];
+  if (geometry["type"] == "MultiPolygon") {  // one part: its polygon; more: an error
+    if (parts->size() != 1)
+      throw Error(where + ": GeoJSON MultiPolygon has " + std::to_string(parts->size()) +
+                  " parts; guardspeed plans one floor plan (a one-part MultiPolygon, or a Polygon)");
+    parts = &(*parts)[0];
+    if (!parts->is_array()) throw Error(where + ": GeoJSON MultiPolygon part is not an array");
+  }
+  const json& rings = *parts;
   if (rings.empty()) throw Error(where + ": GeoJSON Polygon has no ring");
   if (rings.size() > 1) throw Error(holes_message(where));
   if (!rings[0].is_array()) throw Error(where + ": GeoJSON ring is not an array");

@@ -1,4 +1,5 @@
-// WKT POLYGON((x y, x y, ...)): one ring; a second ring is a hole.
+// WKT POLYGON((x y, x y, ...)): one ring; a second ring is a hole. MULTIPOLYGON(((...))) with one
+// part is read as its polygon.
 #include <cctype>
 
 #include "error.h"
@@ -47,8 +48,10 @@ std::vector<Point> parse_wkt(const std::string& text, const std::string& where) 
   if (c.i == text.size()) throw Error(where + ": empty file");
   std::string tag = c.word();
   for (auto& ch : tag) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  if (tag != "POLYGON")
-    throw Error(where + ": WKT geometry '" + tag + "' is not supported (expected POLYGON)");
+  if (tag != "POLYGON" && tag != "MULTIPOLYGON")
+    throw Error(where + ": WKT geometry '" + tag + "' is not supported (expected POLYGON or a one-part MULTIPOLYGON)");
+  const bool multi = tag == "MULTIPOLYGON";
+  if (multi) c.expect('(');
   c.expect('(');
   c.expect('(');
   std::vector<Point> ring;
@@ -64,6 +67,11 @@ std::vector<Point> parse_wkt(const std::string& text, const std::string& where) 
   c.expect(')');
   if (c.accept(',')) throw Error(holes_message(where));
   c.expect(')');
+  if (multi) {
+    if (c.accept(','))
+      throw Error(where + ": WKT MULTIPOLYGON has more than one part; guardspeed plans one floor plan");
+    c.expect(')');
+  }
   c.skip_space();
   if (c.i != text.size()) throw Error(where + ": unexpected text after the WKT polygon");
   return ring;

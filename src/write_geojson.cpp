@@ -1,0 +1,129 @@
+#include "write_geojson.h"
+
+#include <cmath>
+
+#include "exact_geometry.h"
+#include "merge_cells.h"
+#include "plan_guards.h"
+#include "strategy.h"
+
+namespace guardspeed {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json position(const Point& p) {
+  const PointD d = nearest_double(p);
+  return json::array({d.x, d.y});
+}
+
+/// A closed GeoJSON ring (first position repeated), counter-clockwise as RFC 7946 asks.
+json ring(const std::vector<Point>& pts) {
+  json out = json::array();
+  for (const Point& p : pts) out.push_back(position(p));
+  if (!pts.empty()) out.push_back(position(pts.front()));
+  return out;
+}
+
+json feature(json geometry, json properties) {
+  return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
+}
+
+json polygon(const std::vector<Point>& pts) { return {{"type", "Polygon"}, {"coordinates", json::array({ring(pts)})}}; }
+
+/// The band of half-width r round the segment [a, b] (a stadium), counter-clockwise, 16 points per
+/// half circle: the dynamic zone before it is clipped to its cell.
+json stadium(const PointD& a, const PointD& b, double r) {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  const double ux = len > 0 ? (b.x - a.x) / len : 1, uy = len > 0 ? (b.y - a.y) / len : 0;
+  const double base = std::atan2(uy, ux);
+  constexpr double kPi = 3.14159265358979323846;
+  json out = json::array();
+  for (int half = 0; half < 2; ++half) {
+    const PointD& c = half == 0 ? b : a;
+    for (int k = 0; k <= 16; ++k) {
+      const double t = base - kPi / 2 + half * kPi + kPi * k / 16;
+      out.push_back(json::array({c.x + r * std::cos(t), c.y + r * std::sin(t)}));
+    }
+  }
+  out.push_back(out.front());
+  return {{"type", "Polygon"}, {"coordinates", json::array({out})}};
+}
+
+}  // namespace
+
+json report_to_geojson(const Report& r) {
+  const std::vector<Point>& v = r.polygon.vertices;
+  json features = json::array();
+  features.push_back(feature(polygon(v), {{"kind", "floor_plan"},
+                                          {"source", r.path},
+                                          {"n", r.polygon.size()},
+                                          {"guards", r.guards_total},
+                                          {"speed_ratio", r.speed_ratio},
+                                          {"guard_speed", r.speed_ratio * r.evader_speed},
+                                          {"proved", r.proved()}}));
+  for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
+    const bool verified = k < r.verification.size();
+    features.push_back(feature(
+        polygon(cycle_points(v, r.partition.pieces[k].vertices)),
+        {{"kind", "piece"},
+         {"id", k},
+         {"plan", plan_kind_name(r.plans[k].plan)},
+         {"guards", guard_count(r.plans[k])},
+         {"speed_ratio", piece_speed_ratio(r.mobile[k])},
+         {"verification", verified ? verify_status_name(r.verification[k].status) : std::string("skipped")}}));
+  }
+  const auto status = [](const CellCheck& c) {
+    return c.proof == ProofVerdict::kProved ? "proved" : c.proof == ProofVerdict::kFailed ? "failed" : "unproved";
+  };
+  int guard_id = 0;
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    const MergedCell& c = r.cells[i];
+    features.push_back(feature(polygon(cycle_points(v, c.vertices)),
+                               {{"kind", "cell"},
+                                {"id", i},
+                                {"pieces", c.pieces},
+                                {"guards", c.guards.size()},
+                                {"speed_ratio", c.speed_ratio},
+                                {"verification", status(c.check)}}));
+    for (const GuardCell& g : c.guards) {
+      const int id = guard_id++;
+      if (g.kind == GuardKind::kStatic) {
+        features.push_back(feature({{"type", "Point"}, {"coordinates", position(g.position)}},
+                                   {{"kind", "static_guard"}, {"guard", id}, {"cell", i}, {"speed_ratio", 0.0}}));
+        continue;
+      }
+      features.push_back(feature({{"type", "Point"}, {"coordinates", position(g.roadmap.hub)}},
+                                 {{"kind", "hub"}, {"guard", id}, {"cell", i}, {"speed_ratio", g.speed_ratio}}));
+      const CellStrategy s(g);
+      for (std::size_t j = 0; j < g.roadmap.spokes.size(); ++j) {
+        json line = json::array();
+        for (const Point& p : g.roadmap.spokes[j].path.points) line.push_back(position(p));
+        features.push_back(feature({{"type", "LineString"}, {"coordinates", line}},
+                                   {{"kind", "spoke"},
+                                    {"guard", id},
+                                    {"cell", i},
+                                    {"corner", g.roadmap.spokes[j].corner},
+                                    {"length", s.spoke_length(static_cast<int>(j))},
+                                    {"radius", g.radii[j]}}));
+        const Shadow& sh = s.shadows()[j];
+        if (!sh.pocket.empty())
+          features.push_back(feature(polygon(sh.pocket), {{"kind", "pocket"}, {"guard", id}, {"cell", i}, {"spoke", j}}));
+        features.push_back(feature(stadium(nearest_double(sh.corner), nearest_double(sh.end), g.radii[j]),
+                                   {{"kind", "zone"},
+                                    {"guard", id},
+                                    {"cell", i},
+                                    {"spoke", j},
+                                    {"radius", g.radii[j]},
+                                    {"clipped", false},
+                                    {"note", "the band round the shadow ray; the zone is its part in the cell, outside the pocket"}}));
+      }
+    }
+  }
+  return {{"type", "FeatureCollection"}, {"features", features}};
+}
+
+void write_geojson(const Report& report, std::ostream& out) { out << report_to_geojson(report).dump(1) << '\n'; }
+
+}  // namespace guardspeed
