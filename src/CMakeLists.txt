@@ -52,6 +52,6 @@ if(GUARDSPEED_BUILD_PYTHON)
                                                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 endif()
 
-add_executable(guardspeed cli/main.cpp)
+add_executable(guardspeed cli/main.cpp cli/batch.cpp)
 target_link_libraries(guardspeed PRIVATE guardspeed_app CLI11::CLI11)
 set_target_properties(guardspeed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

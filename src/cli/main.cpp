@@ -6,8 +6,10 @@
 #include <filesystem>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 
+#include "batch.h"
 #include "error.h"
 #include "exact_geometry.h"
 #include "io/read_polygon.h"
@@ -455,6 +457,23 @@ int main(int argc, char** argv) {
   for (CLI::App* cmd : {verify, front_cmd})
     cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
 
+  CLI::App* batch_cmd = app.add_subcommand(
+      "batch", "Plan many floor plans, a solve process each, N at a time: a JSON report each in --out DIR and "
+               "DIR/summary.csv (one row per plan; a plan that fails is a row, not a stop)");
+  cli::BatchOptions batch;
+  PlanArgs batch_plan;
+  batch_cmd->add_option("FILES", batch.files, "Floor plans")->required();
+  batch_cmd->add_option("--out", batch.out_dir, "Folder for the reports and summary.csv")->required();
+  batch_cmd->add_option("-j,--jobs", batch.jobs, "Plans solved at once (default: the CPUs this process may use)");
+  batch_cmd->add_option("--evader-speed", batch_plan.evader_speed, "Intruder's top speed V_e (> 0, default 1)");
+  batch_cmd->add_option("--format", batch_plan.format, "Input format for every plan, overriding extensions");
+  batch_cmd->add_option("--partition-rule", batch_plan.rule, "Diagonal rule (as for solve)");
+  batch_cmd->add_option("--merge", batch_plan.merge, "How pieces merge into cells (as for solve)");
+  batch_cmd->add_option("--max-speed-ratio", batch_plan.max_speed_ratio, "Cap on any guard's proved V_g*/V_e");
+  batch_cmd->add_flag("--no-merge", batch_plan.no_merge, "The paper's partition, one cell per piece");
+  batch_cmd->add_flag("--no-replan", batch_plan.no_replan, "Do not re-plan pieces that are not proved");
+  batch_cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
+
   CLI::App* simulate_cmd = app.add_subcommand(
       "simulate", "Plan and verify as solve does, then simulate an intruder against the guards (exit 2 if sight "
                   "is lost at speed factor >= 1)");
@@ -497,6 +516,28 @@ int main(int argc, char** argv) {
         if (plan_args.file != "-" && same_file(plan_args.file, p))
           throw Error(p + ": " + outputs[i].first + " would overwrite the floor plan being read");
       }
+    }
+    if (batch_cmd->parsed()) {
+      (void)batch_plan.options();  // every option checked before any plan is read
+      std::ostringstream speed;
+      speed.precision(17);
+      speed << batch_plan.evader_speed;
+      batch.solve_args = {"--evader-speed", speed.str(), "--partition-rule", batch_plan.rule,
+                          "--merge", batch_plan.no_merge ? "none" : batch_plan.merge};
+      if (!batch_plan.format.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--format", batch_plan.format});
+      if (!batch_plan.max_speed_ratio.empty())
+        batch.solve_args.insert(batch.solve_args.end(), {"--max-speed-ratio", batch_plan.max_speed_ratio});
+      if (batch_plan.no_replan) batch.solve_args.push_back("--no-replan");
+      for (const std::string& f : batch.files)
+        if (f == "-") throw Error("batch reads files; '-' (standard input) is for solve, verify and simulate");
+      std::error_code ec;
+      const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
+      if (ec) throw Error("batch: cannot find its own executable");
+      const int failed = cli::run_batch(batch, self);
+      if (!quiet)
+        std::cout << "guardspeed batch: " << batch.files.size() << " plans, " << failed
+                  << " not proved or failed; reports and summary.csv in " << batch.out_dir << "\n";
+      return failed ? kExitUnverified : 0;
     }
     const SolveOptions options = plan_args.options();
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };

@@ -1,0 +1,42 @@
+"""`guardspeed batch` over every test plan with -j 2: a row per plan, equal to solving it alone; a
+plan that fails is a row, not a stop (run by ctest)."""
+import csv
+import glob
+import json
+import os
+import subprocess
+import tempfile
+
+CLI = os.environ["GUARDSPEED_CLI"]
+DATA = os.environ["GUARDSPEED_DATA"]
+
+
+def test_batch_rows_equal_single_reports():
+    plans = sorted(p for p in glob.glob(os.path.join(DATA, "*", "*"))
+                   if "with_holes" not in p and not p.endswith((".md", "LICENSE")))
+    holed = os.path.join(DATA, "with_holes", "spike100n1.pol")
+    with tempfile.TemporaryDirectory() as out:
+        run = subprocess.run([CLI, "batch"] + plans + [holed, "--out", out, "-j", "2"], capture_output=True, text=True)
+        assert run.returncode == 2, run.stderr  # the holed plan fails; the others are proved
+        assert "done" in run.stderr
+        rows = list(csv.DictReader(open(os.path.join(out, "summary.csv"))))
+        assert [r["file"] for r in rows] == plans + [holed]
+        bad = rows[-1]
+        assert bad["exit_code"] == "1" and "has holes" in bad["error"] and bad["guards"] == ""
+        for row in rows[:-1]:
+            assert row["exit_code"] == "0", row
+            alone = json.loads(subprocess.run([CLI, "solve", row["file"], "--json", "-"], capture_output=True,
+                                              text=True, check=True).stdout)
+            mine = json.load(open(row["report"]))
+            for key in ("guards_total", "partition_guards_total", "speed_ratio", "cells", "pieces"):
+                assert mine[key] == alone[key], (row["file"], key)
+            assert int(row["guards"]) == alone["guards_total"]
+            assert float(row["speed_ratio"]) == alone["speed_ratio"]
+            assert int(row["n"]) == alone["input"]["n"]
+
+
+def test_batch_options_are_checked_before_any_plan():
+    with tempfile.TemporaryDirectory() as out:
+        run = subprocess.run([CLI, "batch", os.path.join(DATA, "agplib", "min-8-1.pol"), "--out", out,
+                              "--evader-speed", "-1"], capture_output=True, text=True)
+        assert run.returncode == 1 and "evader-speed" in run.stderr and not os.listdir(out)
