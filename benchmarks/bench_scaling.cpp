@@ -1,7 +1,7 @@
 // bench_scaling: time of each stage (read, validate, triangulate, partition, analyse) on the
 // shared AGPLIB polygons (20 to 2500 vertices) and on generated polygons up to 100,000 vertices,
 // against CGAL's constrained triangulation alone, all measured in this one run. Then the
-// orthogonal rule (MODEL 7) on the orthogonal ones up to its 5000-vertex cap: quadrilateralize,
+// orthogonal rule (model §7) on the orthogonal ones up to its 5000-vertex cap: quadrilateralize,
 // group, analyse, against the triangle rule's triangulate + partition.
 //
 // usage: bench_scaling [--quick] [--csv FILE]
@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
   std::printf("times in ms, best of repetitions; ratio = pipeline / CGAL CDT alone; "
               "read = parse from file (generated polygons: none)\n");
 
-  std::printf("\northogonal rule (MODEL 7) on the orthogonal fixtures (at most %d vertices)\n",
+  std::printf("\northogonal rule (model §7) on the orthogonal fixtures (at most %d vertices)\n",
               kMaxQuadrilateralizeVertices);
   std::printf("%-24s %7s %6s %6s %6s %7s %9s %8s %8s %9s %7s\n", "fixture", "n", "quads", "groups", "n_g",
               "n/4", "quadrilat", "group", "analyse", "tri+part", "ratio");

@@ -4,7 +4,7 @@
 //
 //   bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]]
 //
-// Then, for the orthogonal ones, the orthogonal rule (MODEL 7): convex quadrilaterals in groups of
+// Then, for the orthogonal ones, the orthogonal rule (model §7): convex quadrilaterals in groups of
 // 2-4, n_g against floor(n/4) and against the triangle rule's n_g (own table and CSV).
 //
 // --sweep also starts the shadow-seeker in every piece with a mobile guard and lowers the guard's
@@ -318,7 +318,7 @@ int main(int argc, char** argv) {
   std::ofstream ocsv(orthogonal_path);
   ocsv << "file,n,quadrilaterals,groups_2,groups_3,groups_4,leftover,guards,floor_n_4,triangle_rule_guards,floor_n_3,"
           "mobile_pieces,speed_ratio,proved,failed,replanned,plan_ms,verify_ms\n";
-  std::printf("\northogonal rule (MODEL 7): convex quadrilaterals in groups of 2-4, one guard each\n");
+  std::printf("\northogonal rule (model §7): convex quadrilaterals in groups of 2-4, one guard each\n");
   std::printf("%-40s %5s %5s %4s %4s %4s %3s %5s %10s %9s %10s %6s %8s %4s %4s %4s %8s %9s\n", "polygon", "n", "quads",
               "n_2", "n_3", "n_4", "k'", "n_g", "floor(n/4)", "n_g tri", "floor(n/3)", "mobile", "V/Ve", "prov", "fail",
               "repl", "plan ms", "verify ms");

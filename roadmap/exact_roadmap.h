@@ -1,6 +1,6 @@
 #pragma once
 /// @file exact_roadmap.h
-/// Stage 6, plan: the hub-and-spoke roadmap of a mobile piece with exact geodesic legs (MODEL 4).
+/// Stage 6, plan: the hub-and-spoke roadmap of a mobile piece with exact geodesic legs (model §4).
 #include <functional>
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file geodesic.h
-/// Exact Euclidean shortest paths inside a piece (MODEL 4): point to point, point to region and
+/// Exact Euclidean shortest paths inside a piece (model §4): point to point, point to region and
 /// region to region. Combinatorics (visibility, which path) are exact; lengths are doubles.
 #include <vector>
 
@@ -10,7 +10,7 @@
 namespace guardspeed::roadmap {
 
 /// Shortest paths inside one simple polygon (a piece), by the visibility graph of its vertices.
-/// Visibility is closed (MODEL 2): a segment may run along an edge or through a vertex.
+/// Visibility is closed (model §2): a segment may run along an edge or through a vertex.
 class PieceGeodesics {
  public:
   /// @param ring the piece, counter-clockwise, exact.

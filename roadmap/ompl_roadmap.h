@@ -1,6 +1,6 @@
 #pragma once
 /// @file ompl_roadmap.h
-/// OMPL planners as alternative roadmap builders (MODEL 4), for comparing roadmap choices.
+/// OMPL planners as alternative roadmap builders (model §4), for comparing roadmap choices.
 /// Each leg is planned in the piece with an exact motion validator: a segment is valid only when
 /// it lies in the piece, tested exactly (OMPL's default check samples and can cut a corner).
 #include <string>

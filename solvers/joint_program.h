@@ -1,6 +1,6 @@
 #pragma once
 /// @file joint_program.h
-/// The joint program of MODEL 5: hub and spoke ends move as well as the radii (numbers only; the
+/// The joint program of model §5: hub and spoke ends move as well as the radii (numbers only; the
 /// geometry that makes the cells, and the exact check of the answer, live in roadmap/).
 #include <array>
 #include <string>

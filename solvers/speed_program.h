@@ -1,6 +1,6 @@
 #pragma once
 /// @file speed_program.h
-/// The speed program of MODEL 5 and what a solver returns.
+/// The speed program of model §5 and what a solver returns.
 #include <string>
 #include <vector>
 
@@ -45,14 +45,14 @@ struct SpeedSolution {
 };
 
 /// The program of a roadmap: legs from the spokes, distances between the piece's reflex
-/// vertices `reflex` (polygon-vertex indices; Euclidean, as MODEL 5 reads o_ij).
+/// vertices `reflex` (polygon-vertex indices; Euclidean, as model §5 reads o_ij).
 SpeedProgram make_speed_program(const std::vector<Point>& points, const std::vector<int>& reflex,
                                 const Roadmap& roadmap, double evader_speed);
 
 /// Solves with the named solver. Never throws for a solver failure: see SpeedSolution::status.
 SpeedSolution solve_speed(const SpeedProgram& program, SolverKind kind);
 
-/// The closed form of MODEL 5 (exact optimum of the fixed-roadmap program):
+/// The closed form of model §5 (exact optimum of the fixed-roadmap program):
 /// V_g*/V_e = max(max_j d_j / clearance_j, max_{j,k} (d_j + d_k) / o_jk), r_j = d_j / ratio.
 SpeedSolution solve_closed_form(const SpeedProgram& program);
 

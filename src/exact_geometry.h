@@ -39,7 +39,7 @@ int locate_in_polygon(const std::vector<Point>& ring, const std::vector<PointD>&
                       const PointD& pd);
 
 /// True when the closed segment [p, q] lies in the closed polygon `ring` (any orientation).
-/// The segment may run along edges and through vertices (closed-set visibility, MODEL 2).
+/// The segment may run along edges and through vertices (closed-set visibility, model §2).
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
 
 /// The point of the closed segment [a, b] nearest to x (exact).

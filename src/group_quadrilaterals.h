@@ -1,6 +1,6 @@
 #pragma once
 /// @file group_quadrilaterals.h
-/// Stage 4 for orthogonal polygons (MODEL 7): groups of 2-4 convex quadrilaterals, each a piece
+/// Stage 4 for orthogonal polygons (model §7): groups of 2-4 convex quadrilaterals, each a piece
 /// with one guard, compared against floor(n/4).
 #include <array>
 #include <vector>
@@ -16,7 +16,7 @@ Triangulation split_quadrilaterals(const std::vector<std::array<int, 4>>& quads)
 /// The dual tree of a quadrilateralization of an n-gon: quadrilaterals sharing a diagonal.
 std::vector<std::vector<int>> quadrilateral_dual_tree(int n, const std::vector<std::array<int, 4>>& quads);
 
-/// Groups the quadrilaterals into pieces (MODEL 7), triangles indexing split_quadrilaterals().
+/// Groups the quadrilaterals into pieces (model §7), triangles indexing split_quadrilaterals().
 /// - Dual tree a path: groups of three consecutive quadrilaterals from one end.
 /// - Otherwise, rooted at its smallest leaf, in post-order: a subtree is cut off as soon as it
 ///   holds >= 2 quadrilaterals (then it holds 2, 3 or 4, since a node has at most three children).

@@ -4,7 +4,7 @@
 /// guard cell, so that the plan uses fewer guards than the paper's one per piece.
 ///
 /// A cell is a connected set of pieces (along their cut diagonals); its union is a simple
-/// polygon, a union of triangles of the triangulation, so the hand-over of MODEL 6 still
+/// polygon, a union of triangles of the triangulation, so the hand-over of model §6 still
 /// applies between cells. A set of two or more pieces is *feasible* when its union has a kernel
 /// (a static guard, speed 0) or, where mobile merging is on, when a hub-and-spoke guard over its
 /// reflex vertices is proved (prove_strategy) at a speed ratio no higher than the cap. A single

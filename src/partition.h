@@ -1,7 +1,7 @@
 #pragma once
 /// @file partition.h
 /// Stage 4, partition: cuts a triangulated polygon along diagonals into pieces of 6-9 edges
-/// plus at most one leftover of 3-5 edges (MODEL 1).
+/// plus at most one leftover of 3-5 edges (model §1).
 #include <string>
 
 #include "types.h"
@@ -20,7 +20,7 @@ constexpr int kMaxFewestArcsVertices = 20000;
 /// \post pieces tile the polygon; every piece but the leftover has 6-9 edges; cuts stop once
 ///       the remainder has at most 9 edges.
 /// @param root_leaf for the post-order rules, the leaf triangle to root the dual tree at
-///        (default: the leaf with the smallest index). ORACLES.md counts the leaf-rooted rule
+///        (default: the leaf with the smallest index). docs/model.md (worked cases) counts the leaf-rooted rule
 ///        over every choice of leaf.
 Partition partition_polygon(int n, const Triangulation& triangulation,
                             PartitionRule rule = PartitionRule::kHybrid, int root_leaf = -1);
@@ -28,7 +28,7 @@ Partition partition_polygon(int n, const Triangulation& triangulation,
 /// The leaf triangles of the dual tree (at most one neighbour), in increasing order.
 std::vector<int> dual_tree_leaves(int n, const Triangulation& triangulation);
 
-/// The guard count of MODEL 3 counted from edge counts alone: one per 6-8-gon and per
+/// The guard count of model §3 counted from edge counts alone: one per 6-8-gon and per
 /// leftover, two per 9-gon (the upper bound before kernels are looked at).
 int combinatorial_guard_count(const Partition& partition);
 

@@ -32,9 +32,9 @@ struct SolveOptions {
   /// Stages are reported to the progress callback for polygons of at least this many vertices
   /// (0: always).
   int progress_min_vertices = 20000;
-  /// Also solve the joint program: hub and spoke ends move too (MODEL 5).
+  /// Also solve the joint program: hub and spoke ends move too (model §5).
   bool joint = false;
-  /// Verify every piece's strategy (MODEL 6); re-plan the pieces that fail.
+  /// Verify every piece's strategy (model §6); re-plan the pieces that fail.
   bool verify = true;
   bool replan = true;
   VerifyOptions verify_options;
@@ -99,11 +99,11 @@ struct Report {
   double speed_ratio = 0;        ///< system V_g* / V_e: the maximum over pieces
   int guards_total = 0;
   int chvatal_bound = 0;         ///< floor(n / 3)
-  /// The orthogonal rule (MODEL 7) only: the convex quadrilaterals (counter-clockwise vertex
+  /// The orthogonal rule (model §7) only: the convex quadrilaterals (counter-clockwise vertex
   /// indices; quadrilateral k is triangles 2k and 2k + 1 of `triangulation`), and floor(n / 4).
   std::vector<std::array<int, 4>> quadrilaterals;
   int orthogonal_bound = 0;
-  /// Per piece: the verdict of verification (MODEL 6), and what re-planning changed.
+  /// Per piece: the verdict of verification (model §6), and what re-planning changed.
   std::vector<PieceVerification> verification;
   double paper_speed_ratio = 0;  ///< system V_g* / V_e before re-planning
   int paper_guards_total = 0;    ///< guard count before re-planning
@@ -119,7 +119,7 @@ struct Report {
   /// True when every cell of the delivered plan is proved (and the hand-over premises hold).
   bool proved() const;
   StageTimings timings;
-  /// The hand-over premises of MODEL 6 across the cells' diagonals (check_handover): "" when
+  /// The hand-over premises of model §6 across the cells' diagonals (check_handover): "" when
   /// they hold, else what fails; checked with the pieces.
   std::string handover;
   /// Pieces with the given verdict.
@@ -134,7 +134,7 @@ using ProgressFn = std::function<void(const std::string&)>;
 /// Throws Error when an option is out of range (speed <= 0, NaN, infinite).
 void check_options(const SolveOptions& options);
 
-/// Roadmap and speed of the mobile sub-polygon `cycle` with geometry `g` (MODEL 4-5).
+/// Roadmap and speed of the mobile sub-polygon `cycle` with geometry `g` (model §4-5).
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
                              const PieceGeometry& g, const SolveOptions& options);
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file plan_guards.h
-/// Stage 5b, plan: static, mobile or split, for each piece (MODEL 3).
+/// Stage 5b, plan: static, mobile or split, for each piece (model §3).
 #include <vector>
 
 #include "types.h"

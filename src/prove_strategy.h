@@ -1,6 +1,6 @@
 #pragma once
 /// @file prove_strategy.h
-/// Stage 7, verify, as a proof: that a guard following its position map g (MODEL 6) sees the
+/// Stage 7, verify, as a proof: that a guard following its position map g (model §6) sees the
 /// intruder everywhere in its cell and never moves faster than its speed, or a counterexample.
 ///
 /// The proof covers the cell by triangles. For each triangle T it bounds, with certified
@@ -61,7 +61,7 @@ struct CellProof {
 /// Proves (or refutes) the strategy of one guard cell against the speed ratio it claims.
 CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options);
 
-/// The premises of the whole-polygon hand-over (MODEL 6): the cells meet only along diagonals,
+/// The premises of the whole-polygon hand-over (model §6): the cells meet only along diagonals,
 /// each diagonal between exactly two cells, and the cells and diagonals form a tree. Then the
 /// regions beyond two diagonals of a cell meet only through that cell, and a guard that follows
 /// g_i of the point of the diagonal nearest the intruder keeps the constant of g_i. Returns the

@@ -1,6 +1,6 @@
 #pragma once
 /// @file quadrilateralize.h
-/// Stage 3 for orthogonal polygons (MODEL 7): a convex quadrilateralization by diagonals, which
+/// Stage 3 for orthogonal polygons (model §7): a convex quadrilateralization by diagonals, which
 /// every orthogonal polygon has (Kahn, Klawe and Kleitman).
 #include <array>
 #include <utility>

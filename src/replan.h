@@ -1,7 +1,7 @@
 #pragma once
 /// @file replan.h
 /// Stage 7b, re-plan: a piece whose plan fails verification gets smaller zones (a higher,
-/// verified speed) or, where no zone radius verifies, more guards (MODEL 6).
+/// verified speed) or, where no zone radius verifies, more guards (model §6).
 #include <optional>
 
 #include "pipeline.h"

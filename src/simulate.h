@@ -1,7 +1,7 @@
 #pragma once
 /// @file simulate.h
 /// Stage 8, simulate: intruders move through the floor plan at V_e and the guards follow the
-/// whole-polygon strategy at no more than a fraction of their V_g* (MODEL 6).
+/// whole-polygon strategy at no more than a fraction of their V_g* (model §6).
 #include <optional>
 #include <string>
 #include <vector>

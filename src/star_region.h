@@ -1,6 +1,6 @@
 #pragma once
 /// @file star_region.h
-/// Stage 5a, analyse: reflex vertices, star regions and kernel of a piece (MODEL 2),
+/// Stage 5a, analyse: reflex vertices, star regions and kernel of a piece (model §2),
 /// with exact predicates and constructions (CGAL Epeck inside the .cpp only).
 #include <vector>
 

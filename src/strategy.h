@@ -1,6 +1,6 @@
 #pragma once
 /// @file strategy.h
-/// The event-triggered strategy of MODEL 6: where each guard is for each intruder position.
+/// The event-triggered strategy of model §6: where each guard is for each intruder position.
 /// A *guard cell* is a region with one guard: a piece, or one part of a split piece.
 #include <optional>
 #include <vector>
@@ -40,7 +40,7 @@ struct Shadow {
   std::vector<Point> pocket;  ///< the part of the cell beyond l_j; empty when l_j has no length
 };
 
-/// The position map g of one guard cell (MODEL 6). Beyond l_j (in the pocket): the spoke's end
+/// The position map g of one guard cell (model §6). Beyond l_j (in the pocket): the spoke's end
 /// b_j. In the dynamic zone D_j, the points of the cell outside the pocket within r_j of l_j, at
 /// distance delta from l_j: the point at fraction 1 - delta/r_j along spoke j. Elsewhere: the hub.
 /// Where zones overlap, the zone nearest its ray relative to its radius (smallest delta/r_j)
@@ -96,7 +96,7 @@ std::vector<GuardCell> piece_guard_cells(const Report& report, int k);
 /// order (parts in order within a split piece).
 std::vector<GuardCell> guard_cells(const Report& report);
 
-/// The whole-polygon strategy of MODEL 6: the guard of cell i follows g_i(x) while the intruder
+/// The whole-polygon strategy of model §6: the guard of cell i follows g_i(x) while the intruder
 /// is in cell i, and g_i(p) with p the point nearest the intruder of the diagonal of cell i that
 /// separates it from the intruder's cell.
 class PolygonStrategy {

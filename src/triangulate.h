@@ -1,6 +1,6 @@
 #pragma once
 /// @file triangulate.h
-/// Stage 3, triangulate: diagonals only, no Steiner points (MODEL 1), with CGAL's constrained
+/// Stage 3, triangulate: diagonals only, no Steiner points (model §1), with CGAL's constrained
 /// Delaunay triangulation. It also proves the boundary simple.
 #include "types.h"
 

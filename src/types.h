@@ -1,6 +1,6 @@
 #pragma once
 /// @file types.h
-/// Plain data handed from one stage to the next (MODEL.md sections 1-3).
+/// Plain data handed from one stage to the next (docs/model.md §1-§3).
 /// Coordinates are exact rationals (GMP); no CGAL type appears here.
 #include <gmpxx.h>
 
@@ -81,19 +81,19 @@ struct Diagonal {
 };
 inline bool operator==(const Diagonal& l, const Diagonal& r) { return l.a == r.a && l.b == r.b; }
 
-/// A piece of the minimal partition (MODEL 1).
+/// A piece of the minimal partition (model §1).
 struct Piece {
   std::vector<int> vertices;   ///< counter-clockwise polygon-vertex indices, smallest first
   std::vector<int> triangles;  ///< indices into Triangulation::triangles
   bool leftover = false;       ///< the one piece of 3-5 edges, if any
 };
 
-/// How the partition chooses the next diagonal to cut (MODEL 1).
+/// How the partition chooses the next diagonal to cut (model §1).
 enum class PartitionRule {
   kHybrid,      ///< post-order rule while >= 12 edges remain, fewest-arcs rule for 10-11 (default)
   kFewestArcs,  ///< O'Rourke: always the side with the fewest arcs >= 5 (quadratic; for study)
   kLeafRooted,  ///< post-order from a leaf root only (can reach floor(n/3); for study)
-  kOrthogonal,  ///< orthogonal polygons: convex quadrilaterals in groups of 2-4 (MODEL 7)
+  kOrthogonal,  ///< orthogonal polygons: convex quadrilaterals in groups of 2-4 (model §7)
 };
 
 /// Pieces plus the diagonals cut between them.
@@ -102,7 +102,7 @@ struct Partition {
   std::vector<Diagonal> cuts;
 };
 
-/// The star region S(O) of a reflex vertex O of a piece (MODEL 2), as the closure of its
+/// The star region S(O) of a reflex vertex O of a piece (model §2), as the closure of its
 /// interior: a polygon star-shaped from O, not convex in general. It is computed exactly;
 /// these coordinates are its floating-point rendering (exact_star_region gives rationals).
 struct StarRegion {
@@ -111,7 +111,7 @@ struct StarRegion {
   double area = 0;
 };
 
-/// Reflex vertices, star regions and kernel of one sub-polygon (MODEL 2). Every decision
+/// Reflex vertices, star regions and kernel of one sub-polygon (model §2). Every decision
 /// (reflexness, kernel emptiness, the guard point) is exact; rings are rendered as doubles.
 struct PieceGeometry {
   std::vector<int> reflex;                ///< polygon-vertex indices, reflex in the piece
@@ -138,13 +138,13 @@ struct Path {
   double length = 0;
 };
 
-/// A spoke of a mobile guard's roadmap (MODEL 4): from the hub to a point of S(corner).
+/// A spoke of a mobile guard's roadmap (model §4): from the hub to a point of S(corner).
 struct Spoke {
   int corner = -1;  ///< polygon-vertex index of the reflex corner C_j
   Path path;        ///< from the hub to the spoke's end b_j (path.points.back())
 };
 
-/// The hub-and-spoke roadmap of a mobile guard (MODEL 4).
+/// The hub-and-spoke roadmap of a mobile guard (model §4).
 struct Roadmap {
   Point hub;
   std::vector<Spoke> spokes;
@@ -158,7 +158,7 @@ struct PiecePart {
   PlanKind plan = PlanKind::kStatic;  ///< kStatic or kMobile
 };
 
-/// The guard plan of one piece (MODEL 3).
+/// The guard plan of one piece (model §3).
 struct PiecePlan {
   PlanKind plan = PlanKind::kStatic;
   PieceGeometry geometry;                ///< of the whole piece

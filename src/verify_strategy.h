@@ -1,7 +1,7 @@
 #pragma once
 /// @file verify_strategy.h
 /// Stage 7, verify: does a guard that follows its position map keep the intruder in sight, and
-/// is the map as slow as the guard's speed (MODEL 6)?
+/// is the map as slow as the guard's speed (model §6)?
 #include <optional>
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Test oracle: the kernel equals the intersection of the star regions (MODEL 2), checked with
+// Test oracle: the kernel equals the intersection of the star regions (model §2), checked with
 // CGAL's Boolean set operations on exact rings, independently of the clipping in star_region.cpp.
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// OMPL roadmap builders (MODEL 4): legs inside the piece, never shorter than the exact leg.
+// OMPL roadmap builders (model §4): legs inside the piece, never shorter than the exact leg.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The minimal partition (MODEL 1) and its guard-count guarantee.
+// The minimal partition (model §1) and its guard-count guarantee.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,7 +47,7 @@ TEST(Partition, EveryTriangulationOfConvex10To13GonsIsValid) {
 }
 
 TEST(Partition, FewestArcsRuleReproducesOraclesWorstCounts) {
-  const int worst[] = {2, 2, 3, 3};  // ORACLES.md, n = 10..13
+  const int worst[] = {2, 2, 3, 3};  // docs/model.md, n = 10..13
   for (int n = 10; n <= 13; ++n) {
     const RuleStats s = stats_over_all_triangulations(n, PartitionRule::kFewestArcs);
     EXPECT_EQ(s.worst, worst[n - 10]) << "n=" << n;
@@ -64,7 +64,7 @@ TEST(Partition, HybridRuleNeverReachesChvatalBound) {
 }
 
 TEST(Partition, LeafRootedRuleReachesChvatalBoundAsOraclesSays) {
-  // ORACLES.md: the leaf-rooted rule hits floor(n/3) on 250 of 1430 (n=10), 550 of 4862 (n=11),
+  // docs/model.md: the leaf-rooted rule hits floor(n/3) on 250 of 1430 (n=10), 550 of 4862 (n=11),
   // 0 of 16796 (n=12), worst n_g = 3 each time. A triangulation counts when some choice of
   // root leaf reaches the bound (with the smallest-index leaf alone: 70 and 165).
   const int hits[] = {250, 550, 0};

@@ -1,4 +1,4 @@
-// Guard plans of pieces (MODEL 3) on the worked cases, and the pipeline on small n.
+// Guard plans of pieces (model §3) on the worked cases, and the pipeline on small n.
 #include <gtest/gtest.h>
 
 #include <algorithm>

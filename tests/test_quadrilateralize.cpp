@@ -1,4 +1,4 @@
-// Orthogonal polygons (MODEL 7): convex quadrilateralization by diagonals, groups of 2-4
+// Orthogonal polygons (model §7): convex quadrilateralization by diagonals, groups of 2-4
 // quadrilaterals, and the pipeline on them, checked on every shared orthogonal polygon.
 #include <gtest/gtest.h>
 
@@ -109,7 +109,7 @@ void expect_valid_quadrilaterals(const std::string& f, const std::vector<Point>&
 }
 
 /// The groups hold 2-4 quadrilaterals (at most one leftover of 1), each exactly once, their
-/// cycles are their quadrilaterals' boundaries, the guard-count identity of MODEL 7 holds, and a
+/// cycles are their quadrilaterals' boundaries, the guard-count identity of model §7 holds, and a
 /// path is cut in threes. Returns whether n_g < floor(n/4).
 bool expect_valid_groups(const std::string& f, int n, const std::vector<std::array<int, 4>>& quads) {
   const Partition p = group_quadrilaterals(n, quads);
@@ -141,7 +141,7 @@ bool expect_valid_groups(const std::string& f, int n, const std::vector<std::arr
   for (std::size_t k = 0; k < used.size(); ++k) EXPECT_EQ(used[k], 1) << f << ": quadrilateral " << k;
   EXPECT_LE(sizes[1], 1) << f << ": more than one leftover";
   EXPECT_EQ(p.cuts.size(), p.pieces.size() - 1) << f;
-  // MODEL 7: n_g < floor(n/4) exactly when n_3 + 2 n_4 >= k' + 1 (one guard per group).
+  // model §7: n_g < floor(n/4) exactly when n_3 + 2 n_4 >= k' + 1 (one guard per group).
   const int ng = static_cast<int>(p.pieces.size());
   EXPECT_EQ(ng < n / 4, sizes[3] + 2 * sizes[4] >= sizes[1] + 1) << f;
   // A path of quadrilaterals is cut in threes.

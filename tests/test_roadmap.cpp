@@ -1,4 +1,4 @@
-// Exact geodesics and hub-and-spoke roadmaps (MODEL 4), and the speeds they give.
+// Exact geodesics and hub-and-spoke roadmaps (model §4), and the speeds they give.
 #include <gtest/gtest.h>
 
 #include <cmath>

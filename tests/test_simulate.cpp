@@ -1,4 +1,4 @@
-// Simulated intruders against the whole-polygon strategy (MODEL 6).
+// Simulated intruders against the whole-polygon strategy (model §6).
 #include <gtest/gtest.h>
 
 #include <regex>

@@ -1,4 +1,4 @@
-// The speed program (MODEL 5): closed form against Ipopt and NLopt.
+// The speed program (model §5): closed form against Ipopt and NLopt.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +32,7 @@ double worst_violation(const SpeedProgram& p, const std::vector<double>& r) {
 SpeedProgram septagon(double d1, double d2, double o12, double o13, double o23, double ve) {
   SpeedProgram p;
   p.d = {d1, d2};
-  p.clearance = {o12, o13};  // r1 <= o12, r2 <= o13, as ORACLES.md states the septagon case
+  p.clearance = {o12, o13};  // r1 <= o12, r2 <= o13, as docs/model.md states the three-spoke case
   p.pairs = {{0, 1, o23}};
   p.corners = {1, 2};
   p.evader_speed = ve;

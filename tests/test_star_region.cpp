@@ -1,4 +1,4 @@
-// Star regions and kernels on the worked cases of ORACLES.md (MODEL 2).
+// Star regions and kernels on the worked cases of docs/model.md (§2).
 #include <gtest/gtest.h>
 
 #include <algorithm>

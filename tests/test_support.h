@@ -13,7 +13,7 @@ namespace guardspeed::test {
 /// before verification).
 SolveOptions paper_plan();
 
-/// Absolute path of a file under ../shared/data/polygons.
+/// Absolute path of a file under GUARDSPEED_DATA_DIR (tests/data/polygons).
 std::string data_path(const std::string& relative);
 
 /// Every shared polygon file without holes (relative paths), in a fixed order.
@@ -53,7 +53,7 @@ std::vector<Point> ring_of(const Polygon& polygon, const std::vector<int>& cycle
 
 namespace guardspeed::test {
 
-/// Checks the combinatorial contract of a partition (MODEL 1) with gtest assertions: triangles
+/// Checks the combinatorial contract of a partition (model §1) with gtest assertions: triangles
 /// used once each, piece cycles are the boundaries of their triangles, 6-9 edges but for at most
 /// one leftover of 3-5, additivity n - 2 = sum (m - 2), cut diagonals shared by two pieces.
 void expect_valid_partition(int n, const Triangulation& tri, const Partition& partition,

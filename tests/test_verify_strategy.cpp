@@ -1,4 +1,4 @@
-// The strategy's position map and its verification (MODEL 6), on hand-made pieces and on every
+// The strategy's position map and its verification (model §6), on hand-made pieces and on every
 // shared polygon.
 #include <gtest/gtest.h>
 
