@@ -103,6 +103,8 @@ guardspeed_bad_cli(full_disk "/dev/full: write failed" solve ${EX}/office.wkt --
 add_test(NAME cli.stdin COMMAND sh -c "$<TARGET_FILE:guardspeed> solve - --format wkt < ${EX}/office.wkt")
 set_tests_properties(cli.stdin PROPERTIES PASS_REGULAR_EXPRESSION "guardspeed solve: <stdin> \\(wkt, n = 72")
 guardspeed_bad_cli(stdin_without_format "standard input needs --format" solve -)
+guardspeed_cli_exit(simulate_json 0 "\"schema\": \"guardspeed-simulation/1\".*\"in_sight_share\": 1.0"
+                    simulate ${EX}/office.wkt --steps 200 --json - -q)
 guardspeed_cli_exit(no_replan_exits_2 2 "2 failed.*failed verification" solve ${RS200} --no-replan)
 guardspeed_cli_exit(no_verify_exits_2 2 "skipped \\(--no-verify\\)" solve ${RS200} --no-verify)
 guardspeed_cli_exit(simulate_seeker 0 "in sight: 100.00% of steps \\(by its own piece.s guard: 100.00%\\).*never lost sight"

@@ -292,7 +292,7 @@ struct PlanArgs {
 };
 
 struct SimulateArgs {
-  std::string model = "random-walk", path_file, animation;
+  std::string model = "random-walk", path_file, animation, json;
   double speed_factor = 1.0, step_length = 0;
   int steps = 2000, start_piece = -1;
   bool sweep = false;
@@ -307,6 +307,7 @@ struct SimulateArgs {
     cmd->add_option("--start-piece", start_piece, "Start the intruder in this piece (default: chosen by --seed)")
         ->check(CLI::Range(0, 100000000));
     cmd->add_option("--animation", animation, "Write an animated SVG of the run here");
+    cmd->add_option("--json", json, "Write the run (or the sweep) as JSON here ('-' for stdout)");
     cmd->add_flag("--sweep", sweep,
                   "For each piece with a mobile guard, lower the speed factor from 1 in steps of 0.05 and "
                   "report where tracking first breaks (intruder started in that piece)");
@@ -354,6 +355,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
         swept.push_back(i);
     }
     if (swept.empty()) out << "  no piece has a mobile guard: every guard is static, nothing to sweep\n";
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     for (std::size_t n = 0; n < swept.size(); ++n) {
       const int i = swept[n];
       const GuardCell& c = strategy.cell(i).cell();
@@ -369,11 +371,21 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
         breaks = buf;
       }
       lost_at_one |= sw.breaks_at >= 1;
+      rows.push_back({{"piece", c.piece}, {"speed_ratio", c.speed_ratio}, {"tracked_at_one", sw.tracked_at_one},
+                      {"breaks_at", sw.breaks_at > 0 ? nlohmann::ordered_json(sw.breaks_at) : nlohmann::ordered_json(nullptr)},
+                      {"first_loss_time", sw.first_loss_time}});
       const double at_one = sw.tracked_at_one;
       char line[200];
       std::snprintf(line, sizeof line, "  %5d  %9.6f  %12.1f%%   %s\n", c.piece, c.speed_ratio, 100 * at_one, breaks.c_str());
       out << line;
     }
+    if (!args.json.empty())
+      write_output(args.json, [&](std::ostream& s) {
+        s << nlohmann::ordered_json{{"schema", "guardspeed-simulation/1"}, {"input", report.path},
+                                    {"intruder", args.model}, {"steps", o.steps}, {"sweep", rows}}
+                 .dump(1)
+          << "\n";
+      });
     return lost_at_one ? kExitUnverified : 0;  // the strategy's promise broken at V_g*
   }
   SimulationResult r;
@@ -401,6 +413,29 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     out << "  first loss by its own piece's guard: step " << l.step << ", t = " << l.time << ", intruder at ("
         << l.where.x << ", " << l.where.y << ") in piece " << l.piece << ", its guard at (" << l.guard.x << ", "
         << l.guard.y << ")\n";
+  }
+  if (!args.json.empty()) {
+    const auto loss = [](const std::optional<SightLoss>& l) {
+      if (!l) return nlohmann::ordered_json(nullptr);
+      return nlohmann::ordered_json{{"step", l->step},   {"time", l->time},
+                                    {"where", {l->where.x, l->where.y}}, {"piece", l->piece},
+                                    {"guard", {l->guard.x, l->guard.y}}};
+    };
+    write_output(args.json, [&](std::ostream& s) {
+      s << nlohmann::ordered_json{{"schema", "guardspeed-simulation/1"},
+                                  {"input", report.path},
+                                  {"intruder", intruder_model_name(o.model)},
+                                  {"speed_factor", o.speed_factor},
+                                  {"seed", o.seed},
+                                  {"steps", r.steps},
+                                  {"duration", r.duration},
+                                  {"in_sight_share", r.share_in_sight()},
+                                  {"own_guard_share", r.steps ? static_cast<double>(r.steps_own_guard) / r.steps : 1.0},
+                                  {"first_loss", loss(r.first_loss)},
+                                  {"first_own_loss", loss(r.first_own_loss)}}
+               .dump(1)
+        << "\n";
+    });
   }
   if (!args.animation.empty()) {
     write_output(args.animation, [&](std::ostream& s) { write_animation(strategy, r, s); });
@@ -501,7 +536,8 @@ int main(int argc, char** argv) {
     {
       std::vector<std::pair<std::string, std::string>> outputs{
           {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--certificate", certificate_path},
-          {"--csv", front_csv}, {"--json", front_json}, {"--svg", front_svg}, {"--animation", sim_args.animation}};
+          {"--csv", front_csv}, {"--json", front_json}, {"--svg", front_svg}, {"--animation", sim_args.animation},
+          {"--json", sim_args.json}};
       int dashes = 0;
       for (std::size_t i = 0; i < outputs.size(); ++i) {
         const std::string& p = outputs[i].second;
@@ -577,7 +613,8 @@ int main(int argc, char** argv) {
     if (!certificate_path.empty())
       write_output(certificate_path,
                    [&](std::ostream& o) { write_certificate(report, options.verify_options.proof, o); });
-    const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || certificate_path == "-";
+    const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || certificate_path == "-" ||
+                              sim_args.json == "-";
     std::ostream null_stream(nullptr);
     std::ostream& out = quiet ? null_stream : stdout_taken ? std::cerr : std::cout;
     if (simulate_cmd->parsed()) {
