@@ -1,5 +1,9 @@
 #include "exact_roadmap.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "exact_geometry.h"
 #include "geodesic.h"
 
@@ -17,6 +21,36 @@ Roadmap spokes_from(const PieceGeodesics& geo, const Point& hub, const std::vect
     s.corner = reflex[j];
     s.path = geo.shortest_path(std::vector<Point>{hub}, star_regions[j]);
     if (s.path.points.size() == 1) s.path.points.insert(s.path.points.begin(), hub);
+    r.spokes.push_back(std::move(s));
+  }
+  return r;
+}
+
+/// Floating-point distance from p to the closed polygon `ring` (0 inside).
+double distance_to_region(const PointD& p, const std::vector<Point>& ring) {
+  bool in = false;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+    const PointD a = to_double(ring[i]), b = to_double(ring[j]);
+    if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    d = std::min(d, distance_to_segment(a, b, p));
+  }
+  return in ? 0 : d;
+}
+
+/// The roadmap at hub h with a straight spoke of Euclidean length to every star region that does
+/// not hold h (for a lower bound on the score only: its paths are not legs).
+Roadmap straight_spokes(const Point& hub, const std::vector<int>& reflex,
+                        const std::vector<std::vector<Point>>& star_regions) {
+  Roadmap r;
+  r.hub = hub;
+  const PointD h = to_double(hub);
+  for (std::size_t j = 0; j < star_regions.size(); ++j) {
+    if (locate_in_polygon(star_regions[j], hub) >= 0) continue;
+    Spoke s;
+    s.corner = reflex[j];
+    s.path.points = {hub};
+    s.path.length = distance_to_region(h, star_regions[j]);
     r.spokes.push_back(std::move(s));
   }
   return r;
@@ -42,15 +76,28 @@ Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<
       candidates.push_back(p.points.back());
     }
   if (candidates.empty()) candidates.push_back(star_regions.front().front());
+  // A lower bound on each candidate's score: the score of straight spokes as long as the
+  // Euclidean distance from the hub to each star region (no leg is shorter, and the score does
+  // not fall as a leg grows). Candidates are tried in the order of their bounds, and those whose
+  // bound already exceeds the best score are never built: the same winner as trying them all
+  // (equal scores still go to the earlier candidate).
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(candidates.size());
+  for (std::size_t c = 0; c < candidates.size(); ++c)
+    order.emplace_back(score(straight_spokes(candidates[c], reflex, star_regions)) * (1 - 1e-9), c);
+  std::sort(order.begin(), order.end());
   Roadmap best;
   double best_score = 0;
+  std::size_t best_c = 0;
   bool have = false;
-  for (const Point& h : candidates) {
-    Roadmap r = spokes_from(geo, h, reflex, star_regions);
+  for (const auto& [bound, c] : order) {
+    if (have && bound > best_score) break;
+    Roadmap r = spokes_from(geo, candidates[c], reflex, star_regions);
     const double s = score(r);
-    if (!have || s < best_score) {
+    if (!have || s < best_score || (s == best_score && c < best_c)) {
       best = std::move(r);
       best_score = s;
+      best_c = c;
       have = true;
     }
   }

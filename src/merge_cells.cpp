@@ -115,6 +115,7 @@ struct Option {
   double ratio = 0;
   CellCheck check;
   bool mobile_tried = false;
+  std::optional<GuardCell> refine;  ///< a mobile cell kept at the cap's radii, to tighten if kept
 };
 
 class Merger {
@@ -156,6 +157,12 @@ class Merger {
       ++mobile_tried_;
     }
     return o;
+  }
+
+  /// The memoised cell of `ids`, to tighten in place (it must have been formed).
+  Option& option_for_update(const std::vector<int>& ids) {
+    option(ids);
+    return memo_.find(ids)->second;
   }
 
   /// Whether a mobile guard could be tried on `ids` at all (size and cap).
@@ -248,6 +255,90 @@ class Merger {
     o.feasible = true;
   }
 
+  static GuardCell scaled(const GuardCell& c, double s) {
+    GuardCell d = c;
+    for (double& rr : d.radii) rr *= s;
+    d.speed_ratio = c.speed_ratio / s;
+    return d;
+  }
+
+ public:
+  /// A kept cell proved only at the smallest radii the cap allows: its largest proved scale, to
+  /// within 0.5% (geometric bisection between that scale and 1).
+  void refine(Option& o) const {
+    if (!o.refine) return;
+    const GuardCell& c = *o.refine;
+    double lo = c.speed_ratio / cap_, hi = 1;
+    while (hi / lo > 1.005) {
+      const double mid = std::sqrt(lo * hi);
+      CellCheck k = verify_cell(CellStrategy(scaled(c, mid)), o_.verify_options);
+      if (k.ok()) {
+        lo = mid;
+        o.check = std::move(k);
+      } else {
+        hi = mid;
+      }
+    }
+    o.guards.assign(1, scaled(c, lo));
+    o.ratio = o.guards[0].speed_ratio;
+    o.refine.reset();
+  }
+
+ private:
+  /// A lower bound on the V_g*/V_e of any hub-and-spoke guard of a union with geometry g: for two
+  /// reflex corners whose star regions are apart by D, either both get spokes, whose lengths add up
+  /// to at least D against r_j + r_k <= |C_j - C_k|, or the hub sees round one and the other's
+  /// spoke is at least D long against r <= |C_j - C_k|. So V >= D / |C_j - C_k|, and likewise
+  /// V >= D / (c_j + c_k) with c the clearances. (Floating point, with a margin; it only decides
+  /// which unions are not worth planning.)
+  double speed_lower_bound(const PieceGeometry& g) const {
+    const std::vector<Point>& pts = r_.polygon.vertices;
+    std::vector<double> clearance(g.reflex.size(), 1e300);
+    for (std::size_t a = 0; a < g.reflex.size(); ++a)
+      for (std::size_t b = 0; b < g.reflex.size(); ++b)
+        if (a != b) {
+          const PointD ca = to_double(pts[g.reflex[a]]), cb = to_double(pts[g.reflex[b]]);
+          clearance[a] = std::min(clearance[a], std::hypot(ca.x - cb.x, ca.y - cb.y));
+        }
+    double bound = 0;
+    for (std::size_t a = 0; a < g.star_regions.size(); ++a)
+      for (std::size_t b = a + 1; b < g.star_regions.size(); ++b) {
+        const std::vector<PointD>& p = g.star_regions[a].boundary;
+        const std::vector<PointD>& q = g.star_regions[b].boundary;
+        double d = 1e300;
+        for (std::size_t i = 0; i < p.size() && d > 0; ++i)
+          for (std::size_t k = 0; k < q.size() && d > 0; ++k)
+            d = std::min(d, segments_distance(p[i], p[(i + 1) % p.size()], q[k], q[(k + 1) % q.size()]));
+        if (d > 0 && (inside(p, q[0]) || inside(q, p[0]))) d = 0;
+        const PointD ca = to_double(pts[g.reflex[a]]), cb = to_double(pts[g.reflex[b]]);
+        const double o = std::hypot(ca.x - cb.x, ca.y - cb.y);
+        // Also r_j <= c_j, the distance from C_j to its nearest other reflex vertex: the two
+        // spoke lengths (or the one) are at most V (c_a + c_b), so V >= D / (c_a + c_b).
+        const double reach = std::min(o, clearance[a] + clearance[b]);
+        if (reach > 0) bound = std::max(bound, d * (1 - 1e-9) / reach);
+      }
+    return bound;
+  }
+
+  static double segments_distance(const PointD& a, const PointD& b, const PointD& c, const PointD& d) {
+    const auto o = [](const PointD& p, const PointD& q, const PointD& r) {
+      return (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+    };
+    const double o1 = o(a, b, c), o2 = o(a, b, d), o3 = o(c, d, a), o4 = o(c, d, b);
+    if (((o1 >= 0) != (o2 >= 0)) && ((o3 >= 0) != (o4 >= 0))) return 0;
+    return std::min({distance_to_segment(c, d, a), distance_to_segment(c, d, b), distance_to_segment(a, b, c),
+                     distance_to_segment(a, b, d)});
+  }
+
+  static bool inside(const std::vector<PointD>& ring, const PointD& x) {
+    bool in = false;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+      if ((ring[i].y > x.y) != (ring[j].y > x.y) &&
+          x.x < (ring[j].x - ring[i].x) * (x.y - ring[i].y) / (ring[j].y - ring[i].y) + ring[i].x)
+        in = !in;
+    return in;
+  }
+
   /// The same union with one mobile guard over its reflex vertices, proved at a speed within the
   /// cap (with smaller zones if needed), or a static one where exact analysis finds a kernel the
   /// floating-point clip missed.
@@ -261,6 +352,7 @@ class Merger {
       return;
     }
     if (static_cast<int>(g.reflex.size()) > o_.merge_max_reflex) return;
+    if (speed_lower_bound(g) > cap_ * (1 + 1e-9)) return;
     SolveOptions plain = o_;
     plain.ompl.reset();
     plain.joint = false;
@@ -269,24 +361,14 @@ class Merger {
     GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
     CellCheck check = verify_cell(CellStrategy(c), o_.verify_options);
     if (!check.ok()) {
-      // The smallest radii the cap allows first: if they are not proved, none is.
-      const auto at = [&](double s) {
-        GuardCell d = c;
-        for (double& rr : d.radii) rr *= s;
-        d.speed_ratio = c.speed_ratio / s;
-        return d;
-      };
-      double lo = c.speed_ratio / cap_, hi = 1;
-      CellCheck low = verify_cell(CellStrategy(at(lo)), o_.verify_options);
-      if (!low.ok()) return;
-      while (hi / lo > 1.005) {  // the largest proved scale, to within 0.5%
-        const double mid = std::sqrt(lo * hi);
-        CellCheck k = verify_cell(CellStrategy(at(mid)), o_.verify_options);
-        if (k.ok()) lo = mid, low = std::move(k);
-        else hi = mid;
-      }
-      c = at(lo);
-      check = std::move(low);
+      // The smallest radii the cap allows: if they are not proved, none is. If they are, the
+      // cell is feasible at a speed within the cap; the largest proved scale is searched only
+      // for the cells the merge keeps (refine).
+      GuardCell low = scaled(c, c.speed_ratio / cap_);
+      check = verify_cell(CellStrategy(low), o_.verify_options);
+      if (!check.ok()) return;
+      o.refine = c;
+      c = std::move(low);
     }
     o.check = std::move(check);
     o.ratio = c.speed_ratio;
@@ -497,7 +579,8 @@ void merge_report(Report& report, const SolveOptions& options, const ProgressFn&
   report.guards_total = 0;
   report.speed_ratio = 0;
   for (const std::vector<int>& ids : groups) {
-    const Option& o = m.option(ids);
+    Option& o = m.option_for_update(ids);
+    m.refine(o);
     MergedCell c;
     c.pieces = ids;
     c.vertices = o.vertices;
