@@ -23,6 +23,23 @@ option(GUARDSPEED_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 set(GUARDSPEED_DATA_DIR "${CMAKE_SOURCE_DIR}/tests/data/polygons"
     CACHE PATH "Directory holding the polygon instances for tests and benchmarks")
 
+# Sanitizers (CI runs the whole test suite this way): address + undefined behaviour.
+option(GUARDSPEED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(GUARDSPEED_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# libFuzzer targets (clang): every library instrumented for coverage and the sanitizers.
+option(GUARDSPEED_BUILD_FUZZ "Build the libFuzzer targets under fuzz/ (clang only)" OFF)
+if(GUARDSPEED_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "guardspeed: GUARDSPEED_BUILD_FUZZ needs clang (CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Static stage libraries go into one shared library (guardspeed::guardspeed) as well.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
@@ -42,4 +59,7 @@ if(GUARDSPEED_BUILD_TESTS)
 endif()
 if(GUARDSPEED_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(GUARDSPEED_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -13,4 +13,26 @@ class Error : public std::runtime_error {
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
+/// A message made safe to print as one line: control characters (a newline in quoted input, an
+/// escape sequence) become \xNN, and anything past `limit` bytes is cut with "...".
+inline std::string one_line(const std::string& message, std::size_t limit = 600) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (const char ch : message) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (out.size() >= limit) {
+      out += "...";
+      break;
+    }
+    if (c < 0x20 || c == 0x7f) {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 }  // namespace guardspeed

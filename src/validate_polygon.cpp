@@ -1,6 +1,7 @@
 #include "validate_polygon.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numeric>
 #include <sstream>
@@ -47,6 +48,25 @@ Polygon validate_polygon(RawPolygon&& raw) {
       if (std::fabs(c->get_d()) >= kMaxCoordinateMagnitude && abs(*c) > kMaxCoordinateMagnitude)
         throw Error(src + ": vertex " + std::to_string(i) + " has an absurd coordinate " +
                     coords(ring[i]) + " (limit 1e15)");
+  }
+  // The floating-point stages (lengths, the speed program, the proof's margins) need squared
+  // lengths far from underflow: a plan must span at least kMinExtent.
+  {
+    Rational x0 = ring[0].x, x1 = ring[0].x, y0 = ring[0].y, y1 = ring[0].y;
+    for (const Point& p : ring) {
+      if (p.x < x0) x0 = p.x;
+      if (p.x > x1) x1 = p.x;
+      if (p.y < y0) y0 = p.y;
+      if (p.y > y1) y1 = p.y;
+    }
+    const Rational span = std::max(Rational(x1 - x0), Rational(y1 - y0));
+    if (span < Rational(kMinExtent)) {
+      char buf[64];
+      if (span.get_d() > 0) std::snprintf(buf, sizeof buf, "%.3g", span.get_d());
+      else std::snprintf(buf, sizeof buf, "less than 1e-300");
+      throw Error(src + ": the plan spans only " + buf +
+                  " units; guardspeed needs a span of at least 1e-60 (give the plan in larger units)");
+    }
   }
   auto orient = [&](int a, int b, int c) {
     const int s = orientation_filter(approx[a], approx[b], approx[c]);

@@ -7,6 +7,9 @@ namespace guardspeed {
 
 /// Coordinates beyond this magnitude are rejected as absurd for a floor plan.
 constexpr double kMaxCoordinateMagnitude = 1e15;
+/// A plan must span at least this much (its bounding box's longer side), so that squared lengths
+/// stay far from floating-point underflow.
+constexpr double kMinExtent = 1e-60;
 
 /// Drops a repeated closing vertex, checks the ring and orients it counter-clockwise.
 /// Collinear vertices are kept. Checks here: >= 3 (distinct) vertices, coordinate range,

@@ -1,4 +1,5 @@
 #include "write_front.h"
+#include "xml_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -36,11 +37,6 @@ std::string num(double v) {
   std::snprintf(b, sizeof b, "%.2f", v);
   return b;
 }
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) o += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return o;
-}
 }  // namespace
 
 void write_front_svg(const std::string& input, const std::vector<FrontPoint>& front, int partition_guards,
@@ -58,7 +54,7 @@ void write_front_svg(const std::string& input, const std::vector<FrontPoint>& fr
   const auto y = [&](double v) { return h - b - v / (1.05 * vmax) * (h - t - b); };
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h
       << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  out << "<text x=\"" << l << "\" y=\"22\" font-size=\"14\">guards against proved V_g*/V_e: " << escape(input)
+  out << "<text x=\"" << l << "\" y=\"22\" font-size=\"14\">guards against proved V_g*/V_e: " << xml_escape(input)
       << "</text>\n";
   out << "<line x1=\"" << l << "\" y1=\"" << h - b << "\" x2=\"" << w - r << "\" y2=\"" << h - b
       << "\" stroke=\"black\"/>\n<line x1=\"" << l << "\" y1=\"" << t << "\" x2=\"" << l << "\" y2=\"" << h - b

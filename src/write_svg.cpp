@@ -8,6 +8,7 @@
 #include "exact_geometry.h"
 #include "plan_guards.h"
 #include "strategy.h"
+#include "xml_text.h"
 
 namespace guardspeed {
 
@@ -54,17 +55,6 @@ std::string fmt_ratio(double v) {
   return buf;
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
 
 template <class P>
 void draw_ring(std::ostream& out, const Frame& f, const std::vector<P>& ring,
@@ -102,7 +92,7 @@ void write_svg(const Report& r, std::ostream& out) {
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\""
       << fmt(height) << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height)
       << "\" font-family=\"sans-serif\">\n";
-  out << "<title>guardspeed: " << escape(r.path) << "</title>\n";
+  out << "<title>guardspeed: " << xml_escape(r.path) << "</title>\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
 
   out << "<g id=\"pieces\">\n";
@@ -252,7 +242,7 @@ void write_svg(const Report& r, std::ostream& out) {
   double ly = kMargin + 10;
   out << "<g id=\"legend\" font-size=\"12\">\n";
   out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
-      << escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
+      << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
   ly += 18;
   int mobile_pieces = 0, split_pieces = 0;
   for (const PiecePlan& p : r.plans) {

@@ -139,6 +139,12 @@ if(GUARDSPEED_BUILD_PYTHON)
     TIMEOUT 600)
 endif()
 
+# Every input a fuzzer ever crashed on (fuzz/regression), replayed through the same targets.
+add_executable(fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/replay_main.cpp ${PROJECT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
+target_link_libraries(fuzz_replay PRIVATE guardspeed_app)
+add_test(NAME fuzz.regression COMMAND fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/regression)
+set_tests_properties(fuzz.regression PROPERTIES TIMEOUT 600)
+
 # The installed package, used by a project of its own (find_package, and pkg-config).
 add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer

@@ -526,7 +526,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "guardspeed: error: " << e.what() << " (see guardspeed --help)\n";
+    std::cerr << "guardspeed: error: " << one_line(e.what()) << " (see guardspeed --help)\n";
     return kExitBadInput;
   }
 
@@ -629,13 +629,13 @@ int main(int argc, char** argv) {
     }
     return verdict_exit(report);
   } catch (const Error& e) {
-    std::cerr << "guardspeed: error: " << e.what() << "\n";
+    std::cerr << "guardspeed: error: " << one_line(e.what()) << "\n";
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "guardspeed: error: out of memory\n";
     return kExitInternal;
   } catch (const std::exception& e) {
-    std::cerr << "guardspeed: internal error: " << e.what() << "\n";
+    std::cerr << "guardspeed: internal error: " << one_line(e.what()) << "\n";
     return kExitInternal;
   }
 }

@@ -24,16 +24,24 @@ class ExactNumberSax {
   bool number_float(json::number_float_t, const json::string_t& s) { return tagged(s); }
   bool string(json::string_t& s) { return dom_.string(s); }
   bool binary(json::binary_t& b) { return dom_.binary(b); }
-  bool start_object(std::size_t n) { return dom_.start_object(n); }
+  bool start_object(std::size_t n) { return deeper() && dom_.start_object(n); }
   bool key(json::string_t& k) { return dom_.key(k); }
-  bool end_object() { return dom_.end_object(); }
-  bool start_array(std::size_t n) { return dom_.start_array(n); }
-  bool end_array() { return dom_.end_array(); }
+  bool end_object() { return --depth_, dom_.end_object(); }
+  bool start_array(std::size_t n) { return deeper() && dom_.start_array(n); }
+  bool end_array() { return --depth_, dom_.end_array(); }
   bool parse_error(std::size_t pos, const std::string& token, const nlohmann::detail::exception& e) {
     return dom_.parse_error(pos, token, e);
   }
 
  private:
+  // GeoJSON needs 6 levels (FeatureCollection, features, Feature, geometry, rings, positions);
+  // deeper input is refused before it is built (a DOM thousands deep overflows the stack).
+  static constexpr int kMaxDepth = 64;
+  int depth_ = 0;
+  bool deeper() {
+    if (++depth_ > kMaxDepth) throw Error("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
+    return true;
+  }
   bool tagged(const std::string& text) {
     std::string s = kNumberTag + text;
     return dom_.string(s);
@@ -78,6 +86,8 @@ std::vector<Point> parse_geojson(const std::string& text, const std::string& whe
     json::sax_parse(text, &sax);
   } catch (const json::exception& e) {
     throw Error(where + ": malformed JSON (" + std::string(e.what()) + ")");
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
   }
   const json& geometry = polygon_geometry(doc, where);
   if (!geometry.contains("coordinates") || !geometry["coordinates"].is_array())

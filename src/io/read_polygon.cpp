@@ -17,6 +17,10 @@ namespace guardspeed {
 namespace {
 
 constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;  // 512 MiB
+// An .xz file may expand to at most this many times its size (floor plans compress 5-20x; a file
+// of one repeated byte, an "xz bomb", thousands of times), and never past 512 MiB.
+constexpr std::uintmax_t kMaxXzRatio = 200;
+constexpr std::uintmax_t kMinXzLimit = 16ull << 20;  // small files may always expand to 16 MiB
 
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
@@ -31,6 +35,9 @@ std::string read_file_bytes(const std::string& path) {
   if (ec || !std::filesystem::exists(status))
     throw Error(path + ": cannot open (no such file)");
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a directory, not a file");
+  // A FIFO would block with no writer and a device (/dev/zero) never ends: regular files only.
+  if (!std::filesystem::is_regular_file(status))
+    throw Error(path + ": not a regular file (a FIFO, socket or device); pipe it to standard input as '-' instead");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path + ": cannot open (" + std::strerror(errno) + ")");
   const auto size = std::filesystem::file_size(path, ec);
@@ -45,6 +52,8 @@ std::string xz_decompress(const std::string& data, const std::string& where) {
   lzma_stream strm = LZMA_STREAM_INIT;
   if (lzma_stream_decoder(&strm, UINT64_MAX, LZMA_CONCATENATED) != LZMA_OK)
     throw Error(where + ": cannot start the xz decoder");
+  const std::uintmax_t limit = std::min<std::uintmax_t>(
+      kMaxFileBytes, std::max<std::uintmax_t>(kMinXzLimit, kMaxXzRatio * data.size()));
   std::string out;
   std::vector<uint8_t> chunk(1 << 16);
   strm.next_in = reinterpret_cast<const uint8_t*>(data.data());
@@ -55,9 +64,12 @@ std::string xz_decompress(const std::string& data, const std::string& where) {
     strm.avail_out = chunk.size();
     ret = lzma_code(&strm, LZMA_FINISH);
     out.append(reinterpret_cast<const char*>(chunk.data()), chunk.size() - strm.avail_out);
-    if (out.size() > kMaxFileBytes) {
+    if (out.size() > limit) {
       lzma_end(&strm);
-      throw Error(where + ": decompressed data is larger than 512 MiB");
+      throw Error(where + ": decompresses to more than " + std::to_string(limit >> 20) + " MiB (" +
+                  (limit == kMaxFileBytes ? std::string("the 512 MiB limit")
+                                          : "over " + std::to_string(kMaxXzRatio) + " times its size: an xz bomb?") +
+                  ")");
     }
   }
   lzma_end(&strm);
@@ -101,7 +113,10 @@ std::optional<InputFormat> format_from_extension(const std::string& path) {
   return std::nullopt;
 }
 
+std::string decompress_xz(const std::string& data, const std::string& where) { return xz_decompress(data, where); }
+
 RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const std::string& where) {
+  if (text.size() > kMaxFileBytes) throw Error(where + ": input is larger than 512 MiB");
   RawPolygon raw;
   raw.source = where;
   raw.format = format;
@@ -113,6 +128,9 @@ RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const
     case InputFormat::kCsv: raw.ring = parse_csv(text, where); break;
     case InputFormat::kGraphml: raw.ring = parse_graphml(text, where); break;
   }
+  if (raw.ring.size() > kMaxInputVertices)
+    throw Error(where + ": " + std::to_string(raw.ring.size()) + " vertices; at most " +
+                std::to_string(kMaxInputVertices) + " are planned");
   return raw;
 }
 

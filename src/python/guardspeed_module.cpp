@@ -60,7 +60,7 @@ py::object guarded(F&& f) {
   try {
     return to_python(report_to_json(f()));
   } catch (const Error& e) {
-    throw py::value_error(e.what());
+    throw py::value_error(one_line(e.what()));
   }
 }
 

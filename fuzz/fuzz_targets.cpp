@@ -1,0 +1,40 @@
+#include "fuzz_targets.h"
+
+#include "error.h"
+#include "io/read_polygon.h"
+#include "pipeline.h"
+#include "validate_polygon.h"
+
+namespace guardspeed::fuzz {
+
+bool known_target(const std::string& t) {
+  for (const char* k : {"pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline"})
+    if (t == k) return true;
+  return false;
+}
+
+void run_target(const std::string& target, const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    if (target == "pipeline") {
+      // The first byte picks the format (WKT or AGPLIB); small polygons only, proof limited.
+      if (text.empty()) return;
+      const InputFormat format = (text[0] & 1) ? InputFormat::kWkt : InputFormat::kPol;
+      Polygon polygon = validate_polygon(parse_polygon_text(text.substr(1), format, "<fuzz>"));
+      if (polygon.size() > 40) return;
+      SolveOptions o;
+      o.verify_options.proof.max_subcells = 2000;
+      o.verify_options.grid_samples = 64;
+      o.merge = MergeMethod::kGreedy;
+      (void)solve_polygon(std::move(polygon), o);
+      return;
+    }
+    const std::string format = target == "graphml_xz" ? "graphml" : target;
+    const std::string body = target == "graphml_xz" ? decompress_xz(text, "<fuzz>") : text;
+    (void)validate_polygon(parse_polygon_text(body, parse_format_name(format), "<fuzz>"));
+  } catch (const Error&) {
+    // bad input, said in one line: fine
+  }
+}
+
+}  // namespace guardspeed::fuzz
