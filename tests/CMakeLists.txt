@@ -130,8 +130,9 @@ guardspeed_bad_cli(nan_ompl_budget "--ompl-budget must be in" solve ${EX}/office
 guardspeed_bad_cli(bad_roadmap "unknown roadmap builder 'astar'" solve ${EX}/office.wkt --roadmap astar)
 guardspeed_bad_cli(bad_solver "unknown solver 'newton'" solve ${EX}/office.wkt --solver newton)
 
-# The Python module, through pytest (Debian's python3-pytest) on the system interpreter.
-if(GUARDSPEED_BUILD_PYTHON)
+# The Python module, through pytest (Debian's python3-pytest) on the system interpreter (not in a
+# sanitizer build: the interpreter would need the sanitizers' runtime preloaded).
+if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES
@@ -145,8 +146,11 @@ target_link_libraries(fuzz_replay PRIVATE guardspeed_app)
 add_test(NAME fuzz.regression COMMAND fuzz_replay ${PROJECT_SOURCE_DIR}/fuzz/regression)
 set_tests_properties(fuzz.regression PROPERTIES TIMEOUT 600)
 
-# The installed package, used by a project of its own (find_package, and pkg-config).
+# The installed package, used by a project of its own (find_package, and pkg-config); not in a
+# sanitizer build, whose library needs the sanitizers' runtime in the consumer too.
+if(NOT GUARDSPEED_SANITIZE)
 add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
          -DPLAN=${EX}/office.wkt -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
+endif()
