@@ -62,9 +62,9 @@ Polygon validate_polygon(RawPolygon&& raw) {
     const Rational span = std::max(Rational(x1 - x0), Rational(y1 - y0));
     if (span < Rational(kMinExtent)) {
       char buf[64];
-      if (span.get_d() > 0) std::snprintf(buf, sizeof buf, "%.3g", span.get_d());
+      if (span.get_d() > 0) std::snprintf(buf, sizeof buf, "only %.3g", span.get_d());
       else std::snprintf(buf, sizeof buf, "less than 1e-300");
-      throw Error(src + ": the plan spans only " + buf +
+      throw Error(src + ": the plan spans " + buf +
                   " units; guardspeed needs a span of at least 1e-60 (give the plan in larger units)");
     }
   }
