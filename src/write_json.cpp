@@ -38,6 +38,20 @@ void geometry_fields(const PieceGeometry& g, json& into) {
   into["kernel_area"] = g.kernel_area;
 }
 
+/// A roadmap's spokes with their radii (0 where a radius is missing).
+json spokes_json(const Roadmap& roadmap, const std::vector<double>& radii) {
+  json spokes = json::array();
+  for (std::size_t j = 0; j < roadmap.spokes.size(); ++j) {
+    const Spoke& s = roadmap.spokes[j];
+    spokes.push_back({{"corner", s.corner},
+                      {"end", point_json(s.path.points.back())},
+                      {"path", ring_json(s.path.points)},
+                      {"length", s.path.length},
+                      {"radius", j < radii.size() ? radii[j] : 0.0}});
+  }
+  return spokes;
+}
+
 json guard_json(const Guard& guard, bool split, const std::vector<MobilePlan>& mobile) {
   json g;
   g["kind"] = guard.kind == GuardKind::kStatic ? "static" : "mobile";
@@ -46,16 +60,7 @@ json guard_json(const Guard& guard, bool split, const std::vector<MobilePlan>& m
   for (const MobilePlan& m : mobile) {
     if (guard.kind != GuardKind::kMobile || m.part != guard.part) continue;
     g["hub"] = point_json(m.roadmap.hub);
-    json spokes = json::array();
-    for (std::size_t j = 0; j < m.roadmap.spokes.size(); ++j) {
-      const Spoke& s = m.roadmap.spokes[j];
-      spokes.push_back({{"corner", s.corner},
-                        {"end", point_json(s.path.points.back())},
-                        {"path", ring_json(s.path.points)},
-                        {"length", s.path.length},
-                        {"radius", j < m.speed.radii.size() ? m.speed.radii[j] : 0.0}});
-    }
-    g["spokes"] = spokes;
+    g["spokes"] = spokes_json(m.roadmap, m.speed.radii);
   }
   return g;
 }
@@ -85,16 +90,7 @@ json guard_cell_json(const GuardCell& g) {
   }
   j["kind"] = "mobile";
   j["hub"] = point_json(g.roadmap.hub);
-  json spokes = json::array();
-  for (std::size_t k = 0; k < g.roadmap.spokes.size(); ++k) {
-    const Spoke& s = g.roadmap.spokes[k];
-    spokes.push_back({{"corner", s.corner},
-                      {"end", point_json(s.path.points.back())},
-                      {"path", ring_json(s.path.points)},
-                      {"length", s.path.length},
-                      {"radius", g.radii[k]}});
-  }
-  j["spokes"] = spokes;
+  j["spokes"] = spokes_json(g.roadmap, g.radii);
   j["speed_ratio"] = g.speed_ratio;
   return j;
 }
