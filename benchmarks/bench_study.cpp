@@ -23,6 +23,7 @@
 #include "bench_data.h"
 #include "error.h"
 #include "guard_front.h"
+#include "io/read_polygon.h"
 #include "merge_cells.h"
 #include "pipeline.h"
 #include "quadrilateralize.h"
@@ -81,6 +82,7 @@ std::vector<std::string> shared_files() {
     if (!e.is_regular_file()) continue;
     const std::string rel = std::filesystem::relative(e.path(), root).string();
     if (rel.rfind("with_holes/", 0) == 0 || rel.find('/') == std::string::npos) continue;  // SOURCES.md etc.
+    if (!format_from_extension(rel)) continue;  // a folder's LICENSE, notes
     out.push_back(rel);
   }
   std::sort(out.begin(), out.end());
@@ -236,6 +238,7 @@ int main(int argc, char** argv) {
     if (is_orthogonal(r.polygon.vertices)) {
       SolveOptions o;
       o.rule = PartitionRule::kOrthogonal;
+      o.merge = MergeMethod::kNone;  // the paper's groups, against the triangle rule's pieces
       try {
         const Report q = solve_polygon(r.polygon, o);
         OrthogonalRow x;
