@@ -416,35 +416,30 @@ int main(int argc, char** argv) {
     }
   }
 
-  // The proof's cost on the largest plan: solve with and without it, best of three each, in
-  // this run.
+  // The proof's and the merge's cost on the largest plan: solve each way, best of three each,
+  // alternating, in this run.
   {
     const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
-    SolveOptions skip, proof;
+    // Best wall time of three solves of `big` with options a and with options b.
+    const auto best_pair = [&big](const SolveOptions& a, const SolveOptions& b) {
+      double best[2] = {1e300, 1e300};
+      for (int rep = 0; rep < 3; ++rep)
+        for (int k = 0; k < 2; ++k) {
+          const auto t0 = std::chrono::steady_clock::now();
+          (void)solve_file(big, k == 0 ? a : b);
+          best[k] = std::min(best[k], std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+      return std::make_pair(best[0], best[1]);
+    };
+    SolveOptions skip, proof, unmerged;
     skip.verify = false;
-    proof.merge = MergeMethod::kNone;  // the proof alone; merging is timed below
-    double with = 1e300, without = 1e300;
-    for (int rep = 0; rep < 3; ++rep) {
-      for (const bool prove : {false, true}) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const Report r = solve_file(big, prove ? proof : skip);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        (prove ? with : without) = std::min(prove ? with : without, ms);
-      }
-    }
+    proof.merge = MergeMethod::kNone;  // the proof alone; merging is timed next
+    unmerged.merge = MergeMethod::kNone;
+    const auto [with, without] = best_pair(proof, skip);
     std::printf("\nagplib/randsimple-2500-1.pol: solve %.1f ms with the proof (and re-planning), %.1f ms with "
                 "--no-verify: %.2fx (goal <= 10x)\n",
                 with, without, with / without);
-    SolveOptions unmerged;
-    unmerged.merge = MergeMethod::kNone;
-    double merged_ms = 1e300, unmerged_ms = 1e300;
-    for (int rep = 0; rep < 3; ++rep)
-      for (const bool merge : {false, true}) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const Report r = solve_file(big, merge ? SolveOptions{} : unmerged);
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        (merge ? merged_ms : unmerged_ms) = std::min(merge ? merged_ms : unmerged_ms, ms);
-      }
+    const auto [merged_ms, unmerged_ms] = best_pair(SolveOptions{}, unmerged);
     std::printf("agplib/randsimple-2500-1.pol: solve %.1f ms merged (default), %.1f ms with --no-merge: %.2fx (goal "
                 "<= 3x)\n",
                 merged_ms, unmerged_ms, merged_ms / unmerged_ms);

@@ -173,6 +173,7 @@ double segment_segment_d(const PointD& a, const PointD& b, const PointD& c, cons
 struct SpokeData {
   PointD c, e;          // the ray's corner and end
   double len = 0;       // the ray's length
+  bool short_ray = false;  // under 1e-4 of the cell's scale: distances bounded through the corner
   double r = 0;         // the zone's radius
   double L = 0;         // the spoke's length
   Point end;            // b_j
@@ -266,6 +267,7 @@ class Prover {
       d.c = frame(sh.corner);
       d.e = frame(sh.end);
       d.len = dist_d(d.c, d.e);
+      d.short_ray = d.len < 1e-4 * std::max(extent, magnitude);
       d.r = cell_.radii[j];
       d.L = s_.spoke_length(j);
       d.end = rm.spokes[j].path.points.back();
@@ -324,8 +326,8 @@ class Prover {
 
   /// [lo, hi] bounds on the distance from points of t to ray j (margins included).
   std::pair<double, double> distance_range(const Tri& t, const SpokeData& d) const {
-    const double margin = d.len < 1e-4 * (eta_ / 2e-9) ? d.len + eta_ : eta_;
-    const bool point = d.len < 1e-4 * (eta_ / 2e-9);
+    const bool point = d.short_ray;
+    const double margin = point ? d.len + eta_ : eta_;
     double hi = 0;
     for (const PointD& v : t.d) hi = std::max(hi, point ? dist_d(v, d.c) : distance_to_segment(d.c, d.e, v));
     double lo;
@@ -517,7 +519,7 @@ class Prover {
           range[j] = distance_range(t, spokes_[j]);
           const SpokeData& d = spokes_[j];
           if (range[j].first >= d.r) continue;
-          if (range[j].first + 2 * eta_ + (d.len < 1e-4 * (eta_ / 2e-9) ? d.len : 0) >= d.r &&
+          if (range[j].first + 2 * eta_ + (d.short_ray ? d.len : 0) >= d.r &&
               exactly_outside_zone(t, j))
             continue;
           active[j] = true;

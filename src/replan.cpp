@@ -197,9 +197,7 @@ CheckedPiece check_piece(const Report& report, int k, const SolveOptions& option
     accumulate(v.check, s.check);
     out.cells.push_back(std::move(s));
   }
-  v.status = v.check.proof == ProofVerdict::kProved     ? VerifyStatus::kProved
-             : v.check.proof == ProofVerdict::kFailed ? VerifyStatus::kFailed
-                                                      : VerifyStatus::kUnproved;
+  v.status = verify_status_of(v.check.proof);
   return out;
 }
 

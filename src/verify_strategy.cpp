@@ -55,6 +55,12 @@ std::string verify_status_name(VerifyStatus status) {
   return "?";
 }
 
+VerifyStatus verify_status_of(ProofVerdict verdict) {
+  return verdict == ProofVerdict::kProved   ? VerifyStatus::kProved
+         : verdict == ProofVerdict::kFailed ? VerifyStatus::kFailed
+                                            : VerifyStatus::kUnproved;
+}
+
 void accumulate(CellCheck& total, const CellCheck& cell) {
   const bool first = total.cells++ == 0;
   const auto rank = [](ProofVerdict v) { return v == ProofVerdict::kFailed ? 2 : v == ProofVerdict::kUnproved ? 1 : 0; };

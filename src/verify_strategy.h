@@ -53,6 +53,8 @@ enum class VerifyStatus {
   kSkipped,   ///< not checked (--no-verify)
 };
 std::string verify_status_name(VerifyStatus status);
+/// The piece status a proof verdict gives (proved, failed, unproved).
+VerifyStatus verify_status_of(ProofVerdict verdict);
 
 /// What verification (and re-planning) did to one piece.
 struct PieceVerification {

@@ -74,9 +74,6 @@ json report_to_geojson(const Report& r) {
          {"speed_ratio", piece_speed_ratio(r.mobile[k])},
          {"verification", verified ? verify_status_name(r.verification[k].status) : std::string("skipped")}}));
   }
-  const auto status = [](const CellCheck& c) {
-    return c.proof == ProofVerdict::kProved ? "proved" : c.proof == ProofVerdict::kFailed ? "failed" : "unproved";
-  };
   int guard_id = 0;
   for (std::size_t i = 0; i < r.cells.size(); ++i) {
     const MergedCell& c = r.cells[i];
@@ -86,7 +83,7 @@ json report_to_geojson(const Report& r) {
                                 {"pieces", c.pieces},
                                 {"guards", c.guards.size()},
                                 {"speed_ratio", c.speed_ratio},
-                                {"verification", status(c.check)}}));
+                                {"verification", verify_status_name(verify_status_of(c.check.proof))}}));
     for (const GuardCell& g : c.guards) {
       const int id = guard_id++;
       if (g.kind == GuardKind::kStatic) {

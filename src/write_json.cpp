@@ -95,12 +95,6 @@ json guard_cell_json(const GuardCell& g) {
   return j;
 }
 
-VerifyStatus proof_status(const CellCheck& c) {
-  return c.proof == ProofVerdict::kProved   ? VerifyStatus::kProved
-         : c.proof == ProofVerdict::kFailed ? VerifyStatus::kFailed
-                                            : VerifyStatus::kUnproved;
-}
-
 }  // namespace
 
 json report_to_json(const Report& r) {
@@ -171,7 +165,7 @@ json report_to_json(const Report& r) {
         p["paper_guards"] = v.paper_guards;
         p["replan"] = v.replan;
         p["radius_scale"] = v.radius_scale;
-        p["paper_verification"] = verification_json(proof_status(v.paper_check), v.paper_check, "");
+        p["paper_verification"] = verification_json(verify_status_of(v.paper_check.proof), v.paper_check, "");
       }
       if (!plan.replan_cuts.empty()) {
         json cuts = json::array();
@@ -197,7 +191,7 @@ json report_to_json(const Report& r) {
       const MergedCell& c = r.cells[i];
       json guards = json::array();
       for (const GuardCell& g : c.guards) guards.push_back(guard_cell_json(g));
-      const VerifyStatus status = proof_status(c.check);
+      const VerifyStatus status = verify_status_of(c.check.proof);
       cells.push_back({{"id", i},
                        {"pieces", c.pieces},
                        {"vertices", c.vertices},

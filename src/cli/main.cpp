@@ -42,12 +42,11 @@ constexpr int kExitInternal = 3;
 Report solve_input(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
   if (file != "-") return solve_file(file, options, progress);
   if (!options.format) throw Error("<stdin>: reading the floor plan from standard input needs --format");
-  constexpr std::size_t kMaxBytes = 512u << 20;
   std::string text;
   char buffer[1 << 16];
   while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
     text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
-    if (text.size() > kMaxBytes) throw Error("<stdin>: input is larger than 512 MiB");
+    if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
   }
   Polygon polygon = validate_polygon(parse_polygon_text(text, *options.format, "<stdin>"));
   Report r = solve_polygon(std::move(polygon), options, progress);

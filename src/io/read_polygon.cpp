@@ -16,7 +16,7 @@ namespace guardspeed {
 
 namespace {
 
-constexpr std::uintmax_t kMaxFileBytes = 512ull << 20;  // 512 MiB
+constexpr std::uintmax_t kMaxFileBytes = kMaxInputBytes;
 // An .xz file may expand to at most this many times its size (floor plans compress 5-20x; a file
 // of one repeated byte, an "xz bomb", thousands of times), and never past 512 MiB.
 constexpr std::uintmax_t kMaxXzRatio = 200;

@@ -27,6 +27,9 @@ std::optional<InputFormat> format_from_extension(const std::string& path);
 RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> format = {});
 
 /// Parses text already in memory; `where` names it in errors.
+/// Inputs (files, standard input, decompressed data) of more bytes than this are refused.
+constexpr std::size_t kMaxInputBytes = std::size_t{512} << 20;  // 512 MiB
+
 /// The bytes of an .xz file decompressed, refusing more than 512 MiB or 200 times the input (an
 /// xz bomb) with an Error naming `where`.
 std::string decompress_xz(const std::string& data, const std::string& where);
