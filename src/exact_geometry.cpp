@@ -138,12 +138,42 @@ bool on_segment(const Point& a, const Point& b, const Point& p) {
          p.y <= std::max(a.y, b.y);
 }
 
+namespace {
+
+/// p in the closed box of a and b (for p on their line: on the closed segment).
+bool in_box(const Point& a, const Point& b, const Point& p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+}  // namespace
+
 bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d) {
   const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
   const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
   if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
-         (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b));
+  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) || (o3 == 0 && in_box(c, d, a)) ||
+         (o4 == 0 && in_box(c, d, b));
+}
+
+bool segments_intersect(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c,
+                        const PointD& cd, const Point& d, const PointD& dd) {
+  // Boxes apart by more than the doubles' error (each within 2^-52 of the largest magnitude, in
+  // the normal range) cannot meet.
+  const double m = std::max({std::fabs(ad.x), std::fabs(ad.y), std::fabs(bd.x), std::fabs(bd.y), std::fabs(cd.x),
+                             std::fabs(cd.y), std::fabs(dd.x), std::fabs(dd.y)});
+  const double tol = 0x1p-50 * m;
+  if (m > 1e-100 && m < 1e100 && (std::max(ad.x, bd.x) + tol < std::min(cd.x, dd.x) ||
+                           std::max(cd.x, dd.x) + tol < std::min(ad.x, bd.x) ||
+                           std::max(ad.y, bd.y) + tol < std::min(cd.y, dd.y) ||
+                           std::max(cd.y, dd.y) + tol < std::min(ad.y, bd.y)))
+    return false;
+  const int o1 = orientation(a, ad, b, bd, c, cd), o2 = orientation(a, ad, b, bd, d, dd);
+  if (o1 * o2 > 0) return false;
+  const int o3 = orientation(c, cd, d, dd, a, ad), o4 = orientation(c, cd, d, dd, b, bd);
+  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
+  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) || (o3 == 0 && in_box(c, d, a)) ||
+         (o4 == 0 && in_box(c, d, b));
 }
 
 int locate_in_polygon(const std::vector<Point>& ring, const Point& p) {
@@ -222,6 +252,14 @@ int orient_cached(const Point& a, const PointD& ad, const Point& b, const PointD
   const int o = orientation_filter(ad, bd, cd);
   return o != 2 ? o : exact_orientation(a, b, c);
 }
+
+}  // namespace
+
+int orientation(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c, const PointD& cd) {
+  return orient_cached(a, ad, b, bd, c, cd);
+}
+
+namespace {
 
 /// The index of the ring vertex equal to x, or -1 (equal points have equal doubles).
 int vertex_at(const std::vector<Point>& ring, const std::vector<PointD>& ringd, const Point& x, const PointD& xd) {
@@ -302,6 +340,50 @@ int segment_contacts(const std::vector<Point>& ring, const std::vector<PointD>& 
   return anchored ? 1 : 3;
 }
 
+/// segment_in_polygon for any contact, on a proper ring (`s` = contact_sign, not 0), by exact
+/// orientations alone. Walking from p to q, the segment changes sides only where it meets the
+/// boundary, so it lies in the closed polygon exactly when p does, no edge crosses it properly,
+/// and at every other contact the open piece that follows starts inside: at a vertex v on
+/// [p, q), the direction d = q - p lies in the closed interior angle at v; where p lies inside
+/// an edge, d points to the edge's inner side or along it. (The pieces before each contact were
+/// settled by the contact before; the contacts are on the boundary.) Because v lies on the line
+/// pq, the sign of (w - v) x d for a neighbour w is that of orientation(p, q, w) flipped, and
+/// (v - u) x d that of orientation(p, q, u): the sides of the ring's vertices against the line
+/// settle every direction, and nothing is constructed.
+bool segment_inside_predicates(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s,
+                               const Point& p, const PointD& pd, const Point& q, const PointD& qd) {
+  if (locate_cached(ring, ringd, p, pd) < 0) return false;
+  const int n = static_cast<int>(ring.size());
+  thread_local std::vector<int> side;  // s * orientation(p, q, ring[k])
+  side.resize(n);
+  for (int k = 0; k < n; ++k) side[k] = s * orient_cached(p, pd, q, qd, ring[k], ringd[k]);
+  // The closed interior angle at v (neighbours u, w; turn = s * orientation(u, v, w)) holds d,
+  // with su, sw the sides of u and w: both half-planes at a convex or straight vertex, either at
+  // a reflex one.
+  const auto in_angle = [](int turn, int su, int sw) { return turn >= 0 ? (su >= 0 && sw <= 0) : (su >= 0 || sw <= 0); };
+  const auto on_closed_segment = [&](const Point& x) {  // x on the line pq: between p and q?
+    if (p.x != q.x) return std::min(p.x, q.x) <= x.x && x.x <= std::max(p.x, q.x);
+    return std::min(p.y, q.y) <= x.y && x.y <= std::max(p.y, q.y);
+  };
+  for (int k = 0; k < n; ++k) {
+    const int l = (k + 1) % n;
+    // A vertex on [p, q): the segment leaves it into the angle.
+    if (side[k] == 0 && on_closed_segment(ring[k]) && ring[k] != q) {
+      const int u = (k + n - 1) % n;
+      const int turn = s * orient_cached(ring[u], ringd[u], ring[k], ringd[k], ring[l], ringd[l]);
+      if (!in_angle(turn, side[u], side[l])) return false;
+    }
+    if (side[k] * side[l] >= 0) continue;  // the edge does not cross the line between its ends
+    const int o3 = s * orient_cached(ring[k], ringd[k], ring[l], ringd[l], p, pd);
+    const int o4 = s * orient_cached(ring[k], ringd[k], ring[l], ringd[l], q, qd);
+    if (o3 * o4 < 0) return false;  // a proper crossing: the segment leaves the polygon there
+    // p inside this edge: d x (b - a) has the sign of side[l] here, and the inner side needs
+    // (b - a) x d >= 0.
+    if (o3 == 0 && side[l] > 0) return false;
+  }
+  return true;
+}
+
 /// segment_in_polygon with the ring's doubles given, and its contact_sign `s`, or kSignNotYet
 /// to work it out only if the contact tests are reached.
 bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<PointD>& ringd, int s, const Point& p,
@@ -315,7 +397,8 @@ bool segment_inside_cached(const std::vector<Point>& ring, const std::vector<Poi
   const int c = segment_contacts(ring, ringd, s, p, pd, q, qd);
   if (c == 0 || c == 1) return c == 1;
   if (c == 3) return locate(p, pd) > 0;
-  // The full exact test, with the cached doubles in every orientation filter.
+  if (s != 0) return segment_inside_predicates(ring, ringd, s, p, pd, q, qd);
+  // Not a proper ring (a repeated vertex, zero area): the full exact test, with the cached doubles in every orientation filter.
   if (locate(p, pd) < 0 || locate(q, qd) < 0) return false;
   const auto orient = orient_cached;
   std::vector<Rational> ts{Rational(0), Rational(1)};

@@ -15,6 +15,10 @@ int orientation(const Point& a, const Point& b, const Point& c);
 /// floating-point filter of orientation() can decide it, otherwise 2.
 int orientation_filter(const PointD& a, const PointD& b, const PointD& c);
 
+/// orientation() with the points' doubles given (to_double of each, or of each minus one common
+/// exact origin): the filter on them, exact only where it cannot decide.
+int orientation(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c, const PointD& cd);
+
 /// Sign of the signed area of a ring (+1 counter-clockwise), with a floating-point filter.
 int area_sign(const std::vector<Point>& ring);
 
@@ -29,6 +33,9 @@ bool on_segment(const Point& a, const Point& b, const Point& p);
 
 /// True when the closed segments [a, b] and [c, d] share a point.
 bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d);
+/// The same with the points' doubles given (as for the cached orientation()).
+bool segments_intersect(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c,
+                        const PointD& cd, const Point& d, const PointD& dd);
 
 /// Where p lies with respect to the closed polygon `ring`: +1 inside, 0 on the boundary, -1 outside.
 int locate_in_polygon(const std::vector<Point>& ring, const Point& p);

@@ -1,6 +1,7 @@
 // The filtered predicates (FilteredRing, segment_in_polygon's floating-point fast path) against a
 // plain exact reference written here, on real pieces and on the degenerate points that break
-// filters: vertices, points on edges, points on edges' extensions, near-misses.
+// filters: vertices, points on edges, points on edges' extensions, points on lines through two
+// vertices, near-misses.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,6 +28,14 @@ std::vector<Point> probe_points(const std::vector<Point>& ring, std::mt19937& rn
     for (const Rational& t : {Rational(1, 2), Rational(1, 3), Rational(-1, 2), Rational(3, 2)})
       out.push_back(Point{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y)});
   }
+  // Points beyond a vertex on the line from another one, and just short of it: segments from the
+  // first vertex pass exactly through the second (the contacts the predicates settle alone).
+  for (std::size_t i = 0; i < m; ++i)
+    for (std::size_t step : {2, 3}) {
+      const Point &a = ring[i], &c = ring[(i + step) % m];
+      for (const Rational& t : {Rational(2), Rational(5, 4), Rational(-1)})
+        out.push_back(Point{a.x + t * (c.x - a.x), a.y + t * (c.y - a.y)});
+    }
   const BoxD box = bounding_box(ring);
   std::uniform_real_distribution<double> ux(box.x0 - 0.1 * (box.x1 - box.x0), box.x1 + 0.1 * (box.x1 - box.x0));
   std::uniform_real_distribution<double> uy(box.y0 - 0.1 * (box.y1 - box.y0), box.y1 + 0.1 * (box.y1 - box.y0));
