@@ -76,8 +76,9 @@ std::optional<Point> common_point_of(const Region& ra, const Region& rb) {
   if (a.size() < 3 || b.size() < 3) return std::nullopt;
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j) {
-      const Point &p = a[i], &q = a[(i + 1) % a.size()], &r = b[j], &s = b[(j + 1) % b.size()];
-      if (!segments_intersect(p, q, r, s)) continue;
+      const std::size_t i1 = (i + 1) % a.size(), j1 = (j + 1) % b.size();
+      const Point &p = a[i], &q = a[i1], &r = b[j], &s = b[j1];
+      if (!segments_intersect(p, ra.d[i], q, ra.d[i1], r, rb.d[j], s, rb.d[j1])) continue;
       // Crossing (touching cases were caught by the containment tests above).
       const Rational ex = q.x - p.x, ey = q.y - p.y, fx = s.x - r.x, fy = s.y - r.y;
       const Rational den = ex * fy - ey * fx;
@@ -218,25 +219,42 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
         if (len < best.length && filtered_.contains_segment(p, from->d[i], q, qd))
           best = from == &ra ? Path{{p, q}, len} : Path{{q, p}, len};
       }
-  // Paths that bend at piece vertices: region a -> u -> ... -> w -> region b.
+  // Paths that bend at piece vertices: region a -> u -> ... -> w -> region b. The nearest
+  // approach from u to a region is at least the floating-point distance from u to it less the
+  // error bound (0 when u lies in it), so pairs (u, w) are tried in the order of that bound and
+  // approaches are built exactly only for the pairs tried: the shortest bent path, equal lengths
+  // going to the lower (u, w).
+  const auto bound_to = [&](const Region& r, int u) {
+    const PointD& ud = filtered_.points_d()[u];
+    if (r.contains(filtered_.points()[u], ud)) return 0.0;
+    double d = kInf;
+    for (std::size_t c = 0; c < r.candidates(); ++c) d = std::min(d, r.candidate_distance(ud, c));
+    return std::max(0.0, d - err);
+  };
+  std::vector<double> bound_a(m_), bound_b(m_);
+  for (int u = 0; u < m_; ++u) bound_a[u] = bound_to(ra, u), bound_b[u] = bound_to(rb, u);
+  std::vector<std::pair<double, int>> pairs;  // (bound, u * m + w)
+  pairs.reserve(static_cast<std::size_t>(m_) * m_);
+  for (int u = 0; u < m_; ++u)
+    for (int w = 0; w < m_; ++w)
+      if (dist_[u][w] != kInf) pairs.emplace_back(bound_a[u] + dist_[u][w] + bound_b[w], u * m_ + w);
+  std::sort(pairs.begin(), pairs.end());
   std::vector<Approach> from_a(m_), to_b(m_);
-  for (int u = 0; u < m_; ++u) {
-    from_a[u] = straight_approach(filtered_, ra, u);
-    to_b[u] = straight_approach(filtered_, rb, u);
-  }
+  std::vector<char> built_a(m_, 0), built_b(m_, 0);
   int best_u = -1, best_w = -1;
-  for (int u = 0; u < m_; ++u) {
+  double bent = kInf;
+  for (const auto& [bound, uw] : pairs) {
+    if (bound * (1 - 0x1p-40) > bent) break;
+    const int u = uw / m_, w = uw % m_;
+    if (!built_a[u]) from_a[u] = straight_approach(filtered_, ra, u), built_a[u] = 1;
     if (!from_a[u].ok) continue;
-    for (int w = 0; w < m_; ++w) {
-      if (!to_b[w].ok || dist_[u][w] == kInf) continue;
-      const double len = from_a[u].length + dist_[u][w] + to_b[w].length;
-      if (len < best.length - 1e-15 * std::max(1.0, len)) {
-        best.length = len;
-        best_u = u;
-        best_w = w;
-      }
-    }
+    if (!built_b[w]) to_b[w] = straight_approach(filtered_, rb, w), built_b[w] = 1;
+    if (!to_b[w].ok) continue;
+    const double len = from_a[u].length + dist_[u][w] + to_b[w].length;
+    if (len < bent || (len == bent && uw < best_u * m_ + best_w)) bent = len, best_u = u, best_w = w;
   }
+  if (best_u >= 0 && !(bent < best.length - 1e-15 * std::max(1.0, bent))) best_u = best_w = -1;
+  if (best_u >= 0) best.length = bent;
   if (best_u >= 0) {
     const std::vector<Point>& ring = filtered_.points();
     Path path;
