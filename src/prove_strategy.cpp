@@ -23,6 +23,10 @@ std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& rin
   std::vector<std::array<Point, 3>> out;
   std::vector<int> idx(ring.size());
   std::iota(idx.begin(), idx.end(), 0);
+  std::vector<PointD> d;
+  d.reserve(ring.size());
+  for (const Point& p : ring) d.push_back(to_double(p));
+  const auto orient = [&](int a, int b, int c) { return orientation(ring[a], d[a], ring[b], d[b], ring[c], d[c]); };
   // An ear: a convex corner whose triangle holds no other remaining vertex (closed). Where none
   // is convex (only straight corners left on a chain), drop a straight corner (zero area).
   while (idx.size() > 3) {
@@ -30,23 +34,23 @@ std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& rin
     int ear = -1;
     for (int pass = 0; pass < 2 && ear < 0; ++pass)
       for (int i = 0; i < m && ear < 0; ++i) {
-        const Point &a = ring[idx[(i + m - 1) % m]], &b = ring[idx[i]], &c = ring[idx[(i + 1) % m]];
-        const int o = orientation(a, b, c);
+        const int a = idx[(i + m - 1) % m], b = idx[i], c = idx[(i + 1) % m];
+        const int o = orient(a, b, c);
         if (pass == 0 ? o <= 0 : o != 0) continue;
         bool empty = true;
         for (int k = 0; k < m && empty && o > 0; ++k) {
           if (k == i || k == (i + m - 1) % m || k == (i + 1) % m) continue;
-          const Point& p = ring[idx[k]];
-          if (orientation(a, b, p) >= 0 && orientation(b, c, p) >= 0 && orientation(c, a, p) >= 0) empty = false;
+          const int p = idx[k];
+          if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0) empty = false;
         }
         if (empty) ear = i;
       }
     if (ear < 0) ear = 0;  // not simple: give up on ears (the proof then fails its hull tests)
-    const Point &a = ring[idx[(ear + m - 1) % m]], &b = ring[idx[ear]], &c = ring[idx[(ear + 1) % m]];
-    if (orientation(a, b, c) > 0) out.push_back({a, b, c});
+    const int a = idx[(ear + m - 1) % m], b = idx[ear], c = idx[(ear + 1) % m];
+    if (orient(a, b, c) > 0) out.push_back({ring[a], ring[b], ring[c]});
     idx.erase(idx.begin() + ear);
   }
-  if (idx.size() == 3 && orientation(ring[idx[0]], ring[idx[1]], ring[idx[2]]) > 0)
+  if (idx.size() == 3 && orient(idx[0], idx[1], idx[2]) > 0)
     out.push_back({ring[idx[0]], ring[idx[1]], ring[idx[2]]});
   return out;
 }
@@ -60,6 +64,24 @@ Rational squared_distance(const Point& a, const Point& b, const Point& x) {
   const Point f = nearest_on_segment(a, b, x);
   const Rational dx = x.x - f.x, dy = x.y - f.y;
   return dx * dx + dy * dy;
+}
+
+/// Exactly whether x lies closer than r to the closed segment [a, b] (squared_distance < r^2),
+/// settled in floating point where the doubles' distance is clear of r by its error bound: with
+/// M the largest magnitude involved, the inputs' rounding moves the distance by less than
+/// 3 * 2^-52 M and its evaluation adds less than 25 * 2^-52 M (see roadmap/geodesic.cpp); 64
+/// leaves a factor 2.
+bool closer_than(const Point& a, const Point& b, const Point& x, double r) {
+  const PointD ad = to_double(a), bd = to_double(b), xd = to_double(x);
+  const double m = std::max({std::fabs(ad.x), std::fabs(ad.y), std::fabs(bd.x), std::fabs(bd.y), std::fabs(xd.x),
+                             std::fabs(xd.y)});
+  if (m > 1e-100 && m < 1e100) {
+    const double d = distance_to_segment(ad, bd, xd), err = 64 * 0x1p-52 * m;
+    if (d > r + err) return false;
+    if (d < r - err) return true;
+  }
+  const Rational rr(r);
+  return squared_distance(a, b, x) < rr * rr;
 }
 
 /// A point common to two closed segments that intersect (exact).
@@ -86,19 +108,31 @@ std::optional<Point> rings_meet(const std::vector<Point>& a, const std::vector<P
   return std::nullopt;
 }
 
-/// Convex hull (counter-clockwise, no repeated or collinear points), exact.
-std::vector<Point> convex_hull(std::vector<Point> pts) {
+/// A point with its doubles (to_double).
+struct PointWithD {
+  Point p;
+  PointD d;
+  bool operator<(const PointWithD& o) const { return p < o.p; }
+  bool operator==(const PointWithD& o) const { return p == o.p; }
+};
+
+/// Convex hull (counter-clockwise, no repeated or collinear points), exact; the doubles ride
+/// along for the orientation filter and for the caller.
+std::vector<PointWithD> convex_hull(std::vector<PointWithD> pts) {
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return pts;
-  std::vector<Point> h(2 * pts.size());
+  const auto turn = [](const PointWithD& a, const PointWithD& b, const PointWithD& c) {
+    return orientation(a.p, a.d, b.p, b.d, c.p, c.d);
+  };
+  std::vector<PointWithD> h(2 * pts.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    while (k >= 2 && turn(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
     h[k++] = pts[i];
   }
   for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && orientation(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    while (k >= t && turn(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
     h[k++] = pts[i];
   }
   h.resize(k - 1);
@@ -111,6 +145,7 @@ struct Tri {
   std::array<PointD, 3> d;
   int depth = 0;
   int pocket = -2;  // inside pocket j (j >= 0), outside every pocket (-1), or not known (-2)
+  unsigned checked = 0;  // bit i: corner i was already probed exactly (and is not hidden)
 };
 
 /// Cuts the pocket `pocket` (corner, then its side of the ray, then the ray's end, or corner,
@@ -179,6 +214,7 @@ struct SpokeData {
   Point end;            // b_j
   BoxD pocket_box{0, 0, -1, -1};
   bool has_pocket = false;
+  std::vector<PointD> pocket_d;  // the pocket's vertices in the cell's frame
 };
 
 class Prover {
@@ -280,6 +316,7 @@ class Prover {
         d.pocket_box = {1e300, 1e300, -1e300, -1e300};
         for (const Point& p : sh.pocket) {
           const PointD f = frame(p);
+          d.pocket_d.push_back(f);
           d.pocket_box = {std::min(d.pocket_box.x0, f.x), std::min(d.pocket_box.y0, f.y),
                           std::max(d.pocket_box.x1, f.x), std::max(d.pocket_box.y1, f.y)};
         }
@@ -343,22 +380,26 @@ class Prover {
     return {std::max(0.0, lo - margin), hi + margin};
   }
 
+  /// Exact: is p (pd in the cell's frame) in the closed triangle t?
+  static bool in_tri(const Tri& t, const Point& p, const PointD& pd) {
+    return orientation(t.p[0], t.d[0], t.p[1], t.d[1], p, pd) >= 0 &&
+           orientation(t.p[1], t.d[1], t.p[2], t.d[2], p, pd) >= 0 &&
+           orientation(t.p[2], t.d[2], t.p[0], t.d[0], p, pd) >= 0;
+  }
+
   /// Exact: is every point of t at distance >= r_j from ray j? (Decides the cases the
   /// floating-point range leaves open, so that a zone that only touches a corner is settled.)
   bool exactly_outside_zone(const Tri& t, int j) const {
     const Shadow& sh = s_.shadows()[j];
-    const Rational r(spokes_[j].r);
-    const Rational r2 = r * r;
-    const auto in_tri = [&t](const Point& p) {
-      return orientation(t.p[0], t.p[1], p) >= 0 && orientation(t.p[1], t.p[2], p) >= 0 &&
-             orientation(t.p[2], t.p[0], p) >= 0;
-    };
-    if (in_tri(sh.corner) || in_tri(sh.end)) return false;
+    const SpokeData& d = spokes_[j];
+    const double r = d.r;
+    if (in_tri(t, sh.corner, d.c) || in_tri(t, sh.end, d.e)) return false;
     for (int e = 0; e < 3; ++e) {
-      const Point &a = t.p[e], &b = t.p[(e + 1) % 3];
-      if (segments_intersect(a, b, sh.corner, sh.end)) return false;
-      if (squared_distance(sh.corner, sh.end, a) < r2) return false;
-      if (squared_distance(a, b, sh.corner) < r2 || squared_distance(a, b, sh.end) < r2) return false;
+      const int f = (e + 1) % 3;
+      const Point &a = t.p[e], &b = t.p[f];
+      if (segments_intersect(a, t.d[e], b, t.d[f], sh.corner, d.c, sh.end, d.e)) return false;
+      if (closer_than(sh.corner, sh.end, a, r)) return false;
+      if (closer_than(a, b, sh.corner, r) || closer_than(a, b, sh.end, r)) return false;
     }
     return true;
   }
@@ -384,13 +425,16 @@ class Prover {
     }
     if (in > 0) return {false, true};
     const std::vector<Point>& ring = pk.points();
-    for (const Point& v : ring)
-      if (orientation(t.p[0], t.p[1], v) >= 0 && orientation(t.p[1], t.p[2], v) >= 0 &&
-          orientation(t.p[2], t.p[0], v) >= 0)
-        return {false, true};
+    const std::vector<PointD>& rd = spokes_[j].pocket_d;
     for (std::size_t i = 0; i < ring.size(); ++i)
-      for (int e = 0; e < 3; ++e)
-        if (segments_intersect(ring[i], ring[(i + 1) % ring.size()], t.p[e], t.p[(e + 1) % 3])) return {false, true};
+      if (in_tri(t, ring[i], rd[i])) return {false, true};
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const std::size_t i1 = (i + 1) % ring.size();
+      for (int e = 0; e < 3; ++e) {
+        const int f = (e + 1) % 3;
+        if (segments_intersect(ring[i], rd[i], ring[i1], rd[i1], t.p[e], t.d[e], t.p[f], t.d[f])) return {false, true};
+      }
+    }
     return {false, false};
   }
 
@@ -429,8 +473,7 @@ class Prover {
       if (spokes_[j].has_pocket && s_.pocket(static_cast<int>(j)).locate(x) >= 0) return false;
     for (int j : {a, b}) {
       const Shadow& sh = s_.shadows()[j];
-      const Rational r(spokes_[j].r);
-      if (!(squared_distance(sh.corner, sh.end, x) < r * r)) return false;
+      if (!closer_than(sh.corner, sh.end, x, spokes_[j].r)) return false;
     }
     out_.verdict = ProofVerdict::kFailed;
     out_.reason = "jump";
@@ -449,8 +492,9 @@ class Prover {
     const int a = e, b = (e + 1) % 3, c = (e + 2) % 3;
     const Point m{(t.p[a].x + t.p[b].x) / 2, (t.p[a].y + t.p[b].y) / 2};
     const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
-    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, t.depth + 1, t.pocket});
-    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, t.depth + 1, t.pocket});
+    const auto bit = [&t](int i, int to) { return ((t.checked >> i) & 1u) << to; };
+    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, t.depth + 1, t.pocket, bit(a, 0) | bit(c, 2)});
+    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, t.depth + 1, t.pocket, bit(b, 1) | bit(c, 2)});
   }
 
   /// The first triangles: the pockets' and the rest's, each triangulated on its own, so that
@@ -551,15 +595,19 @@ class Prover {
       // For each group of the guard set, the hull of the triangle and the group, side by side
       // inside the cell.
       bool ok = true;
+      std::array<PointD, 3> corners;  // the triangle's absolute doubles (the ring's frame)
+      for (int e = 0; e < 3; ++e) corners[e] = to_double(t.p[e]);
+      std::vector<PointWithD> pts;
       for (std::size_t g = 0; g < guard.size() && ok; ++g) {
-        std::vector<Point> pts(guard[g]);
-        pts.insert(pts.end(), t.p.begin(), t.p.end());
-        const std::vector<Point> hull = convex_hull(std::move(pts));
+        pts.clear();
+        for (const Point& q : guard[g]) pts.push_back({q, to_double(q)});
+        for (int e = 0; e < 3; ++e) pts.push_back({t.p[e], corners[e]});
+        const std::vector<PointWithD> hull = convex_hull(std::move(pts));
         for (std::size_t i = 0; i < hull.size() && ok; ++i) {
-          const Point &a = hull[i], &b = hull[(i + 1) % hull.size()];
+          const PointWithD &a = hull[i], &b = hull[(i + 1) % hull.size()];
           bool own = false;  // a side of the triangle itself: inside the cell by construction
-          for (int e = 0; e < 3 && !own; ++e) own = (a == t.p[e] && b == t.p[(e + 1) % 3]);
-          if (!own) ok = s_.ring().contains_segment(a, to_double(a), b, to_double(b));
+          for (int e = 0; e < 3 && !own; ++e) own = (a.p == t.p[e] && b.p == t.p[(e + 1) % 3]);
+          if (!own) ok = s_.ring().contains_segment(a.p, a.d, b.p, b.d);
         }
       }
       if (ok) {
@@ -577,8 +625,9 @@ class Prover {
       }
       const Point centre{(t.p[0].x + t.p[1].x + t.p[2].x) / 3, (t.p[0].y + t.p[1].y + t.p[2].y) / 3};
       if (hidden(centre)) return;
-      for (const Point& v : t.p)
-        if (hidden(v)) return;
+      for (int i = 0; i < 3; ++i)  // a corner shared with a triangle probed before is not probed again
+        if (!((t.checked >> i) & 1u) && hidden(t.p[i])) return;
+      t.checked = 7;
       split(t, queue);
     }
     out_.verdict = ProofVerdict::kProved;
