@@ -1,11 +1,15 @@
 #include "merge_cells.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <functional>
 #include <map>
+#include <mutex>
 #include <numeric>
+#include <thread>
 
 #include "error.h"
 #include "exact_geometry.h"
@@ -62,15 +66,26 @@ std::vector<int> union_cycle(const Partition& partition, const std::vector<int>&
   return cycle;
 }
 
+PointD frame_double(const Point& p, const Point& origin) {
+  return {Rational(p.x - origin.x).get_d(), Rational(p.y - origin.y).get_d()};
+}
+
 std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<int>& cycle) {
+  std::vector<PointD> doubles(points.size());
+  for (int i : cycle) doubles[i] = frame_double(points[i], points[cycle[0]]);
+  return kernel_point_fast(points, doubles, points[cycle[0]], cycle);
+}
+
+std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<PointD>& doubles,
+                                       const Point& origin, const std::vector<int>& cycle) {
   // Clip a box by every edge's inner half-plane in floating point (in a frame at the first
   // vertex), take the centroid of what is left, and prove it exactly.
   const int m = static_cast<int>(cycle.size());
-  const Point& o = points[cycle[0]];
+  const PointD od = doubles[cycle[0]];
   std::vector<PointD> v(m);
   double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
   for (int i = 0; i < m; ++i) {
-    v[i] = {Rational(points[cycle[i]].x - o.x).get_d(), Rational(points[cycle[i]].y - o.y).get_d()};
+    v[i] = {doubles[cycle[i]].x - od.x, doubles[cycle[i]].y - od.y};
     x0 = std::min(x0, v[i].x), y0 = std::min(y0, v[i].y), x1 = std::max(x1, v[i].x), y1 = std::max(y1, v[i].y);
   }
   std::vector<PointD> poly{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, next;
@@ -97,9 +112,13 @@ std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const s
     area += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
   }
   if (!(std::fabs(area) > 1e-18 * (x1 - x0) * (y1 - y0))) return std::nullopt;
+  const Point& o = points[cycle[0]];
   const Point c{o.x + Rational(cx / (3 * area)), o.y + Rational(cy / (3 * area))};
-  for (int i = 0; i < m; ++i)
-    if (orientation(points[cycle[i]], points[cycle[(i + 1) % m]], c) < 0) return std::nullopt;
+  const PointD cd = frame_double(c, origin);
+  for (int i = 0; i < m; ++i) {
+    const int a = cycle[i], b = cycle[(i + 1) % m];
+    if (orientation(points[a], doubles[a], points[b], doubles[b], c, cd) < 0) return std::nullopt;
+  }
   return c;
 }
 
@@ -121,6 +140,10 @@ struct Option {
 class Merger {
  public:
   Merger(const Report& r, const SolveOptions& o, double cap) : r_(r), o_(o), cap_(cap), n_(r.polygon.size()) {
+    // Every vertex's doubles in one frame at the first vertex: translation and scale change
+    // nothing in the kernel search.
+    doubles_.reserve(r.polygon.vertices.size());
+    for (const Point& p : r.polygon.vertices) doubles_.push_back(frame_double(p, r.polygon.vertices[0]));
     const int k = static_cast<int>(r.partition.pieces.size());
     adjacent_.resize(k);
     std::map<std::pair<int, int>, int> owner;
@@ -143,14 +166,23 @@ class Merger {
 
   /// The cell made of `ids` (sorted), memoised; with `mobile` false a union is tried with a
   /// static guard only (cheap), and may be tried with a mobile one later.
+  ///
+  /// Safe to call from several threads on disjoint sets of pieces: the memo's structure is
+  /// guarded, and an entry is only ever filled in by the thread that asks for its set.
   const Option& option(const std::vector<int>& ids, bool mobile = true) {
-    auto it = memo_.find(ids);
-    if (it == memo_.end()) {
+    Option* entry = nullptr;
+    {
+      const std::lock_guard<std::mutex> lock(memo_mutex_);
+      const auto it = memo_.find(ids);
+      if (it != memo_.end()) entry = &it->second;
+    }
+    if (!entry) {
       Option o = ids.size() == 1 ? single(ids[0]) : merged_static(ids);
       o.pieces = ids;
-      it = memo_.emplace(ids, std::move(o)).first;
+      const std::lock_guard<std::mutex> lock(memo_mutex_);
+      entry = &memo_.emplace(ids, std::move(o)).first->second;  // std::map: entries never move
     }
-    Option& o = it->second;
+    Option& o = *entry;
     if (mobile && !o.feasible && !o.mobile_tried && ids.size() > 1) {
       o.mobile_tried = true;
       merged_mobile(o);
@@ -158,6 +190,10 @@ class Merger {
     }
     return o;
   }
+
+  /// Whether candidate cells may be formed on several threads: every stage they use is
+  /// re-entrant, except the Ipopt and NLopt solvers, which then run on one thread.
+  bool parallel() const { return o_.solver == solvers::SolverKind::kClosedForm; }
 
   /// The memoised cell of `ids`, to tighten in place (it must have been formed).
   Option& option_for_update(const std::vector<int>& ids) {
@@ -171,7 +207,10 @@ class Merger {
   }
   long mobile_tried() const { return mobile_tried_; }
 
-  long tested() const { return static_cast<long>(memo_.size()); }
+  long tested() const {
+    const std::lock_guard<std::mutex> lock(memo_mutex_);
+    return static_cast<long>(memo_.size());
+  }
 
  private:
   const Report& r_;
@@ -179,8 +218,10 @@ class Merger {
   double cap_;
   int n_;
   std::vector<std::vector<int>> adjacent_;
+  std::vector<PointD> doubles_;  // of the polygon's vertices
   std::map<std::vector<int>, Option> memo_;
-  long mobile_tried_ = 0;
+  mutable std::mutex memo_mutex_;
+  std::atomic<long> mobile_tried_{0};
 
   /// A piece on its own: its proved plan, or (its speed above the cap) static guards on parts.
   Option single(int k) {
@@ -210,7 +251,7 @@ class Merger {
   }
 
   std::optional<Point> kernel_point_of(const std::vector<int>& cycle) const {
-    if (auto p = kernel_point_fast(r_.polygon.vertices, cycle)) return p;
+    if (auto p = kernel_point_fast(r_.polygon.vertices, doubles_, r_.polygon.vertices[0], cycle)) return p;
     return analyse_piece(r_.polygon.vertices, cycle).kernel_point;
   }
 
@@ -241,7 +282,8 @@ class Merger {
       o.mobile_tried = true;  // not a cell at all
       return o;
     }
-    if (const std::optional<Point> at = kernel_point_fast(r_.polygon.vertices, o.vertices)) set_static(o, ids, *at);
+    if (const std::optional<Point> at = kernel_point_fast(r_.polygon.vertices, doubles_, r_.polygon.vertices[0], o.vertices))
+      set_static(o, ids, *at);
     return o;
   }
 
@@ -262,6 +304,13 @@ class Merger {
     return d;
   }
 
+  /// `strategy` (of cell c) with c's radii times s, as scaled(c, s) but rebuilding nothing.
+  static void rescale(CellStrategy& strategy, const GuardCell& c, double s) {
+    std::vector<double> radii = c.radii;
+    for (double& rr : radii) rr *= s;
+    strategy.set_radii(radii, c.speed_ratio / s);
+  }
+
  public:
   /// A kept cell proved only at the smallest radii the cap allows: its largest proved scale, to
   /// within 0.5% (geometric bisection between that scale and 1).
@@ -269,9 +318,11 @@ class Merger {
     if (!o.refine) return;
     const GuardCell& c = *o.refine;
     double lo = c.speed_ratio / cap_, hi = 1;
+    CellStrategy strategy(c);
     while (hi / lo > 1.005) {
       const double mid = std::sqrt(lo * hi);
-      CellCheck k = verify_cell(CellStrategy(scaled(c, mid)), o_.verify_options);
+      rescale(strategy, c, mid);
+      CellCheck k = verify_cell(strategy, o_.verify_options);
       if (k.ok()) {
         lo = mid;
         o.check = std::move(k);
@@ -359,13 +410,15 @@ class Merger {
     MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain);
     if (!(m.speed.ratio <= cap_)) return;  // a proof can only raise it
     GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
-    CellCheck check = verify_cell(CellStrategy(c), o_.verify_options);
+    CellStrategy strategy(c);
+    CellCheck check = verify_cell(strategy, o_.verify_options);
     if (!check.ok()) {
       // The smallest radii the cap allows: if they are not proved, none is. If they are, the
       // cell is feasible at a speed within the cap; the largest proved scale is searched only
       // for the cells the merge keeps (refine).
       GuardCell low = scaled(c, c.speed_ratio / cap_);
-      check = verify_cell(CellStrategy(low), o_.verify_options);
+      strategy.set_radii(low.radii, low.speed_ratio);
+      check = verify_cell(strategy, o_.verify_options);
       if (!check.ok()) return;
       o.refine = c;
       c = std::move(low);
@@ -454,8 +507,7 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
   }
   std::vector<Cost> best(k);
   std::vector<std::vector<int>> best_set(k), best_hanging(k);
-  for (auto it = order.rbegin(); it != order.rend(); ++it) {
-    const int v = *it;
+  const auto solve = [&](int v) {
     // Every connected set S with v on top, of at most `limit` pieces, with the subtrees hanging
     // off it: each frontier piece is in S, or hangs off it.
     std::vector<std::pair<std::vector<int>, std::vector<int>>> sets;
@@ -492,15 +544,90 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
         best_hanging[v] = sh.second;
       }
     };
-    // Static guards first (cheap); then a mobile guard only where it could save a guard.
-    for (const auto& sh : sets) consider(sh, m.option(sh.first, false));
-    for (const auto& sh : sets) {
-      if (!m.mobile_allowed(sh.first)) continue;
-      int bound = 1;
-      for (int h : sh.second) bound += best[h].guards;
-      if (have && bound >= best[v].guards) continue;
-      consider(sh, m.option(sh.first, true));
+    // Static guards first (cheap), cheapest first: a union of two or more pieces with a static
+    // guard costs exactly one guard at speed 0 plus its hanging subtrees' plans, so one that could
+    // not beat the best so far is never formed. Then a mobile guard only where it could save a
+    // guard.
+    std::vector<std::pair<Cost, std::size_t>> fixed;
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      if (sets[i].first.size() == 1) {
+        consider(sets[i], m.option(sets[i].first, false));  // v alone: always a plan
+        continue;
+      }
+      Cost c{1, 0};
+      for (int h : sets[i].second) c = Cost{c.guards + best[h].guards, std::max(c.ratio, best[h].ratio)};
+      fixed.emplace_back(c, i);
     }
+    std::stable_sort(fixed.begin(), fixed.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [bound, i] : fixed) {
+      if (have && !(bound < best[v])) break;
+      consider(sets[i], m.option(sets[i].first, false));
+    }
+    // A merged mobile cell costs exactly one guard plus its hanging subtrees' plans, so trying the
+    // candidates cheapest first, the first feasible one is the best: no later one can save more.
+    std::vector<std::pair<int, std::size_t>> mobile;
+    for (std::size_t i = 0; i < sets.size(); ++i) {
+      if (!m.mobile_allowed(sets[i].first)) continue;
+      int bound = 1;
+      for (int h : sets[i].second) bound += best[h].guards;
+      mobile.emplace_back(bound, i);
+    }
+    std::stable_sort(mobile.begin(), mobile.end());
+    for (const auto& [bound, i] : mobile) {
+      if (have && bound >= best[v].guards) break;
+      consider(sets[i], m.option(sets[i].first, true));
+    }
+  };
+  // Children before parents. On several threads: a piece is ready once all its children are
+  // done, and each worker takes the next ready piece. Two pieces in progress at once are never
+  // one above the other, so their sets of pieces are disjoint (the memo's entries too), and each
+  // piece's result depends on its subtree alone: the plan is the same on any number of threads.
+  const int workers =
+      m.parallel() && k >= 16 ? std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency()))) : 1;
+  if (workers == 1) {
+    for (auto it = order.rbegin(); it != order.rend(); ++it) solve(*it);
+  } else {
+    std::vector<int> waiting(k);  // children not yet done
+    std::vector<int> ready;
+    for (int v = 0; v < k; ++v) {
+      waiting[v] = static_cast<int>(children[v].size());
+      if (waiting[v] == 0) ready.push_back(v);
+    }
+    std::reverse(ready.begin(), ready.end());  // take the lowest-numbered leaves first
+    std::mutex mutex;
+    std::condition_variable wake;
+    int done = 0, busy = 0;
+    std::exception_ptr failure;
+    const auto work = [&] {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (true) {
+        wake.wait(lock, [&] { return !ready.empty() || done == k || failure || busy == 0; });
+        if (done == k || failure || ready.empty()) break;
+        const int v = ready.back();
+        ready.pop_back();
+        ++busy;
+        lock.unlock();
+        std::exception_ptr error;
+        try {
+          solve(v);
+        } catch (...) {
+          error = std::current_exception();
+        }
+        lock.lock();
+        --busy;
+        ++done;
+        if (error && !failure) failure = error;
+        if (parent[v] >= 0 && --waiting[parent[v]] == 0) ready.push_back(parent[v]);
+        wake.notify_all();
+      }
+      wake.notify_all();
+    };
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
   }
   std::vector<std::vector<int>> out;
   std::vector<int> stack;
@@ -578,9 +705,31 @@ void merge_report(Report& report, const SolveOptions& options, const ProgressFn&
   report.cells.clear();
   report.guards_total = 0;
   report.speed_ratio = 0;
-  for (const std::vector<int>& ids : groups) {
-    Option& o = m.option_for_update(ids);
-    m.refine(o);
+  // Tighten the kept mobile cells (proofs only: re-entrant), one worker per core.
+  std::vector<Option*> kept;
+  for (const std::vector<int>& ids : groups) kept.push_back(&m.option_for_update(ids));
+  {
+    const int workers = std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    const auto work = [&] {
+      try {
+        for (std::size_t i = next++; i < kept.size(); i = next++) m.refine(*kept[i]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    };
+    std::vector<std::thread> threads;
+    for (int w = 1; w < workers; ++w) threads.emplace_back(work);
+    work();
+    for (std::thread& t : threads) t.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const std::vector<int>& ids = groups[g];
+    const Option& o = *kept[g];
     MergedCell c;
     c.pieces = ids;
     c.vertices = o.vertices;

@@ -24,6 +24,13 @@ std::vector<int> union_cycle(const Partition& partition, const std::vector<int>&
 /// A point of the kernel of the sub-polygon `cycle` away from its boundary, proved exactly to see
 /// all of it, or nullopt (no kernel, or one too thin to find in floating point).
 std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<int>& cycle);
+/// The same with the points' doubles given, for many sub-polygons of one set: doubles[i] is
+/// frame_double(points[i], origin).
+std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<PointD>& doubles,
+                                       const Point& origin, const std::vector<int>& cycle);
+
+/// The doubles of p - origin (exact difference, then rounded).
+PointD frame_double(const Point& p, const Point& origin);
 
 MergeMethod parse_merge_method(const std::string& name);
 std::string merge_method_name(MergeMethod method);

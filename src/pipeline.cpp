@@ -192,6 +192,10 @@ void check_options(const SolveOptions& options) {
   if (options.max_speed_ratio && !(*options.max_speed_ratio >= 0 && *options.max_speed_ratio <= 1e12))
     throw Error("--max-speed-ratio must be a number from 0 to 1e12");
   if (options.merge_group < 1 || options.merge_group > 12) throw Error("--merge-group must be between 1 and 12");
+  if (options.merge_mobile_group < 0 || options.merge_mobile_group > 12)
+    throw Error("--merge-mobile-group must be between 0 and 12");
+  if (options.merge_max_reflex < 1 || options.merge_max_reflex > 16)
+    throw Error("--merge-max-reflex must be between 1 and 16");
   if (options.max_speed_ratio && !options.verify)
     throw Error("--max-speed-ratio needs verification (it caps proved speeds); drop --no-verify");
 }

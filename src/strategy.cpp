@@ -111,6 +111,11 @@ CellStrategy::CellStrategy(GuardCell cell) : cell_(std::move(cell)), ring_(cell_
   }
 }
 
+void CellStrategy::set_radii(const std::vector<double>& radii, double speed_ratio) {
+  cell_.radii = radii;
+  cell_.speed_ratio = speed_ratio;
+}
+
 RoadmapPosition CellStrategy::position_of(const Point& x, const PointD& xd) const {
   if (cell_.kind != GuardKind::kMobile) return {};
   for (std::size_t j = 0; j < shadows_.size(); ++j)

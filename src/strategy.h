@@ -50,6 +50,9 @@ class CellStrategy {
   explicit CellStrategy(GuardCell cell);
 
   const GuardCell& cell() const { return cell_; }
+  /// The same cell with other zone radii (one per spoke) and the speed ratio they claim; the
+  /// shadows, pockets and spokes do not depend on them, so nothing is rebuilt.
+  void set_radii(const std::vector<double>& radii, double speed_ratio);
   const std::vector<Shadow>& shadows() const { return shadows_; }
 
   /// g(x) for a point x of the cell, as a roadmap position (`xd` is to_double(x)).

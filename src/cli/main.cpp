@@ -202,7 +202,7 @@ struct PlanArgs {
   long long ompl_iterations = 0;
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
-  int verify_samples = 2000, merge_group = 6;
+  int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 3;
   std::string merge = "optimal", max_speed_ratio;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
@@ -243,6 +243,11 @@ struct PlanArgs {
                     "How pieces merge into guard cells: optimal (default: fewest guards, a tree dynamic program), "
                     "greedy, exhaustive (small plans only), none");
     cmd->add_option("--merge-group", merge_group, "Pieces per cell the optimal merge considers (1-12, default 6)");
+    cmd->add_option("--merge-mobile-group", merge_mobile_group,
+                    "Largest union (in pieces) the merge tries with one mobile guard (0-12, default 3; 0: static "
+                    "merging only)");
+    cmd->add_option("--merge-max-reflex", merge_max_reflex,
+                    "Most reflex vertices a union tried with one mobile guard may have (1-16, default 3)");
     cmd->add_option("--max-speed-ratio", max_speed_ratio,
                     "Cap on any guard's proved V_g*/V_e (default: the partition's own system ratio); pieces "
                     "above it get static guards");
@@ -273,6 +278,9 @@ struct PlanArgs {
     o.verify_options.grid_samples = verify_samples;
     o.merge = no_merge || no_verify ? MergeMethod::kNone : parse_merge_method(merge);
     o.merge_group = merge_group;
+    o.merge_mobile = merge_mobile_group > 1;
+    o.merge_mobile_group = merge_mobile_group;
+    o.merge_max_reflex = merge_max_reflex;
     if (!max_speed_ratio.empty()) {
       std::size_t used = 0;
       double v = 0;
