@@ -2,10 +2,12 @@
 // mobile pieces, the system speed (the paper's and the verified one), what verification did,
 // and the time taken. Prints a table, writes a CSV and an SVG plot of n_g against n.
 //
-//   bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]]
+//   bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]] [--timing]
 //
 // Then, for the orthogonal ones, the orthogonal rule (model §7): convex quadrilaterals in groups of
 // 2-4, n_g against floor(n/4) and against the triangle rule's n_g (own table and CSV).
+//
+// --timing prints only the two time ratios on randsimple-2500-1 (the proof's and the merge's).
 //
 // --sweep also starts the shadow-seeker in every piece with a mobile guard and lowers the guard's
 // speed factor from 1 in steps of 0.05 until its piece's guard loses sight of it (about 4
@@ -156,13 +158,42 @@ void write_plot(const std::vector<Row>& rows, std::ostream& out) {
       << "</svg>\n";
 }
 
+/// The proof's and the merge's cost on the largest plan: solve each way, best of three each,
+/// alternating, in this run.
+void print_timings() {
+  const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
+  // Best wall time of three solves of `big` with options a and with options b.
+  const auto best_pair = [&big](const SolveOptions& a, const SolveOptions& b) {
+    double best[2] = {1e300, 1e300};
+    for (int rep = 0; rep < 3; ++rep)
+      for (int k = 0; k < 2; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        (void)solve_file(big, k == 0 ? a : b);
+        best[k] = std::min(best[k], std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      }
+    return std::make_pair(best[0], best[1]);
+  };
+  SolveOptions skip, proof, unmerged;
+  skip.verify = false;
+  proof.merge = MergeMethod::kNone;  // the proof alone; merging is timed next
+  unmerged.merge = MergeMethod::kNone;
+  const auto [with, without] = best_pair(proof, skip);
+  std::printf("\nagplib/randsimple-2500-1.pol: solve %.1f ms with the proof (and re-planning), %.1f ms with "
+              "--no-verify: %.2fx (goal <= 10x)\n",
+              with, without, with / without);
+  const auto [merged_ms, unmerged_ms] = best_pair(SolveOptions{}, unmerged);
+  std::printf("agplib/randsimple-2500-1.pol: solve %.1f ms merged (default), %.1f ms with --no-merge: %.2fx (goal "
+              "<= 3x)\n",
+              merged_ms, unmerged_ms, merged_ms / unmerged_ms);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   guardspeed::bench::require_data("bench_study");
   std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg",
               sweep_path = "benchmarks/study_sweep.csv", orthogonal_path = "benchmarks/study_orthogonal.csv";
-  bool sweep = false;
+  bool sweep = false, timing_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc) csv_path = argv[++i];
@@ -170,10 +201,16 @@ int main(int argc, char** argv) {
     else if (a == "--sweep-csv" && i + 1 < argc) sweep_path = argv[++i];
     else if (a == "--orthogonal-csv" && i + 1 < argc) orthogonal_path = argv[++i];
     else if (a == "--sweep") sweep = true;
+    else if (a == "--timing") timing_only = true;
     else {
-      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]]\n";
+      std::cerr << "usage: bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]] "
+                   "[--timing]\n";
       return 1;
     }
+  }
+  if (timing_only) {  // the two time ratios alone
+    print_timings();
+    return 0;
   }
   std::ofstream sweep_csv;
   if (sweep) {
@@ -416,34 +453,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // The proof's and the merge's cost on the largest plan: solve each way, best of three each,
-  // alternating, in this run.
-  {
-    const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
-    // Best wall time of three solves of `big` with options a and with options b.
-    const auto best_pair = [&big](const SolveOptions& a, const SolveOptions& b) {
-      double best[2] = {1e300, 1e300};
-      for (int rep = 0; rep < 3; ++rep)
-        for (int k = 0; k < 2; ++k) {
-          const auto t0 = std::chrono::steady_clock::now();
-          (void)solve_file(big, k == 0 ? a : b);
-          best[k] = std::min(best[k], std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-        }
-      return std::make_pair(best[0], best[1]);
-    };
-    SolveOptions skip, proof, unmerged;
-    skip.verify = false;
-    proof.merge = MergeMethod::kNone;  // the proof alone; merging is timed next
-    unmerged.merge = MergeMethod::kNone;
-    const auto [with, without] = best_pair(proof, skip);
-    std::printf("\nagplib/randsimple-2500-1.pol: solve %.1f ms with the proof (and re-planning), %.1f ms with "
-                "--no-verify: %.2fx (goal <= 10x)\n",
-                with, without, with / without);
-    const auto [merged_ms, unmerged_ms] = best_pair(SolveOptions{}, unmerged);
-    std::printf("agplib/randsimple-2500-1.pol: solve %.1f ms merged (default), %.1f ms with --no-merge: %.2fx (goal "
-                "<= 3x)\n",
-                merged_ms, unmerged_ms, merged_ms / unmerged_ms);
-  }
+  print_timings();
   std::ofstream svg(svg_path);
   write_plot(rows, svg);
   std::cerr << "bench_study: wrote " << csv_path << ", " << orthogonal_path << " and " << svg_path << "\n";

@@ -9,6 +9,7 @@
 #include "exact_geometry.h"
 #include "geodesic.h"
 #include "pipeline.h"
+#include "prove_strategy.h"
 #include "simulate.h"
 #include "strategy.h"
 #include "write_animation.h"
@@ -81,7 +82,8 @@ TEST(Simulate, IntruderCrossingFromPieceToPieceIsSeenAtEveryStep) {
   std::vector<int> hops;
   for (int c = order.back(); c >= 0; c = parent[c]) hops.insert(hops.begin(), c);
   std::vector<PointD> path;
-  const std::vector<Point>& first = s.cell(0).cell().ring;
+  // The start: the centre of a triangle of cell 0 (its ring's first corners may turn the wrong way).
+  const std::array<Point, 3> first = triangulate_ring(s.cell(0).cell().ring).front();
   Point here{(first[0].x + first[1].x + first[2].x) / 3, (first[0].y + first[1].y + first[2].y) / 3};
   path.push_back(to_double(here));
   std::set<int> visited{0};
