@@ -313,13 +313,13 @@ class Merger {
 
  public:
   /// A kept cell proved only at the smallest radii the cap allows: its largest proved scale, to
-  /// within 0.5% (geometric bisection between that scale and 1).
+  /// within 2% (geometric bisection between that scale and 1).
   void refine(Option& o) const {
     if (!o.refine) return;
     const GuardCell& c = *o.refine;
     double lo = c.speed_ratio / cap_, hi = 1;
     CellStrategy strategy(c);
-    while (hi / lo > 1.005) {
+    while (hi / lo > 1.02) {
       const double mid = std::sqrt(lo * hi);
       rescale(strategy, c, mid);
       CellCheck k = verify_cell(strategy, o_.verify_options);
@@ -336,6 +336,18 @@ class Merger {
   }
 
  private:
+  /// The reflex corners of the sub-polygon `cycle` (counter-clockwise).
+  int reflex_corners(const std::vector<int>& cycle) const {
+    const std::vector<Point>& pts = r_.polygon.vertices;
+    const int m = static_cast<int>(cycle.size());
+    int count = 0;
+    for (int i = 0; i < m; ++i) {
+      const int a = cycle[(i + m - 1) % m], b = cycle[i], c = cycle[(i + 1) % m];
+      count += orientation(pts[a], doubles_[a], pts[b], doubles_[b], pts[c], doubles_[c]) < 0;
+    }
+    return count;
+  }
+
   /// A lower bound on the V_g*/V_e of any hub-and-spoke guard of a union with geometry g: for two
   /// reflex corners whose star regions are apart by D, either both get spokes, whose lengths add up
   /// to at least D against r_j + r_k <= |C_j - C_k|, or the hub sees round one and the other's
@@ -397,12 +409,21 @@ class Merger {
     const std::vector<int>& ids = o.pieces;
     if (!mobile_allowed(ids)) return;
     const std::vector<Point>& pts = r_.polygon.vertices;
+    // A union of k pieces is tried with one mobile guard when it has at most k + 2 reflex
+    // corners (and at most merge_max_reflex): the unions that save guards at a speed within the
+    // cap, on the shared polygons, while the exact analysis of the others is skipped. Those
+    // still get the exact kernel test, for a static guard the floating-point search missed.
+    const int limit = std::min(o_.merge_max_reflex, static_cast<int>(ids.size()) + 2);
+    if (reflex_corners(o.vertices) > limit) {
+      if (has_kernel(pts, o.vertices))
+        if (const std::optional<Point> at = analyse_piece(pts, o.vertices).kernel_point) set_static(o, ids, *at);
+      return;
+    }
     const PieceGeometry g = analyse_piece(pts, o.vertices);
     if (!g.kernel_empty()) {
       set_static(o, ids, *g.kernel_point);
       return;
     }
-    if (static_cast<int>(g.reflex.size()) > o_.merge_max_reflex) return;
     if (speed_lower_bound(g) > cap_ * (1 + 1e-9)) return;
     SolveOptions plain = o_;
     plain.ompl.reset();

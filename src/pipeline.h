@@ -46,7 +46,7 @@ struct SolveOptions {
   int merge_group = 6;          ///< pieces per cell the optimal merge considers
   bool merge_mobile = true;     ///< try a mobile guard on unions without a kernel
   int merge_mobile_group = 3;   ///< ... of at most this many pieces
-  int merge_max_reflex = 5;     ///< ... with at most this many reflex vertices
+  int merge_max_reflex = 5;     ///< ... with at most this many reflex vertices (and pieces + 2)
 };
 
 /// What the joint program did for one mobile guard.

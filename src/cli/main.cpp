@@ -202,7 +202,7 @@ struct PlanArgs {
   long long ompl_iterations = 0;
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
-  int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 3;
+  int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5;
   std::string merge = "optimal", max_speed_ratio;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
@@ -247,7 +247,7 @@ struct PlanArgs {
                     "Largest union (in pieces) the merge tries with one mobile guard (0-12, default 3; 0: static "
                     "merging only)");
     cmd->add_option("--merge-max-reflex", merge_max_reflex,
-                    "Most reflex vertices a union tried with one mobile guard may have (1-16, default 3)");
+                    "Most reflex vertices a union tried with one mobile guard may have (1-16, default 5; a union of k pieces at most k + 2 as well)");
     cmd->add_option("--max-speed-ratio", max_speed_ratio,
                     "Cap on any guard's proved V_g*/V_e (default: the partition's own system ratio); pieces "
                     "above it get static guards");
