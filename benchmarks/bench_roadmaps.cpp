@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "bench_data.h"
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
 #include "ompl_roadmap.h"
 #include "pipeline.h"
 #include "speed_program.h"
-#include "star_region.h"
 
 namespace {
 

@@ -19,14 +19,14 @@
 
 #include "bench_data.h"
 #include "cgal_cdt_baseline.h"
-#include "generate_polygon.h"
+#include "geometry/generate_polygon.h"
+#include "geometry/triangulate.h"
 #include "io/read_polygon.h"
-#include "group_quadrilaterals.h"
-#include "partition.h"
-#include "plan_guards.h"
-#include "quadrilateralize.h"
-#include "triangulate.h"
-#include "validate_polygon.h"
+#include "io/validate_polygon.h"
+#include "partition/group_quadrilaterals.h"
+#include "partition/partition.h"
+#include "partition/quadrilateralize.h"
+#include "strategy/plan_guards.h"
 
 namespace {
 

@@ -24,14 +24,14 @@
 
 #include "bench_data.h"
 #include "error.h"
-#include "guard_front.h"
 #include "io/read_polygon.h"
-#include "merge_cells.h"
+#include "merge/guard_front.h"
+#include "merge/merge_cells.h"
+#include "partition/quadrilateralize.h"
 #include "pipeline.h"
-#include "quadrilateralize.h"
-#include "simulate.h"
-#include "strategy.h"
-#include "write_front.h"
+#include "report/write_front.h"
+#include "strategy/simulate.h"
+#include "strategy/strategy.h"
 
 namespace {
 

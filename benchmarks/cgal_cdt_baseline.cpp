@@ -4,8 +4,8 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
-#include "cgal_exact.h"
-#include "triangulate.h"
+#include "geometry/cgal_exact.h"
+#include "geometry/triangulate.h"
 
 namespace guardspeed::bench {
 

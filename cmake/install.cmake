@@ -3,12 +3,20 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# The public headers keep the source tree's folders (they include each other as "stage/file.h",
+# and the roadmap's and solvers' headers by name, all from include/guardspeed/).
 set(GUARDSPEED_PUBLIC_HEADERS
-  src/guardspeed.h src/error.h src/types.h src/exact_geometry.h src/strategy.h src/prove_strategy.h
-  src/verify_strategy.h src/pipeline.h src/replan.h src/merge_cells.h src/guard_front.h src/write_json.h
-  src/write_svg.h roadmap/ompl_roadmap.h solvers/speed_program.h)
-list(TRANSFORM GUARDSPEED_PUBLIC_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/)
-install(FILES ${GUARDSPEED_PUBLIC_HEADERS} ${PROJECT_BINARY_DIR}/generated/version.h
+  src/guardspeed.h src/error.h src/types.h src/pipeline.h
+  src/geometry/exact_geometry.h src/strategy/strategy.h src/strategy/prove_strategy.h
+  src/strategy/verify_strategy.h src/strategy/replan.h src/merge/merge_cells.h src/merge/guard_front.h
+  src/report/write_json.h src/report/write_svg.h)
+foreach(header ${GUARDSPEED_PUBLIC_HEADERS})
+  get_filename_component(folder ${header} DIRECTORY)
+  string(REGEX REPLACE "^src/?" "" folder "${folder}")
+  install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed/${folder})
+endforeach()
+install(FILES ${PROJECT_SOURCE_DIR}/roadmap/ompl_roadmap.h ${PROJECT_SOURCE_DIR}/solvers/speed_program.h
+              ${PROJECT_BINARY_DIR}/generated/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed)
 
 install(TARGETS guardspeed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -2,8 +2,8 @@
 
 #include "error.h"
 #include "io/read_polygon.h"
+#include "io/validate_polygon.h"
 #include "pipeline.h"
-#include "validate_polygon.h"
 
 namespace guardspeed::fuzz {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed::roadmap {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed::roadmap {
 

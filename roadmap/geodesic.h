@@ -4,7 +4,7 @@
 /// region to region. Combinatorics (visibility, which path) are exact; lengths are doubles.
 #include <vector>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "types.h"
 
 namespace guardspeed::roadmap {

@@ -28,8 +28,8 @@
 #include <optional>
 
 #include "error.h"
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed::roadmap {
 

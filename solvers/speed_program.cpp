@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "error.h"
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "ipopt_solver.h"
 #include "nlopt_solver.h"
 

@@ -1,9 +1,12 @@
-# Geometry core, I/O, planning and reports. CGAL appears only in triangulate.cpp and
-# star_region.cpp; everything else uses the plain data of types.h.
+# Geometry core, I/O, partition and planning; one folder per stage (geometry/, io/, partition/,
+# strategy/, merge/, report/), included as "stage/file.h" from src/. CGAL appears only in
+# geometry/triangulate.cpp and geometry/star_region.cpp; everything else uses the plain data of
+# types.h.
 add_library(guardspeed_core
-  exact_geometry.cpp
-  generate_polygon.cpp
-  group_quadrilaterals.cpp
+  geometry/exact_geometry.cpp
+  geometry/generate_polygon.cpp
+  geometry/star_region.cpp
+  geometry/triangulate.cpp
   io/parse_number.cpp
   io/read_csv.cpp
   io/read_geojson.cpp
@@ -11,12 +14,11 @@ add_library(guardspeed_core
   io/read_pol.cpp
   io/read_polygon.cpp
   io/read_wkt.cpp
-  partition.cpp
-  plan_guards.cpp
-  quadrilateralize.cpp
-  star_region.cpp
-  triangulate.cpp
-  validate_polygon.cpp
+  io/validate_polygon.cpp
+  partition/group_quadrilaterals.cpp
+  partition/partition.cpp
+  partition/quadrilateralize.cpp
+  strategy/plan_guards.cpp
 )
 add_library(guardspeed::core ALIAS guardspeed_core)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/version.h @ONLY)
@@ -26,9 +28,22 @@ target_link_libraries(guardspeed_core
   PRIVATE CGAL::CGAL LibLZMA::LibLZMA)
 
 # The facade and the report writers sit above the core, the roadmap and the solvers.
-add_library(guardspeed_app guard_front.cpp merge_cells.cpp pipeline.cpp prove_strategy.cpp replan.cpp simulate.cpp strategy.cpp verify_strategy.cpp
-                           write_certificate.cpp write_front.cpp write_geojson.cpp
-                           write_animation.cpp write_json.cpp write_svg.cpp)
+add_library(guardspeed_app
+  merge/guard_front.cpp
+  merge/merge_cells.cpp
+  pipeline.cpp
+  report/write_animation.cpp
+  report/write_certificate.cpp
+  report/write_front.cpp
+  report/write_geojson.cpp
+  report/write_json.cpp
+  report/write_svg.cpp
+  strategy/prove_strategy.cpp
+  strategy/replan.cpp
+  strategy/simulate.cpp
+  strategy/strategy.cpp
+  strategy/verify_strategy.cpp
+)
 target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_roadmap guardspeed_solvers Threads::Threads)
 
 # The installed library: every stage in one shared library, libguardspeed.so, whose interface is
@@ -38,7 +53,7 @@ add_library(guardspeed_library SHARED library_version.cpp)
 target_link_libraries(guardspeed_library PRIVATE
   -Wl,--whole-archive guardspeed_app guardspeed_roadmap guardspeed_solvers guardspeed_core -Wl,--no-whole-archive)
 target_link_libraries(guardspeed_library INTERFACE ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json)
-target_include_directories(guardspeed_library INTERFACE $<INSTALL_INTERFACE:include>)
+target_include_directories(guardspeed_library INTERFACE $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/guardspeed>)
 target_include_directories(guardspeed_library PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/roadmap
                                                       ${PROJECT_SOURCE_DIR}/solvers ${PROJECT_BINARY_DIR}/generated)
 set_target_properties(guardspeed_library PROPERTIES OUTPUT_NAME guardspeed EXPORT_NAME guardspeed

@@ -12,15 +12,15 @@
 ///
 /// Errors in the input or the options throw guardspeed::Error (one line, naming the problem).
 #include "error.h"
-#include "guard_front.h"
-#include "merge_cells.h"
+#include "merge/guard_front.h"
+#include "merge/merge_cells.h"
 #include "pipeline.h"
-#include "prove_strategy.h"
-#include "strategy.h"
-#include "verify_strategy.h"
+#include "report/write_json.h"
+#include "report/write_svg.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/strategy.h"
+#include "strategy/verify_strategy.h"
 #include "version.h"
-#include "write_json.h"
-#include "write_svg.h"
 
 namespace guardspeed {
 

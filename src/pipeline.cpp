@@ -5,20 +5,20 @@
 #include <cmath>
 
 #include "error.h"
-#include "exact_geometry.h"
 #include "exact_roadmap.h"
-#include "joint_program.h"
-#include "star_region.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
+#include "geometry/triangulate.h"
 #include "io/read_polygon.h"
-#include "group_quadrilaterals.h"
-#include "merge_cells.h"
-#include "partition.h"
-#include "prove_strategy.h"
-#include "quadrilateralize.h"
-#include "plan_guards.h"
-#include "replan.h"
-#include "triangulate.h"
-#include "validate_polygon.h"
+#include "io/validate_polygon.h"
+#include "joint_program.h"
+#include "merge/merge_cells.h"
+#include "partition/group_quadrilaterals.h"
+#include "partition/partition.h"
+#include "partition/quadrilateralize.h"
+#include "strategy/plan_guards.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/replan.h"
 
 namespace guardspeed {
 

@@ -7,10 +7,10 @@
 #include <string>
 
 #include "ompl_roadmap.h"
-#include "strategy.h"
 #include "speed_program.h"
+#include "strategy/strategy.h"
+#include "strategy/verify_strategy.h"
 #include "types.h"
-#include "verify_strategy.h"
 
 namespace guardspeed {
 

@@ -6,8 +6,8 @@
 
 #include <sstream>
 
-#include "exact_geometry.h"
-#include "star_region.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
 
 namespace guardspeed::test {
 

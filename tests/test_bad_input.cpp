@@ -6,11 +6,11 @@
 #include <fstream>
 
 #include "error.h"
+#include "geometry/triangulate.h"
 #include "io/read_polygon.h"
+#include "io/validate_polygon.h"
 #include "pipeline.h"
 #include "test_support.h"
-#include "triangulate.h"
-#include "validate_polygon.h"
 
 namespace guardspeed {
 namespace {

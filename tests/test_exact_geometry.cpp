@@ -8,7 +8,7 @@
 #include <random>
 #include <tuple>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "pipeline.h"
 #include "test_support.h"
 

@@ -7,14 +7,14 @@
 #include <map>
 #include <random>
 
-#include "exact_geometry.h"
-#include "generate_polygon.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/generate_polygon.h"
 #include "kernel_identity.h"
-#include "partition.h"
+#include "partition/partition.h"
 #include "pipeline.h"
-#include "plan_guards.h"
+#include "report/write_json.h"
+#include "strategy/plan_guards.h"
 #include "test_support.h"
-#include "write_json.h"
 
 namespace guardspeed {
 namespace {

@@ -7,15 +7,15 @@
 #include <random>
 #include <set>
 
-#include "exact_geometry.h"
-#include "generate_polygon.h"
-#include "guard_front.h"
-#include "merge_cells.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/generate_polygon.h"
+#include "merge/guard_front.h"
+#include "merge/merge_cells.h"
 #include "pipeline.h"
-#include "prove_strategy.h"
-#include "strategy.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/strategy.h"
+#include "strategy/verify_strategy.h"
 #include "test_support.h"
-#include "verify_strategy.h"
 
 namespace guardspeed {
 namespace {

@@ -4,11 +4,11 @@
 #include <algorithm>
 
 #include "error.h"
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
 #include "ompl_roadmap.h"
 #include "pipeline.h"
-#include "star_region.h"
 #include "test_support.h"
 
 namespace guardspeed {

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "error.h"
-#include "partition.h"
+#include "partition/partition.h"
 #include "test_support.h"
 
 namespace guardspeed {

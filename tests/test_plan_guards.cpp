@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "pipeline.h"
-#include "plan_guards.h"
+#include "strategy/plan_guards.h"
 #include "test_support.h"
 
 namespace guardspeed {

@@ -7,12 +7,12 @@
 #include <set>
 
 #include "error.h"
-#include "exact_geometry.h"
-#include "generate_polygon.h"
-#include "group_quadrilaterals.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/generate_polygon.h"
+#include "partition/group_quadrilaterals.h"
+#include "partition/quadrilateralize.h"
 #include "pipeline.h"
-#include "plan_guards.h"
-#include "quadrilateralize.h"
+#include "strategy/plan_guards.h"
 #include "test_support.h"
 
 namespace guardspeed {

@@ -4,10 +4,10 @@
 #include <fstream>
 
 #include "error.h"
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "io/read_polygon.h"
+#include "io/validate_polygon.h"
 #include "test_support.h"
-#include "validate_polygon.h"
 
 namespace guardspeed {
 namespace {

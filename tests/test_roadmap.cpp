@@ -5,10 +5,10 @@
 #include <optional>
 #include <random>
 
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
 #include "pipeline.h"
-#include "star_region.h"
 #include "test_support.h"
 
 namespace guardspeed {

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "error.h"
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
 #include "pipeline.h"
-#include "prove_strategy.h"
-#include "simulate.h"
-#include "strategy.h"
-#include "write_animation.h"
+#include "report/write_animation.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/simulate.h"
+#include "strategy/strategy.h"
 #include "test_support.h"
 
 namespace guardspeed {

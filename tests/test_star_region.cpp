@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
 #include "kernel_identity.h"
-#include "star_region.h"
 #include "test_support.h"
 
 namespace guardspeed {

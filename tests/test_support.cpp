@@ -4,10 +4,10 @@
 #include <cmath>
 #include <functional>
 
-#include "generate_polygon.h"
+#include "geometry/generate_polygon.h"
+#include "geometry/triangulate.h"
 #include "io/read_polygon.h"
-#include "triangulate.h"
-#include "validate_polygon.h"
+#include "io/validate_polygon.h"
 
 namespace guardspeed::test {
 

@@ -7,16 +7,16 @@
 #include <optional>
 #include <random>
 
-#include "generate_polygon.h"
+#include "geometry/generate_polygon.h"
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "pipeline.h"
-#include "plan_guards.h"
-#include "strategy.h"
+#include "strategy/plan_guards.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/replan.h"
+#include "strategy/strategy.h"
+#include "strategy/verify_strategy.h"
 #include "test_support.h"
-#include "prove_strategy.h"
-#include "replan.h"
-#include "verify_strategy.h"
 
 namespace guardspeed {
 namespace {

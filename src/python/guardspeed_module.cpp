@@ -9,12 +9,12 @@
 
 #include "error.h"
 #include "io/read_polygon.h"
-#include "merge_cells.h"
-#include "partition.h"
+#include "io/validate_polygon.h"
+#include "merge/merge_cells.h"
+#include "partition/partition.h"
 #include "pipeline.h"
-#include "validate_polygon.h"
+#include "report/write_json.h"
 #include "version.h"
-#include "write_json.h"
 
 namespace py = pybind11;
 using namespace guardspeed;

@@ -1,10 +1,10 @@
-#include "verify_strategy.h"
+#include "strategy/verify_strategy.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

@@ -1,12 +1,12 @@
-#include "generate_polygon.h"
+#include "geometry/generate_polygon.h"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "error.h"
-#include "triangulate.h"
-#include "validate_polygon.h"
+#include "geometry/triangulate.h"
+#include "io/validate_polygon.h"
 
 namespace guardspeed {
 

@@ -1,14 +1,14 @@
-#include "write_svg.h"
+#include "report/write_svg.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "exact_geometry.h"
-#include "plan_guards.h"
-#include "strategy.h"
-#include "xml_text.h"
+#include "geometry/exact_geometry.h"
+#include "report/xml_text.h"
+#include "strategy/plan_guards.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

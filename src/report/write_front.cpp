@@ -1,5 +1,5 @@
-#include "write_front.h"
-#include "xml_text.h"
+#include "report/write_front.h"
+#include "report/xml_text.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "types.h"
 
 namespace guardspeed {

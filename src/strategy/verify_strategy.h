@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "prove_strategy.h"
-#include "strategy.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

@@ -1,12 +1,12 @@
-#include "write_json.h"
+#include "report/write_json.h"
 
 #include <algorithm>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "io/read_polygon.h"
-#include "merge_cells.h"
-#include "partition.h"
-#include "plan_guards.h"
+#include "merge/merge_cells.h"
+#include "partition/partition.h"
+#include "strategy/plan_guards.h"
 
 namespace guardspeed {
 

@@ -1,4 +1,4 @@
-#include "simulate.h"
+#include "strategy/simulate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "error.h"
-#include "exact_geometry.h"
 #include "geodesic.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

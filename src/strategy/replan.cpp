@@ -1,4 +1,4 @@
-#include "replan.h"
+#include "strategy/replan.h"
 
 #include <algorithm>
 #include <atomic>
@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "exact_geometry.h"
-#include "prove_strategy.h"
-#include "plan_guards.h"
-#include "star_region.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
+#include "strategy/plan_guards.h"
+#include "strategy/prove_strategy.h"
 
 namespace guardspeed {
 

@@ -1,7 +1,7 @@
-#include "write_certificate.h"
+#include "report/write_certificate.h"
 
-#include "prove_strategy.h"
-#include "strategy.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

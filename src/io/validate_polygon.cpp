@@ -1,4 +1,4 @@
-#include "validate_polygon.h"
+#include "io/validate_polygon.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "error.h"
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

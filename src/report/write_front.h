@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "guard_front.h"
+#include "merge/guard_front.h"
 
 namespace guardspeed {
 

@@ -5,7 +5,7 @@
 /// does, red while none does) and every guard, looping.
 #include <ostream>
 
-#include "simulate.h"
+#include "strategy/simulate.h"
 
 namespace guardspeed {
 

@@ -1,5 +1,5 @@
 // The one translation unit that instantiates CGAL's constrained triangulation.
-#include "triangulate.h"
+#include "geometry/triangulate.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -8,10 +8,10 @@
 
 #include <deque>
 
-#include "cgal_exact.h"
 #include "error.h"
-#include "exact_geometry.h"
-#include "validate_polygon.h"
+#include "geometry/cgal_exact.h"
+#include "geometry/exact_geometry.h"
+#include "io/validate_polygon.h"
 
 namespace guardspeed {
 

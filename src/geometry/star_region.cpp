@@ -4,7 +4,7 @@
 // exact coordinates are computed only when a predicate needs them. The results are exact; no
 // heap-allocated expression DAGs are built (CGAL's Epeck does the same filtering, but its lazy
 // nodes dominated the running time here).
-#include "star_region.h"
+#include "geometry/star_region.h"
 
 #include <CGAL/Interval_nt.h>
 
@@ -12,7 +12,7 @@
 #include <cmath>
 #include <deque>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

@@ -1,4 +1,4 @@
-#include "group_quadrilaterals.h"
+#include "partition/group_quadrilaterals.h"
 
 #include <algorithm>
 #include <map>

@@ -1,9 +1,9 @@
-#include "guard_front.h"
+#include "merge/guard_front.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "merge_cells.h"
+#include "merge/merge_cells.h"
 
 namespace guardspeed {
 

@@ -1,4 +1,4 @@
-#include "merge_cells.h"
+#include "merge/merge_cells.h"
 
 #include <algorithm>
 #include <atomic>
@@ -12,12 +12,12 @@
 #include <thread>
 
 #include "error.h"
-#include "exact_geometry.h"
-#include "plan_guards.h"
-#include "prove_strategy.h"
-#include "replan.h"
-#include "star_region.h"
-#include "strategy.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
+#include "strategy/plan_guards.h"
+#include "strategy/prove_strategy.h"
+#include "strategy/replan.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

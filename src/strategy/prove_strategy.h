@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "strategy.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

@@ -1,10 +1,10 @@
-#include "plan_guards.h"
+#include "strategy/plan_guards.h"
 
 #include <algorithm>
 #include <tuple>
 
-#include "exact_geometry.h"
-#include "star_region.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/star_region.h"
 
 namespace guardspeed {
 

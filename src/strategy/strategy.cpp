@@ -1,11 +1,11 @@
-#include "strategy.h"
+#include "strategy/strategy.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <map>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 #include "pipeline.h"
 
 namespace guardspeed {

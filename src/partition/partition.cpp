@@ -1,4 +1,4 @@
-#include "partition.h"
+#include "partition/partition.h"
 
 #include <algorithm>
 #include <tuple>

@@ -1,11 +1,11 @@
-#include "write_geojson.h"
+#include "report/write_geojson.h"
 
 #include <cmath>
 
-#include "exact_geometry.h"
-#include "merge_cells.h"
-#include "plan_guards.h"
-#include "strategy.h"
+#include "geometry/exact_geometry.h"
+#include "merge/merge_cells.h"
+#include "strategy/plan_guards.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

@@ -1,11 +1,11 @@
-#include "write_animation.h"
+#include "report/write_animation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

@@ -1,4 +1,4 @@
-#include "quadrilateralize.h"
+#include "partition/quadrilateralize.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <string>
 
 #include "error.h"
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

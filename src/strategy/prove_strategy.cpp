@@ -1,4 +1,4 @@
-#include "prove_strategy.h"
+#include "strategy/prove_strategy.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <map>
 #include <numeric>
 
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 namespace guardspeed {
 

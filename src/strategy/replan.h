@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "pipeline.h"
-#include "strategy.h"
+#include "strategy/strategy.h"
 
 namespace guardspeed {
 

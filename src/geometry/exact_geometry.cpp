@@ -1,4 +1,4 @@
-#include "exact_geometry.h"
+#include "geometry/exact_geometry.h"
 
 #include <algorithm>
 #include <cmath>
