@@ -40,26 +40,31 @@ std::string merge_method_name(MergeMethod method) {
 }
 
 std::vector<int> union_cycle(const Partition& partition, const std::vector<int>& ids) {
-  // The union's boundary: every directed edge of its pieces whose reverse is not also there.
+  // The union's boundary: every directed edge of its pieces whose reverse is not also there,
+  // chained from each edge's end to the boundary edge that starts there.
   std::vector<std::pair<int, int>> edges;
   for (int id : ids) {
     const std::vector<int>& v = partition.pieces[id].vertices;
     for (std::size_t e = 0; e < v.size(); ++e) edges.emplace_back(v[e], v[(e + 1) % v.size()]);
   }
   std::sort(edges.begin(), edges.end());
-  std::map<int, int> next;
+  std::vector<std::pair<int, int>> next;  // boundary edges, sorted by their start
   for (const auto& [a, b] : edges)
     if (!std::binary_search(edges.begin(), edges.end(), std::make_pair(b, a))) {
-      if (next.count(a)) return {};  // a vertex with two ways out: not one simple boundary
-      next[a] = b;
+      if (!next.empty() && next.back().first == a) return {};  // a vertex with two ways out
+      next.emplace_back(a, b);
     }
   if (next.empty()) return {};
-  std::vector<int> cycle{next.begin()->first};
+  const auto after = [&next](int v) {  // the end of the boundary edge out of v, or -1
+    const auto it = std::lower_bound(next.begin(), next.end(), std::make_pair(v, -1));
+    return it != next.end() && it->first == v ? it->second : -1;
+  };
+  std::vector<int> cycle{next.front().first};
   while (true) {
-    const auto it = next.find(cycle.back());
-    if (it == next.end()) return {};
-    if (it->second == cycle.front()) break;
-    cycle.push_back(it->second);
+    const int w = after(cycle.back());
+    if (w < 0) return {};
+    if (w == cycle.front()) break;
+    cycle.push_back(w);
     if (cycle.size() > next.size()) return {};
   }
   if (cycle.size() != next.size()) return {};  // more than one boundary: not connected

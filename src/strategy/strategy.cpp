@@ -45,7 +45,9 @@ std::vector<Point> dedupe(std::vector<Point> ring) {
   return out;
 }
 
-Shadow make_shadow(const std::vector<Point>& ring, int c, const Point& hub) {
+Shadow make_shadow(const FilteredRing& filtered, int c, const Point& hub) {
+  const std::vector<Point>& ring = filtered.points();
+  const std::vector<PointD>& rd = filtered.points_d();
   Shadow s;
   s.corner = ring[c];
   s.end = ring[c];
@@ -53,8 +55,14 @@ Shadow make_shadow(const std::vector<Point>& ring, int c, const Point& hub) {
   const Rational ux = C.x - hub.x, uy = C.y - hub.y;
   if (ux == 0 && uy == 0) return s;
   const int m = static_cast<int>(ring.size());
+  const PointD hd = to_double(hub);
+  // The side of each vertex against the ray's line (hub, C): an edge with both ends strictly on
+  // one side cannot meet the ray.
+  std::vector<int> side(m);
+  for (int i = 0; i < m; ++i) side[i] = orientation(hub, hd, C, rd[c], ring[i], rd[i]);
   std::vector<Rational> ts;
-  for (int i = 0; i < m; ++i) ray_hits(C, ux, uy, ring[i], ring[(i + 1) % m], ts);
+  for (int i = 0; i < m; ++i)
+    if (side[i] * side[(i + 1) % m] <= 0) ray_hits(C, ux, uy, ring[i], ring[(i + 1) % m], ts);
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   // The open pieces of the ray between consecutive hits lie wholly inside, outside or along an
@@ -63,17 +71,22 @@ Shadow make_shadow(const std::vector<Point>& ring, int c, const Point& hub) {
   Rational prev = 0;
   for (const Rational& t : ts) {
     const Rational mid = (prev + t) / 2;
-    if (locate_in_polygon(ring, Point{C.x + mid * ux, C.y + mid * uy}) < 0) break;
+    if (filtered.locate(Point{C.x + mid * ux, C.y + mid * uy}) < 0) break;
     prev = t;
   }
   if (prev == 0) return s;
   s.end = Point{C.x + prev * ux, C.y + prev * uy};
   // The edge holding the end (the edge into it, when the end is a vertex).
   int e = -1;
+  const PointD ed = to_double(s.end);
   for (int i = 0; i < m && e < 0; ++i) {
-    const Point &a = ring[i], &b = ring[(i + 1) % m];
-    if (i == c || (i + 1) % m == c) continue;
-    if (on_segment(a, b, s.end) && s.end != a) e = i;
+    const int j = (i + 1) % m;
+    const Point &a = ring[i], &b = ring[j];
+    if (i == c || j == c || side[i] * side[j] > 0) continue;  // the end lies on the ray's line
+    if (orientation(a, rd[i], b, rd[j], s.end, ed) == 0 && std::min(a.x, b.x) <= s.end.x &&
+        s.end.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= s.end.y && s.end.y <= std::max(a.y, b.y) &&
+        s.end != a)
+      e = i;
   }
   if (e < 0) return s;
   std::vector<Point> forward{C}, backward{C, s.end};
@@ -99,7 +112,7 @@ CellStrategy::CellStrategy(GuardCell cell) : cell_(std::move(cell)), ring_(cell_
   for (const Spoke& spoke : cell_.roadmap.spokes) {
     const int c = static_cast<int>(std::find(cell_.vertices.begin(), cell_.vertices.end(), spoke.corner) -
                                    cell_.vertices.begin());
-    shadows_.push_back(make_shadow(cell_.ring, c, cell_.roadmap.hub));
+    shadows_.push_back(make_shadow(ring_, c, cell_.roadmap.hub));
     pockets_.emplace_back(shadows_.back().pocket);
     rays_.emplace_back(to_double(shadows_.back().corner), to_double(shadows_.back().end));
     std::vector<double> cum{0};
