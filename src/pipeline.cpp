@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "error.h"
 #include "exact_roadmap.h"
@@ -186,6 +187,11 @@ double piece_speed_ratio(const std::vector<MobilePlan>& mobile) {
   return r;
 }
 
+int worker_threads(const SolveOptions& options) {
+  if (options.threads > 0) return options.threads;
+  return std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+}
+
 void check_options(const SolveOptions& options) {
   if (!std::isfinite(options.evader_speed) || options.evader_speed <= 0)
     throw Error("--evader-speed must be a positive finite number");
@@ -196,6 +202,7 @@ void check_options(const SolveOptions& options) {
     throw Error("--merge-mobile-group must be between 0 and 12");
   if (options.merge_max_reflex < 1 || options.merge_max_reflex > 16)
     throw Error("--merge-max-reflex must be between 1 and 16");
+  if (options.threads < 0 || options.threads > 256) throw Error("--threads must be between 0 (one per core) and 256");
   if (options.max_speed_ratio && !options.verify)
     throw Error("--max-speed-ratio needs verification (it caps proved speeds); drop --no-verify");
 }

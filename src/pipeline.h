@@ -47,7 +47,13 @@ struct SolveOptions {
   bool merge_mobile = true;     ///< try a mobile guard on unions without a kernel
   int merge_mobile_group = 3;   ///< ... of at most this many pieces
   int merge_max_reflex = 5;     ///< ... with at most this many reflex vertices (and pieces + 2)
+  /// Worker threads for verification and merging; 0: one per core (at most 8). The results do
+  /// not depend on it.
+  int threads = 0;
 };
+
+/// The worker threads `options` asks for (threads, or one per core, at most 8).
+int worker_threads(const SolveOptions& options);
 
 /// What the joint program did for one mobile guard.
 struct JointReport {

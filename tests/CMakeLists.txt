@@ -101,6 +101,7 @@ guardspeed_bad_cli(bad_merge_mobile_group "--merge-mobile-group must be between 
                    solve ${EX}/office.wkt --merge-mobile-group -1)
 guardspeed_bad_cli(bad_merge_max_reflex "--merge-max-reflex must be between 1 and 16"
                    solve ${EX}/office.wkt --merge-max-reflex 0)
+guardspeed_bad_cli(bad_threads "--threads must be between 0 \\(one per core\\) and 256" solve ${EX}/office.wkt --threads -1)
 guardspeed_bad_cli(front_two_stdout "only one output can be '-'" front ${EX}/office.wkt --csv - --json -)
 guardspeed_bad_cli(output_is_the_input "--json would overwrite the floor plan being read" solve ${EX}/office.wkt --json ${EX}/office.wkt)
 guardspeed_bad_cli(two_outputs_one_file "given for both --json and --svg" solve ${EX}/office.wkt --json ${CMAKE_CURRENT_BINARY_DIR}/same.out --svg ${CMAKE_CURRENT_BINARY_DIR}/same.out)

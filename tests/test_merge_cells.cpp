@@ -144,6 +144,28 @@ TEST(Merge, SpeedCapIsNeverExceededAndZeroMeansStaticGuards) {
   }
 }
 
+TEST(Merge, PlanIsTheSameOnOneThreadAsOnSeveral) {
+  // The optimiser forms candidate cells on several workers; the plan must not depend on it.
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-1000-1.pol"}) {
+    SolveOptions one, many;
+    one.threads = 1;
+    many.threads = 4;
+    const Report a = solve_file(test::data_path(file), one);
+    const Report b = solve_file(test::data_path(file), many);
+    ASSERT_EQ(a.cells.size(), b.cells.size()) << file;
+    int mobile = 0;
+    for (std::size_t i = 0; i < a.cells.size(); ++i) {
+      EXPECT_EQ(a.cells[i].pieces, b.cells[i].pieces) << file << " cell " << i;
+      EXPECT_EQ(a.cells[i].guards.size(), b.cells[i].guards.size()) << file << " cell " << i;
+      EXPECT_EQ(a.cells[i].speed_ratio, b.cells[i].speed_ratio) << file << " cell " << i;
+      for (const GuardCell& g : a.cells[i].guards) mobile += g.kind == GuardKind::kMobile && a.cells[i].pieces.size() > 1;
+    }
+    EXPECT_EQ(a.guards_total, b.guards_total) << file;
+    EXPECT_EQ(a.speed_ratio, b.speed_ratio) << file;
+    EXPECT_GT(mobile, 0) << file << ": merged mobile cells exercise the parallel proofs";
+  }
+}
+
 TEST(Merge, OptimalEqualsExhaustiveOnSmallPlansAndBeatsGreedy) {
   int compared = 0, greedy_worse = 0;
   std::vector<Report> reports;

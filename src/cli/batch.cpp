@@ -76,6 +76,10 @@ int run_batch(const BatchOptions& options, const std::string& self) {
   const auto start = [&](std::size_t i) {
     Job& j = all[i];
     std::vector<std::string> words{self, "solve", j.file, "--json", j.json, "-q"};
+    // One thread per worker process unless the solve options say otherwise (the processes
+    // already fill the cores).
+    if (std::find(options.solve_args.begin(), options.solve_args.end(), "--threads") == options.solve_args.end())
+      words.insert(words.end(), {"--threads", "1"});
     words.insert(words.end(), options.solve_args.begin(), options.solve_args.end());
     j.start = std::chrono::steady_clock::now();
     const pid_t pid = fork();

@@ -202,7 +202,7 @@ struct PlanArgs {
   long long ompl_iterations = 0;
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
-  int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5;
+  int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
   std::string merge = "optimal", max_speed_ratio;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
@@ -251,6 +251,9 @@ struct PlanArgs {
     cmd->add_option("--max-speed-ratio", max_speed_ratio,
                     "Cap on any guard's proved V_g*/V_e (default: the partition's own system ratio); pieces "
                     "above it get static guards");
+    cmd->add_option("--threads", threads,
+                    "Worker threads for verification and merging (default 0: one per core, at most 8; the "
+                    "results do not depend on it)");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -281,6 +284,7 @@ struct PlanArgs {
     o.merge_mobile = merge_mobile_group > 1;
     o.merge_mobile_group = merge_mobile_group;
     o.merge_max_reflex = merge_max_reflex;
+    o.threads = threads;
     if (!max_speed_ratio.empty()) {
       std::size_t used = 0;
       double v = 0;

@@ -199,6 +199,7 @@ class Merger {
   /// Whether candidate cells may be formed on several threads: every stage they use is
   /// re-entrant, except the Ipopt and NLopt solvers, which then run on one thread.
   bool parallel() const { return o_.solver == solvers::SolverKind::kClosedForm; }
+  int threads() const { return worker_threads(o_); }
 
   /// The memoised cell of `ids`, to tighten in place (it must have been formed).
   Option& option_for_update(const std::vector<int>& ids) {
@@ -609,8 +610,7 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
   // done, and each worker takes the next ready piece. Two pieces in progress at once are never
   // one above the other, so their sets of pieces are disjoint (the memo's entries too), and each
   // piece's result depends on its subtree alone: the plan is the same on any number of threads.
-  const int workers =
-      m.parallel() && k >= 16 ? std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency()))) : 1;
+  const int workers = m.parallel() && k >= 16 ? m.threads() : 1;
   if (workers == 1) {
     for (auto it = order.rbegin(); it != order.rend(); ++it) solve(*it);
   } else {
@@ -735,7 +735,7 @@ void merge_report(Report& report, const SolveOptions& options, const ProgressFn&
   std::vector<Option*> kept;
   for (const std::vector<int>& ids : groups) kept.push_back(&m.option_for_update(ids));
   {
-    const int workers = std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+    const int workers = worker_threads(options);
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
     std::mutex failure_mutex;

@@ -289,7 +289,7 @@ void verify_report(Report& report, const SolveOptions& options, const ProgressFn
   // size verifies, call the solvers (Ipopt and OMPL are not re-entrant), so they run afterwards,
   // in order, on the failures alone.
   std::vector<CheckedPiece> checked(pieces);
-  const int workers = std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
+  const int workers = worker_threads(options);
   std::atomic<int> done{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
