@@ -201,9 +201,22 @@ namespace {
 /// all, 0 when a contact (touching, collinear, or undecided) needs the exact test.
 int segment_in_polygon_filtered(const std::vector<PointD>& ring, const PointD& pd, const PointD& qd) {
   const std::size_t n = ring.size();
+  // Edges whose box is clear of the segment's by more than the doubles' error (2^-52 of the
+  // largest magnitude each; in the normal range) cannot touch it: skipped without orientations.
+  double m = std::max({std::fabs(pd.x), std::fabs(pd.y), std::fabs(qd.x), std::fabs(qd.y)});
+  for (const PointD& v : ring) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
+  const bool boxes = m > 1e-100 && m < 1e100;
+  const double tol = 0x1p-50 * m;
+  const double x0 = std::min(pd.x, qd.x) - tol, x1 = std::max(pd.x, qd.x) + tol;
+  const double y0 = std::min(pd.y, qd.y) - tol, y1 = std::max(pd.y, qd.y) + tol;
   PointD a = ring[n - 1];
   for (std::size_t i = 0; i < n; ++i) {
     const PointD& b = ring[i];
+    if (boxes && ((a.x < x0 && b.x < x0) || (a.x > x1 && b.x > x1) || (a.y < y0 && b.y < y0) ||
+                  (a.y > y1 && b.y > y1))) {
+      a = b;
+      continue;
+    }
     const int o1 = orientation_filter(pd, qd, a), o2 = orientation_filter(pd, qd, b);
     if (o1 == 2 || o2 == 2 || o1 == 0 || o2 == 0) return 0;
     if (o1 != o2) {  // the edge's line meets the segment's line between a and b
