@@ -14,6 +14,7 @@
 #include "error.h"
 #include "geometry/exact_geometry.h"
 #include "geometry/star_region.h"
+#include "parallel_for.h"
 #include "strategy/plan_guards.h"
 #include "strategy/prove_strategy.h"
 #include "strategy/replan.h"
@@ -734,25 +735,7 @@ void merge_report(Report& report, const SolveOptions& options, const ProgressFn&
   // Tighten the kept mobile cells (proofs only: re-entrant), one worker per core.
   std::vector<Option*> kept;
   for (const std::vector<int>& ids : groups) kept.push_back(&m.option_for_update(ids));
-  {
-    const int workers = worker_threads(options);
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failure_mutex;
-    const auto work = [&] {
-      try {
-        for (std::size_t i = next++; i < kept.size(); i = next++) m.refine(*kept[i]);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-      }
-    };
-    std::vector<std::thread> threads;
-    for (int w = 1; w < workers; ++w) threads.emplace_back(work);
-    work();
-    for (std::thread& t : threads) t.join();
-    if (failure) std::rethrow_exception(failure);
-  }
+  parallel_for(static_cast<int>(kept.size()), worker_threads(options), [&](int i, int) { m.refine(*kept[i]); });
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const std::vector<int>& ids = groups[g];
     const Option& o = *kept[g];

@@ -2,17 +2,15 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
-#include <mutex>
-#include <optional>
-#include <thread>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
 #include "geometry/exact_geometry.h"
 #include "geometry/star_region.h"
+#include "parallel_for.h"
 #include "strategy/plan_guards.h"
 #include "strategy/prove_strategy.h"
 
@@ -289,32 +287,16 @@ void verify_report(Report& report, const SolveOptions& options, const ProgressFn
   // size verifies, call the solvers (Ipopt and OMPL are not re-entrant), so they run afterwards,
   // in order, on the failures alone.
   std::vector<CheckedPiece> checked(pieces);
-  const int workers = worker_threads(options);
   std::atomic<int> done{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  std::atomic<int> next{0};
-  auto work = [&](int w) {
-    try {
-      int reported = 0;
-      for (int k = next++; k < pieces; k = next++) {
-        checked[k] = check_piece(report, k, options);
-        const int n = ++done;
-        if (w == 0 && progress && n / 2000 > reported) {  // worker 0 reports for all
-          reported = n / 2000;
-          progress("  checked " + std::to_string(n) + " / " + std::to_string(pieces));
-        }
-      }
-    } catch (...) {
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
+  int reported = 0;  // worker 0 reports for all
+  parallel_for(pieces, worker_threads(options), [&](int k, int worker) {
+    checked[k] = check_piece(report, k, options);
+    const int n = ++done;
+    if (worker == 0 && progress && n / 2000 > reported) {
+      reported = n / 2000;
+      progress("  checked " + std::to_string(n) + " / " + std::to_string(pieces));
     }
-  };
-  std::vector<std::thread> threads;
-  for (int w = 1; w < workers && w < pieces; ++w) threads.emplace_back(work, w);
-  work(0);
-  for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   report.verification.assign(pieces, PieceVerification{});
   int replanning = 0;
   for (int k = 0; k < pieces; ++k) {
