@@ -429,8 +429,9 @@ int main(int argc, char** argv) {
     std::printf("\nguards against proved V_g*/V_e (the front; each point is solve --max-speed-ratio R)\n");
     std::ofstream fcsv(std::filesystem::path(csv_path).replace_filename("study_front.csv"));
     fcsv << "file,max_speed_ratio,guards,speed_ratio,mobile_guards,partition_guards,partition_speed_ratio\n";
-    for (const char* name : {"agplib/randsimple-200-1.pol", "agplib/randsimple-500-1.pol", "ipa_csv/skimage-horse.csv",
-                             "agplib/randsimple-1000-1.pol", "agplib/randsimple-2500-1.pol"}) {
+    for (const char* name : {"agplib/randsimple-200-1.pol", "agplib/randsimple-500-1.pol",
+                             "office_like/simple_600_1.graphml.xz", "agplib/randsimple-1000-1.pol",
+                             "agplib/randsimple-2500-1.pol"}) {
       SolveOptions o;
       o.merge = MergeMethod::kNone;
       const std::string path = std::string(GUARDSPEED_DATA_DIR) + "/" + name;

@@ -2,10 +2,13 @@
 # Runs every fuzz target for SECONDS each (default 30) from a corpus seeded with the repository's
 # own floor plans and the regression corpus. A crash fails the run, and its input is copied into
 # fuzz/regression/<target>/ so that the tests replay it from then on.
-# Usage: fuzz/run.sh BUILD_DIR [SECONDS]   (BUILD_DIR configured with -DGUARDSPEED_BUILD_FUZZ=ON)
+# Usage: fuzz/run.sh BUILD_DIR [SECONDS [RUNS]]   (BUILD_DIR configured with -DGUARDSPEED_BUILD_FUZZ=ON)
+# RUNS stops a target after that many executions if it comes first (a long run: 900 1000000);
+# TARGETS="wkt csv" picks the targets (default: all).
 set -uo pipefail
 BUILD=$(realpath "${1:?usage: fuzz/run.sh BUILD_DIR [SECONDS]}")
 SECONDS_EACH=${2:-30}
+RUNS=${3:-}
 ROOT=$(realpath "$(dirname "$0")/..")
 DATA=$ROOT/tests/data/polygons
 WORK=$(mktemp -d)
@@ -23,7 +26,7 @@ seed() {  # target -> files to seed it with
     pipeline) find "$DATA/agplib" -name '*-[0-9]*-1.pol' -size -4k ;;
   esac
 }
-for target in pol poly wkt geojson csv graphml graphml_xz pipeline; do
+for target in ${TARGETS:-pol poly wkt geojson csv graphml graphml_xz pipeline}; do
   corpus=$WORK/corpus-$target
   mkdir -p "$corpus" "$WORK/crashes-$target"
   for f in $(seed "$target"); do
@@ -31,7 +34,7 @@ for target in pol poly wkt geojson csv graphml graphml_xz pipeline; do
   done
   [ -d "$ROOT/fuzz/regression/$target" ] && cp "$ROOT/fuzz/regression/$target"/* "$corpus/" 2>/dev/null
   echo "fuzz: $target for ${SECONDS_EACH}s" >&2
-  "$BUILD/fuzz/fuzz_$target" -max_total_time="$SECONDS_EACH" -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
+  "$BUILD/fuzz/fuzz_$target" -max_total_time="$SECONDS_EACH" ${RUNS:+-runs=$RUNS} -timeout=20 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="$WORK/crashes-$target/" -print_final_stats=1 "$corpus" > "$WORK/log-$target" 2>&1
   rc=$?
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$WORK/log-$target" | sed "s/^/  $target /" >&2
