@@ -132,10 +132,8 @@ Rational twice_signed_area(const std::vector<Point>& pts, const std::vector<int>
   return s;
 }
 
-bool on_segment(const Point& a, const Point& b, const Point& p) {
-  if (orientation(a, b, p) != 0) return false;
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
-         p.y <= std::max(a.y, b.y);
+PointD frame_double(const Point& p, const Point& origin) {
+  return {Rational(p.x - origin.x).get_d(), Rational(p.y - origin.y).get_d()};
 }
 
 namespace {
@@ -148,12 +146,14 @@ bool in_box(const Point& a, const Point& b, const Point& p) {
 
 }  // namespace
 
+bool on_segment(const Point& a, const Point& b, const Point& p) { return orientation(a, b, p) == 0 && in_box(a, b, p); }
+
+bool on_segment(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& p, const PointD& pd) {
+  return orientation(a, ad, b, bd, p, pd) == 0 && in_box(a, b, p);
+}
+
 bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d) {
-  const int o1 = orientation(a, b, c), o2 = orientation(a, b, d);
-  const int o3 = orientation(c, d, a), o4 = orientation(c, d, b);
-  if (o1 * o2 < 0 && o3 * o4 < 0) return true;
-  return (o1 == 0 && in_box(a, b, c)) || (o2 == 0 && in_box(a, b, d)) || (o3 == 0 && in_box(c, d, a)) ||
-         (o4 == 0 && in_box(c, d, b));
+  return segments_intersect(a, to_double(a), b, to_double(b), c, to_double(c), d, to_double(d));
 }
 
 bool segments_intersect(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c,

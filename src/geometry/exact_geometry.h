@@ -8,6 +8,10 @@
 
 namespace guardspeed {
 
+/// The doubles of p - origin (exact difference, then truncated like to_double): coordinates in a
+/// frame at `origin`, for the filters of many points of one region.
+PointD frame_double(const Point& p, const Point& origin);
+
 /// Sign of the cross product (b - a) x (c - a): +1 left turn, -1 right turn, 0 collinear.
 int orientation(const Point& a, const Point& b, const Point& c);
 
@@ -30,6 +34,9 @@ Rational twice_signed_area(const std::vector<Point>& pts, const std::vector<int>
 
 /// True when p lies on the closed segment [a, b].
 bool on_segment(const Point& a, const Point& b, const Point& p);
+
+/// on_segment() with the points' doubles given (as for the cached orientation()).
+bool on_segment(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& p, const PointD& pd);
 
 /// True when the closed segments [a, b] and [c, d] share a point.
 bool segments_intersect(const Point& a, const Point& b, const Point& c, const Point& d);

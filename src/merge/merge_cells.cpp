@@ -72,10 +72,6 @@ std::vector<int> union_cycle(const Partition& partition, const std::vector<int>&
   return cycle;
 }
 
-PointD frame_double(const Point& p, const Point& origin) {
-  return {Rational(p.x - origin.x).get_d(), Rational(p.y - origin.y).get_d()};
-}
-
 std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<int>& cycle) {
   std::vector<PointD> doubles(points.size());
   for (int i : cycle) doubles[i] = frame_double(points[i], points[cycle[0]]);

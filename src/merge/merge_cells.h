@@ -29,9 +29,6 @@ std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const s
 std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const std::vector<PointD>& doubles,
                                        const Point& origin, const std::vector<int>& cycle);
 
-/// The doubles of p - origin (exact difference, then rounded).
-PointD frame_double(const Point& p, const Point& origin);
-
 MergeMethod parse_merge_method(const std::string& name);
 std::string merge_method_name(MergeMethod method);
 

@@ -238,7 +238,7 @@ class Prover {
   std::vector<SpokeData> spokes_;
   std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
 
-  PointD frame(const Point& p) const { return {Rational(p.x - origin_.x).get_d(), Rational(p.y - origin_.y).get_d()}; }
+  PointD frame(const Point& p) const { return frame_double(p, origin_); }
 
   CellProof& fail(const std::string& reason, const Point& x, const Point& g) {
     out_.verdict = ProofVerdict::kFailed;

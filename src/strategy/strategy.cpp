@@ -83,10 +83,7 @@ Shadow make_shadow(const FilteredRing& filtered, int c, const Point& hub) {
     const int j = (i + 1) % m;
     const Point &a = ring[i], &b = ring[j];
     if (i == c || j == c || side[i] * side[j] > 0) continue;  // the end lies on the ray's line
-    if (orientation(a, rd[i], b, rd[j], s.end, ed) == 0 && std::min(a.x, b.x) <= s.end.x &&
-        s.end.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= s.end.y && s.end.y <= std::max(a.y, b.y) &&
-        s.end != a)
-      e = i;
+    if (on_segment(a, rd[i], b, rd[j], s.end, ed) && s.end != a) e = i;
   }
   if (e < 0) return s;
   std::vector<Point> forward{C}, backward{C, s.end};
