@@ -15,6 +15,7 @@ add_library(guardspeed_core
   io/read_polygon.cpp
   io/read_wkt.cpp
   io/validate_polygon.cpp
+  partition/cut_holes.cpp
   partition/group_quadrilaterals.cpp
   partition/partition.cpp
   partition/quadrilateralize.cpp

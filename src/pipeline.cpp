@@ -110,6 +110,26 @@ std::optional<Candidate> backtrack(const std::vector<Point>& points, const std::
   return std::nullopt;
 }
 
+/// With holes, model §6's hand-over needs two more premises (docs/holes.md): every cell is a
+/// simple polygon (no point twice on its boundary), and every cell with a piece on a loop round a
+/// hole has static guards only. "" when both hold, else what fails.
+std::string check_hole_loops(const Report& r) {
+  for (std::size_t c = 0; c < r.cells.size(); ++c) {
+    const MergedCell& cell = r.cells[c];
+    std::vector<int> o;
+    for (int v : cell.vertices) o.push_back(r.cut->origin[v]);
+    std::sort(o.begin(), o.end());
+    if (std::adjacent_find(o.begin(), o.end()) != o.end())
+      return "cell " + std::to_string(c) + " passes through a point twice";
+    const bool loop = std::any_of(cell.pieces.begin(), cell.pieces.end(),
+                                  [&](int p) { return !r.loop_pieces.empty() && r.loop_pieces[p]; });
+    if (loop && std::any_of(cell.guards.begin(), cell.guards.end(),
+                            [](const GuardCell& g) { return g.kind == GuardKind::kMobile; }))
+      return "cell " + std::to_string(c) + " lies on a loop round a hole but has a mobile guard";
+  }
+  return "";
+}
+
 }  // namespace
 
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
@@ -213,11 +233,17 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   report.path = polygon.source;
   report.evader_speed = options.evader_speed;
   report.rule = options.rule;
-  const int n = polygon.size();
+  int n = polygon.size();
+  for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());
+  report.holes = static_cast<int>(polygon.holes.size());
+  report.input_vertices = n;
   const ProgressFn quiet;
   const ProgressFn& progress = n >= options.progress_min_vertices ? progress_in : quiet;
 
   auto t0 = Clock::now();
+  if (report.holes > 0 && options.rule == PartitionRule::kOrthogonal)
+    throw Error(polygon.source + ": the orthogonal rule does not handle holes (" + std::to_string(report.holes) +
+                " here); use --partition-rule hybrid");
   if (options.rule == PartitionRule::kOrthogonal) {
     say(progress, "quadrilateralizing " + std::to_string(n) + " vertices");
     report.quadrilaterals = quadrilateralize(polygon.vertices);
@@ -230,10 +256,21 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   } else {
     say(progress, "triangulating " + std::to_string(n) + " vertices");
     report.triangulation = triangulate_polygon(polygon);
+    if (report.holes > 0) {
+      // Cut the holes open: the stages after this one see a single (weakly simple) ring.
+      say(progress, "cutting " + std::to_string(report.holes) + " holes open");
+      report.cut = cut_holes(polygon, report.triangulation);
+      polygon = report.cut->polygon;
+      report.triangulation = report.cut->triangulation;
+    }
     report.timings.triangulate_ms = ms_since(t0);
     say(progress, "partitioning (" + partition_rule_name(options.rule) + " rule)");
     t0 = Clock::now();
-    report.partition = partition_polygon(n, report.triangulation, options.rule);
+    report.partition = partition_polygon(polygon.size(), report.triangulation, options.rule);
+    if (report.cut) {
+      report.wrap_splits = split_wrapping_pieces(report.partition, report.triangulation, report.cut->origin);
+      report.loop_pieces = pieces_on_hole_loops(report.partition, *report.cut);
+    }
   }
   report.timings.partition_ms = ms_since(t0);
 
@@ -242,7 +279,14 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   t0 = Clock::now();
   report.plans.reserve(pieces);
   for (std::size_t k = 0; k < pieces; ++k) {
+    // A piece on a loop round a hole keeps static guards (docs/holes.md).
+    const bool static_only = !report.loop_pieces.empty() && report.loop_pieces[k];
     report.plans.push_back(plan_piece(polygon.vertices, report.partition.pieces[k].vertices));
+    if (static_only && std::any_of(report.plans.back().guards.begin(), report.plans.back().guards.end(),
+                                   [](const Guard& g) { return g.kind == GuardKind::kMobile; })) {
+      report.plans.back() = plan_static_piece(polygon.vertices, report.partition.pieces[k].vertices);
+      ++report.loop_static_pieces;
+    }
     report.guards_total += guard_count(report.plans.back());
     if ((k + 1) % 5000 == 0) say(progress, "  " + std::to_string(k + 1) + " / " + std::to_string(pieces));
   }
@@ -269,6 +313,8 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   }
   report.timings.plan_ms = ms_since(t0);
   report.chvatal_bound = n / 3;
+  report.holes_cut_bound = (n + 2 * report.holes) / 3;
+  report.holes_static_bound = (n + report.holes) / 3;
   report.polygon = std::move(polygon);
   report.paper_speed_ratio = report.speed_ratio;
   report.paper_guards_total = report.guards_total;
@@ -281,6 +327,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     t0 = Clock::now();
     merge_report(report, options, progress);
     report.handover = check_handover(report.polygon.size(), guard_cells(report));
+    if (report.handover.empty() && report.cut) report.handover = check_hole_loops(report);
     report.timings.merge_ms = ms_since(t0);
   } else {
     report.verification.assign(pieces, PieceVerification{});

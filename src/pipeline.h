@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ompl_roadmap.h"
+#include "partition/cut_holes.h"
 #include "speed_program.h"
 #include "strategy/strategy.h"
 #include "strategy/verify_strategy.h"
@@ -94,7 +95,19 @@ struct MergedCell {
 struct Report {
   std::string path;
   InputFormat format = InputFormat::kPol;
+  /// The polygon the stages worked on: the input ring, or with holes the cut polygon (every
+  /// piece, cell and guard indexes its vertices; `cut->origin` maps them to the input's).
   Polygon polygon;
+  /// Holes only: the rings as given, the cuts, and the cut polygon's numbering.
+  std::optional<CutPolygon> cut;
+  /// Holes only: per piece, whether it lies on a loop round a hole (its guards are static).
+  std::vector<char> loop_pieces;
+  int holes = 0;                 ///< h
+  int input_vertices = 0;        ///< n: every ring's vertices
+  int holes_cut_bound = 0;       ///< floor((n + 2h) / 3): the cut polygon's Chvatal bound
+  int holes_static_bound = 0;    ///< floor((n + h) / 3): static guards with holes (Hoffmann et al.)
+  int wrap_splits = 0;           ///< pieces split because they passed through a point twice
+  int loop_static_pieces = 0;    ///< pieces on loops whose mobile plan became static guards
   double evader_speed = 1.0;
   PartitionRule rule = PartitionRule::kHybrid;
   Triangulation triangulation;
@@ -104,7 +117,7 @@ struct Report {
   solvers::SolverKind solver = solvers::SolverKind::kClosedForm;
   double speed_ratio = 0;        ///< system V_g* / V_e: the maximum over pieces
   int guards_total = 0;
-  int chvatal_bound = 0;         ///< floor(n / 3)
+  int chvatal_bound = 0;         ///< floor(n / 3), n counting every ring's vertices
   /// The orthogonal rule (model §7) only: the convex quadrilaterals (counter-clockwise vertex
   /// indices; quadrilateral k is triangles 2k and 2k + 1 of `triangulation`), and floor(n / 4).
   std::vector<std::array<int, 4>> quadrilaterals;

@@ -53,6 +53,7 @@ enum class InputFormat { kPol, kPoly, kWkt, kGeoJson, kCsv, kGraphml };
 /// A ring exactly as read from a file: any orientation, possibly invalid.
 struct RawPolygon {
   std::vector<Point> ring;
+  std::vector<std::vector<Point>> holes;  ///< inner rings (obstacles), as read
   std::string source;  ///< file name, used in error messages
   InputFormat format = InputFormat::kPol;
 };
@@ -63,6 +64,12 @@ struct Polygon {
   std::vector<Point> vertices;  ///< counter-clockwise, closing vertex not repeated
   std::string source;           ///< file name, for messages
   bool reversed = false;        ///< true when the input ring was clockwise
+  /// Holes (obstacles strictly inside, pairwise disjoint), each clockwise, closing vertex not
+  /// repeated; empty for a simple polygon. The stages after validation see the cut polygon
+  /// (cut_holes.h), whose `holes` is empty.
+  std::vector<std::vector<Point>> holes;
+  /// Per hole: true when the input ring was counter-clockwise (it was reversed).
+  std::vector<bool> holes_reversed;
   /// The index this vertex had in the input ring (before any reversal).
   int input_index(int i) const {
     return reversed ? static_cast<int>(vertices.size()) - 1 - i : i;

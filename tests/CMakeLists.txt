@@ -15,12 +15,14 @@ add_executable(guardspeed_tests
   test_verify_strategy.cpp
   test_merge_cells.cpp
   test_simulate.cpp
+  test_holes.cpp
   kernel_identity.cpp
   test_support.cpp
 )
 target_link_libraries(guardspeed_tests PRIVATE guardspeed_app CGAL::CGAL GTest::gtest GTest::gtest_main)
 target_compile_definitions(guardspeed_tests PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}"
-                                                    GUARDSPEED_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples")
+                                                    GUARDSPEED_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+                                                    GUARDSPEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # Command-line smoke tests: exit codes and one-line errors.
@@ -43,7 +45,7 @@ function(guardspeed_bad_cli name regex)
            -DGS=${GS} "-DREGEX=${regex}" "-DARGS=${args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_1.cmake)
 endfunction()
 guardspeed_bad_cli(missing_file "cannot open" solve ${CMAKE_CURRENT_BINARY_DIR}/no-such-file.pol)
-guardspeed_bad_cli(holes "has holes" solve ${GUARDSPEED_DATA_DIR}/with_holes/spike100n1.pol)
+guardspeed_bad_cli(nested_hole "hole 2 lies inside hole 1" solve ${CMAKE_CURRENT_SOURCE_DIR}/data/nested_hole.wkt)
 guardspeed_bad_cli(unknown_extension "unknown format" solve ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 guardspeed_bad_cli(bad_format_option "unknown format 'shp'" solve ${EX}/office.wkt --format shp)
 guardspeed_bad_cli(negative_speed "evader-speed must be a positive" solve ${EX}/office.wkt --evader-speed -2)

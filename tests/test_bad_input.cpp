@@ -137,19 +137,31 @@ TEST(BadInput, SelfTouchingBoundaryNamesVertexAndEdge) {
   // The boundary doubles back on itself.
   EXPECT_ERROR("POLYGON((0 0, 4 0, 2 0, 2 2))", InputFormat::kWkt, "doubles back");
 }
-TEST(BadInput, HolesAreRejectedInEveryFormat) {
-  const char* holes = "polygon has holes; guardspeed handles simply-connected floor plans";
-  EXPECT_ERROR("3 0/1 0/1 9/1 0/1 0/1 9/1 1 3 1/1 1/1 2/1 1/1 1/1 2/1", InputFormat::kPol, holes);
-  EXPECT_ERROR("POLYGON((0 0, 9 0, 0 9),(1 1, 2 1, 1 2))", InputFormat::kWkt, holes);
-  EXPECT_ERROR(R"({"type":"Polygon","coordinates":[[[0,0],[9,0],[0,9]],[[1,1],[2,1],[1,2]]]})",
-               InputFormat::kGeoJson, holes);
-  EXPECT_ERROR("0,0,9,0,0,9\n1,1,2,1,1,2", InputFormat::kCsv, holes);
-  EXPECT_ERROR("3 0 0 9 0 0 9\n3 1 1 2 1 1 2", InputFormat::kPoly, holes);
-  for (const char* f : {"with_holes/spike100n1.pol", "with_holes/gB_simple-simple_25_100v-10h_1.pol",
-                        "with_holes/gD_ortho-ortho_20-100v-10h_1.pol"}) {
-    const std::string m = file_error(test::data_path(f));
-    EXPECT_NE(m.find("has holes"), std::string::npos) << f << ": " << m;
-  }
+TEST(BadInput, BadHolesGetOneLineNamingTheRingsAndThePoint) {
+  const std::string room = "POLYGON((0 0, 10 0, 10 10, 0 10)";
+  EXPECT_ERROR(room + ", (20 20, 22 20, 22 22, 20 22))", InputFormat::kWkt, "hole 1 lies outside the outer ring");
+  EXPECT_ERROR(room + ", (2 2, 6 2, 6 6, 2 6), (4 4, 8 4, 8 8, 4 8))", InputFormat::kWkt,
+               "hole 2 crosses hole 1");
+  EXPECT_ERROR(room + ", (2 2, 5 2, 5 5, 2 5), (5 5, 8 5, 8 8, 5 8))", InputFormat::kWkt,
+               "hole 2 touches hole 1 at (5, 5)");
+  EXPECT_ERROR(room + ", (2 2, 5 2, 5 5, 2 5), (5 3, 8 1, 8 4))", InputFormat::kWkt,
+               "hole 2 touches hole 1 at (5, 3): hole 2 vertex 0 (5, 3) lies on hole 1 edge");
+  EXPECT_ERROR(room + ", (8 2, 12 2, 12 4, 8 4))", InputFormat::kWkt, "hole 1 crosses the outer ring");
+  EXPECT_ERROR(room + ", (0 2, 3 2, 3 4))", InputFormat::kWkt, "hole 1 touches the outer ring at (0, 2)");
+  EXPECT_ERROR(room + ", (1 1, 9 1, 9 9, 1 9), (3 3, 4 3, 4 4, 3 4))", InputFormat::kWkt,
+               "hole 2 lies inside hole 1 (nested rings");
+  EXPECT_ERROR(room + ", (1 1, 2 1))", InputFormat::kWkt, "hole 1: fewer than 3 vertices");
+  EXPECT_ERROR(room + ", (1 1, 2 1, 3 1))", InputFormat::kWkt, "hole 1: zero area");
+  EXPECT_ERROR(room + ", (1 1, 4 1, 1 4, 4 4))", InputFormat::kWkt, "hole 1 crosses itself");
+  // The same in the other formats that carry holes.
+  EXPECT_ERROR("4 0/1 0/1 10/1 0/1 10/1 10/1 0/1 10/1 1 3 20/1 20/1 22/1 20/1 22/1 22/1", InputFormat::kPol,
+               "hole 1 lies outside the outer ring");
+  EXPECT_ERROR("0,0,10,0,10,-10,0,-10\n20,-20,22,-20,22,-22", InputFormat::kCsv, "hole 1 lies outside the outer ring");
+  EXPECT_ERROR(R"({"type":"Polygon","coordinates":[[[0,0],[10,0],[10,10],[0,10]],[[20,20],[22,20],[22,22]]]})",
+               InputFormat::kGeoJson, "hole 1 lies outside the outer ring");
+  EXPECT_ERROR("4 0/1 0/1 10/1 0/1 10/1 10/1 0/1 10/1 2 3 1/1 1/1 2/1 1/1", InputFormat::kPol, "hole count 2 is more");
+  EXPECT_ERROR("4 0/1 0/1 10/1 0/1 10/1 10/1 0/1 10/1 1 4 1/1 1/1 2/1 1/1 2/1 2/1 1/1", InputFormat::kPol,
+               "hole 1: wrong vertex count");
 }
 TEST(BadInput, MalformedStructure) {
   EXPECT_ERROR("LINESTRING(0 0, 1 1)", InputFormat::kWkt, "not supported");
@@ -158,7 +170,7 @@ TEST(BadInput, MalformedStructure) {
   EXPECT_ERROR(R"({"type":"Point","coordinates":[1,2]})", InputFormat::kGeoJson, "not supported");
   EXPECT_ERROR("<graphml><node id=\"a\"/></graphml>", InputFormat::kGraphml, "no vertex-coordinate");
 }
-TEST(BadInput, GraphmlThatIsNotOneCycle) {
+TEST(BadInput, GraphmlThatIsNotNestedCycles) {
   const std::string head =
       R"(<graphml><key id="x" attr.name="vertex-coordinate-x"/><key id="y" attr.name="vertex-coordinate-y"/>)";
   std::string nodes;
@@ -168,7 +180,8 @@ TEST(BadInput, GraphmlThatIsNotOneCycle) {
   const std::string two_triangles = head + nodes +
       R"(<edge source="n0" target="n1"/><edge source="n1" target="n2"/><edge source="n2" target="n0"/>
          <edge source="n3" target="n4"/><edge source="n4" target="n5"/><edge source="n5" target="n3"/></graphml>)";
-  EXPECT_ERROR(two_triangles, InputFormat::kGraphml, "more than one cycle");
+  // Two cycles side by side: the larger is the outer wall, the other no hole inside it.
+  EXPECT_ERROR(two_triangles, InputFormat::kGraphml, "hole 1 lies outside the outer ring");
   const std::string open_path = head + nodes +
       R"(<edge source="n0" target="n1"/><edge source="n1" target="n2"/></graphml>)";
   EXPECT_ERROR(open_path, InputFormat::kGraphml, "exactly 2");

@@ -20,7 +20,7 @@ namespace {
 
 using test::polygon_from;
 
-PolygonStrategy strategy_of(const Report& r) { return PolygonStrategy(r.polygon.vertices, guard_cells(r)); }
+PolygonStrategy strategy_of(const Report& r) { return report_strategy(r); }
 
 SimulationOptions seeded(IntruderModel model, int steps, unsigned seed) {
   SimulationOptions o;

@@ -106,8 +106,15 @@ void print_verdict_line(const Report& r, std::ostream& out) {
 }
 
 /// One line per piece that is not trivially verified (mobile, split or re-planned), then the verdict.
+/// "n = 72" or, with holes, "n = 100 in 11 rings (10 holes)".
+std::string size_text(const Report& r) {
+  if (!r.cut) return "n = " + std::to_string(r.polygon.size());
+  return "n = " + std::to_string(r.cut->input_vertices()) + " in " + std::to_string(r.holes + 1) + " rings (" +
+         std::to_string(r.holes) + (r.holes == 1 ? " hole" : " holes") + ")";
+}
+
 void print_verification(const Report& r, std::ostream& out) {
-  out << "guardspeed verify: " << r.path << " (n = " << r.polygon.size() << ", " << r.plans.size() << " pieces)\n";
+  out << "guardspeed verify: " << r.path << " (" << size_text(r) << ", " << r.plans.size() << " pieces)\n";
   out << "  piece  edges  plan      status     sub-cells  lipschitz  bound      paper V/Ve  V/Ve       guards\n";
   char line[256];
   for (std::size_t k = 0; k < r.plans.size(); ++k) {
@@ -149,17 +156,23 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
     leftover += r.partition.pieces[k].leftover;
   }
   for (const GuardCell& g : guard_cells(r)) mobile_guards += g.kind == GuardKind::kMobile;
-  out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", n = " << r.polygon.size()
-      << " vertices)\n";
+  out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", " << size_text(r) << ")\n";
   out << "  guards: " << r.guards_total << "   (";
   if (!r.cells.empty())
     out << r.cells.size() << " cells merged " << merge_method_name(r.merge) << " from " << r.plans.size()
         << " pieces, which need " << r.partition_guards_total << "; ";
-  out << "floor(n/3) = " << r.chvatal_bound;
+  if (r.cut)
+    out << "floor((n+2h)/3) = " << r.holes_cut_bound << ", floor((n+h)/3) = " << r.holes_static_bound;
+  else
+    out << "floor(n/3) = " << r.chvatal_bound;
   if (r.rule == PartitionRule::kOrthogonal)
     out << ", floor(n/4) = " << r.orthogonal_bound << "; " << r.quadrilaterals.size() << " convex quadrilaterals";
   out << ")\n";
-  if (r.rule != PartitionRule::kOrthogonal && orthogonal_rule_applies(r.polygon.vertices))
+  if (r.cut)
+    out << "  holes: " << r.holes << " cut open; " << std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1)
+        << " pieces on loops round them (static guards; " << r.loop_static_pieces << " of them were mobile), "
+        << r.wrap_splits << " piece(s) split again as they went round a hole\n";
+  if (!r.cut && r.rule != PartitionRule::kOrthogonal && orthogonal_rule_applies(r.polygon.vertices))
     out << "  (an orthogonal polygon: --partition-rule orthogonal plans groups of convex quadrilaterals, against "
            "floor(n/4) = "
         << r.polygon.size() / 4 << ")\n";
@@ -337,7 +350,7 @@ int first_cell_of(const PolygonStrategy& s, int piece) {
 }
 
 int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs& args, std::ostream& out) {
-  const PolygonStrategy strategy(report.polygon.vertices, guard_cells(report));
+  const PolygonStrategy strategy = report_strategy(report);
   SimulationOptions o;
   o.model = parse_intruder_model(args.model);
   o.speed_factor = args.speed_factor;
@@ -350,7 +363,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     o.path = read_path_file(args.path_file);
   }
   if (args.start_piece >= 0) o.start_cell = first_cell_of(strategy, args.start_piece);
-  out << "guardspeed simulate: " << report.path << " (n = " << report.polygon.size() << ", " << strategy.size()
+  out << "guardspeed simulate: " << report.path << " (" << size_text(report) << ", " << strategy.size()
       << " guards, system V_g*/V_e = " << report.speed_ratio << ")\n";
   if (args.sweep) {
     out << "  sweep, intruder " << args.model << ", " << o.steps << " steps per run\n";
@@ -598,7 +611,7 @@ int main(int argc, char** argv) {
           guard_speed_front(r, options, 8, plan_args.progress ? report_progress : ProgressFn{});
       std::ostream null_stream(nullptr);
       std::ostream& out = quiet ? null_stream : dashes ? std::cerr : std::cout;
-      out << "guardspeed front: " << r.path << " (n = " << r.polygon.size() << "; the paper's partition: "
+      out << "guardspeed front: " << r.path << " (" << size_text(r) << "; the paper's partition: "
           << r.guards_total << " guards at V_g*/V_e " << r.speed_ratio << ")\n";
       out << "  guards   V_g*/V_e   mobile   cells   reproduce with\n";
       char line[160];

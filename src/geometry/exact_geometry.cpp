@@ -533,4 +533,30 @@ std::vector<Point> cycle_points(const std::vector<Point>& pts, const std::vector
   return out;
 }
 
+bool segment_avoids_interior(const std::vector<Point>& ring, const Point& p, const Point& q) {
+  const std::size_t m = ring.size();
+  // A proper crossing of an edge enters the interior at once.
+  for (std::size_t e = 0; e < m; ++e) {
+    const Point& a = ring[e];
+    const Point& b = ring[(e + 1) % m];
+    if (orientation(p, q, a) * orientation(p, q, b) < 0 && orientation(a, b, p) * orientation(a, b, q) < 0) return false;
+  }
+  // Otherwise the segment meets the ring only at vertices on it, at its own ends, and along
+  // edges it overlaps: between consecutive such contacts it lies wholly inside, outside or on
+  // the ring, which its midpoint tells.
+  const Point d{Rational(q.x - p.x), Rational(q.y - p.y)};
+  const Rational len2 = d.x * d.x + d.y * d.y;
+  if (len2 == 0) return locate_in_polygon(ring, p) <= 0;
+  std::vector<Rational> at{Rational(0), Rational(1)};
+  for (const Point& v : ring)
+    if (on_segment(p, q, v)) at.push_back(((v.x - p.x) * d.x + (v.y - p.y) * d.y) / len2);
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  for (std::size_t k = 0; k + 1 < at.size(); ++k) {
+    const Rational t = (at[k] + at[k + 1]) / 2;
+    if (locate_in_polygon(ring, Point{p.x + t * d.x, p.y + t * d.y}) > 0) return false;
+  }
+  return true;
+}
+
 }  // namespace guardspeed

@@ -56,6 +56,11 @@ int locate_in_polygon(const std::vector<Point>& ring, const std::vector<PointD>&
 /// The segment may run along edges and through vertices (closed-set visibility, model §2).
 bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Point& q);
 
+/// True when the closed segment [p, q] misses the open interior of the polygon `ring` (any
+/// orientation): it may touch the ring, run along it or through its vertices, but never enter
+/// it. For holes: the segment stays in the floor. Exact; O(m log m).
+bool segment_avoids_interior(const std::vector<Point>& ring, const Point& p, const Point& q);
+
 /// The point of the closed segment [a, b] nearest to x (exact).
 Point nearest_on_segment(const Point& a, const Point& b, const Point& x);
 

@@ -15,4 +15,14 @@ Polygon random_star_polygon(int n, std::uint64_t seed, double radius = 1e7);
 /// heights; 4 * teeth vertices. Simple by construction.
 Polygon random_comb_polygon(int teeth, std::uint64_t seed);
 
+/// A room with pillars: a rectangle with `alcoves` rectangular alcoves off its long walls, and
+/// a grid of `pillars` convex pillars (random triangles, squares or hexagons, rotated), each in
+/// its own grid cell, so that rings never touch. Integer coordinates; validated.
+Polygon random_pillared_room(int pillars, int alcoves, std::uint64_t seed);
+
+/// A corridor round a core: a rectangular floor with alcoves off its walls and one rectangular
+/// core (a hole) leaving a corridor all the way round, plus `pillars` pillars in the corridor's
+/// wide side. Integer coordinates; validated.
+Polygon random_corridor_loop(int alcoves, int pillars, std::uint64_t seed);
+
 }  // namespace guardspeed

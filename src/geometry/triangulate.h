@@ -11,6 +11,10 @@ namespace guardspeed {
 /// @throws Error "<source>: self-intersecting boundary: edge a-b crosses edge c-d" or
 ///         "...: self-touching boundary: vertex v lies on edge a-b".
 /// \post n - 2 counter-clockwise triangles.
+/// With holes, every ring is a constraint and the triangles index the outer ring's vertices, then
+/// each hole's in order (N vertices in all, N + 2h - 2 triangles). It also checks the rings
+/// exactly: none crosses or touches another, every hole lies strictly inside the outer ring and
+/// outside every other hole (one-line errors naming the rings and the point).
 Triangulation triangulate_polygon(const Polygon& polygon);
 
 /// True when every coordinate of the polygon is exactly a double.

@@ -16,27 +16,33 @@ std::string trim(const std::string& s) {
 }
 }  // namespace
 
-std::vector<Point> parse_csv(const std::string& text, const std::string& where) {
+std::vector<Point> parse_csv(const std::string& text, const std::string& where, Rings* holes) {
   std::istringstream in(text);
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);)
     if (!trim(line).empty()) lines.push_back(trim(line));
   if (lines.empty()) throw Error(where + ": empty file");
-  if (lines.size() > 1) throw Error(holes_message(where));
-  std::vector<std::string> fields;
-  std::stringstream row(lines[0]);
-  for (std::string f; std::getline(row, f, ',');) fields.push_back(trim(f));
-  if (!lines[0].empty() && lines[0].back() == ',') fields.push_back("");
-  if (fields.size() % 2 != 0)
-    throw Error(where + ": wrong vertex count: " + std::to_string(fields.size()) +
-                " values is not a whole number of x,y pairs");
-  std::vector<Point> ring;
-  for (std::size_t i = 0; i + 1 < fields.size(); i += 2) {
-    const std::string at = where + ": vertex " + std::to_string(i / 2);
-    // y points down in the archive: negate it to get a y-up frame.
-    ring.push_back({parse_decimal(fields[i], at), -parse_decimal(fields[i + 1], at)});
+  if (lines.size() > 1 && !holes) throw Error(holes_message(where));
+  std::vector<Point> outer;
+  for (std::size_t r = 0; r < lines.size(); ++r) {
+    const std::string label = r == 0 ? "" : "hole " + std::to_string(r) + " ";
+    std::vector<std::string> fields;
+    std::stringstream row(lines[r]);
+    for (std::string f; std::getline(row, f, ',');) fields.push_back(trim(f));
+    if (!lines[r].empty() && lines[r].back() == ',') fields.push_back("");
+    if (fields.size() % 2 != 0)
+      throw Error(where + ": " + label + "wrong vertex count: " + std::to_string(fields.size()) +
+                  " values is not a whole number of x,y pairs");
+    std::vector<Point> ring;
+    for (std::size_t i = 0; i + 1 < fields.size(); i += 2) {
+      const std::string at = where + ": " + label + "vertex " + std::to_string(i / 2);
+      // y points down in the archive: negate it to get a y-up frame.
+      ring.push_back({parse_decimal(fields[i], at), -parse_decimal(fields[i + 1], at)});
+    }
+    if (r == 0) outer = std::move(ring);
+    else holes->push_back(std::move(ring));
   }
-  return ring;
+  return outer;
 }
 
 }  // namespace guardspeed

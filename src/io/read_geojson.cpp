@@ -78,7 +78,7 @@ const json& polygon_geometry(const json& doc, const std::string& where) {
 
 }  // namespace
 
-std::vector<Point> parse_geojson(const std::string& text, const std::string& where) {
+std::vector<Point> parse_geojson(const std::string& text, const std::string& where, Rings* holes) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(where + ": empty file");
   json doc;
   ExactNumberSax sax(doc);
@@ -102,16 +102,22 @@ std::vector<Point> parse_geojson(const std::string& text, const std::string& whe
   }
   const json& rings = *parts;
   if (rings.empty()) throw Error(where + ": GeoJSON Polygon has no ring");
-  if (rings.size() > 1) throw Error(holes_message(where));
-  if (!rings[0].is_array()) throw Error(where + ": GeoJSON ring is not an array");
-  std::vector<Point> ring;
-  for (const json& position : rings[0]) {
-    const std::string at = where + ": vertex " + std::to_string(ring.size());
-    if (!position.is_array() || position.size() < 2)
-      throw Error(at + ": position is not an [x, y] array");
-    ring.push_back({coordinate(position[0], at), coordinate(position[1], at)});
+  if (rings.size() > 1 && !holes) throw Error(holes_message(where));
+  std::vector<Point> outer;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    const std::string label = r == 0 ? "" : "hole " + std::to_string(r) + " ";
+    if (!rings[r].is_array()) throw Error(where + ": GeoJSON " + (r ? label : "") + "ring is not an array");
+    std::vector<Point> ring;
+    for (const json& position : rings[r]) {
+      const std::string at = where + ": " + label + "vertex " + std::to_string(ring.size());
+      if (!position.is_array() || position.size() < 2)
+        throw Error(at + ": position is not an [x, y] array");
+      ring.push_back({coordinate(position[0], at), coordinate(position[1], at)});
+    }
+    if (r == 0) outer = std::move(ring);
+    else holes->push_back(std::move(ring));
   }
-  return ring;
+  return outer;
 }
 
 }  // namespace guardspeed

@@ -1,4 +1,5 @@
-// GraphML floor plans: nodes with x/y data, undirected edges forming one cycle, in any order.
+// GraphML floor plans: nodes with x/y data, undirected edges forming cycles in any order: the
+// outer wall (the cycle of largest area) and holes.
 #include <cctype>
 #include <map>
 #include <optional>
@@ -96,7 +97,7 @@ std::string trim(const std::string& s) {
 
 }  // namespace
 
-std::vector<Point> parse_graphml(const std::string& text, const std::string& where) {
+std::vector<Point> parse_graphml(const std::string& text, const std::string& where, Rings* holes) {
   if (trim(text).empty()) throw Error(where + ": empty file");
   XmlScanner xml(text, where);
   std::string key_x, key_y;
@@ -159,22 +160,43 @@ std::vector<Point> parse_graphml(const std::string& text, const std::string& whe
       throw Error(where + ": GraphML node '" + node_ids[i] + "' has " +
                   std::to_string(adjacent[i].size()) +
                   " edges; a floor-plan boundary needs exactly 2 at every node");
-  // Walk the cycle from node 0.
-  std::vector<Point> ring;
+  // Walk every cycle, in the order of its first node.
+  std::vector<std::vector<Point>> cycles;
+  std::vector<int> first_node;
   std::vector<bool> seen(n, false);
-  int prev = -1, cur = 0;
-  while (!seen[cur]) {
-    seen[cur] = true;
-    ring.push_back({*xs[cur], *ys[cur]});
-    const int next = adjacent[cur][0] != prev ? adjacent[cur][0] : adjacent[cur][1];
-    prev = cur;
-    cur = next;
+  for (int start = 0; start < n; ++start) {
+    if (seen[start]) continue;
+    std::vector<Point> ring;
+    int prev = -1, cur = start;
+    while (!seen[cur]) {
+      seen[cur] = true;
+      ring.push_back({*xs[cur], *ys[cur]});
+      const int next = adjacent[cur][0] != prev ? adjacent[cur][0] : adjacent[cur][1];
+      prev = cur;
+      cur = next;
+    }
+    cycles.push_back(std::move(ring));
+    first_node.push_back(start);
   }
-  if (static_cast<int>(ring.size()) != n)
-    throw Error(where + ": GraphML edges form more than one cycle (" +
-                std::to_string(ring.size()) + " of " + std::to_string(n) +
-                " nodes on the first); holes are not supported");
-  return ring;
+  if (cycles.size() > 1 && !holes)
+    throw Error(where + ": GraphML edges form " + std::to_string(cycles.size()) +
+                " cycles (the outer wall and holes); holes are not supported here");
+  // The outer wall is the cycle enclosing the others: the one of largest area (exact).
+  std::size_t outer = 0;
+  Rational best = -1;
+  for (std::size_t c = 0; c < cycles.size(); ++c) {
+    const std::vector<Point>& r = cycles[c];
+    Rational twice = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Point& a = r[i];
+      const Point& b = r[(i + 1) % r.size()];
+      twice += a.x * b.y - a.y * b.x;
+    }
+    if (abs(twice) > best) best = abs(twice), outer = c;
+  }
+  for (std::size_t c = 0; c < cycles.size(); ++c)
+    if (c != outer) holes->push_back(std::move(cycles[c]));
+  return std::move(cycles[outer]);
 }
 
 }  // namespace guardspeed

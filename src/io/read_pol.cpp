@@ -17,7 +17,7 @@ namespace {
 using CoordinateParser = Rational (*)(std::string_view, const std::string&);
 
 std::vector<Point> parse_counted(const std::string& text, const std::string& where,
-                                 CoordinateParser parse) {
+                                 CoordinateParser parse, Rings* holes_out) {
   std::vector<std::string_view> tokens;
   const std::size_t size = text.size();
   for (std::size_t i = 0; i < size;) {
@@ -33,36 +33,56 @@ std::vector<Point> parse_counted(const std::string& text, const std::string& whe
     throw Error(where + ": wrong vertex count: header says " + std::to_string(n) +
                 " vertices but " + std::to_string(available) + " coordinates follow (need " +
                 std::to_string(2 * n) + ")");
-  std::vector<Point> ring;
-  ring.reserve(static_cast<std::size_t>(n));
-  for (long i = 0; i < n; ++i) {
-    const std::string at = where + ": vertex " + std::to_string(i);
-    ring.push_back({parse(tokens[1 + 2 * i], at), parse(tokens[2 + 2 * i], at)});
-  }
-  const std::size_t rest = 1 + 2 * static_cast<std::size_t>(n);
-  if (rest < tokens.size()) {
-    // AGPLIB continues with a hole count; 0 holes is a simple polygon.
-    long holes = -1;
-    try {
-      holes = parse_count(tokens[rest], where);
-    } catch (const Error&) {
+  std::size_t next = 1;
+  const auto read_ring = [&](long count, const std::string& label) {
+    std::vector<Point> ring;
+    ring.reserve(static_cast<std::size_t>(count));
+    for (long i = 0; i < count; ++i) {
+      const std::string at = where + ": " + label + "vertex " + std::to_string(i);
+      ring.push_back({parse(tokens[next], at), parse(tokens[next + 1], at)});
+      next += 2;
     }
-    if (holes == 0 && rest + 1 == tokens.size()) return ring;
-    if (holes > 0) throw Error(holes_message(where));
+    return ring;
+  };
+  std::vector<Point> ring = read_ring(n, "");
+  if (next == tokens.size()) return ring;
+  // AGPLIB continues with a hole count (POL-H); 0 holes is a simple polygon.
+  long holes = -1;
+  try {
+    holes = parse_count(tokens[next], where);
+  } catch (const Error&) {
+  }
+  if (holes < 0)
     throw Error(where + ": wrong vertex count: header says " + std::to_string(n) +
                 " vertices but " + std::to_string(available) + " coordinates follow");
+  ++next;
+  if (holes > 0 && !holes_out) throw Error(holes_message(where));
+  if (holes > static_cast<long>((tokens.size() - next) / 7))
+    throw Error(where + ": hole count " + std::to_string(holes) + " is more than the " +
+                std::to_string(tokens.size() - next) + " remaining values can hold");
+  for (long k = 0; k < holes; ++k) {
+    const std::string label = "hole " + std::to_string(k + 1);
+    if (next >= tokens.size()) throw Error(where + ": " + label + ": missing vertex count");
+    const long m = parse_count(tokens[next], where + ": " + label);
+    ++next;
+    if (tokens.size() - next < static_cast<std::size_t>(2 * m))
+      throw Error(where + ": " + label + ": wrong vertex count: says " + std::to_string(m) + " vertices but " +
+                  std::to_string(tokens.size() - next) + " values follow (need " + std::to_string(2 * m) + ")");
+    holes_out->push_back(read_ring(m, label + " "));
   }
+  if (next != tokens.size())
+    throw Error(where + ": " + std::to_string(tokens.size() - next) + " unexpected values after the last ring");
   return ring;
 }
 
 }  // namespace
 
-std::vector<Point> parse_pol(const std::string& text, const std::string& where) {
-  return parse_counted(text, where, &parse_rational);
+std::vector<Point> parse_pol(const std::string& text, const std::string& where, Rings* holes) {
+  return parse_counted(text, where, &parse_rational, holes);
 }
 
-std::vector<Point> parse_cgal_poly(const std::string& text, const std::string& where) {
-  return parse_counted(text, where, &parse_decimal);
+std::vector<Point> parse_cgal_poly(const std::string& text, const std::string& where, Rings* holes) {
+  return parse_counted(text, where, &parse_decimal, holes);
 }
 
 }  // namespace guardspeed

@@ -121,15 +121,17 @@ RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const
   raw.source = where;
   raw.format = format;
   switch (format) {
-    case InputFormat::kPol: raw.ring = parse_pol(text, where); break;
-    case InputFormat::kPoly: raw.ring = parse_cgal_poly(text, where); break;
-    case InputFormat::kWkt: raw.ring = parse_wkt(text, where); break;
-    case InputFormat::kGeoJson: raw.ring = parse_geojson(text, where); break;
-    case InputFormat::kCsv: raw.ring = parse_csv(text, where); break;
-    case InputFormat::kGraphml: raw.ring = parse_graphml(text, where); break;
+    case InputFormat::kPol: raw.ring = parse_pol(text, where, &raw.holes); break;
+    case InputFormat::kPoly: raw.ring = parse_cgal_poly(text, where, &raw.holes); break;
+    case InputFormat::kWkt: raw.ring = parse_wkt(text, where, &raw.holes); break;
+    case InputFormat::kGeoJson: raw.ring = parse_geojson(text, where, &raw.holes); break;
+    case InputFormat::kCsv: raw.ring = parse_csv(text, where, &raw.holes); break;
+    case InputFormat::kGraphml: raw.ring = parse_graphml(text, where, &raw.holes); break;
   }
-  if (raw.ring.size() > kMaxInputVertices)
-    throw Error(where + ": " + std::to_string(raw.ring.size()) + " vertices; at most " +
+  std::size_t vertices = raw.ring.size();
+  for (const auto& hole : raw.holes) vertices += hole.size();
+  if (vertices > kMaxInputVertices)
+    throw Error(where + ": " + std::to_string(vertices) + " vertices; at most " +
                 std::to_string(kMaxInputVertices) + " are planned");
   return raw;
 }

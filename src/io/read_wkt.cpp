@@ -1,4 +1,4 @@
-// WKT POLYGON((x y, x y, ...)): one ring; a second ring is a hole. MULTIPOLYGON(((...))) with one
+// WKT POLYGON((x y, x y, ...), (hole), ...): the outer ring, then holes. MULTIPOLYGON(((...))) with one
 // part is read as its polygon.
 #include <cctype>
 
@@ -42,7 +42,7 @@ struct WktCursor {
 
 }  // namespace
 
-std::vector<Point> parse_wkt(const std::string& text, const std::string& where) {
+std::vector<Point> parse_wkt(const std::string& text, const std::string& where, Rings* holes) {
   WktCursor c{text, where};
   c.skip_space();
   if (c.i == text.size()) throw Error(where + ": empty file");
@@ -53,19 +53,26 @@ std::vector<Point> parse_wkt(const std::string& text, const std::string& where) 
   const bool multi = tag == "MULTIPOLYGON";
   if (multi) c.expect('(');
   c.expect('(');
-  c.expect('(');
-  std::vector<Point> ring;
-  do {
-    const std::string at = where + ": vertex " + std::to_string(ring.size());
-    const std::string x = c.word(), y = c.word();
-    if (x.empty() || y.empty()) throw Error(at + ": malformed WKT coordinate pair");
-    ring.push_back({parse_decimal(x, at), parse_decimal(y, at)});
-    c.skip_space();
-    if (c.i < text.size() && text[c.i] != ',' && text[c.i] != ')')
-      throw Error(at + ": malformed WKT coordinate (more than two values?)");
-  } while (c.accept(','));
-  c.expect(')');
-  if (c.accept(',')) throw Error(holes_message(where));
+  std::vector<Point> outer;
+  for (int r = 0;; ++r) {
+    c.expect('(');
+    std::vector<Point> ring;
+    const std::string label = r == 0 ? "" : "hole " + std::to_string(r) + " ";
+    do {
+      const std::string at = where + ": " + label + "vertex " + std::to_string(ring.size());
+      const std::string x = c.word(), y = c.word();
+      if (x.empty() || y.empty()) throw Error(at + ": malformed WKT coordinate pair");
+      ring.push_back({parse_decimal(x, at), parse_decimal(y, at)});
+      c.skip_space();
+      if (c.i < text.size() && text[c.i] != ',' && text[c.i] != ')')
+        throw Error(at + ": malformed WKT coordinate (more than two values?)");
+    } while (c.accept(','));
+    c.expect(')');
+    if (r == 0) outer = std::move(ring);
+    else holes->push_back(std::move(ring));
+    if (!c.accept(',')) break;
+    if (!holes) throw Error(holes_message(where));
+  }
   c.expect(')');
   if (multi) {
     if (c.accept(','))
@@ -74,7 +81,7 @@ std::vector<Point> parse_wkt(const std::string& text, const std::string& where) 
   }
   c.skip_space();
   if (c.i != text.size()) throw Error(where + ": unexpected text after the WKT polygon");
-  return ring;
+  return outer;
 }
 
 }  // namespace guardspeed

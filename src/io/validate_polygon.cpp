@@ -34,21 +34,76 @@ std::string describe_edge(const Polygon& polygon, int i) {
 
 Polygon validate_polygon(const RawPolygon& raw) { return validate_polygon(RawPolygon(raw)); }
 
-Polygon validate_polygon(RawPolygon&& raw) {
-  const std::string src = raw.source;
-  std::vector<Point> ring = std::move(raw.ring);
+namespace {
+
+/// The checks of one ring: `what` is "" for the outer ring, "hole k: " for a hole (1-based).
+/// Drops a repeated closing vertex. Returns the sign of its area (0 for a bow tie).
+int check_ring(std::vector<Point>& ring, const std::string& src, const std::string& what) {
   if (ring.size() >= 2 && ring.front() == ring.back()) ring.pop_back();  // closing vertex
   const int n = static_cast<int>(ring.size());
-  if (n < 3) throw Error(src + ": fewer than 3 vertices (" + std::to_string(n) + ")");
+  if (n < 3) throw Error(src + ": " + what + "fewer than 3 vertices (" + std::to_string(n) + ")");
 
   std::vector<PointD> approx(n);
   for (int i = 0; i < n; ++i) {
     approx[i] = to_double(ring[i]);
     for (const Rational* c : {&ring[i].x, &ring[i].y})
       if (std::fabs(c->get_d()) >= kMaxCoordinateMagnitude && abs(*c) > kMaxCoordinateMagnitude)
-        throw Error(src + ": vertex " + std::to_string(i) + " has an absurd coordinate " +
+        throw Error(src + ": " + what + "vertex " + std::to_string(i) + " has an absurd coordinate " +
                     coords(ring[i]) + " (limit 1e15)");
   }
+  auto orient = [&](int a, int b, int c) {
+    const int s = orientation_filter(approx[a], approx[b], approx[c]);
+    return s != 2 ? s : orientation(ring[a], ring[b], ring[c]);
+  };
+
+  // Sort by doubles first: truncation to double is monotone, so differing doubles order the
+  // exact values the same way; equal doubles are compared exactly.
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (approx[a].x != approx[b].x) return approx[a].x < approx[b].x;
+    if (approx[a].y != approx[b].y) return approx[a].y < approx[b].y;
+    return ring[a] < ring[b] || (ring[a] == ring[b] && a < b);
+  });
+  int distinct = 1;
+  for (int k = 1; k < n; ++k) distinct += ring[order[k]] != ring[order[k - 1]];
+  if (distinct < 3)
+    throw Error(src + ": " + what + "fewer than 3 distinct vertices (" + std::to_string(distinct) + ")");
+  for (int i = 0; i < n; ++i)
+    if (ring[i] == ring[(i + 1) % n])
+      throw Error(src + ": " + what + "consecutive duplicate vertices " + std::to_string(i) + " and " +
+                  std::to_string((i + 1) % n) + " at " + coords(ring[i]));
+  for (int k = 1; k < n; ++k)
+    if (ring[order[k]] == ring[order[k - 1]])
+      throw Error(src + ": " + what + "vertex " + std::to_string(order[k]) + " duplicates vertex " +
+                  std::to_string(order[k - 1]) + " at " + coords(ring[order[k]]) +
+                  ": the boundary touches itself");
+
+  bool all_collinear = true;
+  for (int i = 2; i < n && all_collinear; ++i) all_collinear = orient(0, 1, i) == 0;
+  if (all_collinear) throw Error(src + ": " + what + "zero area (all vertices are collinear)");
+
+  for (int i = 0; i < n; ++i) {
+    const Point& a = ring[(i + n - 1) % n];
+    const Point& b = ring[i];
+    const Point& c = ring[(i + 1) % n];
+    if (orient((i + n - 1) % n, i, (i + 1) % n) == 0 &&
+        (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0)
+      throw Error(src + ": " + what + "self-touching boundary: edges " + std::to_string((i + n - 1) % n) +
+                  "-" + std::to_string(i) + " and " + std::to_string(i) + "-" +
+                  std::to_string((i + 1) % n) + " overlap (the boundary doubles back at vertex " +
+                  std::to_string(i) + ")");
+  }
+
+  return area_sign(ring);
+}
+
+}  // namespace
+
+Polygon validate_polygon(RawPolygon&& raw) {
+  const std::string src = raw.source;
+  std::vector<Point> ring = std::move(raw.ring);
+  const int area = check_ring(ring, src, "");
   // The floating-point stages (lengths, the speed program, the proof's margins) need squared
   // lengths far from underflow: a plan must span at least kMinExtent.
   {
@@ -68,51 +123,6 @@ Polygon validate_polygon(RawPolygon&& raw) {
                   " units; guardspeed needs a span of at least 1e-60 (give the plan in larger units)");
     }
   }
-  auto orient = [&](int a, int b, int c) {
-    const int s = orientation_filter(approx[a], approx[b], approx[c]);
-    return s != 2 ? s : orientation(ring[a], ring[b], ring[c]);
-  };
-
-  // Sort by doubles first: truncation to double is monotone, so differing doubles order the
-  // exact values the same way; equal doubles are compared exactly.
-  std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    if (approx[a].x != approx[b].x) return approx[a].x < approx[b].x;
-    if (approx[a].y != approx[b].y) return approx[a].y < approx[b].y;
-    return ring[a] < ring[b] || (ring[a] == ring[b] && a < b);
-  });
-  int distinct = 1;
-  for (int k = 1; k < n; ++k) distinct += ring[order[k]] != ring[order[k - 1]];
-  if (distinct < 3)
-    throw Error(src + ": fewer than 3 distinct vertices (" + std::to_string(distinct) + ")");
-  for (int i = 0; i < n; ++i)
-    if (ring[i] == ring[(i + 1) % n])
-      throw Error(src + ": consecutive duplicate vertices " + std::to_string(i) + " and " +
-                  std::to_string((i + 1) % n) + " at " + coords(ring[i]));
-  for (int k = 1; k < n; ++k)
-    if (ring[order[k]] == ring[order[k - 1]])
-      throw Error(src + ": vertex " + std::to_string(order[k]) + " duplicates vertex " +
-                  std::to_string(order[k - 1]) + " at " + coords(ring[order[k]]) +
-                  ": the boundary touches itself");
-
-  bool all_collinear = true;
-  for (int i = 2; i < n && all_collinear; ++i) all_collinear = orient(0, 1, i) == 0;
-  if (all_collinear) throw Error(src + ": zero area (all vertices are collinear)");
-
-  for (int i = 0; i < n; ++i) {
-    const Point& a = ring[(i + n - 1) % n];
-    const Point& b = ring[i];
-    const Point& c = ring[(i + 1) % n];
-    if (orient((i + n - 1) % n, i, (i + 1) % n) == 0 &&
-        (b.x - a.x) * (c.x - b.x) + (b.y - a.y) * (c.y - b.y) < 0)
-      throw Error(src + ": self-touching boundary: edges " + std::to_string((i + n - 1) % n) +
-                  "-" + std::to_string(i) + " and " + std::to_string(i) + "-" +
-                  std::to_string((i + 1) % n) + " overlap (the boundary doubles back at vertex " +
-                  std::to_string(i) + ")");
-  }
-
-  const int area = area_sign(ring);
 
   // A zero signed area with non-collinear vertices means the boundary crosses itself (a bow
   // tie); triangulate_polygon names the crossing edges, so keep the input orientation here.
@@ -121,6 +131,15 @@ Polygon validate_polygon(RawPolygon&& raw) {
   polygon.reversed = area < 0;
   if (polygon.reversed) std::reverse(ring.begin(), ring.end());
   polygon.vertices = std::move(ring);
+  for (std::size_t k = 0; k < raw.holes.size(); ++k) {
+    std::vector<Point> hole = std::move(raw.holes[k]);
+    const int sign = check_ring(hole, src, "hole " + std::to_string(k + 1) + ": ");
+    // Holes run clockwise (the floor lies to their left). A bow tie keeps its order: the
+    // triangulation names the crossing.
+    if (sign > 0) std::reverse(hole.begin(), hole.end());
+    polygon.holes.push_back(std::move(hole));
+    polygon.holes_reversed.push_back(sign > 0);
+  }
   return polygon;
 }
 

@@ -204,10 +204,14 @@ class Merger {
     return memo_.find(ids)->second;
   }
 
-  /// Whether a mobile guard could be tried on `ids` at all (size and cap).
+  /// Whether a mobile guard could be tried on `ids` at all (size, cap, and no piece on a loop
+  /// round a hole: those keep static guards).
   bool mobile_allowed(const std::vector<int>& ids) const {
-    return o_.merge_mobile && ids.size() > 1 && static_cast<int>(ids.size()) <= o_.merge_mobile_group && cap_ > 0;
+    if (!(o_.merge_mobile && ids.size() > 1 && static_cast<int>(ids.size()) <= o_.merge_mobile_group && cap_ > 0))
+      return false;
+    return std::none_of(ids.begin(), ids.end(), [this](int p) { return on_loop(p); });
   }
+  bool on_loop(int p) const { return !r_.loop_pieces.empty() && r_.loop_pieces[p]; }
   long mobile_tried() const { return mobile_tried_; }
 
   long tested() const {
@@ -238,7 +242,9 @@ class Merger {
     if (o.ratio <= cap_) return o;
     // Above the cap: static guards on the fewest kernel-holding parts cut along diagonals.
     std::vector<std::vector<int>> parts;
-    static_parts(o.vertices, parts);
+    std::vector<Diagonal> cuts;
+    static_parts(r_.polygon.vertices, o.vertices,
+                 [this](const std::vector<int>& c) { return kernel_point_of(c).has_value(); }, parts, cuts);
     o.guards.clear();
     CellCheck total;
     for (const std::vector<int>& part : parts) {
@@ -258,29 +264,19 @@ class Merger {
     return analyse_piece(r_.polygon.vertices, cycle).kernel_point;
   }
 
-  /// The fewest parts with kernels that `cycle` can be cut into along its diagonals.
-  void static_parts(const std::vector<int>& cycle, std::vector<std::vector<int>>& out) const {
-    if (cycle.size() <= 5 || kernel_point_of(cycle)) {
-      out.push_back(cycle);
-      return;
-    }
-    std::vector<std::vector<int>> best;
-    for (const auto& d : piece_diagonals(r_.polygon.vertices, cycle)) {
-      auto [a, b] = split_cycle(cycle, d.first, d.second);
-      std::vector<std::vector<int>> mine;
-      static_parts(a, mine);
-      if (!best.empty() && mine.size() + 1 >= best.size()) continue;
-      static_parts(b, mine);
-      if (best.empty() || mine.size() < best.size()) best = std::move(mine);
-      if (best.size() == 2) break;
-    }
-    out.insert(out.end(), best.begin(), best.end());
+  /// Whether the cycle passes through one point twice (the cut polygon's ends of a cut).
+  bool repeats_a_point(const std::vector<int>& cycle) const {
+    std::vector<int> o;
+    for (int v : cycle) o.push_back(r_.cut->origin[v]);
+    std::sort(o.begin(), o.end());
+    return std::adjacent_find(o.begin(), o.end()) != o.end();
   }
 
   /// A union of two or more pieces with one static guard, where its kernel is found fast.
   Option merged_static(const std::vector<int>& ids) {
     Option o;
     o.vertices = union_cycle(r_.partition, ids);
+    if (!o.vertices.empty() && r_.cut && repeats_a_point(o.vertices)) o.vertices.clear();  // round a hole
     if (o.vertices.empty()) {
       o.mobile_tried = true;  // not a cell at all
       return o;

@@ -240,28 +240,7 @@ class Cutter {
   }
 
   void add_piece(std::vector<int> triangles) {
-    std::sort(triangles.begin(), triangles.end());
-    std::vector<char> in(tri_.triangles.size(), 0);
-    for (int t : triangles) in[t] = 1;
-    // Boundary edges of the triangle set, directed counter-clockwise.
-    std::vector<std::pair<int, int>> next;
-    for (int t : triangles)
-      for (int k = 0; k < 3; ++k) {
-        const int u = dual_.neighbour[t][k];
-        if (u < 0 || !in[u]) next.emplace_back(tri_.triangles[t][k], tri_.triangles[t][(k + 1) % 3]);
-      }
-    std::sort(next.begin(), next.end());
-    Piece piece;
-    const int start = next.front().first;
-    int v = start;
-    do {
-      piece.vertices.push_back(v);
-      auto it = std::lower_bound(next.begin(), next.end(), std::make_pair(v, -1));
-      v = it->second;
-    } while (v != start && piece.vertices.size() <= next.size());
-    piece.triangles = std::move(triangles);
-    piece.leftover = piece.vertices.size() <= 5;
-    partition_.pieces.push_back(std::move(piece));
+    partition_.pieces.push_back(piece_of_triangles(tri_, std::move(triangles)));
   }
 
   const Triangulation& tri_;
@@ -272,6 +251,31 @@ class Cutter {
 };
 
 }  // namespace
+
+Piece piece_of_triangles(const Triangulation& triangulation, std::vector<int> triangles) {
+  std::sort(triangles.begin(), triangles.end());
+  // Directed sides of the set, counter-clockwise; the boundary is the sides whose reverse is not
+  // there (a diagonal inside the set appears once each way).
+  std::vector<std::pair<int, int>> sides;
+  sides.reserve(3 * triangles.size());
+  for (int t : triangles)
+    for (int k = 0; k < 3; ++k)
+      sides.emplace_back(triangulation.triangles[t][k], triangulation.triangles[t][(k + 1) % 3]);
+  std::sort(sides.begin(), sides.end());
+  std::vector<std::pair<int, int>> next;
+  for (const auto& [a, b] : sides)
+    if (!std::binary_search(sides.begin(), sides.end(), std::make_pair(b, a))) next.emplace_back(a, b);
+  Piece piece;
+  const int start = next.front().first;
+  int v = start;
+  do {
+    piece.vertices.push_back(v);
+    v = std::lower_bound(next.begin(), next.end(), std::make_pair(v, -1))->second;
+  } while (v != start && piece.vertices.size() <= next.size());
+  piece.triangles = std::move(triangles);
+  piece.leftover = piece.vertices.size() <= 5;
+  return piece;
+}
 
 std::vector<int> dual_tree_leaves(int n, const Triangulation& triangulation) {
   return Cutter(n, triangulation).leaves();

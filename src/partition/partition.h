@@ -25,6 +25,11 @@ constexpr int kMaxFewestArcsVertices = 20000;
 Partition partition_polygon(int n, const Triangulation& triangulation,
                             PartitionRule rule = PartitionRule::kHybrid, int root_leaf = -1);
 
+/// The piece made of `triangles` (connected through diagonals): its boundary cycle
+/// counter-clockwise from its smallest vertex index, its triangles sorted, `leftover` when it has
+/// at most 5 edges.
+Piece piece_of_triangles(const Triangulation& triangulation, std::vector<int> triangles);
+
 /// The leaf triangles of the dual tree (at most one neighbour), in increasing order.
 std::vector<int> dual_tree_leaves(int n, const Triangulation& triangulation);
 

@@ -88,7 +88,8 @@ PYBIND11_MODULE(guardspeed, m) {
   m.def(
       "solve_polygon",
       [](const std::vector<std::pair<double, double>>& points, double evader_speed, const std::string& merge,
-         std::optional<double> max_speed_ratio, const std::string& partition_rule, bool verify) {
+         std::optional<double> max_speed_ratio, const std::string& partition_rule, bool verify,
+         const std::vector<std::vector<std::pair<double, double>>>& holes) {
         return guarded([&] {
           const SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify);
           RawPolygon raw;
@@ -97,6 +98,13 @@ PYBIND11_MODULE(guardspeed, m) {
             if (!std::isfinite(x) || !std::isfinite(y)) throw Error("<points>: a coordinate is not a finite number");
             raw.ring.emplace_back(Rational(x), Rational(y));
           }
+          for (const auto& hole : holes) {
+            raw.holes.emplace_back();
+            for (const auto& [x, y] : hole) {
+              if (!std::isfinite(x) || !std::isfinite(y)) throw Error("<points>: a hole coordinate is not a finite number");
+              raw.holes.back().emplace_back(Rational(x), Rational(y));
+            }
+          }
           Polygon polygon = validate_polygon(std::move(raw));
           py::gil_scoped_release release;
           return solve_polygon(std::move(polygon), o);
@@ -104,6 +112,7 @@ PYBIND11_MODULE(guardspeed, m) {
       },
       py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
-      "Plans and proves the simple polygon with vertices `points` ([(x, y), ...], either orientation, each "
-      "double taken exactly); returns the report as a dict.");
+      py::arg("holes") = std::vector<std::vector<std::pair<double, double>>>{},
+      "Plans and proves the polygon with vertices `points` ([(x, y), ...], either orientation, each double "
+      "taken exactly) and holes `holes` ([[(x, y), ...], ...]); returns the report as a dict.");
 }

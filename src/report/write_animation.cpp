@@ -52,7 +52,9 @@ void write_animation(const PolygonStrategy& strategy, const SimulationResult& ru
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
       << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height) << "\">\n";
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  out << "<polygon points=\"" << points_attr(view, strategy.polygon()) << "\" fill=\"#f4f4f4\" stroke=\"#222\" stroke-width=\"1.5\"/>\n";
+  out << "<polygon points=\"" << points_attr(view, strategy.outer()) << "\" fill=\"#f4f4f4\" stroke=\"#222\" stroke-width=\"1.5\"/>\n";
+  for (const auto& hole : strategy.holes())
+    out << "<polygon points=\"" << points_attr(view, hole) << "\" fill=\"#9a9a9a\" stroke=\"#222\" stroke-width=\"1.5\"/>\n";
   for (int i = 0; i < strategy.size(); ++i) {
     const GuardCell& c = strategy.cell(i).cell();
     out << "<polygon points=\"" << points_attr(view, c.ring) << "\" fill=\"none\" stroke=\"#999\" stroke-width=\"0.5\"/>\n";

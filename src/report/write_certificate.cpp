@@ -71,11 +71,19 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
     }
     cells.push_back(cell);
   }
-  return {{"schema", "guardspeed-certificate/1"},
-          {"input", report.path},
-          {"polygon", exact_ring(report.polygon.vertices)},
-          {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
-          {"cells", cells}};
+  json out = {{"schema", "guardspeed-certificate/1"},
+              {"input", report.path},
+              {"polygon", exact_ring(report.polygon.vertices)},
+              {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
+              {"cells", cells}};
+  if (report.cut) {  // with holes `polygon` is the cut polygon the cells index; the rings beside it
+    out["outer"] = exact_ring(report.cut->outer);
+    json holes = json::array();
+    for (const auto& hole : report.cut->holes) holes.push_back(exact_ring(hole));
+    out["holes"] = holes;
+    out["origin"] = report.cut->origin;
+  }
+  return out;
 }
 
 void write_certificate(const Report& report, const ProofOptions& options, std::ostream& out) {

@@ -56,9 +56,13 @@ json stadium(const PointD& a, const PointD& b, double r) {
 json report_to_geojson(const Report& r) {
   const std::vector<Point>& v = r.polygon.vertices;
   json features = json::array();
-  features.push_back(feature(polygon(v), {{"kind", "floor_plan"},
+  json plan = polygon(r.cut ? r.cut->outer : v);
+  if (r.cut)
+    for (const auto& hole : r.cut->holes) plan["coordinates"].push_back(ring(hole));
+  features.push_back(feature(plan, {{"kind", "floor_plan"},
                                           {"source", r.path},
-                                          {"n", r.polygon.size()},
+                                          {"n", r.cut ? r.cut->input_vertices() : r.polygon.size()},
+                                          {"holes", r.holes},
                                           {"guards", r.guards_total},
                                           {"speed_ratio", r.speed_ratio},
                                           {"guard_speed", r.speed_ratio * r.evader_speed},
@@ -101,7 +105,7 @@ json report_to_geojson(const Report& r) {
                                    {{"kind", "spoke"},
                                     {"guard", id},
                                     {"cell", i},
-                                    {"corner", g.roadmap.spokes[j].corner},
+                                    {"corner", r.cut ? r.cut->origin[g.roadmap.spokes[j].corner] : g.roadmap.spokes[j].corner},
                                     {"length", s.spoke_length(static_cast<int>(j))},
                                     {"radius", g.radii[j]}}));
         const Shadow& sh = s.shadows()[j];

@@ -95,13 +95,48 @@ json guard_cell_json(const GuardCell& g) {
   return j;
 }
 
+/// With holes the stages index the cut polygon's vertices; the report indexes the input's (the
+/// outer ring's vertices, then each hole's): every vertex index under these keys is mapped.
+void map_indices(json& j, const std::vector<int>& origin) {
+  if (j.is_number_integer()) j = origin.at(j.get<std::size_t>());
+  else if (j.is_array())
+    for (json& v : j) map_indices(v, origin);
+}
+
+void renumber(json& j, const std::vector<int>& origin) {
+  static const char* const keys[] = {"vertices", "reflex", "split_diagonal", "replan_diagonals", "corner"};
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (std::any_of(std::begin(keys), std::end(keys), [&](const char* k) { return it.key() == k; }))
+        map_indices(it.value(), origin);
+      else
+        renumber(it.value(), origin);
+    }
+  } else if (j.is_array()) {
+    for (json& v : j) renumber(v, origin);
+  }
+}
+
 }  // namespace
 
 json report_to_json(const Report& r) {
   json out;
   out["schema"] = "guardspeed-report/1";
-  out["input"] = {{"path", r.path}, {"format", format_name(r.format)}, {"n", r.polygon.size()}};
-  out["polygon"] = ring_json(r.polygon.vertices);
+  out["input"] = {{"path", r.path},
+                  {"format", format_name(r.format)},
+                  {"n", r.cut ? r.cut->input_vertices() : r.polygon.size()},
+                  {"holes", r.holes}};
+  out["polygon"] = ring_json(r.cut ? r.cut->outer : r.polygon.vertices);
+  out["holes"] = json::array();
+  json hole_cuts = json::array();
+  if (r.cut) {
+    for (const auto& hole : r.cut->holes) out["holes"].push_back(ring_json(hole));
+    for (const Diagonal& d : r.cut->cuts) hole_cuts.push_back({d.a, d.b});
+  }
+  out["hole_cuts"] = hole_cuts;
+  if (r.cut) out["hole_loops"] = {{"pieces_on_loops", std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1)},
+                                  {"mobile_made_static", r.loop_static_pieces},
+                                  {"wrap_splits", r.wrap_splits}};
   out["evader_speed"] = r.evader_speed;
   out["partition_rule"] = partition_rule_name(r.rule);
   json pieces = json::array();
@@ -115,6 +150,7 @@ json report_to_json(const Report& r) {
     p["vertices"] = piece.vertices;
     p["edges"] = static_cast<int>(piece.vertices.size());
     p["leftover"] = piece.leftover;
+    if (!r.loop_pieces.empty()) p["on_hole_loop"] = r.loop_pieces[k] != 0;
     geometry_fields(plan.geometry, p);
     p["plan"] = plan_kind_name(plan.plan);
     if (plan.split) {
@@ -219,7 +255,12 @@ json report_to_json(const Report& r) {
                          {"handover", r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())
                                           ? json(nullptr)
                                           : r.handover.empty() ? json("proved") : json(r.handover)}};
-  out["bounds"] = {{"chvatal", r.chvatal_bound}};
+  out["bounds"] = {{"chvatal", r.chvatal_bound}, {"holes_cut", r.holes_cut_bound}, {"holes_static", r.holes_static_bound}};
+  if (r.cut) {
+    for (const char* key : {"pieces", "cells"})
+      if (out.contains(key)) renumber(out[key], r.cut->origin);
+    map_indices(out["cut_diagonals"], r.cut->origin);
+  }
   if (r.rule == PartitionRule::kOrthogonal) {
     out["bounds"]["orthogonal"] = r.orthogonal_bound;  // floor(n/4)
     out["quadrilaterals"] = r.quadrilaterals;

@@ -127,7 +127,17 @@ void write_svg(const Report& r, std::ostream& out) {
     }
   }
   out << "</g>\n<g id=\"boundary\">\n";
-  draw_ring(out, f, v, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
+  if (r.cut) {  // holes: the outer ring, each hole filled grey, the cuts that opened them dashed
+    draw_ring(out, f, r.cut->outer, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
+    for (const auto& hole : r.cut->holes)
+      draw_ring(out, f, hole, "fill=\"#9a9a9a\" stroke=\"black\" stroke-width=\"1.2\"");
+    out << "</g>\n<g id=\"hole-cuts\">\n";
+    for (const auto& sides : r.cut->cut_sides)
+      draw_segment(out, f, v[sides[0]], v[(sides[0] + 1) % v.size()],
+                   "stroke=\"#0050c8\" stroke-width=\"1.4\" stroke-dasharray=\"2,2\"");
+  } else {
+    draw_ring(out, f, v, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
+  }
   if (!r.quadrilaterals.empty()) {  // the orthogonal rule: the quadrilaterals' inner sides
     out << "</g>\n<g id=\"quadrilaterals\">\n";
     const int n = static_cast<int>(v.size());

@@ -118,6 +118,54 @@ PiecePlan plan_piece(const std::vector<Point>& points, const std::vector<int>& c
   return plan;
 }
 
+void static_parts(const std::vector<Point>& points, const std::vector<int>& cycle,
+                  const std::function<bool(const std::vector<int>&)>& has_kernel,
+                  std::vector<std::vector<int>>& parts, std::vector<Diagonal>& cuts) {
+  if (cycle.size() <= 5 || has_kernel(cycle)) {
+    parts.push_back(cycle);
+    return;
+  }
+  std::vector<std::vector<int>> best;
+  std::vector<Diagonal> best_cuts;
+  for (const auto& d : piece_diagonals(points, cycle)) {
+    auto [a, b] = split_cycle(cycle, d.first, d.second);
+    std::vector<std::vector<int>> mine;
+    std::vector<Diagonal> my_cuts{{std::min(cycle[d.first], cycle[d.second]), std::max(cycle[d.first], cycle[d.second])}};
+    static_parts(points, a, has_kernel, mine, my_cuts);
+    if (!best.empty() && mine.size() + 1 >= best.size()) continue;
+    static_parts(points, b, has_kernel, mine, my_cuts);
+    if (best.empty() || mine.size() < best.size()) best = std::move(mine), best_cuts = std::move(my_cuts);
+    if (best.size() == 2) break;
+  }
+  parts.insert(parts.end(), best.begin(), best.end());
+  cuts.insert(cuts.end(), best_cuts.begin(), best_cuts.end());
+}
+
+PiecePlan plan_static_piece(const std::vector<Point>& points, const std::vector<int>& cycle) {
+  PiecePlan plan;
+  plan.geometry = analyse_piece(points, cycle);
+  if (!plan.geometry.kernel_empty()) {
+    plan.plan = PlanKind::kStatic;
+    plan.guards.push_back(static_guard(plan.geometry, 0));
+    return plan;
+  }
+  std::vector<std::vector<int>> parts;
+  std::vector<Diagonal> cuts;
+  static_parts(points, cycle, [&](const std::vector<int>& c) { return has_kernel(points, c); }, parts, cuts);
+  plan.plan = PlanKind::kSplit;
+  plan.split = cuts.front();
+  plan.replan_cuts.assign(cuts.begin() + 1, cuts.end());
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    PiecePart part;
+    part.geometry = analyse_piece(points, parts[k]);
+    part.plan = PlanKind::kStatic;
+    part.vertices = std::move(parts[k]);
+    plan.guards.push_back(static_guard(part.geometry, static_cast<int>(k)));
+    plan.parts.push_back(std::move(part));
+  }
+  return plan;
+}
+
 int guard_count(const PiecePlan& plan) { return static_cast<int>(plan.guards.size()); }
 
 std::string plan_kind_name(PlanKind kind) {

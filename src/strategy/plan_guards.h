@@ -1,6 +1,7 @@
 #pragma once
 /// @file plan_guards.h
 /// Stage 5b, plan: static, mobile or split, for each piece (model §3).
+#include <functional>
 #include <vector>
 
 #include "types.h"
@@ -23,6 +24,17 @@ std::vector<std::pair<int, int>> piece_diagonals(const std::vector<Point>& point
 /// The two sides of the diagonal between positions i < j of `cycle`, small side first, each
 /// starting at its smallest vertex index.
 std::pair<std::vector<int>, std::vector<int>> split_cycle(const std::vector<int>& cycle, int i, int j);
+
+/// The fewest parts with kernels (by `has_kernel`) that `cycle` can be cut into along its
+/// diagonals, and the diagonals cut (first the one that splits `cycle`). Sides of at most 5
+/// vertices always have a kernel.
+void static_parts(const std::vector<Point>& points, const std::vector<int>& cycle,
+                  const std::function<bool(const std::vector<int>&)>& has_kernel,
+                  std::vector<std::vector<int>>& parts, std::vector<Diagonal>& cuts);
+
+/// A plan of static guards only: one at the kernel, else one per part of static_parts (a split
+/// plan). For pieces whose guards must not move (a loop round a hole, docs/holes.md).
+PiecePlan plan_static_piece(const std::vector<Point>& points, const std::vector<int>& cycle);
 
 /// Number of guards a plan uses.
 int guard_count(const PiecePlan& plan);

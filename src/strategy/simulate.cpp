@@ -21,12 +21,39 @@ constexpr double kPi = 3.14159265358979323846;
 Point exact(const PointD& p) { return Point{Rational(p.x), Rational(p.y)}; }
 
 
-/// The intruder's world: the polygon, for exact "stays inside" tests.
+/// The intruder's world: the floor (the polygon, or the outer ring minus the holes), for exact
+/// "stays inside" and line-of-sight tests. Cuts opening the holes are no walls.
 struct World {
   FilteredRing polygon;
-  explicit World(const PolygonStrategy& s) : polygon(s.polygon()) {}
-  bool can_move(const Point& a, const Point& b) const {
-    return polygon.contains_segment(a, to_double(a), b, to_double(b));
+  std::vector<std::vector<Point>> holes;
+  std::vector<BoxD> boxes;  // of the holes
+  explicit World(const PolygonStrategy& s) : polygon(s.outer()), holes(s.holes()) {
+    for (const auto& h : holes) boxes.push_back(bounding_box(h));
+  }
+  bool can_move(const Point& a, const Point& b) const { return sees(a, to_double(a), b, to_double(b)); }
+  /// The closed segment [a, b] lies in the floor.
+  bool sees(const Point& a, const PointD& ad, const Point& b, const PointD& bd) const {
+    if (!polygon.contains_segment(a, ad, b, bd)) return false;
+    for (std::size_t k = 0; k < holes.size(); ++k) {
+      // A hole whose box the segment's box misses (clearly: doubles are truncated) is not entered.
+      const BoxD& x = boxes[k];
+      const auto below = [](double u, double v) { return u < v - 1e-12 * (std::fabs(u) + std::fabs(v)); };
+      if (below(std::max(ad.x, bd.x), x.x0) || below(x.x1, std::min(ad.x, bd.x)) || below(std::max(ad.y, bd.y), x.y0) ||
+          below(x.y1, std::min(ad.y, bd.y)))
+        continue;
+      if (!segment_avoids_interior(holes[k], a, b)) return false;
+    }
+    return true;
+  }
+  int locate(const Point& p) const {
+    const int where = polygon.locate(p);
+    if (where < 0) return -1;
+    for (const auto& h : holes) {
+      const int in = locate_in_polygon(h, p);
+      if (in > 0) return -1;
+      if (in == 0) return 0;
+    }
+    return where;
   }
 };
 
@@ -145,7 +172,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
   if (o.model == IntruderModel::kPath) {
     for (std::size_t i = 0; i < o.path.size(); ++i) {
       path.push_back(exact(o.path[i]));
-      if (world.polygon.locate(path.back()) < 0)
+      if (world.locate(path.back()) < 0)
         throw Error("path point " + std::to_string(i + 1) + " lies outside the polygon");
       if (i > 0 && !world.can_move(path[i - 1], path[i]))
         throw Error("path segment " + std::to_string(i) + "-" + std::to_string(i + 1) + " leaves the polygon");
@@ -284,7 +311,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
     bool seen = own_sees;
     for (int i = 0; i < strategy.size() && !seen; ++i) {
       const Point gi = strategy.cell(i).point_at(guards[i]);
-      seen = world.polygon.contains_segment(x, xd, gi, to_double(gi));
+      seen = world.sees(x, xd, gi, to_double(gi));
     }
     ++result.steps;
     result.steps_in_sight += seen;

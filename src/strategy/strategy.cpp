@@ -236,6 +236,12 @@ std::vector<GuardCell> guard_cells(const Report& report) {
   return cells;
 }
 
+PolygonStrategy report_strategy(const Report& report) {
+  PolygonStrategy s(report.polygon.vertices, guard_cells(report));
+  if (report.cut) s.set_holes(report.cut->outer, report.cut->holes);
+  return s;
+}
+
 PolygonStrategy::PolygonStrategy(const std::vector<Point>& polygon, std::vector<GuardCell> cells)
     : polygon_(polygon) {
   std::map<std::pair<int, int>, std::vector<int>> by_edge;

@@ -109,6 +109,14 @@ class PolygonStrategy {
   int size() const { return static_cast<int>(cells_.size()); }
   const CellStrategy& cell(int i) const { return cells_[i]; }
   const std::vector<Point>& polygon() const { return polygon_; }
+  /// With holes, `polygon` is the cut polygon (cut_holes.h), whose cuts an intruder may cross:
+  /// the floor is then `outer` minus the holes, for the intruder's moves and for sight.
+  void set_holes(std::vector<Point> outer, std::vector<std::vector<Point>> holes) {
+    outer_ = std::move(outer);
+    holes_ = std::move(holes);
+  }
+  const std::vector<Point>& outer() const { return outer_.empty() ? polygon_ : outer_; }
+  const std::vector<std::vector<Point>>& holes() const { return holes_; }
 
   /// A cell holding x (closed), trying `hint` and its neighbours first; -1 if x is outside P.
   int locate(const Point& x, int hint = -1) const;
@@ -123,8 +131,13 @@ class PolygonStrategy {
 
  private:
   std::vector<Point> polygon_;
+  std::vector<Point> outer_;
+  std::vector<std::vector<Point>> holes_;
   std::vector<CellStrategy> cells_;
   std::vector<std::vector<Neighbour>> adjacency_;
 };
+
+/// The whole-polygon strategy of a report's delivered cells (with its holes, if any).
+PolygonStrategy report_strategy(const Report& report);
 
 }  // namespace guardspeed

@@ -12,17 +12,16 @@ DATA = os.environ["GUARDSPEED_DATA"]
 
 
 def test_batch_rows_equal_single_reports():
-    plans = sorted(p for p in glob.glob(os.path.join(DATA, "*", "*"))
-                   if "with_holes" not in p and not p.endswith((".md", "LICENSE")))
-    holed = os.path.join(DATA, "with_holes", "spike100n1.pol")
+    plans = sorted(p for p in glob.glob(os.path.join(DATA, "*", "*")) if not p.endswith((".md", "LICENSE")))
+    holed = os.path.normpath(os.path.join(DATA, "..", "nested_hole.wkt"))
     with tempfile.TemporaryDirectory() as out:
         run = subprocess.run([CLI, "batch"] + plans + [holed, "--out", out, "-j", "2"], capture_output=True, text=True)
-        assert run.returncode == 2, run.stderr  # the holed plan fails; the others are proved
+        assert run.returncode == 2, run.stderr  # the nested hole fails; the others are proved
         assert "done" in run.stderr
         rows = list(csv.DictReader(open(os.path.join(out, "summary.csv"))))
         assert [r["file"] for r in rows] == plans + [holed]
         bad = rows[-1]
-        assert bad["exit_code"] == "1" and "has holes" in bad["error"] and bad["guards"] == ""
+        assert bad["exit_code"] == "1" and "lies inside hole 1" in bad["error"] and bad["guards"] == ""
         for row in rows[:-1]:
             assert row["exit_code"] == "0", row
             alone = json.loads(subprocess.run([CLI, "solve", row["file"], "--json", "-"], capture_output=True,

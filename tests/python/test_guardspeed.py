@@ -42,6 +42,18 @@ def test_solve_polygon_takes_points_in_either_orientation():
     assert static["speed_ratio"] == 0 and static["guards_total"] >= 2
 
 
+def test_solve_polygon_takes_holes():
+    room = [(0, 0), (30, 0), (30, 20), (0, 20)]
+    pillars = [[(5, 5), (8, 5), (8, 8), (5, 8)], [(20, 10), (24, 10), (22, 14)]]
+    r = guardspeed.solve_polygon(room, holes=pillars)
+    assert r["input"]["holes"] == 2 and r["input"]["n"] == 11 and len(r["holes"]) == 2
+    assert len(r["hole_cuts"]) == 2
+    assert r["verification"]["handover"] == "proved"
+    assert r["guards_total"] <= r["bounds"]["holes_cut"] == (11 + 4) // 3
+    with pytest.raises(ValueError, match="hole 1 lies outside the outer ring"):
+        guardspeed.solve_polygon(room, holes=[[(40, 40), (41, 40), (41, 41)]])
+
+
 @pytest.mark.parametrize("points, message", [
     ([(0, 0), (1, 0)], "3"),
     ([(0, 0), (1, 1), (1, 0), (0, 1)], "intersect"),
