@@ -24,7 +24,9 @@
 
 #include "bench_data.h"
 #include "error.h"
+#include "geometry/generate_polygon.h"
 #include "io/read_polygon.h"
+#include "io/validate_polygon.h"
 #include "merge/guard_front.h"
 #include "merge/merge_cells.h"
 #include "partition/quadrilateralize.h"
@@ -297,7 +299,7 @@ int main(int argc, char** argv) {
       }
     }
     if (!sweep) continue;
-    const PolygonStrategy strategy(r.polygon.vertices, guard_cells(r));
+    const PolygonStrategy strategy = report_strategy(r);
     for (int i = 0; i < strategy.size(); ++i) {
       const GuardCell& c = strategy.cell(i).cell();
       if (c.kind != GuardKind::kMobile) continue;
@@ -423,6 +425,51 @@ int main(int argc, char** argv) {
               merges.size(), sum_paper, sum_greedy, sum_paper ? static_cast<double>(sum_greedy) / sum_paper : 0.0,
               sum_opt, sum_paper ? static_cast<double>(sum_opt) / sum_paper : 0.0, sum_third, exh_equal, exh_cmp,
               unproved, over);
+
+  // Floor plans with holes (docs/holes.md): the shared ones, and generated pillared rooms and
+  // corridor loops.
+  {
+    std::printf("\nfloor plans with holes (docs/holes.md): pieces of the cut polygon, static guards on loops round holes\n");
+    std::printf("%-44s %5s %4s %7s %6s %6s %6s %6s %7s %7s %9s %8s %8s\n", "polygon", "n", "h", "pieces", "loops",
+                "static", "split", "part.", "merged", "f(n+2h)", "f(n+h)", "V/Ve", "ms");
+    std::vector<std::pair<std::string, Polygon>> plans;
+    std::vector<std::string> holed;
+    for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(GUARDSPEED_DATA_DIR) / "with_holes"))
+      if (e.is_regular_file() && format_from_extension(e.path().string())) holed.push_back(e.path().filename().string());
+    std::sort(holed.begin(), holed.end());
+    for (const std::string& f : holed) {
+      Polygon p = validate_polygon(read_polygon(std::string(GUARDSPEED_DATA_DIR) + "/with_holes/" + f));
+      plans.emplace_back("with_holes/" + f, std::move(p));
+    }
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      for (int pillars : {1, 3, 7})
+        plans.emplace_back("", random_pillared_room(pillars, static_cast<int>(seed % 4), seed));
+      for (int pillars : {0, 2}) plans.emplace_back("", random_corridor_loop(static_cast<int>(2 + seed % 3), pillars, seed));
+    }
+    int generated = 0, at_bound = 0, not_proved = 0;
+    long sum_merged = 0, sum_bound = 0;
+    for (auto& [name, polygon] : plans) {
+      const std::string label = name.empty() ? polygon.source : name;
+      const auto t0 = std::chrono::steady_clock::now();
+      const Report r = solve_polygon(polygon, {});
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const long loops = std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1);
+      not_proved += !r.proved();
+      if (name.empty()) {
+        ++generated;
+        at_bound += r.guards_total >= r.holes_cut_bound;
+        sum_merged += r.guards_total, sum_bound += r.holes_cut_bound;
+        continue;
+      }
+      std::printf("%-44s %5d %4d %7zu %6ld %6d %6d %6d %7d %7d %9d %8.4f %8.1f %s\n", label.c_str(), r.input_vertices,
+                  r.holes, r.partition.pieces.size(), loops, r.loop_static_pieces, r.wrap_splits,
+                  r.partition_guards_total, r.guards_total, r.holes_cut_bound, r.holes_static_bound, r.speed_ratio, ms,
+                  r.proved() ? "proved" : "NOT PROVED");
+    }
+    std::printf("%d generated plans (pillared rooms, corridor loops): merged guards summed %ld against floor((n+2h)/3) "
+                "summed %ld; at the bound %d; not proved %d (shared and generated)\n",
+                generated, sum_merged, sum_bound, at_bound, not_proved);
+  }
 
   // The guards-versus-speed front on five polygons of 200-2500 vertices (guard_front).
   {
