@@ -351,16 +351,22 @@ int first_cell_of(const PolygonStrategy& s, int piece) {
 
 int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs& args, std::ostream& out) {
   const PolygonStrategy strategy = report_strategy(report);
+  // The strategy lives in the stages' frame (input coordinates times 2^k): lengths and speeds go
+  // in scaled, positions come out unscaled; times and speed ratios do not change.
+  const int k = report.frame_exponent;
+  const auto unscaled = [k](const PointD& p) { return PointD{std::ldexp(p.x, -k), std::ldexp(p.y, -k)}; };
+  const double evader_speed = std::ldexp(report.evader_speed, k);
   SimulationOptions o;
   o.model = parse_intruder_model(args.model);
   o.speed_factor = args.speed_factor;
   o.steps = args.steps;
-  o.step_length = args.step_length;
+  o.step_length = std::ldexp(args.step_length, k);
   o.seed = plan.seed;
   if (!(args.step_length >= 0) || !std::isfinite(args.step_length)) throw Error("--step-length must be >= 0");
   if (o.model == IntruderModel::kPath) {
     if (args.path_file.empty()) throw Error("--intruder path needs --path FILE");
     o.path = read_path_file(args.path_file);
+    for (PointD& p : o.path) p = {std::ldexp(p.x, k), std::ldexp(p.y, k)};
   }
   if (args.start_piece >= 0) o.start_cell = first_cell_of(strategy, args.start_piece);
   out << "guardspeed simulate: " << report.path << " (" << size_text(report) << ", " << strategy.size()
@@ -386,8 +392,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
       if (swept.size() > 3 || plan.progress)
         std::cerr << "guardspeed: sweeping piece " << c.piece << " (" << n + 1 << " of " << swept.size() << ")\n";
       SimulationOptions run = o;
-      run.step_length = args.step_length;
-      const SweepResult sw = sweep_cell(strategy, report.evader_speed, i, run);
+      const SweepResult sw = sweep_cell(strategy, evader_speed, i, run);
       std::string breaks = "none down to 0.05";
       if (sw.breaks_at > 0) {
         char buf[64];
@@ -414,7 +419,9 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
   }
   SimulationResult r;
   try {
-    r = simulate(strategy, report.evader_speed, o);
+    r = simulate(strategy, evader_speed, o);
+    for (auto* loss : {&r.first_loss, &r.first_own_loss})
+      if (*loss) (*loss)->where = unscaled((*loss)->where), (*loss)->guard = unscaled((*loss)->guard);
   } catch (const Error& e) {
     if (o.model == IntruderModel::kPath) throw Error(args.path_file + ": " + e.what());
     throw;
@@ -474,6 +481,12 @@ int verdict_exit(const Report& r) { return r.proved() ? 0 : kExitUnverified; }
 
 int main(int argc, char** argv) {
   CLI::App app{"guardspeed: how fast must guards move to keep an intruder in sight in a floor plan"};
+  app.footer(
+      "Input limits (each refused with one line and exit 1): files and standard input up to 512 MiB, .xz\n"
+      "expanding to at most 200 times its size (and 512 MiB), at most 1,000,000 vertices, numbers of at most\n"
+      "4096 characters and exponents within +-400, JSON nested at most 64 deep, coordinates up to 1e300, a\n"
+      "span of at least 1e-300, at most 1e15 spans from the origin; only regular files (pipe others to -).\n"
+      "Holes: rings must not cross or touch, holes lie inside the outer ring and not inside each other.");
   app.require_subcommand(1);
   app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
