@@ -17,11 +17,14 @@ void run_target(const std::string& target, const std::uint8_t* data, std::size_t
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     if (target == "pipeline") {
-      // The first byte picks the format (WKT or AGPLIB); small polygons only, proof limited.
+      // The first byte picks the format (WKT or AGPLIB); small polygons only (holes included), proof
+      // limited.
       if (text.empty()) return;
       const InputFormat format = (text[0] & 1) ? InputFormat::kWkt : InputFormat::kPol;
       Polygon polygon = validate_polygon(parse_polygon_text(text.substr(1), format, "<fuzz>"));
-      if (polygon.size() > 40) return;
+      std::size_t vertices = polygon.vertices.size();
+      for (const auto& hole : polygon.holes) vertices += hole.size();
+      if (vertices > 40) return;
       SolveOptions o;
       o.verify_options.proof.max_subcells = 2000;
       o.verify_options.grid_samples = 64;
