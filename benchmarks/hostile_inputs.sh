@@ -19,14 +19,17 @@ open("deep.geojson", "w").write('{"type":"Feature","geometry":' * 40000 + '{"typ
 # Triangles at the ends of the exact range.
 open("tiny.wkt", "w").write("POLYGON((0 0, 1e-330 0, 0 1e-330, 0 0))")
 open("huge.wkt", "w").write("POLYGON((0 0, 1e200 0, 0 1e200, 0 0))")
+# A hole touching the outer ring at a point.
+open("touching.wkt", "w").write("POLYGON((0 0, 10 0, 10 10, 0 10), (0 2, 3 2, 3 4))")
 # A GraphML coordinate with a newline in it.
 open("newline.graphml", "w").write('<graphml><key id="d0" for="node" attr.name="vertex-coordinate-x"/>'
     '<key id="d1" for="node" attr.name="vertex-coordinate-y"/><graph>'
     '<node id="a"><data key="d0">e\n0</data><data key="d1">0</data></node></graph></graphml>')
-# randsimple-200-1 scaled exactly by 1e-200, 1e-20 and 1e+20.
+# randsimple-200-1 scaled exactly by 1e-300, 1e-200, 1e-20, 1e+20 and 1e+200.
 toks = open("DATA/agplib/randsimple-200-1.pol".replace("DATA", __import__("os").environ["DATA"])).read().split()
 n = int(toks[0])
-for name, num, den in (("scaled-1e-200.pol", 1, 10**200), ("scaled-1e-20.pol", 1, 10**20), ("scaled-1e20.pol", 10**20, 1)):
+for name, num, den in (("scaled-1e-300.pol", 1, 10**300), ("scaled-1e-200.pol", 1, 10**200), ("scaled-1e-20.pol", 1, 10**20),
+                       ("scaled-1e20.pol", 10**20, 1), ("scaled-1e200.pol", 10**200, 1)):
     out = [str(n)]
     for t in toks[1:1 + 2 * n]:
         p, q = t.split("/")
@@ -81,6 +84,9 @@ run "randsimple-200-1" "$GS" solve "$DATA/agplib/randsimple-200-1.pol"
 run "... scaled by 1e-20" "$GS" solve scaled-1e-20.pol
 run "... scaled by 1e+20" "$GS" solve scaled-1e20.pol
 run "... scaled by 1e-200" "$GS" solve scaled-1e-200.pol
+run "... scaled by 1e-300" "$GS" solve scaled-1e-300.pol
+run "... scaled by 1e+200" "$GS" solve scaled-1e200.pol
+run "a hole touching the outer ring" "$GS" solve touching.wkt
 run "a spike out to 9.99e14" "$GS" solve far.wkt
 run "10^6 + 1 vertices" "$GS" solve million.poly
 run "10^5-digit number" "$GS" solve digits.pol

@@ -236,6 +236,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   int n = polygon.size();
   for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());
   report.holes = static_cast<int>(polygon.holes.size());
+  report.frame_exponent = polygon.frame_exponent;
   report.input_vertices = n;
   const ProgressFn quiet;
   const ProgressFn& progress = n >= options.progress_min_vertices ? progress_in : quiet;

@@ -103,6 +103,9 @@ struct Report {
   /// Holes only: per piece, whether it lies on a loop round a hole (its guards are static).
   std::vector<char> loop_pieces;
   int holes = 0;                 ///< h
+  /// The stages' coordinates are the input's times 2^frame_exponent (Polygon::frame_exponent);
+  /// the writers map every coordinate, length and area back.
+  int frame_exponent = 0;
   int input_vertices = 0;        ///< n: every ring's vertices
   int holes_cut_bound = 0;       ///< floor((n + 2h) / 3): the cut polygon's Chvatal bound
   int holes_static_bound = 0;    ///< floor((n + h) / 3): static guards with holes (Hoffmann et al.)

@@ -70,6 +70,9 @@ struct Polygon {
   std::vector<std::vector<Point>> holes;
   /// Per hole: true when the input ring was counter-clockwise (it was reversed).
   std::vector<bool> holes_reversed;
+  /// The stages see the input's coordinates times 2^frame_exponent (exact; 0 for plans spanning
+  /// 2^-20 to 2^40): a similar polygon, so the plan's guards and speed ratios are the input's.
+  int frame_exponent = 0;
   /// The index this vertex had in the input ring (before any reversal).
   int input_index(int i) const {
     return reversed ? static_cast<int>(vertices.size()) - 1 - i : i;

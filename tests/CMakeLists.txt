@@ -16,6 +16,7 @@ add_executable(guardspeed_tests
   test_merge_cells.cpp
   test_simulate.cpp
   test_holes.cpp
+  test_scale_free.cpp
   kernel_identity.cpp
   test_support.cpp
 )

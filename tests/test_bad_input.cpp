@@ -99,7 +99,9 @@ TEST(BadInput, ZeroDenominator) {
   EXPECT_ERROR("3 0/1 0/1 1/0 0/1 1/1 1/1", InputFormat::kPol, "zero denominator");
 }
 TEST(BadInput, AbsurdCoordinates) {
-  EXPECT_ERROR("3 0 0 1e300 0 1 1", InputFormat::kPoly, "absurd coordinate");
+  EXPECT_ERROR("3 0 0 1e301 0 1 1", InputFormat::kPoly, "absurd coordinate");
+  // Far from the origin for its size: doubles could not tell its vertices apart.
+  EXPECT_ERROR("3 1e20 0 100000000000000000001 0 1e20 1", InputFormat::kPoly, "at most 1e15 times its span");
   EXPECT_ERROR("3 0 0 1e99999 0 1 1", InputFormat::kPoly, "out of range");
 }
 TEST(BadInput, FewerThanThreeVertices) {

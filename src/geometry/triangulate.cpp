@@ -167,7 +167,7 @@ struct RingLayout {
     return reversed ? m - 1 - i : i;
   }
   std::string vertex(int v) const {
-    const PointD d = to_double(point(v));
+    const PointD d = input_coordinates(polygon, point(v));
     std::ostringstream s;
     s << name(ring_of(v)) << " vertex " << input_index(v) << " (" << d.x << ", " << d.y << ")";
     return s.str();
@@ -179,7 +179,7 @@ struct RingLayout {
     return name(ring_of(v)) + " edge " + std::to_string(a) + "-" + std::to_string(b);
   }
   std::string where(int v) const {
-    const PointD d = to_double(point(v));
+    const PointD d = input_coordinates(polygon, point(v));
     std::ostringstream s;
     s << "(" << d.x << ", " << d.y << ")";
     return s.str();

@@ -21,8 +21,15 @@ std::string coords(const Point& p) {
 
 }  // namespace
 
+PointD input_coordinates(const Polygon& polygon, const Point& p) {
+  return {std::ldexp(p.x.get_d(), -polygon.frame_exponent), std::ldexp(p.y.get_d(), -polygon.frame_exponent)};
+}
+
 std::string describe_vertex(const Polygon& polygon, int i) {
-  return "vertex " + std::to_string(polygon.input_index(i)) + " " + coords(polygon.vertices[i]);
+  const PointD d = input_coordinates(polygon, polygon.vertices[i]);
+  std::ostringstream s;
+  s << "(" << d.x << ", " << d.y << ")";
+  return "vertex " + std::to_string(polygon.input_index(i)) + " " + s.str();
 }
 
 std::string describe_edge(const Polygon& polygon, int i) {
@@ -33,6 +40,24 @@ std::string describe_edge(const Polygon& polygon, int i) {
 }
 
 Polygon validate_polygon(const RawPolygon& raw) { return validate_polygon(RawPolygon(raw)); }
+
+int floor_log2(const Rational& positive) {
+  // 2^(bits(p) - bits(q) - 1) < p/q < 2^(bits(p) - bits(q) + 1): one exact comparison decides.
+  const long e = static_cast<long>(mpz_sizeinbase(positive.get_num_mpz_t(), 2)) -
+                 static_cast<long>(mpz_sizeinbase(positive.get_den_mpz_t(), 2));
+  Rational power = 1;
+  if (e >= 0) mpq_mul_2exp(power.get_mpq_t(), power.get_mpq_t(), static_cast<unsigned long>(e));
+  else mpq_div_2exp(power.get_mpq_t(), power.get_mpq_t(), static_cast<unsigned long>(-e));
+  return static_cast<int>(positive >= power ? e : e - 1);
+}
+
+void scale_by_power_of_two(std::vector<Point>& ring, int k) {
+  for (Point& p : ring)
+    for (Rational* c : {&p.x, &p.y}) {
+      if (k >= 0) mpq_mul_2exp(c->get_mpq_t(), c->get_mpq_t(), static_cast<unsigned long>(k));
+      else mpq_div_2exp(c->get_mpq_t(), c->get_mpq_t(), static_cast<unsigned long>(-k));
+    }
+}
 
 namespace {
 
@@ -49,7 +74,7 @@ int check_ring(std::vector<Point>& ring, const std::string& src, const std::stri
     for (const Rational* c : {&ring[i].x, &ring[i].y})
       if (std::fabs(c->get_d()) >= kMaxCoordinateMagnitude && abs(*c) > kMaxCoordinateMagnitude)
         throw Error(src + ": " + what + "vertex " + std::to_string(i) + " has an absurd coordinate " +
-                    coords(ring[i]) + " (limit 1e15)");
+                    coords(ring[i]) + " (limit 1e300)");
   }
   auto orient = [&](int a, int b, int c) {
     const int s = orientation_filter(approx[a], approx[b], approx[c]);
@@ -104,26 +129,33 @@ Polygon validate_polygon(RawPolygon&& raw) {
   const std::string src = raw.source;
   std::vector<Point> ring = std::move(raw.ring);
   const int area = check_ring(ring, src, "");
-  // The floating-point stages (lengths, the speed program, the proof's margins) need squared
-  // lengths far from underflow: a plan must span at least kMinExtent.
+  // Span and offset: doubles must tell the vertices apart, in the report and in every stage.
+  Rational span;
   {
-    Rational x0 = ring[0].x, x1 = ring[0].x, y0 = ring[0].y, y1 = ring[0].y;
+    Rational x0 = ring[0].x, x1 = ring[0].x, y0 = ring[0].y, y1 = ring[0].y, far = 0;
     for (const Point& p : ring) {
       if (p.x < x0) x0 = p.x;
       if (p.x > x1) x1 = p.x;
       if (p.y < y0) y0 = p.y;
       if (p.y > y1) y1 = p.y;
+      if (abs(p.x) > far) far = abs(p.x);
+      if (abs(p.y) > far) far = abs(p.y);
     }
-    const Rational span = std::max(Rational(x1 - x0), Rational(y1 - y0));
+    span = std::max(Rational(x1 - x0), Rational(y1 - y0));
     if (span < Rational(kMinExtent)) {
       char buf[64];
       if (span.get_d() > 0) std::snprintf(buf, sizeof buf, "only %.3g", span.get_d());
       else std::snprintf(buf, sizeof buf, "less than 1e-300");
       throw Error(src + ": the plan spans " + buf +
-                  " units; guardspeed needs a span of at least 1e-60 (give the plan in larger units)");
+                  " units; guardspeed needs a span of at least 1e-300 (give the plan in larger units)");
+    }
+    if (far > Rational(kMaxOffsetRatio) * span) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%.3g units from the origin but spans only %.3g", far.get_d(), span.get_d());
+      throw Error(src + ": the plan lies " + buf +
+                  " (at most 1e15 times its span; move it nearer the origin)");
     }
   }
-
   // A zero signed area with non-collinear vertices means the boundary crosses itself (a bow
   // tie); triangulate_polygon names the crossing edges, so keep the input orientation here.
   Polygon polygon;
@@ -139,6 +171,13 @@ Polygon validate_polygon(RawPolygon&& raw) {
     if (sign > 0) std::reverse(hole.begin(), hole.end());
     polygon.holes.push_back(std::move(hole));
     polygon.holes_reversed.push_back(sign > 0);
+  }
+  // A plan spanning less than 2^-20 or more than 2^40: scaled exactly by 2^k to span [1, 2).
+  const int e = floor_log2(span);
+  if (e < kMinPlainSpanExponent || e > kMaxPlainSpanExponent) {
+    polygon.frame_exponent = -e;
+    scale_by_power_of_two(polygon.vertices, -e);
+    for (auto& hole : polygon.holes) scale_by_power_of_two(hole, -e);
   }
   return polygon;
 }

@@ -157,6 +157,7 @@ CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation)
       cut.triangulation.triangles[u][j] = w[u][j];
     }
   cut.polygon.source = polygon.source;
+  cut.polygon.frame_exponent = polygon.frame_exponent;
   cut.polygon.vertices.reserve(size);
   for (int v : cut.origin) cut.polygon.vertices.push_back(*point[v]);
 

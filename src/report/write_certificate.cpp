@@ -76,6 +76,8 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
               {"polygon", exact_ring(report.polygon.vertices)},
               {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
               {"cells", cells}};
+  // Exact coordinates of the stages' frame: the input's times 2^frame_exponent (a similar plan).
+  if (report.frame_exponent != 0) out["frame_exponent"] = report.frame_exponent;
   if (report.cut) {  // with holes `polygon` is the cut polygon the cells index; the rings beside it
     out["outer"] = exact_ring(report.cut->outer);
     json holes = json::array();

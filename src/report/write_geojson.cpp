@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "geometry/exact_geometry.h"
+#include "report/frame_scale.h"
 #include "merge/merge_cells.h"
 #include "strategy/plan_guards.h"
 #include "strategy/strategy.h"
@@ -122,6 +123,12 @@ json report_to_geojson(const Report& r) {
       }
     }
   }
+  if (r.frame_exponent != 0)  // the stages' frame back to the input's: coordinates and lengths
+    for (json& f : features) {
+      scale_numbers(f["geometry"]["coordinates"], -r.frame_exponent);
+      for (const char* key : {"length", "radius"})
+        if (f["properties"].contains(key)) scale_numbers(f["properties"][key], -r.frame_exponent);
+    }
   return {{"type", "FeatureCollection"}, {"features", features}};
 }
 

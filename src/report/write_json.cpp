@@ -1,8 +1,10 @@
 #include "report/write_json.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "geometry/exact_geometry.h"
+#include "report/frame_scale.h"
 #include "io/read_polygon.h"
 #include "merge/merge_cells.h"
 #include "partition/partition.h"
@@ -114,6 +116,28 @@ void renumber(json& j, const std::vector<int>& origin) {
     }
   } else if (j.is_array()) {
     for (json& v : j) renumber(v, origin);
+  }
+}
+
+/// Maps a report written in the stages' frame (coordinates times 2^k) back to the input's: every
+/// number under a coordinate key times 2^-k, lengths likewise, areas times 2^-2k. Exact (doubles
+/// scale by powers of two without rounding in their normal range).
+void unframe(json& j, int k) {
+  static const char* const points[] = {"polygon", "holes", "kernel", "position", "hub", "end", "path",
+                                       "counterexample", "counterexample_guard"};
+  static const char* const lengths[] = {"length", "radius"};
+  static const char* const areas[] = {"area", "kernel_area"};
+  const auto in = [](const auto& keys, const std::string& key) {
+    return std::any_of(std::begin(keys), std::end(keys), [&](const char* k) { return key == k; });
+  };
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (in(points, it.key()) || in(lengths, it.key())) scale_numbers(it.value(), -k);
+      else if (in(areas, it.key())) scale_numbers(it.value(), -2 * k);
+      else unframe(it.value(), k);
+    }
+  } else if (j.is_array()) {
+    for (json& v : j) unframe(v, k);
   }
 }
 
@@ -264,6 +288,15 @@ json report_to_json(const Report& r) {
   if (r.rule == PartitionRule::kOrthogonal) {
     out["bounds"]["orthogonal"] = r.orthogonal_bound;  // floor(n/4)
     out["quadrilaterals"] = r.quadrilaterals;
+  }
+  if (r.frame_exponent != 0) {
+    for (const char* key : {"polygon", "holes", "pieces", "cells"})
+      if (out.contains(key)) {
+        json wrapped = {{key, out[key]}};
+        unframe(wrapped, r.frame_exponent);
+        out[key] = wrapped[key];
+      }
+    out["input"]["frame_exponent"] = r.frame_exponent;
   }
   out["timings_ms"] = {{"read", r.timings.read_ms},
                        {"triangulate", r.timings.triangulate_ms},
