@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <thread>
+#include <tuple>
 
 #include "error.h"
 #include "exact_roadmap.h"
@@ -229,6 +230,16 @@ void check_options(const SolveOptions& options) {
 
 Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
   check_options(options);
+  if (!polygon.holes.empty() && !options.hole_cuts && options.rule != PartitionRule::kOrthogonal) {
+    // Both ways to cut the holes open; the plan with fewer guards, then the lower speed, wins.
+    SolveOptions shortest = options, longest = options;
+    shortest.hole_cuts = HoleCuts::kShortest;
+    longest.hole_cuts = HoleCuts::kLongest;
+    Report a = solve_polygon(polygon, shortest, progress_in);
+    Report b = solve_polygon(std::move(polygon), longest, progress_in);
+    const auto key = [](const Report& r) { return std::make_tuple(!r.proved(), r.guards_total, r.speed_ratio); };
+    return key(b) < key(a) ? std::move(b) : std::move(a);
+  }
   Report report;
   report.path = polygon.source;
   report.evader_speed = options.evader_speed;
@@ -260,7 +271,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     if (report.holes > 0) {
       // Cut the holes open: the stages after this one see a single (weakly simple) ring.
       say(progress, "cutting " + std::to_string(report.holes) + " holes open");
-      report.cut = cut_holes(polygon, report.triangulation);
+      report.cut = cut_holes(polygon, report.triangulation, options.hole_cuts.value_or(HoleCuts::kShortest));
       polygon = report.cut->polygon;
       report.triangulation = report.cut->triangulation;
     }

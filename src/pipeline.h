@@ -51,6 +51,9 @@ struct SolveOptions {
   /// Worker threads for verification and merging; 0: one per core (at most 8). The results do
   /// not depend on it.
   int threads = 0;
+  /// Holes: which diagonals cut them open; unset: both choices are planned and the plan with
+  /// fewer guards (then the lower speed) is kept (docs/holes.md).
+  std::optional<HoleCuts> hole_cuts;
 };
 
 /// The worker threads `options` asks for (threads, or one per core, at most 8).

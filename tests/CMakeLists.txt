@@ -98,6 +98,7 @@ guardspeed_bad_cli(bad_max_speed_ratio "--max-speed-ratio must be a number from 
 guardspeed_bad_cli(nan_max_speed_ratio "--max-speed-ratio must be a number from 0 to 1e12"
                    solve ${EX}/office.wkt --max-speed-ratio nan)
 guardspeed_bad_cli(bad_merge "unknown merge method 'best'" solve ${EX}/office.wkt --merge best)
+guardspeed_bad_cli(bad_hole_cuts "unknown --hole-cuts .few." solve ${EX}/office.wkt --hole-cuts few)
 guardspeed_bad_cli(cap_without_proof "--max-speed-ratio needs verification" solve ${EX}/office.wkt --no-verify --max-speed-ratio 1)
 guardspeed_bad_cli(bad_merge_group "--merge-group must be between 1 and 12" solve ${EX}/office.wkt --merge-group 13)
 guardspeed_bad_cli(bad_merge_mobile_group "--merge-mobile-group must be between 0 and 12"

@@ -139,8 +139,8 @@ void expect_sound_holed_plan(const Report& r, const std::string& label) {
 }
 
 TEST(Holes, GeneratedPlansTileTheFloorAndAreProved) {
-  // Static guards on loops round holes can cost guards: the merged count stays at most
-  // floor((n + 2h)/3) here, and below it on all but the smallest loops.
+  // Static guards on loops round holes can cost guards; planning both ways to cut the holes open
+  // keeps the merged count below floor((n + 2h)/3) on all of these.
   int below = 0, plans = 0, splits = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
     for (int pillars : {1, 3, 7}) {
@@ -162,9 +162,26 @@ TEST(Holes, GeneratedPlansTileTheFloorAndAreProved) {
       ++plans;
     }
   }
-  EXPECT_GE(below, plans - 2) << "merged plans below floor((n + 2h)/3): " << below << " of " << plans;
+  EXPECT_EQ(below, plans) << "merged plans below floor((n + 2h)/3): " << below << " of " << plans;
   std::printf("generated plans: %d of %d below floor((n + 2h)/3), %d pieces split going round a hole\n", below,
               plans, splits);
+}
+
+TEST(Holes, TheBetterOfBothCutsIsKept) {
+  int better = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const Polygon p = random_corridor_loop(static_cast<int>(2 + seed % 3), 0, seed);
+    SolveOptions shortest, longest;
+    shortest.hole_cuts = HoleCuts::kShortest;
+    longest.hole_cuts = HoleCuts::kLongest;
+    const Report a = solve_polygon(p, shortest), b = solve_polygon(p, longest), best = solve_polygon(p, {});
+    EXPECT_EQ(a.cut->choice, HoleCuts::kShortest);
+    EXPECT_EQ(b.cut->choice, HoleCuts::kLongest);
+    EXPECT_EQ(best.guards_total, std::min(a.guards_total, b.guards_total)) << p.source;
+    expect_sound_holed_plan(b, p.source + " (longest cuts)");
+    better += b.guards_total < a.guards_total;
+  }
+  EXPECT_GE(better, 1) << "the longest cuts win somewhere";
 }
 
 TEST(Holes, PiecesGoingRoundAHoleAreSplitIntoSimpleOnes) {

@@ -170,7 +170,8 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   out << ")\n";
   if (r.cut)
     out << "  holes: " << r.holes << " cut open; " << std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1)
-        << " pieces on loops round them (static guards; " << r.loop_static_pieces << " of them were mobile), "
+        << " pieces on loops round them (static guards; " << r.loop_static_pieces << " of them were mobile; "
+        << (r.cut->choice == HoleCuts::kShortest ? "shortest" : "longest") << " cuts), "
         << r.wrap_splits << " piece(s) split again as they went round a hole\n";
   if (!r.cut && r.rule != PartitionRule::kOrthogonal && orthogonal_rule_applies(r.polygon.vertices))
     out << "  (an orthogonal polygon: --partition-rule orthogonal plans groups of convex quadrilaterals, against "
@@ -216,7 +217,7 @@ struct PlanArgs {
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
-  std::string merge = "optimal", max_speed_ratio;
+  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best";
 
   void add_to(CLI::App* cmd, bool verify_optional) {
     cmd->add_option("FILE", file,
@@ -267,6 +268,9 @@ struct PlanArgs {
     cmd->add_option("--threads", threads,
                     "Worker threads for verification and merging (default 0: one per core, at most 8; the "
                     "results do not depend on it)");
+    cmd->add_option("--hole-cuts", hole_cuts,
+                    "Which diagonals cut holes open: best (default: plan both and keep the fewer guards), "
+                    "shortest, longest");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -298,6 +302,9 @@ struct PlanArgs {
     o.merge_mobile_group = merge_mobile_group;
     o.merge_max_reflex = merge_max_reflex;
     o.threads = threads;
+    if (hole_cuts == "shortest") o.hole_cuts = HoleCuts::kShortest;
+    else if (hole_cuts == "longest") o.hole_cuts = HoleCuts::kLongest;
+    else if (hole_cuts != "best") throw Error("unknown --hole-cuts '" + hole_cuts + "' (best, shortest, longest)");
     if (!max_speed_ratio.empty()) {
       std::size_t used = 0;
       double v = 0;

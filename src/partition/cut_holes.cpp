@@ -67,8 +67,9 @@ int CutPolygon::input_vertices() const {
   return n;
 }
 
-CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation) {
+CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation, HoleCuts choice) {
   CutPolygon cut;
+  cut.choice = choice;
   cut.outer = polygon.vertices;
   cut.holes = polygon.holes;
   std::vector<int> start{0, polygon.size()};
@@ -101,8 +102,9 @@ CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation)
         const PointD p = to_double(*point[a]), q = to_double(*point[b]);
         duals.push_back({(p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y), std::min(a, b), std::max(a, b), t, k});
       }
-  std::sort(duals.begin(), duals.end(), [](const Dual& x, const Dual& y) {
-    if (x.length2 != y.length2) return x.length2 > y.length2;
+  const bool longest_first = choice == HoleCuts::kShortest;  // the tree keeps the long diagonals
+  std::sort(duals.begin(), duals.end(), [longest_first](const Dual& x, const Dual& y) {
+    if (x.length2 != y.length2) return longest_first ? x.length2 > y.length2 : x.length2 < y.length2;
     return std::tie(x.a, x.b) < std::tie(y.a, y.b);
   });
   UnionFind components(count);

@@ -16,6 +16,10 @@
 
 namespace guardspeed {
 
+/// Which diagonals cut the holes open: the dual edges left out of a maximum spanning tree by
+/// diagonal length (the shortest cuts), or of a minimum one (the longest).
+enum class HoleCuts { kShortest, kLongest };
+
 struct CutPolygon {
   /// The cut polygon: vertices in ring order (a repeated point at each cut end), `holes` empty.
   Polygon polygon;
@@ -28,6 +32,7 @@ struct CutPolygon {
   std::vector<Diagonal> cuts;             ///< the h cut diagonals, input numbering, a < b
   /// Per cut: the two cut-polygon boundary edges along it (edge e runs from vertex e to e + 1).
   std::vector<std::array<int, 2>> cut_sides;
+  HoleCuts choice = HoleCuts::kShortest;
   int input_vertices() const;  ///< n: every ring's vertices
 };
 
@@ -37,7 +42,10 @@ struct CutPolygon {
 /// round its hole that it breaks. Exact combinatorics; O(n log n).
 /// \post the cut polygon has n + 2h vertices and n + 2h - 2 triangles; origin maps its ring onto
 ///       every ring once, plus both ends of each cut once more.
-CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation);
+/// With kLongest, the minimum spanning tree instead: each cut is the longest diagonal of its cycle
+/// (pieces then fall otherwise round the holes; solve_polygon tries both, docs/holes.md).
+CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation,
+                     HoleCuts choice = HoleCuts::kShortest);
 
 /// Splits every piece that passes through one point twice (it holds both sides of a cut, or
 /// touches a cut's end from both sides) along an inner diagonal, until none does: pieces stay

@@ -158,7 +158,8 @@ json report_to_json(const Report& r) {
     for (const Diagonal& d : r.cut->cuts) hole_cuts.push_back({d.a, d.b});
   }
   out["hole_cuts"] = hole_cuts;
-  if (r.cut) out["hole_loops"] = {{"pieces_on_loops", std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1)},
+  if (r.cut) out["hole_loops"] = {{"cuts", r.cut->choice == HoleCuts::kShortest ? "shortest" : "longest"},
+                                  {"pieces_on_loops", std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1)},
                                   {"mobile_made_static", r.loop_static_pieces},
                                   {"wrap_splits", r.wrap_splits}};
   out["evader_speed"] = r.evader_speed;
