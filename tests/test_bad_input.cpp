@@ -77,6 +77,12 @@ TEST_F(BadFile, CorruptXz) {
   EXPECT_NE(file_error(write("c.graphml.xz", "not xz at all")).find("xz"), std::string::npos);
 }
 
+TEST(BadInput, TooManyVerticesAreRefusedFromTheHeader) {
+  // Before any coordinate is parsed: the header's count is enough.
+  EXPECT_ERROR("1000001 0 0 1 0 0 1", InputFormat::kPoly, "1000001 vertices; at most 1000000 are planned");
+  EXPECT_ERROR("3 0/1 0/1 9/1 0/1 0/1 9/1 1 2000000 1/1 1/1 2/1 1/1 1/1 2/1", InputFormat::kPol,
+               "hole 1: 2000000 vertices; at most");
+}
 TEST(BadInput, WrongVertexCount) {
   EXPECT_ERROR("5 0/1 0/1 1/1 0/1 1/1 1/1", InputFormat::kPol, "wrong vertex count");
   EXPECT_ERROR("3 0/1 0/1 1/1 0/1 1/1 1/1 7/1 8/1", InputFormat::kPol, "wrong vertex count");

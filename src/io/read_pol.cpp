@@ -4,6 +4,7 @@
 
 #include "error.h"
 #include "io/parse_number.h"
+#include "io/read_polygon.h"
 #include "io/readers.h"
 
 namespace guardspeed {
@@ -28,6 +29,10 @@ std::vector<Point> parse_counted(const std::string& text, const std::string& whe
   }
   if (tokens.empty()) throw Error(where + ": empty file");
   const long n = parse_count(tokens[0], where);
+  // Refused before a single coordinate is parsed (exact parsing of 10^6 of them takes seconds).
+  if (n > static_cast<long>(kMaxInputVertices))
+    throw Error(where + ": " + std::to_string(n) + " vertices; at most " + std::to_string(kMaxInputVertices) +
+                " are planned");
   const std::size_t available = tokens.size() - 1;
   if (available < static_cast<std::size_t>(2 * n))
     throw Error(where + ": wrong vertex count: header says " + std::to_string(n) +
@@ -64,6 +69,9 @@ std::vector<Point> parse_counted(const std::string& text, const std::string& whe
     const std::string label = "hole " + std::to_string(k + 1);
     if (next >= tokens.size()) throw Error(where + ": " + label + ": missing vertex count");
     const long m = parse_count(tokens[next], where + ": " + label);
+    if (m > static_cast<long>(kMaxInputVertices))
+      throw Error(where + ": " + label + ": " + std::to_string(m) + " vertices; at most " +
+                  std::to_string(kMaxInputVertices) + " are planned");
     ++next;
     if (tokens.size() - next < static_cast<std::size_t>(2 * m))
       throw Error(where + ": " + label + ": wrong vertex count: says " + std::to_string(m) + " vertices but " +
