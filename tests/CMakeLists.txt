@@ -24,7 +24,14 @@ target_link_libraries(guardspeed_tests PRIVATE guardspeed_app CGAL::CGAL GTest::
 target_compile_definitions(guardspeed_tests PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}"
                                                     GUARDSPEED_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
                                                     GUARDSPEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+# Each test's time limit; the sanitizer build runs about ten times slower (the CI script's
+# --timeout does not override a test's own TIMEOUT property, so it is set here).
+if(GUARDSPEED_SANITIZE)
+  set(GUARDSPEED_TEST_TIMEOUT 2400)
+else()
+  set(GUARDSPEED_TEST_TIMEOUT 900)
+endif()
+gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${GUARDSPEED_TEST_TIMEOUT})
 
 # Command-line smoke tests: exit codes and one-line errors.
 set(GS $<TARGET_FILE:guardspeed>)
