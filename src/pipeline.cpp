@@ -117,10 +117,7 @@ std::optional<Candidate> backtrack(const std::vector<Point>& points, const std::
 std::string check_hole_loops(const Report& r) {
   for (std::size_t c = 0; c < r.cells.size(); ++c) {
     const MergedCell& cell = r.cells[c];
-    std::vector<int> o;
-    for (int v : cell.vertices) o.push_back(r.cut->origin[v]);
-    std::sort(o.begin(), o.end());
-    if (std::adjacent_find(o.begin(), o.end()) != o.end())
+    if (passes_a_point_twice(cell.vertices, r.cut->origin))
       return "cell " + std::to_string(c) + " passes through a point twice";
     const bool loop = std::any_of(cell.pieces.begin(), cell.pieces.end(),
                                   [&](int p) { return !r.loop_pieces.empty() && r.loop_pieces[p]; });

@@ -264,19 +264,11 @@ class Merger {
     return analyse_piece(r_.polygon.vertices, cycle).kernel_point;
   }
 
-  /// Whether the cycle passes through one point twice (the cut polygon's ends of a cut).
-  bool repeats_a_point(const std::vector<int>& cycle) const {
-    std::vector<int> o;
-    for (int v : cycle) o.push_back(r_.cut->origin[v]);
-    std::sort(o.begin(), o.end());
-    return std::adjacent_find(o.begin(), o.end()) != o.end();
-  }
-
   /// A union of two or more pieces with one static guard, where its kernel is found fast.
   Option merged_static(const std::vector<int>& ids) {
     Option o;
     o.vertices = union_cycle(r_.partition, ids);
-    if (!o.vertices.empty() && r_.cut && repeats_a_point(o.vertices)) o.vertices.clear();  // round a hole
+    if (!o.vertices.empty() && r_.cut && passes_a_point_twice(o.vertices, r_.cut->origin)) o.vertices.clear();  // round a hole
     if (o.vertices.empty()) {
       o.mobile_tried = true;  // not a cell at all
       return o;

@@ -61,6 +61,14 @@ int corner_of(const std::array<int, 3>& triangle, int v) {
 
 }  // namespace
 
+bool passes_a_point_twice(const std::vector<int>& cycle, const std::vector<int>& origin) {
+  std::vector<int> o;
+  o.reserve(cycle.size());
+  for (int v : cycle) o.push_back(origin[v]);
+  std::sort(o.begin(), o.end());
+  return std::adjacent_find(o.begin(), o.end()) != o.end();
+}
+
 int CutPolygon::input_vertices() const {
   int n = static_cast<int>(outer.size());
   for (const auto& h : holes) n += static_cast<int>(h.size());
@@ -179,13 +187,7 @@ CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation,
 
 namespace {
 
-bool wraps(const Piece& piece, const std::vector<int>& origin) {
-  std::vector<int> o;
-  o.reserve(piece.vertices.size());
-  for (int v : piece.vertices) o.push_back(origin[v]);
-  std::sort(o.begin(), o.end());
-  return std::adjacent_find(o.begin(), o.end()) != o.end();
-}
+bool wraps(const Piece& piece, const std::vector<int>& origin) { return passes_a_point_twice(piece.vertices, origin); }
 
 /// The triangles of `set` reachable from `from` without crossing the side between a and b.
 std::vector<int> side_of(const std::vector<int>& set, const Triangulation& tri, int from, int a, int b) {

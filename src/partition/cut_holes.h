@@ -47,6 +47,10 @@ struct CutPolygon {
 CutPolygon cut_holes(const Polygon& polygon, const Triangulation& triangulation,
                      HoleCuts choice = HoleCuts::kShortest);
 
+/// Whether the cycle of cut-polygon vertices passes through one point twice (both copies of a
+/// cut's end): such a ring is not simple.
+bool passes_a_point_twice(const std::vector<int>& cycle, const std::vector<int>& origin);
+
 /// Splits every piece that passes through one point twice (it holds both sides of a cut, or
 /// touches a cut's end from both sides) along an inner diagonal, until none does: pieces stay
 /// simple polygons. The new diagonals join partition.cuts; the parts may have 3-5 edges.
