@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "geometry/exact_geometry.h"
 
@@ -54,15 +55,43 @@ struct Region {
     return distance_to_segment(d[k], d[(k + 1) % size()], p);
   }
   std::size_t candidates() const { return size() >= 2 ? 2 * size() : size(); }
-  /// Candidate c for the point `from`, exactly.
-  Point candidate(const Point& from, std::size_t c) const {
-    if (c < size()) return pts[c];
+  /// For an edge candidate c: the vertex its foot certainly clamps to (decided by the dot-product
+  /// filter, from the doubles: nearest_on_segment returns that end exactly then), else -1.
+  int clamped_to(const PointD& fromd, std::size_t c) const {
+    if (c < size()) return static_cast<int>(c);
+    const std::size_t k = c - size(), k1 = (k + 1) % size();
+    if (dot_sign_filter(d[k], d[k1], fromd) == -1) return static_cast<int>(k);
+    if (dot_sign_filter(d[k1], d[k], fromd) == -1) return static_cast<int>(k1);
+    return -1;
+  }
+  /// The squared distance from `from` to candidate c, exactly, without building the candidate;
+  /// a vertex's is computed once in `memo` (per `from`), and an edge whose foot clamps to a
+  /// vertex takes that vertex's.
+  const Rational& candidate_squared_distance(const Point& from, const PointD& fromd, std::size_t c,
+                                             std::vector<std::optional<Rational>>& memo) const {
+    const int v = clamped_to(fromd, c);
+    if (v >= 0) {
+      if (!memo[v]) {
+        const Rational dx = pts[v].x - from.x, dy = pts[v].y - from.y;
+        memo[v] = dx * dx + dy * dy;
+      }
+      return *memo[v];
+    }
+    const std::size_t k = c - size();
+    memo_edge = squared_distance_to_segment(pts[k], pts[(k + 1) % size()], from);
+    return memo_edge;
+  }
+  /// Candidate c for the point `from` (doubles fromd), exactly.
+  Point candidate(const Point& from, const PointD& fromd, std::size_t c) const {
+    const int v = clamped_to(fromd, c);
+    if (v >= 0) return pts[v];
     const std::size_t k = c - size();
     return nearest_on_segment(pts[k], pts[(k + 1) % size()], from);
   }
 
   const std::vector<Point>& pts;
   std::vector<PointD> d;
+  mutable Rational memo_edge;  // scratch for candidate_squared_distance
 };
 
 /// A common point of two regions (see common_point), with their cached doubles in the
@@ -113,7 +142,7 @@ Approach straight_approach(const FilteredRing& piece, const Region& region, int 
   std::size_t best_c = 0;
   for (const auto& [d, c] : order) {
     if (d - err > best.length * (1 + 0x1p-38)) break;
-    const Point p = region.candidate(from, c);
+    const Point p = region.candidate(from, fd, c);
     const PointD pd = to_double(p);
     const double len = segment_length(from, fd, p, pd);
     if ((len < best.length || (len == best.length && c < best_c)) && piece.contains_segment(from, fd, p, pd)) {
@@ -184,20 +213,31 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
       for (const PointD& pd : from->d)
         for (std::size_t c = 0; c < to->candidates(); ++c) nearest = std::min(nearest, to->candidate_distance(pd, c));
     const double cutoff = nearest + 2 * err;
-    std::optional<std::pair<Point, Point>> closest;
+    // The closest (from, vertex i, candidate c), compared by exact squared distance; only the
+    // winner's candidate point is built.
+    const Region* closest_from = nullptr;
+    std::size_t closest_i = 0, closest_c = 0;
     Rational best2;
+    std::vector<std::optional<Rational>> memo;
     for (const auto& [from, to] : {std::pair{&ra, &rb}, std::pair{&rb, &ra}})
-      for (std::size_t i = 0; i < from->size(); ++i)
+      for (std::size_t i = 0; i < from->size(); ++i) {
+        memo.assign(to->size(), std::nullopt);
         for (std::size_t c = 0; c < to->candidates(); ++c) {
           if (!(to->candidate_distance(from->d[i], c) <= cutoff)) continue;
-          const Point& p = from->pts[i];
-          const Point q = to->candidate(p, c);
-          const Rational dx = q.x - p.x, dy = q.y - p.y, d2 = dx * dx + dy * dy;
-          if (!closest || d2 < best2) {
+          const Rational& d2 = to->candidate_squared_distance(from->pts[i], from->d[i], c, memo);
+          if (!closest_from || d2 < best2) {
             best2 = d2;
-            closest = from == &ra ? std::make_pair(p, q) : std::make_pair(q, p);
+            closest_from = from, closest_i = i, closest_c = c;
           }
         }
+      }
+    std::optional<std::pair<Point, Point>> closest;
+    if (closest_from) {
+      const Region* to = closest_from == &ra ? &rb : &ra;
+      const Point& p = closest_from->pts[closest_i];
+      const Point q = to->candidate(p, closest_from->d[closest_i], closest_c);
+      closest = closest_from == &ra ? std::make_pair(p, q) : std::make_pair(q, p);
+    }
     if (closest) {
       const PointD pd = to_double(closest->first), qd = to_double(closest->second);
       if (filtered_.contains_segment(closest->first, pd, closest->second, qd))
@@ -207,18 +247,41 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
   build_vertex_graph();
   Path best;
   best.length = kInf;
-  // One straight leg: from each vertex of one region to its nearest candidates on the other.
-  for (const auto& [from, to] : {std::pair{&ra, &rb}, std::pair{&rb, &ra}})
-    for (std::size_t i = 0; i < from->size(); ++i)
-      for (std::size_t c = 0; c < to->candidates(); ++c) {
-        if (to->candidate_distance(from->d[i], c) - err > best.length * (1 + 0x1p-38)) continue;
-        const Point& p = from->pts[i];
-        const Point q = to->candidate(p, c);
-        const PointD qd = to_double(q);
-        const double len = segment_length(p, from->d[i], q, qd);
-        if (len < best.length && filtered_.contains_segment(p, from->d[i], q, qd))
-          best = from == &ra ? Path{{p, q}, len} : Path{{q, p}, len};
+  // One straight leg: from each vertex of one region to its nearest candidates on the other,
+  // nearest first (by floating-point distance), so that the first visible one bounds the rest and
+  // farther candidates are never built. The shortest wins, equal lengths going to the first in
+  // (region, vertex, candidate) order, as when trying every one in that order.
+  {
+    struct Leg {
+      double distance;
+      std::size_t index;  // (region, vertex, candidate) order
+      const Region* from;
+      std::size_t i, c;
+    };
+    std::vector<Leg> legs;
+    std::size_t index = 0;
+    for (const auto& [from, to] : {std::pair{&ra, &rb}, std::pair{&rb, &ra}})
+      for (std::size_t i = 0; i < from->size(); ++i)
+        for (std::size_t c = 0; c < to->candidates(); ++c)
+          legs.push_back({to->candidate_distance(from->d[i], c), index++, from, i, c});
+    std::sort(legs.begin(), legs.end(), [](const Leg& x, const Leg& y) {
+      return x.distance != y.distance ? x.distance < y.distance : x.index < y.index;
+    });
+    std::size_t best_index = 0;
+    for (const Leg& leg : legs) {
+      if (leg.distance - err > best.length * (1 + 0x1p-38)) break;
+      const Region* to = leg.from == &ra ? &rb : &ra;
+      const Point& p = leg.from->pts[leg.i];
+      const Point q = to->candidate(p, leg.from->d[leg.i], leg.c);
+      const PointD qd = to_double(q);
+      const double len = segment_length(p, leg.from->d[leg.i], q, qd);
+      if ((len < best.length || (len == best.length && leg.index < best_index)) &&
+          filtered_.contains_segment(p, leg.from->d[leg.i], q, qd)) {
+        best = leg.from == &ra ? Path{{p, q}, len} : Path{{q, p}, len};
+        best_index = leg.index;
       }
+    }
+  }
   // Paths that bend at piece vertices: region a -> u -> ... -> w -> region b. The nearest
   // approach from u to a region is at least the floating-point distance from u to it less the
   // error bound (0 when u lies in it), so pairs (u, w) are tried in the order of that bound and

@@ -132,11 +132,10 @@ std::string check_hole_loops(const Report& r) {
 
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
                              const PieceGeometry& g, const SolveOptions& options) {
-  std::vector<std::vector<Point>> stars;
-  for (int corner : g.reflex) {
-    const int position = static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin());
-    stars.push_back(exact_star_region(points, cycle, position));
-  }
+  std::vector<int> positions;
+  for (int corner : g.reflex)
+    positions.push_back(static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin()));
+  const std::vector<std::vector<Point>> stars = exact_star_regions(points, cycle, positions);
   const auto score = [&](const Roadmap& r) {
     return solvers::solve_closed_form(solvers::make_speed_program(points, g.reflex, r, options.evader_speed)).ratio;
   };

@@ -59,6 +59,15 @@ int orientation_filter(const PointD& a, const PointD& b, const PointD& c) {
   return det > bound ? 1 : det < -bound ? -1 : 2;
 }
 
+int dot_sign_filter(const PointD& a, const PointD& b, const PointD& c) {
+  const double m = std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(b.x), std::fabs(b.y),
+                             std::fabs(c.x), std::fabs(c.y)});
+  if (!(m > 1e-100 && m < 1e100)) return 2;
+  const double dot = (b.x - a.x) * (c.x - a.x) + (b.y - a.y) * (c.y - a.y);
+  const double bound = 128 * 0x1p-52 * m * m;
+  return dot > bound ? 1 : dot < -bound ? -1 : 2;
+}
+
 int orientation(const Point& a, const Point& b, const Point& c) {
   // Floating-point filter. Each coordinate's double differs from it by at most 2^-52 of its
   // magnitude (GMP truncates); with M the largest magnitude, the computed determinant is within
@@ -246,12 +255,15 @@ int locate_cached(const std::vector<Point>& ring, const std::vector<PointD>& rin
     const std::size_t j = (i + 1) % n;
     const Point &a = ring[i], &b = ring[j];
     const PointD &ad = ringd[i], &bd = ringd[j];
+    const bool a_above = greater(a.y, ad.y, p.y, pd.y), b_above = greater(b.y, bd.y, p.y, pd.y);
+    // An edge wholly above or wholly below p's horizontal neither holds p nor crosses its ray:
+    // no orientation needed (most edges, and often the collinear ones the filter cannot settle).
+    if (a_above == b_above && (a_above || (greater(p.y, pd.y, a.y, ad.y) && greater(p.y, pd.y, b.y, bd.y)))) continue;
     int o = orientation_filter(ad, bd, pd);
-    if (o == 2) o = orientation(a, b, p);
+    if (o == 2) o = exact_orientation(a, b, p);
     if (o == 0 && std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
         p.y <= std::max(a.y, b.y))
       return 0;
-    const bool a_above = greater(a.y, ad.y, p.y, pd.y), b_above = greater(b.y, bd.y, p.y, pd.y);
     if (a_above != b_above) {
       const bool upward = b_above;  // b above the line through p, a not
       if ((upward && o > 0) || (!upward && o < 0)) inside = !inside;
@@ -464,10 +476,23 @@ bool segment_in_polygon(const std::vector<Point>& ring, const Point& p, const Po
 Point nearest_on_segment(const Point& a, const Point& b, const Point& x) {
   const Rational dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
   if (len2 == 0) return a;
-  Rational t = ((x.x - a.x) * dx + (x.y - a.y) * dy) / len2;
-  if (t <= 0) return a;
-  if (t >= 1) return b;
+  const Rational dot = (x.x - a.x) * dx + (x.y - a.y) * dy;  // t = dot / len2, divided only inside
+  if (dot <= 0) return a;
+  if (dot >= len2) return b;
+  const Rational t = dot / len2;
   return Point{a.x + t * dx, a.y + t * dy};
+}
+
+Rational squared_distance_to_segment(const Point& a, const Point& b, const Point& x) {
+  const Rational dx = b.x - a.x, dy = b.y - a.y, ux = x.x - a.x, uy = x.y - a.y;
+  const Rational len2 = dx * dx + dy * dy, dot = ux * dx + uy * dy;
+  if (len2 == 0 || dot <= 0) return ux * ux + uy * uy;
+  if (dot >= len2) {
+    const Rational vx = x.x - b.x, vy = x.y - b.y;
+    return vx * vx + vy * vy;
+  }
+  const Rational c = ux * dy - uy * dx;  // the foot lies inside: |cross|^2 / |b - a|^2, no foot built
+  return c * c / len2;
 }
 
 double segment_length(const Point& a, const PointD& ad, const Point& b, const PointD& bd) {

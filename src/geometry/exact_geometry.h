@@ -19,6 +19,11 @@ int orientation(const Point& a, const Point& b, const Point& c);
 /// floating-point filter of orientation() can decide it, otherwise 2.
 int orientation_filter(const PointD& a, const PointD& b, const PointD& c);
 
+/// The sign of the dot product (b - a) . (c - a) of the doubles of three points (as truncated by
+/// Rational::get_d) when a floating-point filter can decide it, otherwise 2. (The same sum of two
+/// products of differences as the orientation, so the same error bound.)
+int dot_sign_filter(const PointD& a, const PointD& b, const PointD& c);
+
 /// orientation() with the points' doubles given (to_double of each, or of each minus one common
 /// exact origin): the filter on them, exact only where it cannot decide.
 int orientation(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c, const PointD& cd);
@@ -63,6 +68,8 @@ bool segment_avoids_interior(const std::vector<Point>& ring, const Point& p, con
 
 /// The point of the closed segment [a, b] nearest to x (exact).
 Point nearest_on_segment(const Point& a, const Point& b, const Point& x);
+/// |x - nearest_on_segment(a, b, x)|^2, exactly, without building the nearest point.
+Rational squared_distance_to_segment(const Point& a, const Point& b, const Point& x);
 
 /// Euclidean length of a segment, to within 2^-40 relative: from the doubles when they are
 /// certainly that accurate (their truncation error is small against the difference), from the

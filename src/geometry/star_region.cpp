@@ -540,6 +540,19 @@ std::vector<Point> exact_star_region(const std::vector<Point>& points, const std
   return out;
 }
 
+std::vector<std::vector<Point>> exact_star_regions(const std::vector<Point>& points, const std::vector<int>& cycle,
+                                                   const std::vector<int>& positions) {
+  RoundingGuard guard;
+  const Frame f = make_frame(points, cycle);
+  std::vector<std::vector<Point>> out;
+  for (int i : positions) {
+    const SymbolicRing ring = symbolic_star_region(f, i);
+    out.emplace_back();
+    for (const RingVertex& v : ring.vertices) out.back().push_back(exact_point(f, ring, v));
+  }
+  return out;
+}
+
 bool has_kernel(const std::vector<Point>& points, const std::vector<int>& cycle) {
   RoundingGuard guard;
   const Frame f = make_frame(points, cycle);

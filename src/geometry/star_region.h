@@ -26,6 +26,9 @@ PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<
 /// counter-clockwise, starting at that vertex.
 std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
                                      int i);
+/// exact_star_region for each of `positions` (indices into cycle), the cycle's frame built once.
+std::vector<std::vector<Point>> exact_star_regions(const std::vector<Point>& points, const std::vector<int>& cycle,
+                                                   const std::vector<int>& positions);
 
 /// True when the kernel of `cycle` is not empty (cheaper than analyse_piece).
 bool has_kernel(const std::vector<Point>& points, const std::vector<int>& cycle);
