@@ -60,11 +60,7 @@ namespace {
 double dist_d(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 /// Squared distance from x to the closed segment [a, b], exactly.
-Rational squared_distance(const Point& a, const Point& b, const Point& x) {
-  const Point f = nearest_on_segment(a, b, x);
-  const Rational dx = x.x - f.x, dy = x.y - f.y;
-  return dx * dx + dy * dy;
-}
+Rational squared_distance(const Point& a, const Point& b, const Point& x) { return squared_distance_to_segment(a, b, x); }
 
 /// Exactly whether x lies closer than r to the closed segment [a, b] (squared_distance < r^2),
 /// settled in floating point where the doubles' distance is clear of r by its error bound: with
@@ -108,24 +104,27 @@ std::optional<Point> rings_meet(const std::vector<Point>& a, const std::vector<P
   return std::nullopt;
 }
 
-/// A point with its doubles (to_double).
+/// A point (not copied: it outlives the hull) with its doubles (to_double).
 struct PointWithD {
-  Point p;
+  const Point* p;
   PointD d;
-  bool operator<(const PointWithD& o) const { return p < o.p; }
-  bool operator==(const PointWithD& o) const { return p == o.p; }
+  bool operator<(const PointWithD& o) const { return *p < *o.p; }
+  bool operator==(const PointWithD& o) const { return *p == *o.p; }
 };
 
 /// Convex hull (counter-clockwise, no repeated or collinear points), exact; the doubles ride
-/// along for the orientation filter and for the caller.
-std::vector<PointWithD> convex_hull(std::vector<PointWithD> pts) {
+/// along for the orientation filter and for the caller. `pts` is reordered; the hull goes to `h`.
+void convex_hull(std::vector<PointWithD>& pts, std::vector<PointWithD>& h) {
   std::sort(pts.begin(), pts.end());
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
-  if (pts.size() < 3) return pts;
+  if (pts.size() < 3) {
+    h = pts;
+    return;
+  }
   const auto turn = [](const PointWithD& a, const PointWithD& b, const PointWithD& c) {
-    return orientation(a.p, a.d, b.p, b.d, c.p, c.d);
+    return orientation(*a.p, a.d, *b.p, b.d, *c.p, c.d);
   };
-  std::vector<PointWithD> h(2 * pts.size());
+  h.resize(2 * pts.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     while (k >= 2 && turn(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
@@ -136,7 +135,6 @@ std::vector<PointWithD> convex_hull(std::vector<PointWithD> pts) {
     h[k++] = pts[i];
   }
   h.resize(k - 1);
-  return h;
 }
 
 /// One triangle of the cover, with its doubles in the cell's frame.
@@ -146,7 +144,19 @@ struct Tri {
   int depth = 0;
   int pocket = -2;  // inside pocket j (j >= 0), outside every pocket (-1), or not known (-2)
   unsigned checked = 0;  // bit i: corner i was already probed exactly (and is not hidden)
+  // Which triangle of the subdivision this is, the same in every proof of the cell: its first
+  // triangle, and the halves taken since (a leading 1, then a bit per bisection).
+  std::uint32_t root = 0;
+  std::uint64_t path = 1;
 };
+
+/// The key of a sight check the prover may remember (see CellStrategy::cover_check_passed):
+/// triangle t seen whole from the hub (group -1) or from the end of spoke `group`; 0 when the
+/// key would not fit (then it is not remembered).
+std::uint64_t cover_key(const Tri& t, int group) {
+  if (t.root >= (1u << 10) || group + 1 >= (1 << 5) || t.path >= (std::uint64_t{1} << 49)) return 0;
+  return t.path | std::uint64_t{t.root} << 49 | std::uint64_t(group + 1) << 59;
+}
 
 /// Cuts the pocket `pocket` (corner, then its side of the ray, then the ray's end, or corner,
 /// end, then its side) off the ring `rest` along its ray. False when it is not a side of it.
@@ -237,6 +247,7 @@ class Prover {
   double eta_ = 0;  // margin on every floating-point distance
   std::vector<SpokeData> spokes_;
   std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
+  std::vector<PointWithD> hull_in_, hull_;  // scratch for the hulls of cover()
 
   PointD frame(const Point& p) const { return frame_double(p, origin_); }
 
@@ -493,30 +504,40 @@ class Prover {
     const Point m{(t.p[a].x + t.p[b].x) / 2, (t.p[a].y + t.p[b].y) / 2};
     const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
     const auto bit = [&t](int i, int to) { return ((t.checked >> i) & 1u) << to; };
-    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, t.depth + 1, t.pocket, bit(a, 0) | bit(c, 2)});
-    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, t.depth + 1, t.pocket, bit(b, 1) | bit(c, 2)});
+    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, t.depth + 1, t.pocket, bit(a, 0) | bit(c, 2),
+                        t.root, t.path << 1});
+    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, t.depth + 1, t.pocket, bit(b, 1) | bit(c, 2),
+                        t.root, t.path << 1 | 1});
   }
 
   /// The first triangles: the pockets' and the rest's, each triangulated on its own, so that
   /// no triangle straddles a ray (else the whole cell, and pocket tests per triangle).
+  /// (They depend on the ring and pockets only: built once per cell, kept with its strategy.)
   std::deque<Tri> first_triangles() const {
-    std::deque<Tri> queue;
-    const auto add = [&](const std::vector<Point>& ring, int pocket) {
-      for (const std::array<Point, 3>& t : triangulate_ring(ring))
-        queue.push_back(Tri{t, {frame(t[0]), frame(t[1]), frame(t[2])}, 0, pocket});
+    const auto make = [this] {
+      std::vector<CellStrategy::CoverTriangle> out;
+      const auto add = [&](const std::vector<Point>& ring, int pocket) {
+        for (const std::array<Point, 3>& t : triangulate_ring(ring))
+          out.push_back({t, {frame(t[0]), frame(t[1]), frame(t[2])}, pocket});
+      };
+      std::vector<Point> rest = cell_.ring;
+      bool cut = true;
+      for (std::size_t j = 0; j < spokes_.size() && cut; ++j)
+        if (spokes_[j].has_pocket)
+          cut = cut_pocket(rest, s_.shadows()[j].pocket, s_.shadows()[j].corner, s_.shadows()[j].end);
+      if (!cut) {
+        add(cell_.ring, -2);
+        return out;
+      }
+      add(rest, -1);
+      for (std::size_t j = 0; j < spokes_.size(); ++j)
+        if (spokes_[j].has_pocket) add(s_.shadows()[j].pocket, static_cast<int>(j));
+      return out;
     };
-    std::vector<Point> rest = cell_.ring;
-    bool cut = true;
-    for (std::size_t j = 0; j < spokes_.size() && cut; ++j)
-      if (spokes_[j].has_pocket)
-        cut = cut_pocket(rest, s_.shadows()[j].pocket, s_.shadows()[j].corner, s_.shadows()[j].end);
-    if (!cut) {
-      add(cell_.ring, -2);
-      return queue;
-    }
-    add(rest, -1);
-    for (std::size_t j = 0; j < spokes_.size(); ++j)
-      if (spokes_[j].has_pocket) add(s_.shadows()[j].pocket, static_cast<int>(j));
+    std::deque<Tri> queue;
+    const std::vector<CellStrategy::CoverTriangle>& first = s_.cover_triangles(make);
+    for (std::size_t i = 0; i < first.size(); ++i)
+      queue.push_back(Tri{first[i].p, first[i].d, 0, first[i].pocket, 0, static_cast<std::uint32_t>(i), 1});
     return queue;
   }
 
@@ -524,6 +545,7 @@ class Prover {
     std::deque<Tri> queue = first_triangles();
     const int k = static_cast<int>(spokes_.size());
     std::vector<std::vector<Point>> guard;  // groups: straight stretches of spokes, single points
+    std::vector<int> kinds;
     std::vector<std::pair<double, double>> range(k);
     while (!queue.empty()) {
       Tri t = std::move(queue.front());
@@ -535,13 +557,15 @@ class Prover {
       }
       out_.depth = std::max(out_.depth, t.depth);
       guard.clear();
-      std::string region;
+      kinds.clear();  // per group: -1 the hub, j >= 0 spoke j's end, -2 a stretch of a spoke
+      std::string region;  // what decided the guard set (for the certificate only)
       int zone_spoke = -1;
       double zone_a0 = 0, zone_a1 = 0;
       int inside_pocket = t.pocket >= 0 ? t.pocket : -1;
       if (inside_pocket >= 0) {
         guard.assign(1, {spokes_[inside_pocket].end});
-        region = "pocket " + std::to_string(inside_pocket);
+        kinds.assign(1, inside_pocket);
+        if (o_.keep_certificate) region = "pocket " + std::to_string(inside_pocket);
       }
       for (int j = 0; j < k && inside_pocket < 0 && t.pocket == -2; ++j) {
         if (!spokes_[j].has_pocket || !box_meets(spokes_[j].pocket_box, t)) continue;
@@ -549,10 +573,12 @@ class Prover {
         if (in) {
           inside_pocket = j;
           guard.assign(1, {spokes_[j].end});
-          region = "pocket " + std::to_string(j);
+          kinds.assign(1, j);
+          if (o_.keep_certificate) region = "pocket " + std::to_string(j);
         } else if (meets) {
           guard.push_back({spokes_[j].end});
-          region += (region.empty() ? "" : " + ") + std::string("pocket ") + std::to_string(j);
+          kinds.push_back(j);
+          if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("pocket ") + std::to_string(j);
         }
       }
       bool ambiguous = false;
@@ -573,14 +599,17 @@ class Prover {
           const double t0 = range[j].first / d.r, t1 = std::min(1.0, range[j].second / d.r);
           const double a0 = std::max(0.0, d.L * (1 - t1) - 1e-9 * d.L), a1 = std::min(d.L, d.L * (1 - t0) + 1e-9 * d.L);
           spoke_stretch(j, a0, a1, guard);
-          region += (region.empty() ? "" : " + ") + std::string("zone ") + std::to_string(j);
+          kinds.resize(guard.size(), -2);
+          if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("zone ") + std::to_string(j);
           zone_spoke = j, zone_a0 = a0, zone_a1 = a1;
         }
         if (!in_some_zone) {
           guard.push_back({cell_.roadmap.hub});
-          region += (region.empty() ? "" : " + ") + std::string("hub");
+          kinds.push_back(-1);
+          if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("hub");
         } else if (!within_one_zone) {
           guard.push_back({cell_.roadmap.hub});
+          kinds.push_back(-1);
         }
         for (const auto& [a, b] : overlapping_)
           if (active[a] && active[b]) ambiguous = true;
@@ -596,19 +625,25 @@ class Prover {
       // inside the cell.
       bool ok = true;
       std::array<PointD, 3> corners;  // the triangle's absolute doubles (the ring's frame)
-      for (int e = 0; e < 3; ++e) corners[e] = to_double(t.p[e]);
-      std::vector<PointWithD> pts;
+      bool have_corners = false;
       for (std::size_t g = 0; g < guard.size() && ok; ++g) {
-        pts.clear();
-        for (const Point& q : guard[g]) pts.push_back({q, to_double(q)});
-        for (int e = 0; e < 3; ++e) pts.push_back({t.p[e], corners[e]});
-        const std::vector<PointWithD> hull = convex_hull(std::move(pts));
-        for (std::size_t i = 0; i < hull.size() && ok; ++i) {
-          const PointWithD &a = hull[i], &b = hull[(i + 1) % hull.size()];
-          bool own = false;  // a side of the triangle itself: inside the cell by construction
-          for (int e = 0; e < 3 && !own; ++e) own = (a.p == t.p[e] && b.p == t.p[(e + 1) % 3]);
-          if (!own) ok = s_.ring().contains_segment(a.p, a.d, b.p, b.d);
+        const std::uint64_t key = kinds[g] >= -1 ? cover_key(t, kinds[g]) : 0;
+        if (key && s_.cover_check_passed(key)) continue;  // passed in a proof at other radii
+        if (!have_corners) {
+          for (int e = 0; e < 3; ++e) corners[e] = to_double(t.p[e]);
+          have_corners = true;
         }
+        hull_in_.clear();
+        for (const Point& q : guard[g]) hull_in_.push_back({&q, to_double(q)});
+        for (int e = 0; e < 3; ++e) hull_in_.push_back({&t.p[e], corners[e]});
+        convex_hull(hull_in_, hull_);
+        for (std::size_t i = 0; i < hull_.size() && ok; ++i) {
+          const PointWithD &a = hull_[i], &b = hull_[(i + 1) % hull_.size()];
+          bool own = false;  // a side of the triangle itself: inside the cell by construction
+          for (int e = 0; e < 3 && !own; ++e) own = (*a.p == t.p[e] && *b.p == t.p[(e + 1) % 3]);
+          if (!own) ok = s_.ring().contains_segment(*a.p, a.d, *b.p, b.d);
+        }
+        if (ok && key) s_.note_cover_check_passed(key);
       }
       if (ok) {
         ++out_.subcells;
@@ -638,6 +673,12 @@ class Prover {
 
 CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options) {
   return Prover(strategy, options).run();
+}
+
+bool guard_misses(const CellStrategy& strategy, const Point& x) {
+  const PointD xd = to_double(x);
+  const Point g = strategy.point_at(strategy.position_of(x, xd));
+  return !strategy.ring().contains_segment(x, xd, g, to_double(g));
 }
 
 std::string check_handover(int polygon_size, const std::vector<GuardCell>& cells) {

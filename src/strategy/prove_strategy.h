@@ -61,6 +61,11 @@ struct CellProof {
 /// Proves (or refutes) the strategy of one guard cell against the speed ratio it claims.
 CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options);
 
+/// Exact: the guard of `strategy` does not see the intruder at x, a point of its cell (a
+/// counterexample, as prove_cell would report it). Cheap: one map evaluation and one sight line,
+/// so a counterexample found at one zone scale is tried first at the next.
+bool guard_misses(const CellStrategy& strategy, const Point& x);
+
 /// The premises of the whole-polygon hand-over (model §6): the cells meet only along diagonals,
 /// each diagonal between exactly two cells, and the cells and diagonals form a tree. Then the
 /// regions beyond two diagonals of a cell meet only through that cell, and a guard that follows

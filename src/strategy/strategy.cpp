@@ -95,8 +95,15 @@ Shadow make_shadow(const FilteredRing& filtered, int c, const Point& hub) {
   for (int i = (e + 1) % m; i != c; i = (i + 1) % m) backward.push_back(ring[i]);
   forward = dedupe(std::move(forward));
   backward = dedupe(std::move(backward));
-  const int in_forward = forward.size() >= 3 ? locate_in_polygon(forward, hub) : -1;
-  const int in_backward = backward.size() >= 3 ? locate_in_polygon(backward, hub) : -1;
+  const auto locate_hub = [&](const std::vector<Point>& side_ring) {  // with the doubles' filters
+    if (side_ring.size() < 3) return -1;
+    std::vector<PointD> d;
+    d.reserve(side_ring.size());
+    for (const Point& p : side_ring) d.push_back(to_double(p));
+    return locate_in_polygon(side_ring, d, hub, hd);
+  };
+  const int in_forward = locate_hub(forward);
+  const int in_backward = locate_hub(backward);
   if (in_forward < 0 && in_backward >= 0 && forward.size() >= 3) s.pocket = std::move(forward);
   else if (in_backward < 0 && in_forward >= 0 && backward.size() >= 3) s.pocket = std::move(backward);
   return s;
@@ -113,11 +120,15 @@ CellStrategy::CellStrategy(GuardCell cell) : cell_(std::move(cell)), ring_(cell_
     pockets_.emplace_back(shadows_.back().pocket);
     rays_.emplace_back(to_double(shadows_.back().corner), to_double(shadows_.back().end));
     std::vector<double> cum{0};
+    std::vector<Point> legs{Point{}};
     for (std::size_t k = 1; k < spoke.path.points.size(); ++k) {
       const PointD a = to_double(spoke.path.points[k - 1]), b = to_double(spoke.path.points[k]);
       cum.push_back(cum.back() + std::hypot(b.x - a.x, b.y - a.y));
+      legs.push_back({spoke.path.points[k].x - spoke.path.points[k - 1].x,
+                      spoke.path.points[k].y - spoke.path.points[k - 1].y});
     }
     lengths_.push_back(std::move(cum));
+    legs_.push_back(std::move(legs));
   }
 }
 
@@ -159,8 +170,8 @@ Point CellStrategy::point_at(const RoadmapPosition& p) const {
   if (f == 0) return pts[k - 1];
   if (f == 1) return pts[k];
   const Rational q(f);
-  const Point &a = pts[k - 1], &b = pts[k];
-  return Point{a.x + q * (b.x - a.x), a.y + q * (b.y - a.y)};
+  const Point &a = pts[k - 1], &d = legs_[p.spoke][k];  // d = pts[k] - a
+  return Point{a.x + q * d.x, a.y + q * d.y};
 }
 
 PointD CellStrategy::point_at_d(const RoadmapPosition& p) const { return to_double(point_at(p)); }

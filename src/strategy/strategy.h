@@ -2,7 +2,12 @@
 /// @file strategy.h
 /// The event-triggered strategy of model §6: where each guard is for each intruder position.
 /// A *guard cell* is a region with one guard: a piece, or one part of a split piece.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 #include "geometry/exact_geometry.h"
@@ -74,13 +79,46 @@ class CellStrategy {
   /// The pocket of spoke j with cached doubles (empty when its ray has no length).
   const FilteredRing& pocket(int j) const { return pockets_[j]; }
 
+  /// A triangle the proof starts from, with its doubles in the frame at the ring's first vertex.
+  struct CoverTriangle {
+    std::array<Point, 3> p;
+    std::array<PointD, 3> d;
+    int pocket = -2;  ///< inside pocket j (j >= 0), outside every pocket (-1), or not known (-2)
+  };
+  /// What the prover builds that does not depend on the zone radii (its first triangles), built
+  /// once per cell by `make` and shared by copies and by proofs at other radii (set_radii).
+  template <typename Make>
+  const std::vector<CoverTriangle>& cover_triangles(Make&& make) const {
+    std::call_once(cover_->once, [&] { cover_->triangles = make(); });
+    return cover_->triangles;
+  }
+  /// Sight checks the prover passed that do not depend on the radii either (a triangle of its
+  /// subdivision, by key, seen whole from the hub or from a spoke's end): remembered across
+  /// proofs of this cell at other radii.
+  bool cover_check_passed(std::uint64_t key) const {
+    const std::lock_guard<std::mutex> lock(cover_->mutex);
+    return cover_->passed.count(key) > 0;
+  }
+  void note_cover_check_passed(std::uint64_t key) const {
+    const std::lock_guard<std::mutex> lock(cover_->mutex);
+    cover_->passed.insert(key);
+  }
+
  private:
+  struct CoverCache {
+    std::once_flag once;
+    std::vector<CoverTriangle> triangles;
+    std::mutex mutex;
+    std::unordered_set<std::uint64_t> passed;
+  };
   GuardCell cell_;
   FilteredRing ring_;
   std::vector<Shadow> shadows_;
   std::vector<FilteredRing> pockets_;
   std::vector<std::pair<PointD, PointD>> rays_;  // corner and end of each shadow, as doubles
   std::vector<std::vector<double>> lengths_;  // cumulative arc length at each spoke path point
+  std::vector<std::vector<Point>> legs_;      // each spoke path's steps points[k] - points[k - 1] (k >= 1)
+  std::shared_ptr<CoverCache> cover_ = std::make_shared<CoverCache>();
 };
 
 struct MobilePlan;
