@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <condition_variable>
 #include <functional>
 #include <map>
@@ -137,6 +138,12 @@ struct Option {
   CellCheck check;
   bool mobile_tried = false;
   std::optional<GuardCell> refine;  ///< a mobile cell kept at the cap's radii, to tighten if kept
+  /// Intruder positions its guard missed at larger zone scales: each is tried (cheaply, exactly)
+  /// at a new scale before a whole proof, and refutes it when the guard misses it there too.
+  std::vector<Point> witnesses;
+  bool counted = false;           ///< asked for by a plain (not speculative) call: in the counts
+  bool mobile_uncounted = false;  ///< a mobile guard tried, not yet in the counts
+  std::exception_ptr error;       ///< what a speculative call met, raised when the set is asked for
 };
 
 class Merger {
@@ -157,6 +164,20 @@ class Merger {
       const auto it = owner.find({edge.second, edge.first});
       if (it != owner.end() && it->second != p) adjacent_[p].push_back(it->second);
     }
+    // Each piece edge's twin: the piece holding the reverse edge, and its index there.
+    across_.resize(k);
+    for (int p = 0; p < k; ++p) {
+      const std::vector<int>& v = r.partition.pieces[p].vertices;
+      across_[p].assign(v.size(), {-1, -1});
+      for (std::size_t e = 0; e < v.size(); ++e) {
+        const auto it = owner.find({v[(e + 1) % v.size()], v[e]});
+        if (it == owner.end()) continue;
+        const std::vector<int>& w = r.partition.pieces[it->second].vertices;
+        const int f = static_cast<int>(std::find(w.begin(), w.end(), v[(e + 1) % v.size()]) - w.begin());
+        across_[p][e] = {it->second, f};
+      }
+    }
+
     for (auto& a : adjacent_) {
       std::sort(a.begin(), a.end());
       a.erase(std::unique(a.begin(), a.end()), a.end());
@@ -170,8 +191,11 @@ class Merger {
   /// static guard only (cheap), and may be tried with a mobile one later.
   ///
   /// Safe to call from several threads on disjoint sets of pieces: the memo's structure is
-  /// guarded, and an entry is only ever filled in by the thread that asks for its set.
-  const Option& option(const std::vector<int>& ids, bool mobile = true) {
+  /// guarded, and an entry is only ever filled in by one thread at a time. A `speculative` call
+  /// forms the cell ahead of need on an idle core (see optimal): it is not counted, and any
+  /// error it met is raised, only when a plain call asks for the set, so the plan, the counts
+  /// and the errors are those of forming cells one by one.
+  const Option& option(const std::vector<int>& ids, bool mobile = true, bool speculative = false) {
     Option* entry = nullptr;
     {
       const std::lock_guard<std::mutex> lock(memo_mutex_);
@@ -179,7 +203,15 @@ class Merger {
       if (it != memo_.end()) entry = &it->second;
     }
     if (!entry) {
-      Option o = ids.size() == 1 ? single(ids[0]) : merged_static(ids);
+      Option o;
+      try {
+        o = ids.size() == 1 ? single(ids[0]) : merged_static(ids);
+      } catch (...) {
+        if (!speculative) throw;
+        o = Option{};
+        o.mobile_tried = true;
+        o.error = std::current_exception();
+      }
       o.pieces = ids;
       const std::lock_guard<std::mutex> lock(memo_mutex_);
       entry = &memo_.emplace(ids, std::move(o)).first->second;  // std::map: entries never move
@@ -187,8 +219,24 @@ class Merger {
     Option& o = *entry;
     if (mobile && !o.feasible && !o.mobile_tried && ids.size() > 1) {
       o.mobile_tried = true;
-      merged_mobile(o);
-      ++mobile_tried_;
+      o.mobile_uncounted = true;
+      try {
+        merged_mobile(o);
+      } catch (...) {
+        if (!speculative) throw;
+        o.error = std::current_exception();
+      }
+    }
+    if (!speculative) {
+      if (o.error) std::rethrow_exception(o.error);
+      if (!o.counted) {
+        o.counted = true;
+        ++tested_;
+      }
+      if (o.mobile_uncounted) {
+        o.mobile_uncounted = false;
+        ++mobile_tried_;
+      }
     }
     return o;
   }
@@ -214,9 +262,19 @@ class Merger {
   bool on_loop(int p) const { return !r_.loop_pieces.empty() && r_.loop_pieces[p]; }
   long mobile_tried() const { return mobile_tried_; }
 
-  long tested() const {
+  long tested() const { return tested_; }
+
+  /// Cores with nothing to do while the optimal merge works on several threads (each may form
+  /// a candidate cell ahead of need); 0 on one thread.
+  int idle_workers() const { return std::max(0, workers_ - busy_.load()); }
+  void set_workers(int workers) { workers_ = workers; }
+  void piece_started() { ++busy_; }
+  void piece_done() { --busy_; }
+  /// Whether the cell of `ids` is formed already, its mobile guard tried (or not needed).
+  bool formed(const std::vector<int>& ids) const {
     const std::lock_guard<std::mutex> lock(memo_mutex_);
-    return static_cast<long>(memo_.size());
+    const auto it = memo_.find(ids);
+    return it != memo_.end() && (it->second.mobile_tried || it->second.feasible);
   }
 
  private:
@@ -225,10 +283,14 @@ class Merger {
   double cap_;
   int n_;
   std::vector<std::vector<int>> adjacent_;
+  std::vector<std::vector<std::pair<int, int>>> across_;  // per piece edge: (piece, edge) of its twin, or -1
   std::vector<PointD> doubles_;  // of the polygon's vertices
   std::map<std::vector<int>, Option> memo_;
   mutable std::mutex memo_mutex_;
   std::atomic<long> mobile_tried_{0};
+  std::atomic<long> tested_{0};
+  int workers_ = 0;  // of the optimal merge, when on several threads
+  std::atomic<int> busy_{0};
 
   /// A piece on its own: its proved plan, or (its speed above the cap) static guards on parts.
   Option single(int k) {
@@ -264,10 +326,54 @@ class Merger {
     return analyse_piece(r_.polygon.vertices, cycle).kernel_point;
   }
 
+  /// union_cycle(partition, ids), the same cycle, by walking the union's boundary with the
+  /// twins of the piece edges (no sorting): from the boundary edge of smallest start vertex,
+  /// each next boundary edge is the one after the last, turning through the pieces of `ids`
+  /// round their common vertex. Empty where union_cycle is: several boundaries, or a vertex
+  /// passed twice.
+  std::vector<int> union_of(const std::vector<int>& ids) {
+    const auto inside = [&ids](int q) { return q >= 0 && std::binary_search(ids.begin(), ids.end(), q); };
+    const auto& pieces = r_.partition.pieces;
+    int bp = -1, be = -1, count = 0;
+    for (int p : ids) {
+      const std::vector<int>& v = pieces[p].vertices;
+      for (std::size_t e = 0; e < v.size(); ++e)
+        if (!inside(across_[p][e].first)) {
+          ++count;
+          if (bp < 0 || v[e] < pieces[bp].vertices[be]) bp = p, be = static_cast<int>(e);
+        }
+    }
+    if (bp < 0) return {};
+    std::vector<int> cycle;
+    thread_local std::vector<char> seen;  // per polygon vertex; all 0 between calls
+    if (seen.size() < r_.polygon.vertices.size()) seen.assign(r_.polygon.vertices.size(), 0);
+    bool repeated = false;
+    for (int p = bp, e = be;;) {
+      const int v = pieces[p].vertices[e];
+      if (seen[v]) {
+        repeated = true;
+        break;
+      }
+      seen[v] = 1;
+      cycle.push_back(v);
+      if (static_cast<int>(cycle.size()) > count) break;
+      e = (e + 1) % static_cast<int>(pieces[p].vertices.size());
+      while (inside(across_[p][e].first)) {
+        const auto [q, f] = across_[p][e];
+        p = q;
+        e = (f + 1) % static_cast<int>(pieces[p].vertices.size());
+      }
+      if (p == bp && e == be) break;
+    }
+    for (int v : cycle) seen[v] = 0;
+    if (repeated || static_cast<int>(cycle.size()) != count) return {};
+    return cycle;
+  }
+
   /// A union of two or more pieces with one static guard, where its kernel is found fast.
   Option merged_static(const std::vector<int>& ids) {
     Option o;
-    o.vertices = union_cycle(r_.partition, ids);
+    o.vertices = union_of(ids);
     if (!o.vertices.empty() && r_.cut && passes_a_point_twice(o.vertices, r_.cut->origin)) o.vertices.clear();  // round a hole
     if (o.vertices.empty()) {
       o.mobile_tried = true;  // not a cell at all
@@ -313,17 +419,33 @@ class Merger {
     while (hi / lo > 1.02) {
       const double mid = std::sqrt(lo * hi);
       rescale(strategy, c, mid);
+      if (refuted(strategy, o.witnesses)) {
+        hi = mid;
+        continue;
+      }
       CellCheck k = verify_cell(strategy, o_.verify_options);
       if (k.ok()) {
         lo = mid;
         o.check = std::move(k);
       } else {
+        keep_witness(k, o.witnesses);
         hi = mid;
       }
     }
     o.guards.assign(1, scaled(c, lo));
     o.ratio = o.guards[0].speed_ratio;
     o.refine.reset();
+    o.witnesses.clear();
+  }
+
+  /// Whether the guard of `strategy` misses one of `witnesses` (exact: the proof would fail).
+  static bool refuted(const CellStrategy& strategy, const std::vector<Point>& witnesses) {
+    return std::any_of(witnesses.begin(), witnesses.end(), [&](const Point& x) { return guard_misses(strategy, x); });
+  }
+
+  /// Keeps the intruder position a failed proof found unseen.
+  static void keep_witness(const CellCheck& k, std::vector<Point>& witnesses) {
+    if (k.reason == "visibility" && k.counterexample) witnesses.push_back(*k.counterexample);
   }
 
  private:
@@ -428,8 +550,10 @@ class Merger {
       // The smallest radii the cap allows: if they are not proved, none is. If they are, the
       // cell is feasible at a speed within the cap; the largest proved scale is searched only
       // for the cells the merge keeps (refine).
+      keep_witness(check, o.witnesses);
       GuardCell low = scaled(c, c.speed_ratio / cap_);
       strategy.set_radii(low.radii, low.speed_ratio);
+      if (refuted(strategy, o.witnesses)) return;
       check = verify_cell(strategy, o_.verify_options);
       if (!check.ok()) return;
       o.refine = c;
@@ -586,9 +710,25 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
       mobile.emplace_back(bound, i);
     }
     std::stable_sort(mobile.begin(), mobile.end());
-    for (const auto& [bound, i] : mobile) {
+    for (std::size_t at = 0; at < mobile.size(); ++at) {
+      const auto [bound, i] = mobile[at];
       if (have && bound >= best[v].guards) break;
-      consider(sets[i], m.option(sets[i].first, true));
+      // Cores left idle (few pieces ready) form the next candidates the bound still admits
+      // meanwhile; each is taken up (or left unused) in order, as if formed one by one.
+      std::vector<std::thread> ahead;
+      for (std::size_t h = at + 1; h < mobile.size() && static_cast<int>(ahead.size()) < m.idle_workers(); ++h) {
+        if (have && mobile[h].first >= best[v].guards) break;
+        if (m.formed(sets[mobile[h].second].first)) continue;
+        ahead.emplace_back([&m, &ids = sets[mobile[h].second].first] {
+          try {
+            m.option(ids, true, true);
+          } catch (...) {  // (the set is formed again, by the plain call, if it is reached)
+          }
+        });
+      }
+      const Option& o = m.option(sets[i].first, true);
+      for (std::thread& t : ahead) t.join();
+      consider(sets[i], o);
     }
   };
   // Children before parents. On several threads: a piece is ready once all its children are
@@ -618,6 +758,7 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
         const int v = ready.back();
         ready.pop_back();
         ++busy;
+        m.piece_started();
         lock.unlock();
         std::exception_ptr error;
         try {
@@ -625,6 +766,7 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
         } catch (...) {
           error = std::current_exception();
         }
+        m.piece_done();
         lock.lock();
         --busy;
         ++done;
@@ -634,6 +776,7 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
       }
       wake.notify_all();
     };
+    m.set_workers(workers);
     std::vector<std::thread> threads;
     for (int w = 1; w < workers; ++w) threads.emplace_back(work);
     work();
