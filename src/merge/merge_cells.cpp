@@ -648,7 +648,8 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
     // off it: each frontier piece is in S, or hangs off it.
     std::vector<std::pair<std::vector<int>, std::vector<int>>> sets;
     std::vector<int> set{v}, hanging;
-    std::function<void(std::vector<int>)> grow = [&](std::vector<int> frontier) {
+    // Each call leaves `frontier` as it found it (no copies of it are made).
+    const auto grow = [&](const auto& self, std::vector<int>& frontier) -> void {
       if (frontier.empty() || static_cast<int>(set.size()) == limit) {
         std::vector<int> ids = set, h = hanging;
         std::sort(ids.begin(), ids.end());
@@ -659,15 +660,18 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
       const int c = frontier.back();
       frontier.pop_back();
       hanging.push_back(c);
-      grow(frontier);
+      self(self, frontier);
       hanging.pop_back();
       set.push_back(c);
-      std::vector<int> f = frontier;
-      f.insert(f.end(), children[c].begin(), children[c].end());
-      grow(f);
+      const std::size_t size = frontier.size();
+      frontier.insert(frontier.end(), children[c].begin(), children[c].end());
+      self(self, frontier);
+      frontier.resize(size);
       set.pop_back();
+      frontier.push_back(c);
     };
-    grow(children[v]);
+    std::vector<int> frontier = children[v];
+    grow(grow, frontier);
     bool have = false;
     const auto consider = [&](const std::pair<std::vector<int>, std::vector<int>>& sh, const Option& o) {
       if (!o.feasible) return;
