@@ -160,14 +160,14 @@ void write_plot(const std::vector<Row>& rows, std::ostream& out) {
       << "</svg>\n";
 }
 
-/// The proof's and the merge's cost on the largest plan: solve each way, best of five each,
-/// alternating, in this run.
+/// The proof's and the merge's cost on the largest plan: solve each way, best of nine each,
+/// alternating, in this run (this machine's speed drifts by 20% and more between runs).
 void print_timings() {
   const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
-  // Best wall time of five solves of `big` with options a and with options b.
+  // Best wall time of nine solves of `big` with options a and with options b.
   const auto best_pair = [&big](const SolveOptions& a, const SolveOptions& b) {
     double best[2] = {1e300, 1e300};
-    for (int rep = 0; rep < 5; ++rep)
+    for (int rep = 0; rep < 9; ++rep)
       for (int k = 0; k < 2; ++k) {
         const auto t0 = std::chrono::steady_clock::now();
         (void)solve_file(big, k == 0 ? a : b);
