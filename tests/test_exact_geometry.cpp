@@ -72,6 +72,49 @@ TEST(ExactGeometry, OrientationMatchesThePlainExactReference) {
   EXPECT_LT(zeros, checked / 2);
 }
 
+TEST(ExactGeometry, DotSignAndSegmentDistancesMatchThePlainExactReference) {
+  // The dot-product filter never contradicts the exact sign, and the nearest point of a segment
+  // and the squared distance to it (built without the foot) equal a plain reference: clamp
+  // t = (x - a).(b - a) / |b - a|^2 to [0, 1]. Points at the ends' perpendiculars exactly (dot 0),
+  // just beyond them, inside and outside, on wide rationals.
+  std::mt19937_64 rng(11);
+  auto wide = [&] {
+    Rational v(mpz_class(static_cast<unsigned long>(rng() >> 1)) * mpz_class(static_cast<unsigned long>(rng() >> 1)),
+               mpz_class(static_cast<unsigned long>(rng() >> 1) | 1));
+    v.canonicalize();
+    return rng() & 1 ? Rational(-v) : v;
+  };
+  int undecided = 0, clamped = 0, inside = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Point a{wide(), wide()}, b{wide(), wide()};
+    const Rational dx = b.x - a.x, dy = b.y - a.y;
+    Rational t = k % 4 == 0   ? Rational(0)
+                 : k % 4 == 1 ? Rational(1)
+                 : k % 4 == 2 ? Rational(static_cast<long>(rng() % 1000) + 1, 1002)  // inside
+                              : wide() / wide();
+    t.canonicalize();
+    const Rational off = k % 8 < 4 ? wide() / wide() : Rational(1, mpz_class(1) << 70);
+    // x = a + t (b - a) + off * (b - a) rotated: its foot parameter is exactly t.
+    const Point x{a.x + t * dx - off * dy, a.y + t * dy + off * dx};
+    const Rational dot = (x.x - a.x) * dx + (x.y - a.y) * dy, len2 = dx * dx + dy * dy;
+    const int want = sgn(dot);
+    const int got = dot_sign_filter(to_double(a), to_double(b), to_double(x));
+    ASSERT_TRUE(got == 2 || got == want) << k;
+    undecided += got == 2;
+    Rational u = dot / len2;
+    if (u < 0) u = 0;
+    if (u > 1) u = 1;
+    const Point foot{a.x + u * dx, a.y + u * dy};
+    (u == 0 || u == 1 ? clamped : inside) += 1;
+    ASSERT_EQ(nearest_on_segment(a, b, x), foot) << k;
+    const Rational ex = x.x - foot.x, ey = x.y - foot.y;
+    ASSERT_EQ(squared_distance_to_segment(a, b, x), Rational(ex * ex + ey * ey)) << k;
+  }
+  EXPECT_GT(undecided, 100);  // the exact ties reach the exact path
+  EXPECT_GT(clamped, 500);
+  EXPECT_GT(inside, 450);
+}
+
 TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
   std::mt19937 rng(99);
   int rings = 0, located = 0, segments = 0, inside = 0;
