@@ -231,17 +231,13 @@ Path PieceGeodesics::shortest_path(const std::vector<Point>& a, const std::vecto
           }
         }
       }
-    std::optional<std::pair<Point, Point>> closest;
     if (closest_from) {
       const Region* to = closest_from == &ra ? &rb : &ra;
       const Point& p = closest_from->pts[closest_i];
       const Point q = to->candidate(p, closest_from->d[closest_i], closest_c);
-      closest = closest_from == &ra ? std::make_pair(p, q) : std::make_pair(q, p);
-    }
-    if (closest) {
-      const PointD pd = to_double(closest->first), qd = to_double(closest->second);
-      if (filtered_.contains_segment(closest->first, pd, closest->second, qd))
-        return Path{{closest->first, closest->second}, segment_length(closest->first, pd, closest->second, qd)};
+      const auto [first, second] = closest_from == &ra ? std::pair{p, q} : std::pair{q, p};
+      const PointD fd = to_double(first), sd = to_double(second);
+      if (filtered_.contains_segment(first, fd, second, sd)) return Path{{first, second}, segment_length(first, fd, second, sd)};
     }
   }
   build_vertex_graph();

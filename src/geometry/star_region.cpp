@@ -532,12 +532,7 @@ PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<
 
 std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
                                      int i) {
-  RoundingGuard guard;
-  const Frame f = make_frame(points, cycle);
-  const SymbolicRing ring = symbolic_star_region(f, i);
-  std::vector<Point> out;
-  for (const RingVertex& v : ring.vertices) out.push_back(exact_point(f, ring, v));
-  return out;
+  return std::move(exact_star_regions(points, cycle, {i}).front());
 }
 
 std::vector<std::vector<Point>> exact_star_regions(const std::vector<Point>& points, const std::vector<int>& cycle,

@@ -59,10 +59,7 @@ namespace {
 
 double dist_d(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-/// Squared distance from x to the closed segment [a, b], exactly.
-Rational squared_distance(const Point& a, const Point& b, const Point& x) { return squared_distance_to_segment(a, b, x); }
-
-/// Exactly whether x lies closer than r to the closed segment [a, b] (squared_distance < r^2),
+/// Exactly whether x lies closer than r to the closed segment [a, b] (squared distance < r^2),
 /// settled in floating point where the doubles' distance is clear of r by its error bound: with
 /// M the largest magnitude involved, the inputs' rounding moves the distance by less than
 /// 3 * 2^-52 M and its evaluation adds less than 25 * 2^-52 M (see roadmap/geodesic.cpp); 64
@@ -77,7 +74,7 @@ bool closer_than(const Point& a, const Point& b, const Point& x, double r) {
     if (d < r - err) return true;
   }
   const Rational rr(r);
-  return squared_distance(a, b, x) < rr * rr;
+  return squared_distance_to_segment(a, b, x) < rr * rr;
 }
 
 /// A point common to two closed segments that intersect (exact).
@@ -363,8 +360,10 @@ class Prover {
         if (segments_intersect(sa.corner, sa.end, sb.corner, sb.end)) {
           d2 = 0;
         } else {
-          d2 = std::min({squared_distance(sb.corner, sb.end, sa.corner), squared_distance(sb.corner, sb.end, sa.end),
-                         squared_distance(sa.corner, sa.end, sb.corner), squared_distance(sa.corner, sa.end, sb.end)});
+          d2 = std::min({squared_distance_to_segment(sb.corner, sb.end, sa.corner),
+                         squared_distance_to_segment(sb.corner, sb.end, sa.end),
+                         squared_distance_to_segment(sa.corner, sa.end, sb.corner),
+                         squared_distance_to_segment(sa.corner, sa.end, sb.end)});
         }
         const Rational reach = Rational(spokes_[a].r) + Rational(spokes_[b].r);
         if (d2 < reach * reach) overlapping_.emplace_back(a, b);
@@ -470,10 +469,8 @@ class Prover {
 
   /// Exact check of one intruder position; true (and the proof failed) when it is hidden.
   bool hidden(const Point& x) {
-    const RoadmapPosition pos = s_.position_of(x);
-    const Point g = s_.point_at(pos);
-    if (s_.ring().contains_segment(x, to_double(x), g, to_double(g))) return false;
-    fail("visibility", x, g);
+    if (!guard_misses(s_, x)) return false;
+    fail("visibility", x, s_.point_at(s_.position_of(x)));
     return true;
   }
 
