@@ -77,6 +77,14 @@ Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<
                             const std::vector<int>& reflex,
                             const std::vector<std::vector<Point>>& star_regions,
                             const RoadmapScore& score) {
+  return *build_exact_roadmap_within(points, cycle, reflex, star_regions, score,
+                                     std::numeric_limits<double>::infinity());
+}
+
+std::optional<Roadmap> build_exact_roadmap_within(const std::vector<Point>& points, const std::vector<int>& cycle,
+                                                  const std::vector<int>& reflex,
+                                                  const std::vector<std::vector<Point>>& star_regions,
+                                                  const RoadmapScore& score, double limit) {
   const PieceGeodesics geo(cycle_points(points, cycle));
   const Regions regions(star_regions);
   std::vector<Point> candidates;
@@ -108,6 +116,9 @@ Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<
   bool have = false;
   for (const auto& [bound, c] : order) {
     if (have && bound > best_score) break;
+    // Every candidate left scores above its bound, so above `limit`: if the best so far does
+    // too, so does the winner.
+    if (bound > limit && (!have || best_score > limit)) return std::nullopt;
     Roadmap r = spokes_from(geo, candidates[c], reflex, regions);
     const double s = score(r);
     if (!have || s < best_score || (s == best_score && c < best_c)) {
@@ -117,6 +128,7 @@ Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<
       have = true;
     }
   }
+  if (limit < std::numeric_limits<double>::infinity() && !(best_score <= limit)) return std::nullopt;
   return best;
 }
 

@@ -2,6 +2,8 @@
 /// @file exact_roadmap.h
 /// Stage 6, plan: the hub-and-spoke roadmap of a mobile piece with exact geodesic legs (model §4).
 #include <functional>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "types.h"
@@ -23,5 +25,13 @@ Roadmap build_exact_roadmap(const std::vector<Point>& points, const std::vector<
                             const std::vector<int>& reflex,
                             const std::vector<std::vector<Point>>& star_regions,
                             const RoadmapScore& score);
+
+/// build_exact_roadmap's roadmap when its score is at most `limit`; otherwise nothing, found
+/// without building the candidates whose bound already exceeds `limit` (a merge asks only
+/// whether a union can be held within its speed cap).
+std::optional<Roadmap> build_exact_roadmap_within(const std::vector<Point>& points, const std::vector<int>& cycle,
+                                                  const std::vector<int>& reflex,
+                                                  const std::vector<std::vector<Point>>& star_regions,
+                                                  const RoadmapScore& score, double limit);
 
 }  // namespace guardspeed::roadmap

@@ -131,7 +131,7 @@ std::string check_hole_loops(const Report& r) {
 }  // namespace
 
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
-                             const PieceGeometry& g, const SolveOptions& options) {
+                             const PieceGeometry& g, const SolveOptions& options, double give_up_above) {
   std::vector<int> positions;
   for (int corner : g.reflex)
     positions.push_back(static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin()));
@@ -140,7 +140,20 @@ MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector
     return solvers::solve_closed_form(solvers::make_speed_program(points, g.reflex, r, options.evader_speed)).ratio;
   };
   MobilePlan plan;
-  plan.roadmap = roadmap::build_exact_roadmap(points, cycle, g.reflex, stars, score);
+  if (give_up_above < std::numeric_limits<double>::infinity()) {
+    if (options.ompl || options.joint || options.solver != solvers::SolverKind::kClosedForm)
+      throw Error("plan_mobile_guard: a speed limit needs the closed-form solver, without OMPL or --joint");
+    // The closed-form ratio is the roadmap's score; the margin below only raises it.
+    std::optional<Roadmap> within =
+        roadmap::build_exact_roadmap_within(points, cycle, g.reflex, stars, score, give_up_above);
+    if (!within) {
+      plan.speed.ratio = std::numeric_limits<double>::infinity();
+      return plan;
+    }
+    plan.roadmap = std::move(*within);
+  } else {
+    plan.roadmap = roadmap::build_exact_roadmap(points, cycle, g.reflex, stars, score);
+  }
   plan.exact_roadmap_ratio = score(plan.roadmap);
   if (options.ompl)
     plan.roadmap = roadmap::build_ompl_roadmap(cycle_points(points, cycle), plan.roadmap, g.reflex, stars,

@@ -3,6 +3,7 @@
 /// The facade that wires the stages: read -> validate -> triangulate -> partition -> analyse/plan.
 #include <array>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -160,8 +161,12 @@ using ProgressFn = std::function<void(const std::string&)>;
 void check_options(const SolveOptions& options);
 
 /// Roadmap and speed of the mobile sub-polygon `cycle` with geometry `g` (model §4-5).
+/// With `give_up_above` finite (closed-form solver, no OMPL, no joint program: what a merge
+/// asks), a plan whose speed ratio would exceed it is abandoned as soon as that is certain:
+/// its roadmap is then empty and its speed ratio infinite.
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
-                             const PieceGeometry& g, const SolveOptions& options);
+                             const PieceGeometry& g, const SolveOptions& options,
+                             double give_up_above = std::numeric_limits<double>::infinity());
 
 /// The speed ratio of a piece's plan: the maximum over its mobile guards (0 when static).
 double piece_speed_ratio(const std::vector<MobilePlan>& mobile);

@@ -172,6 +172,37 @@ TEST(Geodesic, StraightRegionLegsAreTheExactClosestPair) {
   EXPECT_GT(straight, 100);
 }
 
+TEST(Roadmap, PlanAbandonedAboveALimitIsTheFullPlanBelowIt) {
+  // What a merge asks: the same plan when its score is within the limit, and none (infinite
+  // speed, no roadmap) when it is above, found early.
+  int kept = 0, abandoned = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/random-500-1.pol", "ipa_csv/mei-5.csv",
+                           "agplib/randsimple-1000-1.pol", "agplib/vonkoch-500-1.pol"}) {
+    const Polygon poly = test::load(test::data_path(file));
+    const SolveOptions options = test::paper_plan();
+    const Report r = solve_polygon(poly, options);
+    for (std::size_t k = 0; k < r.plans.size(); ++k) {
+      const PieceGeometry& g = r.plans[k].geometry;
+      if (g.reflex.size() < 2 || !g.kernel_empty()) continue;
+      const std::vector<int>& cycle = r.partition.pieces[k].vertices;
+      const MobilePlan full = plan_mobile_guard(poly.vertices, cycle, g, options);
+      const MobilePlan within = plan_mobile_guard(poly.vertices, cycle, g, options, full.closed_form_ratio);
+      EXPECT_EQ(within.speed.ratio, full.speed.ratio) << file << " piece " << k;
+      EXPECT_TRUE(within.roadmap.hub == full.roadmap.hub) << file << " piece " << k;
+      ASSERT_EQ(within.roadmap.spokes.size(), full.roadmap.spokes.size()) << file << " piece " << k;
+      for (std::size_t j = 0; j < full.roadmap.spokes.size(); ++j)
+        EXPECT_TRUE(within.roadmap.spokes[j].path.points == full.roadmap.spokes[j].path.points) << file;
+      ++kept;
+      const MobilePlan above = plan_mobile_guard(poly.vertices, cycle, g, options, full.closed_form_ratio * (1 - 1e-9));
+      EXPECT_TRUE(std::isinf(above.speed.ratio)) << file << " piece " << k;
+      EXPECT_TRUE(above.roadmap.spokes.empty()) << file << " piece " << k;
+      ++abandoned;
+    }
+  }
+  EXPECT_GT(kept, 20);
+  EXPECT_EQ(abandoned, kept);
+}
+
 TEST(Roadmap, EveryMobileGuardOfEverySharedPolygonIsValid) {
   int guards = 0;
   for (const std::string& file : test::shared_simple_polygons()) {

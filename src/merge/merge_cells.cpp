@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
@@ -541,7 +542,9 @@ class Merger {
     SolveOptions plain = o_;
     plain.ompl.reset();
     plain.joint = false;
-    MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain);
+    // A plan above the cap is abandoned as soon as that is certain (closed form: its score).
+    const double give_up = plain.solver == solvers::SolverKind::kClosedForm ? cap_ : std::numeric_limits<double>::infinity();
+    MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain, give_up);
     if (!(m.speed.ratio <= cap_)) return;  // a proof can only raise it
     GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
     CellStrategy strategy(c);
