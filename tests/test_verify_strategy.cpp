@@ -168,6 +168,67 @@ TEST(Prove, MutatedPlansFailWithExactCounterexamples) {
   EXPECT_GT(refuted, mutated / 2);  // most mutations break the plan, and every broken one is refuted
 }
 
+/// zones_meet_at by plain exact arithmetic: in the cell, outside every pocket, strictly inside
+/// two zones.
+bool zones_meet_plainly(const CellStrategy& s, const Point& x) {
+  if (locate_in_polygon(s.cell().ring, x) < 0) return false;
+  int inside = 0;
+  for (std::size_t j = 0; j < s.shadows().size(); ++j) {
+    const Shadow& sh = s.shadows()[j];
+    if (sh.pocket.size() >= 3 && locate_in_polygon(sh.pocket, x) >= 0) return false;
+    const Rational r(s.cell().radii[j]);
+    inside += squared_distance_to_segment(sh.corner, sh.end, x) < r * r;
+  }
+  return inside >= 2;
+}
+
+TEST(Prove, JumpWitnessesAreExactAndStayWitnessesAsZonesGrow) {
+  // Zones grown until the proof fails with a jump: its point is where two zones meet, exactly as
+  // the plain test says, at that scale and at every larger one; at the proved radii no point
+  // of the cell (the witnesses, a grid) is in two zones.
+  int jumps = 0, points = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/randsimple-1000-1.pol"}) {
+    const Report r = solve_file(test::data_path(file), {});
+    for (const GuardCell& c : guard_cells(r)) {
+      if (c.kind != GuardKind::kMobile || c.radii.size() < 2) continue;
+      const std::string where = std::string(file) + " piece " + std::to_string(c.piece);
+      std::vector<Point> witnesses;
+      const std::vector<double> scales{1.25, 1.6, 2, 3, 5, 8};
+      for (double f : scales) {
+        GuardCell g = c;
+        for (double& rr : g.radii) rr *= f;
+        g.speed_ratio /= f;
+        const CellProof p = prove_cell(CellStrategy(g), {});
+        if (p.verdict != ProofVerdict::kFailed || p.reason != "jump" || !p.counterexample) continue;
+        const CellStrategy s(g);
+        if (!zones_meet_plainly(s, *p.counterexample)) continue;  // two pockets meeting: any radii
+        ++jumps;
+        EXPECT_TRUE(zones_meet_at(s, *p.counterexample)) << where << " x" << f;
+        witnesses.push_back(*p.counterexample);
+        for (double larger : scales) {
+          if (larger <= f) continue;
+          GuardCell h = c;
+          for (double& rr : h.radii) rr *= larger;
+          EXPECT_TRUE(zones_meet_at(CellStrategy(h), *p.counterexample)) << where << " x" << larger;
+        }
+      }
+      const CellStrategy proved(c);
+      ASSERT_EQ(prove_cell(proved, {}).verdict, ProofVerdict::kProved) << where;
+      const BoxD box = bounding_box(c.ring);
+      for (int i = 0; i <= 12; ++i)
+        for (int k = 0; k <= 12; ++k)
+          witnesses.push_back(pt(box.x0 + (box.x1 - box.x0) * i / 12, box.y0 + (box.y1 - box.y0) * k / 12));
+      for (const Point& x : witnesses) {
+        ++points;
+        EXPECT_EQ(zones_meet_at(proved, x), zones_meet_plainly(proved, x)) << where;
+        EXPECT_FALSE(zones_meet_at(proved, x)) << where;
+      }
+    }
+  }
+  EXPECT_GT(jumps, 50);
+  EXPECT_GT(points, 1000);
+}
+
 TEST(Prove, StaticGuardOutsideTheKernelIsRefuted) {
   // H2: one static guard in the kernel, the triangle (4,0),(6,0),(5,1). Moved to (1,1) it no
   // longer sees the right-hand room's corner behind (6,2).

@@ -410,27 +410,51 @@ class Merger {
   }
 
  public:
-  /// A kept cell proved only at the smallest radii the cap allows: its largest proved scale, to
-  /// within 2% (geometric bisection between that scale and 1).
+  /// A kept cell proved only at the smallest radii the cap allows: its largest proved zone scale,
+  /// to within 2%. Between a proved scale lo and a refuted one hi, each step proves one scale:
+  /// just below (1%) where the newest counterexample stops being seen, found by bisecting that
+  /// one point's exact sight test (cheap) to 0.25%, or, with no counterexample to follow, the
+  /// geometric middle. A proof that fails there gives the next counterexample; one that passes
+  /// ends the search. (Most cells need one or two proofs; a bisection of the whole interval
+  /// needs four or five.)
   void refine(Option& o) const {
     if (!o.refine) return;
     const GuardCell& c = *o.refine;
-    double lo = c.speed_ratio / cap_, hi = 1;
+    double lo = c.speed_ratio / cap_, hi = 1;  // lo proved, hi refuted
     CellStrategy strategy(c);
+    int newest = o.witnesses.empty() ? -1 : static_cast<int>(o.witnesses.size()) - 1;
     while (hi / lo > 1.02) {
-      const double mid = std::sqrt(lo * hi);
-      rescale(strategy, c, mid);
-      if (refuted(strategy, o.witnesses)) {
-        hi = mid;
+      double s = std::sqrt(lo * hi);
+      if (newest >= 0) {
+        // Seen at lo (every point is), missed at hi: narrow to where it is first missed.
+        const Point& x = o.witnesses[newest];
+        double a = lo;
+        while (hi / a > 1.0025) {
+          const double mid = std::sqrt(a * hi);
+          rescale(strategy, c, mid);
+          (refutes(strategy, x) ? hi : a) = mid;
+        }
+        if (hi / lo <= 1.02) break;
+        s = std::max(s, hi / 1.01);
+        newest = -1;
+      }
+      rescale(strategy, c, s);
+      const auto refuting = std::find_if(o.witnesses.begin(), o.witnesses.end(),
+                                         [&](const Point& x) { return refutes(strategy, x); });
+      if (refuting != o.witnesses.end()) {
+        hi = s;
+        newest = static_cast<int>(refuting - o.witnesses.begin());
         continue;
       }
       CellCheck k = verify_cell(strategy, o_.verify_options);
       if (k.ok()) {
-        lo = mid;
+        lo = s;
         o.check = std::move(k);
       } else {
+        hi = s;
+        const std::size_t before = o.witnesses.size();
         keep_witness(k, o.witnesses);
-        hi = mid;
+        if (o.witnesses.size() > before) newest = static_cast<int>(before);
       }
     }
     o.guards.assign(1, scaled(c, lo));
@@ -439,14 +463,20 @@ class Merger {
     o.witnesses.clear();
   }
 
-  /// Whether the guard of `strategy` misses one of `witnesses` (exact: the proof would fail).
-  static bool refuted(const CellStrategy& strategy, const std::vector<Point>& witnesses) {
-    return std::any_of(witnesses.begin(), witnesses.end(), [&](const Point& x) { return guard_misses(strategy, x); });
+  /// Whether x shows that `strategy` cannot be proved (exact): its guard misses x, or the map
+  /// jumps at x.
+  static bool refutes(const CellStrategy& strategy, const Point& x) {
+    return guard_misses(strategy, x) || zones_meet_at(strategy, x);
   }
 
-  /// Keeps the intruder position a failed proof found unseen.
+  /// Whether one of `witnesses` refutes `strategy` (exact: the proof would fail).
+  static bool refuted(const CellStrategy& strategy, const std::vector<Point>& witnesses) {
+    return std::any_of(witnesses.begin(), witnesses.end(), [&](const Point& x) { return refutes(strategy, x); });
+  }
+
+  /// Keeps the intruder position a failed proof found unseen, or where the map jumps.
   static void keep_witness(const CellCheck& k, std::vector<Point>& witnesses) {
-    if (k.reason == "visibility" && k.counterexample) witnesses.push_back(*k.counterexample);
+    if ((k.reason == "visibility" || k.reason == "jump") && k.counterexample) witnesses.push_back(*k.counterexample);
   }
 
  private:

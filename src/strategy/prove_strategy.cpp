@@ -678,6 +678,21 @@ bool guard_misses(const CellStrategy& strategy, const Point& x) {
   return !strategy.ring().contains_segment(x, xd, g, to_double(g));
 }
 
+bool zones_meet_at(const CellStrategy& strategy, const Point& x) {
+  const GuardCell& cell = strategy.cell();
+  if (cell.kind != GuardKind::kMobile || strategy.ring().locate(x) < 0) return false;
+  const int k = static_cast<int>(strategy.shadows().size());
+  for (int j = 0; j < k; ++j)
+    if (!strategy.pocket(j).empty() && strategy.pocket(j).locate(x) >= 0) return false;
+  int inside = 0;
+  for (int j = 0; j < k && inside < 2; ++j) {
+    const Shadow& sh = strategy.shadows()[j];
+    if (j < static_cast<int>(cell.radii.size()) && cell.radii[j] > 0 && closer_than(sh.corner, sh.end, x, cell.radii[j]))
+      ++inside;
+  }
+  return inside >= 2;
+}
+
 std::string check_handover(int polygon_size, const std::vector<GuardCell>& cells) {
   // Directed edges of every cell: a polygon edge belongs to one cell, in the polygon's
   // direction; a diagonal to two, once each way.

@@ -66,6 +66,12 @@ CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options);
 /// so a counterexample found at one zone scale is tried first at the next.
 bool guard_misses(const CellStrategy& strategy, const Point& x);
 
+/// Exact: x lies in the cell, outside every pocket, strictly inside two zones or more. The map
+/// jumps there, and so on a neighbourhood of x: no proof at these radii can pass (prove_cell
+/// reports such a point as a "jump"). Zones grow with the radii, so x stays a witness at any
+/// larger zone scale.
+bool zones_meet_at(const CellStrategy& strategy, const Point& x);
+
 /// The premises of the whole-polygon hand-over (model §6): the cells meet only along diagonals,
 /// each diagonal between exactly two cells, and the cells and diagonals form a tree. Then the
 /// regions beyond two diagonals of a cell meet only through that cell, and a guard that follows
