@@ -412,17 +412,18 @@ class Merger {
  public:
   /// A kept cell proved only at the smallest radii the cap allows: its largest proved zone scale,
   /// to within 2%. Between a proved scale lo and a refuted one hi, each step proves one scale:
-  /// just below (1%) where the newest counterexample stops being seen, found by bisecting that
-  /// one point's exact sight test (cheap) to 0.25%, or, with no counterexample to follow, the
-  /// geometric middle. A proof that fails there gives the next counterexample; one that passes
-  /// ends the search. (Most cells need one or two proofs; a bisection of the whole interval
-  /// needs four or five.)
+  /// just below where the newest counterexample starts to refute (found by bisecting that one
+  /// point's exact test, which is cheap, to 0.25%): 1% below at first, 2% after a failed proof
+  /// (a pass there still ends the search); with no counterexample to follow, the geometric
+  /// middle. A proof that fails gives the next counterexample; one that passes ends the search.
+  /// (About two proofs per cell; a bisection of the whole interval needs four or five.)
   void refine(Option& o) const {
     if (!o.refine) return;
     const GuardCell& c = *o.refine;
     double lo = c.speed_ratio / cap_, hi = 1;  // lo proved, hi refuted
     CellStrategy strategy(c);
     int newest = o.witnesses.empty() ? -1 : static_cast<int>(o.witnesses.size()) - 1;
+    int failed = 0;
     while (hi / lo > 1.02) {
       double s = std::sqrt(lo * hi);
       if (newest >= 0) {
@@ -435,7 +436,7 @@ class Merger {
           (refutes(strategy, x) ? hi : a) = mid;
         }
         if (hi / lo <= 1.02) break;
-        s = std::max(s, hi / 1.01);
+        s = std::max(s, hi / (failed == 0 ? 1.01 : 1.0199));
         newest = -1;
       }
       rescale(strategy, c, s);
@@ -452,6 +453,7 @@ class Merger {
         o.check = std::move(k);
       } else {
         hi = s;
+        ++failed;
         const std::size_t before = o.witnesses.size();
         keep_witness(k, o.witnesses);
         if (o.witnesses.size() > before) newest = static_cast<int>(before);
