@@ -30,6 +30,7 @@
 #include "merge/guard_front.h"
 #include "merge/merge_cells.h"
 #include "partition/quadrilateralize.h"
+#include "partition/partition.h"
 #include "pipeline.h"
 #include "report/write_front.h"
 #include "strategy/simulate.h"
@@ -45,6 +46,9 @@ struct MergeRow {
   std::string file;
   int n = 0, third = 0, paper = 0, guards[3] = {-1, -1, -1}, mobile_cells[3] = {0, 0, 0}, unproved = 0, over_cap = 0;
   double paper_ratio = 0, ratio[3] = {0, 0, 0}, ms[3] = {0, 0, 0};
+  int best_guards = 0;  ///< --partition-rule best: every rule's partition merged, the fewest guards
+  double best_ratio = 0;
+  std::string best_rule;
 };
 
 struct Row {
@@ -257,6 +261,16 @@ int main(int argc, char** argv) {
           mr.mobile_cells[i] += c.merged() && c.guards.size() == 1 && c.guards[0].kind == GuardKind::kMobile;
         }
       }
+      SolveOptions best;
+      best.best_rule = true;
+      const Report b = solve_polygon(r.polygon, best);
+      mr.best_guards = b.guards_total;
+      mr.best_ratio = b.speed_ratio;
+      mr.best_rule = partition_rule_name(b.rule);
+      for (const MergedCell& c : b.cells) {
+        mr.unproved += !c.check.ok();
+        mr.over_cap += c.speed_ratio > b.speed_cap;
+      }
       merges.push_back(mr);
     }
     Row row;
@@ -401,20 +415,24 @@ int main(int argc, char** argv) {
   }
   std::printf("\nmerged cells (merge_cells): the partition's pieces merged where one proved guard holds the union, "
               "speed capped at the partition's own system ratio\n");
-  std::printf("%-44s %6s %9s %6s %8s %6s %8s %6s %8s %5s %7s %9s\n", "polygon", "n", "floor(n/3)", "paper", "V/Ve",
-              "greedy", "V/Ve", "optim", "V/Ve", "exh", "mobile", "merge ms");
+  std::printf("%-44s %6s %9s %6s %8s %6s %8s %6s %8s %5s %7s %9s %5s %8s %s\n", "polygon", "n", "floor(n/3)", "paper",
+              "V/Ve", "greedy", "V/Ve", "optim", "V/Ve", "exh", "mobile", "merge ms", "best", "V/Ve", "rule");
   long sum_paper = 0, sum_greedy = 0, sum_opt = 0, sum_third = 0, exh_cmp = 0, exh_equal = 0, unproved = 0, over = 0;
+  long sum_best = 0;
   std::ofstream mcsv(std::filesystem::path(csv_path).replace_filename("study_merge.csv"));
   mcsv << "file,n,floor_n_3,paper_guards,paper_speed_ratio,greedy_guards,greedy_speed_ratio,optimal_guards,"
-          "optimal_speed_ratio,exhaustive_guards,optimal_mobile_cells,optimal_merge_ms\n";
+          "optimal_speed_ratio,exhaustive_guards,optimal_mobile_cells,optimal_merge_ms,best_rule_guards,"
+          "best_rule_speed_ratio,best_rule\n";
   for (const MergeRow& m : merges) {
-    std::printf("%-44s %6d %9d %6d %8.4f %6d %8.4f %6d %8.4f %5s %7d %9.1f\n", m.file.c_str(), m.n, m.third, m.paper,
-                m.paper_ratio, m.guards[0], m.ratio[0], m.guards[1], m.ratio[1],
-                m.guards[2] < 0 ? "-" : std::to_string(m.guards[2]).c_str(), m.mobile_cells[1], m.ms[1]);
+    std::printf("%-44s %6d %9d %6d %8.4f %6d %8.4f %6d %8.4f %5s %7d %9.1f %5d %8.4f %s\n", m.file.c_str(), m.n, m.third,
+                m.paper, m.paper_ratio, m.guards[0], m.ratio[0], m.guards[1], m.ratio[1],
+                m.guards[2] < 0 ? "-" : std::to_string(m.guards[2]).c_str(), m.mobile_cells[1], m.ms[1], m.best_guards,
+                m.best_ratio, m.best_rule.c_str());
     mcsv << m.file << ',' << m.n << ',' << m.third << ',' << m.paper << ',' << m.paper_ratio << ',' << m.guards[0] << ','
          << m.ratio[0] << ',' << m.guards[1] << ',' << m.ratio[1] << ',' << m.guards[2] << ',' << m.mobile_cells[1]
-         << ',' << m.ms[1] << '\n';
+         << ',' << m.ms[1] << ',' << m.best_guards << ',' << m.best_ratio << ',' << m.best_rule << '\n';
     sum_paper += m.paper, sum_greedy += m.guards[0], sum_opt += m.guards[1], sum_third += m.third;
+    sum_best += m.best_guards;
     if (m.guards[2] >= 0) ++exh_cmp, exh_equal += m.guards[2] == m.guards[1];
     unproved += m.unproved;
     over += m.over_cap;
@@ -425,6 +443,9 @@ int main(int argc, char** argv) {
               merges.size(), sum_paper, sum_greedy, sum_paper ? static_cast<double>(sum_greedy) / sum_paper : 0.0,
               sum_opt, sum_paper ? static_cast<double>(sum_opt) / sum_paper : 0.0, sum_third, exh_equal, exh_cmp,
               unproved, over);
+  std::printf("  --partition-rule best (every rule's partition, each merged; the fewest guards, then the lowest "
+              "speed): %ld guards (%.3f of paper)\n",
+              sum_best, sum_paper ? static_cast<double>(sum_best) / sum_paper : 0.0);
 
   // Floor plans with holes (docs/holes.md): the shared ones, and generated pillared rooms and
   // corridor loops.

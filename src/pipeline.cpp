@@ -239,6 +239,39 @@ void check_options(const SolveOptions& options) {
 
 Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
   check_options(options);
+  if (options.best_rule) {
+    // Every rule's partition, each merged; the proved plan with the fewest guards, then the
+    // lowest speed, then the earlier rule, wins.
+    int n = polygon.size();
+    for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());
+    // (fewest-arcs is quadratic: skipped where the polygon, cut open, could exceed its cap)
+    std::vector<PartitionRule> rules{PartitionRule::kHybrid};
+    if (n + 2 * static_cast<int>(polygon.holes.size()) <= kMaxFewestArcsVertices) rules.push_back(PartitionRule::kFewestArcs);
+    rules.push_back(PartitionRule::kLeafRooted);
+    if (polygon.holes.empty() && orthogonal_rule_applies(polygon.vertices)) rules.push_back(PartitionRule::kOrthogonal);
+    std::optional<Report> best;
+    std::vector<RuleTrial> trials;
+    StageTimings total;
+    const ProgressFn quiet;
+    const ProgressFn& progress = n >= options.progress_min_vertices ? progress_in : quiet;
+    const auto key = [](const Report& r) { return std::make_tuple(!r.proved(), r.guards_total, r.speed_ratio); };
+    for (PartitionRule rule : rules) {
+      SolveOptions one = options;
+      one.best_rule = false;
+      one.rule = rule;
+      say(progress, "partition rule " + partition_rule_name(rule));
+      Report r = solve_polygon(polygon, one, progress_in);
+      trials.push_back({rule, r.guards_total, r.speed_ratio, r.proved()});
+      const StageTimings& t = r.timings;
+      total.read_ms += t.read_ms, total.triangulate_ms += t.triangulate_ms, total.partition_ms += t.partition_ms;
+      total.analyse_ms += t.analyse_ms, total.plan_ms += t.plan_ms, total.verify_ms += t.verify_ms;
+      total.merge_ms += t.merge_ms;
+      if (!best || key(r) < key(*best)) best = std::move(r);
+    }
+    best->rule_trials = std::move(trials);
+    best->timings = total;  // the work of every trial
+    return std::move(*best);
+  }
   if (!polygon.holes.empty() && !options.hole_cuts && options.rule != PartitionRule::kOrthogonal) {
     // Both ways to cut the holes open; the plan with fewer guards, then the lower speed, wins.
     SolveOptions shortest = options, longest = options;

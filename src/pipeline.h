@@ -55,6 +55,19 @@ struct SolveOptions {
   /// Holes: which diagonals cut them open; unset: both choices are planned and the plan with
   /// fewer guards (then the lower speed) is kept (docs/holes.md).
   std::optional<HoleCuts> hole_cuts;
+  /// Plan with every partition rule that applies (hybrid, fewest-arcs up to its vertex cap,
+  /// leaf-rooted, and orthogonal for an orthogonal polygon without holes) and keep the proved plan with the fewest
+  /// guards, then the lowest speed, then the earlier rule (`--partition-rule best`); `rule` is
+  /// then ignored.
+  bool best_rule = false;
+};
+
+/// One rule's plan, tried by SolveOptions::best_rule.
+struct RuleTrial {
+  PartitionRule rule = PartitionRule::kHybrid;
+  int guards_total = 0;
+  double speed_ratio = 0;
+  bool proved = false;
 };
 
 /// The worker threads `options` asks for (threads, or one per core, at most 8).
@@ -117,6 +130,7 @@ struct Report {
   int loop_static_pieces = 0;    ///< pieces on loops whose mobile plan became static guards
   double evader_speed = 1.0;
   PartitionRule rule = PartitionRule::kHybrid;
+  std::vector<RuleTrial> rule_trials;  ///< with best_rule: every rule's plan, in the order tried
   Triangulation triangulation;
   Partition partition;
   std::vector<PiecePlan> plans;  ///< one per partition piece, same order

@@ -114,6 +114,11 @@ guardspeed_bad_cli(bad_merge_max_reflex "--merge-max-reflex must be between 1 an
                    solve ${EX}/office.wkt --merge-max-reflex 0)
 guardspeed_bad_cli(bad_threads "--threads must be between 0 \\(one per core\\) and 256" solve ${EX}/office.wkt --threads -1)
 guardspeed_bad_cli(front_two_stdout "only one output can be '-'" front ${EX}/office.wkt --csv - --json -)
+guardspeed_bad_cli(front_best_rule "front plans one partition" front ${EX}/office.wkt --partition-rule best)
+guardspeed_bad_cli(bad_partition_rule "unknown partition rule 'fastest'" solve ${EX}/office.wkt --partition-rule fastest)
+add_test(NAME cli.solve_best_rule COMMAND ${GS} solve ${EX}/office.wkt --partition-rule best)
+set_tests_properties(cli.solve_best_rule PROPERTIES PASS_REGULAR_EXPRESSION
+                     "partition rule: [a-z-]+, the best of hybrid [0-9]+ guards at [0-9.e+-]+; fewest-arcs [0-9]+ guards")
 guardspeed_bad_cli(output_is_the_input "--json would overwrite the floor plan being read" solve ${EX}/office.wkt --json ${EX}/office.wkt)
 guardspeed_bad_cli(two_outputs_one_file "given for both --json and --svg" solve ${EX}/office.wkt --json ${CMAKE_CURRENT_BINARY_DIR}/same.out --svg ${CMAKE_CURRENT_BINARY_DIR}/same.out)
 guardspeed_bad_cli(full_disk "/dev/full: write failed" solve ${EX}/office.wkt --svg /dev/full)

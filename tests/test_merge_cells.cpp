@@ -6,11 +6,14 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <tuple>
+#include <optional>
 
 #include "geometry/exact_geometry.h"
 #include "geometry/generate_polygon.h"
 #include "merge/guard_front.h"
 #include "merge/merge_cells.h"
+#include "partition/quadrilateralize.h"
 #include "pipeline.h"
 #include "strategy/prove_strategy.h"
 #include "strategy/strategy.h"
@@ -164,6 +167,45 @@ TEST(Merge, PlanIsTheSameOnOneThreadAsOnSeveral) {
     EXPECT_EQ(a.speed_ratio, b.speed_ratio) << file;
     EXPECT_GT(mobile, 0) << file << ": merged mobile cells exercise the parallel proofs";
   }
+}
+
+TEST(Merge, BestRuleIsTheFewestGuardsOverEveryRulesMergedPlan) {
+  // --partition-rule best: each rule's partition merged, exactly as that rule alone plans it; the
+  // proved plan with the fewest guards, then the lowest speed, then the earlier rule, is kept.
+  int fewer = 0, slower = 0;
+  for (const std::string& path :
+       {std::string(GUARDSPEED_EXAMPLES_DIR) + "/office.wkt", test::data_path("agplib/randsimple-200-1.pol"),
+        test::data_path("agplib/min-50-1.pol"), test::data_path("agplib/randsimple-100-1.pol"),
+        test::data_path("agplib/random-500-1.pol")}) {
+    SolveOptions best;
+    best.best_rule = true;
+    const Report b = solve_file(path, best);
+    expect_valid_cells(b, path);
+    std::vector<PartitionRule> rules{PartitionRule::kHybrid, PartitionRule::kFewestArcs, PartitionRule::kLeafRooted};
+    if (orthogonal_rule_applies(b.polygon.vertices)) rules.push_back(PartitionRule::kOrthogonal);
+    ASSERT_EQ(b.rule_trials.size(), rules.size()) << path;
+    std::optional<std::tuple<int, double, std::size_t>> winner;
+    for (std::size_t i = 0; i < rules.size(); ++i) {
+      SolveOptions one;
+      one.rule = rules[i];
+      const Report r = solve_file(path, one);
+      EXPECT_EQ(b.rule_trials[i].rule, rules[i]) << path;
+      EXPECT_EQ(b.rule_trials[i].guards_total, r.guards_total) << path;
+      EXPECT_EQ(b.rule_trials[i].speed_ratio, r.speed_ratio) << path;
+      EXPECT_TRUE(b.rule_trials[i].proved) << path;
+      const std::tuple<int, double, std::size_t> key{r.guards_total, r.speed_ratio, i};
+      if (!winner || key < *winner) winner = key;
+      if (r.rule == PartitionRule::kHybrid) {
+        fewer += b.guards_total < r.guards_total;
+        slower += b.guards_total == r.guards_total && b.speed_ratio < r.speed_ratio;
+      }
+    }
+    EXPECT_EQ(b.rule, rules[std::get<2>(*winner)]) << path;
+    EXPECT_EQ(b.guards_total, std::get<0>(*winner)) << path;
+    EXPECT_EQ(b.speed_ratio, std::get<1>(*winner)) << path;
+  }
+  EXPECT_GT(fewer, 0) << "the best rule saves guards somewhere (min-50-1: the orthogonal rule)";
+  EXPECT_GT(slower, 0) << "and lowers the speed somewhere (office: static guards only)";
 }
 
 TEST(Merge, OptimalEqualsExhaustiveOnSmallPlansAndBeatsGreedy) {

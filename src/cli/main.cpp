@@ -168,6 +168,15 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   if (r.rule == PartitionRule::kOrthogonal)
     out << ", floor(n/4) = " << r.orthogonal_bound << "; " << r.quadrilaterals.size() << " convex quadrilaterals";
   out << ")\n";
+  if (!r.rule_trials.empty()) {
+    out << "  partition rule: " << partition_rule_name(r.rule) << ", the best of";
+    for (std::size_t i = 0; i < r.rule_trials.size(); ++i) {
+      const RuleTrial& t = r.rule_trials[i];
+      out << (i ? "; " : " ") << partition_rule_name(t.rule) << " " << t.guards_total << " guards at "
+          << t.speed_ratio << (t.proved ? "" : " (not proved)");
+    }
+    out << "\n";
+  }
   if (r.cut)
     out << "  holes: " << r.holes << " cut open; " << std::count(r.loop_pieces.begin(), r.loop_pieces.end(), 1)
         << " pieces on loops round them (static guards; " << r.loop_static_pieces << " of them were mobile; "
@@ -230,7 +239,8 @@ struct PlanArgs {
     cmd->add_option("--partition-rule", rule,
                     "Diagonal rule: hybrid (default, linear), fewest-arcs (O'Rourke, quadratic), "
                     "leaf-rooted (can reach floor(n/3); for study), orthogonal (orthogonal polygons "
-                    "only: groups of convex quadrilaterals, against floor(n/4))");
+                    "only: groups of convex quadrilaterals, against floor(n/4)), best (every rule that "
+                    "applies, each merged: the fewest guards, then the lowest speed)");
     cmd->add_option("--solver", solver,
                     "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
                     "nlopt-cobyla, nlopt-ccsaq, nlopt-auglag");
@@ -277,7 +287,10 @@ struct PlanArgs {
   SolveOptions options() const {
     SolveOptions o;
     o.evader_speed = evader_speed;
-    o.rule = parse_partition_rule(rule);
+    if (rule == "best")
+      o.best_rule = true;
+    else
+      o.rule = parse_partition_rule(rule);
     o.solver = solvers::parse_solver_name(solver);
     // Checked whatever the roadmap builder: a bad value is a bad option even where it is unused.
     if (!(ompl_budget > 0) || ompl_budget > 3600) throw Error("--ompl-budget must be in (0, 3600] seconds");
@@ -623,6 +636,8 @@ int main(int argc, char** argv) {
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
     if (front_cmd->parsed()) {
       if (options.max_speed_ratio) throw Error("front sweeps --max-speed-ratio itself; drop it");
+      if (options.best_rule)
+        throw Error("front plans one partition (the best rule may differ from cap to cap); give one --partition-rule");
       const bool dashes = front_csv == "-" || front_json == "-" || front_svg == "-";
       SolveOptions partition = options;
       partition.merge = MergeMethod::kNone;

@@ -47,7 +47,10 @@ SolveOptions options_from(double evader_speed, const std::string& merge, std::op
                           const std::string& partition_rule, bool verify) {
   SolveOptions o;
   o.evader_speed = evader_speed;
-  o.rule = parse_partition_rule(partition_rule);
+  if (partition_rule == "best")
+    o.best_rule = true;
+  else
+    o.rule = parse_partition_rule(partition_rule);
   o.verify = verify;
   o.merge = verify ? parse_merge_method(merge) : MergeMethod::kNone;
   o.max_speed_ratio = max_speed_ratio;

@@ -164,6 +164,15 @@ json report_to_json(const Report& r) {
                                   {"wrap_splits", r.wrap_splits}};
   out["evader_speed"] = r.evader_speed;
   out["partition_rule"] = partition_rule_name(r.rule);
+  if (!r.rule_trials.empty()) {
+    nlohmann::json trials = nlohmann::json::array();
+    for (const RuleTrial& t : r.rule_trials)
+      trials.push_back({{"rule", partition_rule_name(t.rule)},
+                        {"guards_total", t.guards_total},
+                        {"speed_ratio", t.speed_ratio},
+                        {"proved", t.proved}});
+    out["partition_rule_trials"] = trials;
+  }
   json pieces = json::array();
   int counts[3] = {0, 0, 0};
   for (std::size_t k = 0; k < r.plans.size(); ++k) {
