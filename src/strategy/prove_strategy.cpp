@@ -21,6 +21,12 @@ std::string proof_verdict_name(ProofVerdict v) {
 
 std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& ring) {
   std::vector<std::array<Point, 3>> out;
+  for (const std::array<int, 3>& t : triangulate_ring_indices(ring)) out.push_back({ring[t[0]], ring[t[1]], ring[t[2]]});
+  return out;
+}
+
+std::vector<std::array<int, 3>> triangulate_ring_indices(const std::vector<Point>& ring) {
+  std::vector<std::array<int, 3>> out;
   std::vector<int> idx(ring.size());
   std::iota(idx.begin(), idx.end(), 0);
   std::vector<PointD> d;
@@ -47,11 +53,10 @@ std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& rin
       }
     if (ear < 0) ear = 0;  // not simple: give up on ears (the proof then fails its hull tests)
     const int a = idx[(ear + m - 1) % m], b = idx[ear], c = idx[(ear + 1) % m];
-    if (orient(a, b, c) > 0) out.push_back({ring[a], ring[b], ring[c]});
+    if (orient(a, b, c) > 0) out.push_back({a, b, c});
     idx.erase(idx.begin() + ear);
   }
-  if (idx.size() == 3 && orient(idx[0], idx[1], idx[2]) > 0)
-    out.push_back({ring[idx[0]], ring[idx[1]], ring[idx[2]]});
+  if (idx.size() == 3 && orient(idx[0], idx[1], idx[2]) > 0) out.push_back({idx[0], idx[1], idx[2]});
   return out;
 }
 
@@ -514,8 +519,14 @@ class Prover {
     const auto make = [this] {
       std::vector<CellStrategy::CoverTriangle> out;
       const auto add = [&](const std::vector<Point>& ring, int pocket) {
-        for (const std::array<Point, 3>& t : triangulate_ring(ring))
-          out.push_back({t, {frame(t[0]), frame(t[1]), frame(t[2])}, pocket});
+        const std::vector<std::array<int, 3>> tris = triangulate_ring_indices(ring);
+        std::vector<PointD> f(ring.size());
+        std::vector<char> framed(ring.size(), 0);  // each vertex framed once, as it is used
+        for (const std::array<int, 3>& t : tris)
+          for (int v : t)
+            if (!framed[v]) f[v] = frame(ring[v]), framed[v] = 1;
+        for (const std::array<int, 3>& t : tris)
+          out.push_back({{ring[t[0]], ring[t[1]], ring[t[2]]}, {f[t[0]], f[t[1]], f[t[2]]}, pocket});
       };
       std::vector<Point> rest = cell_.ring;
       bool cut = true;

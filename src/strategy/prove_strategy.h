@@ -82,5 +82,7 @@ std::string check_handover(int polygon_size, const std::vector<GuardCell>& cells
 /// An exact ear-clipping triangulation of a simple ring (counter-clockwise); zero-area ears of
 /// straight vertices are dropped.
 std::vector<std::array<Point, 3>> triangulate_ring(const std::vector<Point>& ring);
+/// triangulate_ring's triangles as indices into `ring`.
+std::vector<std::array<int, 3>> triangulate_ring_indices(const std::vector<Point>& ring);
 
 }  // namespace guardspeed

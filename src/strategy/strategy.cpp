@@ -60,9 +60,16 @@ Shadow make_shadow(const FilteredRing& filtered, int c, const Point& hub) {
   // one side cannot meet the ray.
   std::vector<int> side(m);
   for (int i = 0; i < m; ++i) side[i] = orientation(hub, hd, C, rd[c], ring[i], rd[i]);
+  // And each vertex strictly behind C, on the hub's side of C (the filter decides it, else the
+  // vertex counts as not behind): an edge with both ends behind meets the line only there, at
+  // t < 0, where no hit counts.
+  std::vector<char> behind(m);
+  for (int i = 0; i < m; ++i) behind[i] = dot_sign_filter(rd[c], hd, rd[i]) == 1;
   std::vector<Rational> ts;
-  for (int i = 0; i < m; ++i)
-    if (side[i] * side[(i + 1) % m] <= 0) ray_hits(C, ux, uy, ring[i], ring[(i + 1) % m], ts);
+  for (int i = 0; i < m; ++i) {
+    const int j = (i + 1) % m;
+    if (side[i] * side[j] <= 0 && !(behind[i] && behind[j])) ray_hits(C, ux, uy, ring[i], ring[j], ts);
+  }
   std::sort(ts.begin(), ts.end());
   ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
   // The open pieces of the ray between consecutive hits lie wholly inside, outside or along an
