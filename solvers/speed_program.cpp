@@ -1,7 +1,9 @@
 #include "speed_program.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "error.h"
 #include "geometry/exact_geometry.h"
@@ -25,6 +27,41 @@ SpeedProgram make_speed_program(const std::vector<Point>& points, const std::vec
   for (int j = 0; j < p.size(); ++j)
     for (int k = j + 1; k < p.size(); ++k)
       p.pairs.push_back({j, k, segment_length(points[p.corners[j]], points[p.corners[k]])});
+  return p;
+}
+
+CornerDistances::CornerDistances(const std::vector<Point>& points, const std::vector<int>& reflex)
+    : reflex_(reflex), d_(reflex.size() * reflex.size(), 0) {
+  const std::size_t m = reflex.size();
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b)
+      d_[a * m + b] = d_[b * m + a] = segment_length(points[reflex[a]], points[reflex[b]]);
+}
+
+int CornerDistances::index(int corner) const {
+  const auto it = std::find(reflex_.begin(), reflex_.end(), corner);
+  if (it == reflex_.end()) throw std::invalid_argument("CornerDistances: not a reflex vertex of the piece");
+  return static_cast<int>(it - reflex_.begin());
+}
+
+double CornerDistances::between(int a, int b) const {
+  return d_[static_cast<std::size_t>(index(a)) * reflex_.size() + static_cast<std::size_t>(index(b))];
+}
+
+SpeedProgram make_speed_program(const CornerDistances& distances, const Roadmap& roadmap, double evader_speed) {
+  SpeedProgram p;
+  p.evader_speed = evader_speed;
+  const std::vector<int>& reflex = distances.reflex();
+  for (const Spoke& s : roadmap.spokes) {
+    p.d.push_back(s.path.length);
+    p.corners.push_back(s.corner);
+    double c = std::numeric_limits<double>::infinity();
+    for (int k : reflex)
+      if (k != s.corner) c = std::min(c, distances.between(s.corner, k));
+    p.clearance.push_back(c);
+  }
+  for (int j = 0; j < p.size(); ++j)
+    for (int k = j + 1; k < p.size(); ++k) p.pairs.push_back({j, k, distances.between(p.corners[j], p.corners[k])});
   return p;
 }
 

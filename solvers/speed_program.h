@@ -49,6 +49,24 @@ struct SpeedSolution {
 SpeedProgram make_speed_program(const std::vector<Point>& points, const std::vector<int>& reflex,
                                 const Roadmap& roadmap, double evader_speed);
 
+/// The distances between every two of a piece's reflex vertices, computed once for the many
+/// programs of one piece's candidate roadmaps (the same values make_speed_program computes).
+class CornerDistances {
+ public:
+  CornerDistances(const std::vector<Point>& points, const std::vector<int>& reflex);
+  /// |C_a - C_b| for polygon-vertex indices a != b of `reflex`.
+  double between(int a, int b) const;
+  const std::vector<int>& reflex() const { return reflex_; }
+
+ private:
+  std::vector<int> reflex_;
+  std::vector<double> d_;  // row-major, reflex_.size() squared
+  int index(int corner) const;
+};
+
+/// make_speed_program with the distances taken from `distances` (same result).
+SpeedProgram make_speed_program(const CornerDistances& distances, const Roadmap& roadmap, double evader_speed);
+
 /// Solves with the named solver. Never throws for a solver failure: see SpeedSolution::status.
 SpeedSolution solve_speed(const SpeedProgram& program, SolverKind kind);
 

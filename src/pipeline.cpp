@@ -136,8 +136,9 @@ MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector
   for (int corner : g.reflex)
     positions.push_back(static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin()));
   const std::vector<std::vector<Point>> stars = exact_star_regions(points, cycle, positions);
+  const solvers::CornerDistances corners(points, g.reflex);  // once for every candidate hub's program
   const auto score = [&](const Roadmap& r) {
-    return solvers::solve_closed_form(solvers::make_speed_program(points, g.reflex, r, options.evader_speed)).ratio;
+    return solvers::solve_closed_form(solvers::make_speed_program(corners, r, options.evader_speed)).ratio;
   };
   MobilePlan plan;
   if (give_up_above < std::numeric_limits<double>::infinity()) {

@@ -81,6 +81,41 @@ TEST(SpeedProgram, NoSpokeMeansNoSpeed) {
   for (SolverKind k : kAll) EXPECT_EQ(solvers::solve_speed(empty, k).ratio, 0.0);
 }
 
+TEST(SpeedProgram, CornerDistancesGiveTheSameProgram) {
+  // Every mobile piece's program, and the programs of its spokes taken one fewer at a time (as
+  // candidate roadmaps have fewer spokes), built with the distances computed once: the same
+  // numbers, bit for bit.
+  int programs = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "agplib/randsimple-1000-1.pol", "ipa_csv/skimage-horse.csv",
+                           "agplib/randsimple-2500-1.pol"}) {
+    const Report r = solve_file(test::data_path(file), test::paper_plan());
+    for (std::size_t k = 0; k < r.mobile.size(); ++k)
+      for (const MobilePlan& m : r.mobile[k]) {
+        const std::vector<int>& reflex =
+            r.plans[k].parts.empty() ? r.plans[k].geometry.reflex : r.plans[k].parts.at(m.part).geometry.reflex;
+        const solvers::CornerDistances corners(r.polygon.vertices, reflex);
+        Roadmap rm = m.roadmap;
+        while (true) {
+          const SpeedProgram a = solvers::make_speed_program(r.polygon.vertices, reflex, rm, r.evader_speed);
+          const SpeedProgram b = solvers::make_speed_program(corners, rm, r.evader_speed);
+          EXPECT_EQ(a.d, b.d) << file;
+          EXPECT_EQ(a.corners, b.corners) << file;
+          EXPECT_EQ(a.clearance, b.clearance) << file;
+          ASSERT_EQ(a.pairs.size(), b.pairs.size()) << file;
+          for (std::size_t i = 0; i < a.pairs.size(); ++i) {
+            EXPECT_EQ(a.pairs[i].j, b.pairs[i].j) << file;
+            EXPECT_EQ(a.pairs[i].k, b.pairs[i].k) << file;
+            EXPECT_EQ(a.pairs[i].o, b.pairs[i].o) << file;
+          }
+          ++programs;
+          if (rm.spokes.empty()) break;
+          rm.spokes.pop_back();
+        }
+      }
+  }
+  EXPECT_GT(programs, 40);
+}
+
 TEST(SpeedProgram, SolversAgreeOnEveryMobilePieceOfEverySharedPolygon) {
   int programs = 0, ccsaq_flagged = 0;
   for (const std::string& file : test::shared_simple_polygons()) {
