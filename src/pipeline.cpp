@@ -131,11 +131,16 @@ std::string check_hole_loops(const Report& r) {
 }  // namespace
 
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
-                             const PieceGeometry& g, const SolveOptions& options, double give_up_above) {
-  std::vector<int> positions;
-  for (int corner : g.reflex)
-    positions.push_back(static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin()));
-  const std::vector<std::vector<Point>> stars = exact_star_regions(points, cycle, positions);
+                             const PieceGeometry& g, const SolveOptions& options, double give_up_above,
+                             const std::vector<std::vector<Point>>* star_regions) {
+  std::vector<std::vector<Point>> computed;
+  if (!star_regions) {
+    std::vector<int> positions;
+    for (int corner : g.reflex)
+      positions.push_back(static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin()));
+    computed = exact_star_regions(points, cycle, positions);
+  }
+  const std::vector<std::vector<Point>>& stars = star_regions ? *star_regions : computed;
   const solvers::CornerDistances corners(points, g.reflex);  // once for every candidate hub's program
   const auto score = [&](const Roadmap& r) {
     return solvers::solve_closed_form(solvers::make_speed_program(corners, r, options.evader_speed)).ratio;

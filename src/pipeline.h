@@ -178,9 +178,12 @@ void check_options(const SolveOptions& options);
 /// With `give_up_above` finite (closed-form solver, no OMPL, no joint program: what a merge
 /// asks), a plan whose speed ratio would exceed it is abandoned as soon as that is certain:
 /// its roadmap is then empty and its speed ratio infinite.
+/// `star_regions`, when given, are the exact star regions of g.reflex (exact_star_regions, as an
+/// AnalysedPiece renders them), not computed again.
 MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector<int>& cycle,
                              const PieceGeometry& g, const SolveOptions& options,
-                             double give_up_above = std::numeric_limits<double>::infinity());
+                             double give_up_above = std::numeric_limits<double>::infinity(),
+                             const std::vector<std::vector<Point>>* star_regions = nullptr);
 
 /// The speed ratio of a piece's plan: the maximum over its mobile guards (0 when static).
 double piece_speed_ratio(const std::vector<MobilePlan>& mobile);

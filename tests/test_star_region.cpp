@@ -6,6 +6,8 @@
 #include "geometry/exact_geometry.h"
 #include "geometry/star_region.h"
 #include "kernel_identity.h"
+#include "merge/merge_cells.h"
+#include "pipeline.h"
 #include "test_support.h"
 
 namespace guardspeed {
@@ -128,6 +130,49 @@ TEST(StarRegion, GrazingRaysAndCollinearVertices) {
   const PieceGeometry gc = analyse_piece(c.vertices, iota_cycle(6));
   EXPECT_EQ(gc.reflex, (std::vector<int>{4}));
   EXPECT_EQ(test::kernel_identity_failure(c.vertices, iota_cycle(6)), "");
+}
+
+TEST(StarRegion, AnalysedPieceKeepsTheSameGeometryAndRendersTheSameExactRegions) {
+  // Every piece of two shared plans (and the unions of neighbouring pieces a merge plans):
+  // AnalysedPiece's geometry is analyse_piece's, and its exact regions exact_star_regions'.
+  int regions = 0;
+  for (const char* file : {"agplib/randsimple-500-1.pol", "ipa_csv/skimage-horse.csv"}) {
+    const Polygon poly = test::load(test::data_path(file));
+    SolveOptions o;
+    o.verify = false;
+    const Report r = solve_polygon(poly, o);
+    std::vector<std::vector<int>> cycles;
+    for (const Piece& piece : r.partition.pieces) cycles.push_back(piece.vertices);
+    for (int p = 0; p + 1 < static_cast<int>(r.partition.pieces.size()); ++p)
+      for (int q = p + 1; q < static_cast<int>(r.partition.pieces.size()) && q < p + 8; ++q)
+        if (std::vector<int> u = union_cycle(r.partition, {p, q}); !u.empty()) cycles.push_back(std::move(u));
+    for (const std::vector<int>& cycle : cycles) {
+      const PieceGeometry g = analyse_piece(r.polygon.vertices, cycle);
+      const AnalysedPiece a(r.polygon.vertices, cycle);
+      EXPECT_EQ(a.geometry().reflex, g.reflex) << file;
+      ASSERT_EQ(a.geometry().star_regions.size(), g.star_regions.size()) << file;
+      for (std::size_t k = 0; k < g.star_regions.size(); ++k) {
+        EXPECT_EQ(a.geometry().star_regions[k].boundary.size(), g.star_regions[k].boundary.size()) << file;
+        EXPECT_EQ(a.geometry().star_regions[k].area, g.star_regions[k].area) << file;
+      }
+      EXPECT_EQ(a.geometry().kernel.size(), g.kernel.size()) << file;
+      EXPECT_EQ(a.geometry().kernel_point.has_value(), g.kernel_point.has_value()) << file;
+      if (g.kernel_point) {
+        EXPECT_TRUE(*a.geometry().kernel_point == *g.kernel_point) << file;
+      }
+      std::vector<int> positions;
+      for (int corner : g.reflex)
+        positions.push_back(static_cast<int>(std::find(cycle.begin(), cycle.end(), corner) - cycle.begin()));
+      const std::vector<std::vector<Point>> exact = exact_star_regions(r.polygon.vertices, cycle, positions);
+      const std::vector<std::vector<Point>> kept = a.exact_star_regions();
+      ASSERT_EQ(kept.size(), exact.size()) << file;
+      for (std::size_t k = 0; k < exact.size(); ++k) {
+        EXPECT_TRUE(kept[k] == exact[k]) << file;
+        ++regions;
+      }
+    }
+  }
+  EXPECT_GT(regions, 100);
 }
 
 }  // namespace

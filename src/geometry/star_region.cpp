@@ -477,20 +477,54 @@ bool strictly_in_kernel(const Frame& f, const Point& g) {
 
 }  // namespace
 
+namespace {
+PieceGeometry analyse_frame(const Frame& f, const std::vector<int>& cycle, std::vector<SymbolicRing>* rings);
+}  // namespace
+
 PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<int>& cycle) {
   RoundingGuard guard;
-  const Frame f = make_frame(points, cycle);
+  return analyse_frame(make_frame(points, cycle), cycle, nullptr);
+}
+
+struct AnalysedPiece::Kept {
+  Frame frame;
+  std::vector<SymbolicRing> rings;  // of geometry.reflex, in order
+};
+
+AnalysedPiece::AnalysedPiece(const std::vector<Point>& points, const std::vector<int>& cycle)
+    : kept_(std::make_unique<Kept>()) {
+  RoundingGuard guard;
+  kept_->frame = make_frame(points, cycle);
+  geometry_ = analyse_frame(kept_->frame, cycle, &kept_->rings);
+}
+
+AnalysedPiece::~AnalysedPiece() = default;
+AnalysedPiece::AnalysedPiece(AnalysedPiece&&) noexcept = default;
+
+std::vector<std::vector<Point>> AnalysedPiece::exact_star_regions() const {
+  RoundingGuard guard;
+  std::vector<std::vector<Point>> out;
+  for (const SymbolicRing& ring : kept_->rings) {
+    out.emplace_back();
+    for (const RingVertex& v : ring.vertices) out.back().push_back(exact_point(kept_->frame, ring, v));
+  }
+  return out;
+}
+
+namespace {
+PieceGeometry analyse_frame(const Frame& f, const std::vector<int>& cycle, std::vector<SymbolicRing>* rings) {
   const int m = f.size();
   PieceGeometry g;
   for (int i = 0; i < m; ++i) {
     if (!is_reflex(f, i)) continue;
-    const SymbolicRing ring = symbolic_star_region(f, i);
+    SymbolicRing ring = symbolic_star_region(f, i);
     StarRegion s;
     s.reflex = cycle[i];
     for (const RingVertex& v : ring.vertices) s.boundary.push_back(render(f, ring, v));
     s.area = area_of(s.boundary);
     g.reflex.push_back(cycle[i]);
     g.star_regions.push_back(std::move(s));
+    if (rings) rings->push_back(std::move(ring));
   }
   std::vector<ClipVertex> kernel;
   KernelClipper clipper(f);
@@ -529,6 +563,7 @@ PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<
   g.kernel_point = convex_centroid(exact);
   return g;
 }
+}  // namespace
 
 std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
                                      int i) {

@@ -2,6 +2,7 @@
 /// @file star_region.h
 /// Stage 5a, analyse: reflex vertices, star regions and kernel of a piece (model §2),
 /// with exact predicates and constructions (CGAL Epeck inside the .cpp only).
+#include <memory>
 #include <vector>
 
 #include "types.h"
@@ -21,6 +22,24 @@ namespace guardspeed {
 /// a segment or a point, or empty. It equals the intersection of the star regions.
 /// \pre `cycle` is a simple counter-clockwise polygon with >= 3 vertices.
 PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<int>& cycle);
+
+/// analyse_piece that also keeps what its star regions were computed from, so that their exact
+/// boundaries (exact_star_regions of the reflex vertices, in `geometry.reflex` order, the same
+/// points) are rendered later without a second sweep, and only if asked for. `points` must
+/// outlive it.
+class AnalysedPiece {
+ public:
+  AnalysedPiece(const std::vector<Point>& points, const std::vector<int>& cycle);
+  ~AnalysedPiece();
+  AnalysedPiece(AnalysedPiece&&) noexcept;
+  const PieceGeometry& geometry() const { return geometry_; }
+  std::vector<std::vector<Point>> exact_star_regions() const;
+
+ private:
+  struct Kept;
+  PieceGeometry geometry_;
+  std::unique_ptr<Kept> kept_;
+};
 
 /// The exact boundary of the star region of the vertex at position `i` of `cycle` (reflex),
 /// counter-clockwise, starting at that vertex.

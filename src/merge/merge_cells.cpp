@@ -565,7 +565,8 @@ class Merger {
         if (const std::optional<Point> at = analyse_piece(pts, o.vertices).kernel_point) set_static(o, ids, *at);
       return;
     }
-    const PieceGeometry g = analyse_piece(pts, o.vertices);
+    const AnalysedPiece analysed(pts, o.vertices);  // its star regions rendered exactly only if planned
+    const PieceGeometry& g = analysed.geometry();
     if (!g.kernel_empty()) {
       set_static(o, ids, *g.kernel_point);
       return;
@@ -576,7 +577,8 @@ class Merger {
     plain.joint = false;
     // A plan above the cap is abandoned as soon as that is certain (closed form: its score).
     const double give_up = plain.solver == solvers::SolverKind::kClosedForm ? cap_ : std::numeric_limits<double>::infinity();
-    MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain, give_up);
+    const std::vector<std::vector<Point>> stars = analysed.exact_star_regions();
+    MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain, give_up, &stars);
     if (!(m.speed.ratio <= cap_)) return;  // a proof can only raise it
     GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
     CellStrategy strategy(c);
