@@ -142,7 +142,8 @@ void convex_hull(std::vector<PointWithD>& pts, std::vector<PointWithD>& h) {
 /// One triangle of the cover, with its doubles in the cell's frame.
 struct Tri {
   std::array<Point, 3> p;
-  std::array<PointD, 3> d;
+  std::array<PointD, 3> d;  // in the cell's frame
+  std::array<PointD, 3> a;  // to_double of each corner
   int depth = 0;
   int pocket = -2;  // inside pocket j (j >= 0), outside every pocket (-1), or not known (-2)
   unsigned checked = 0;  // bit i: corner i was already probed exactly (and is not hidden)
@@ -435,7 +436,7 @@ class Prover {
     if (in == 3) {
       bool all = true;
       for (int i = 0; i < 3 && all; ++i)
-        all = pk.contains_segment(t.p[i], to_double(t.p[i]), t.p[(i + 1) % 3], to_double(t.p[(i + 1) % 3]));
+        all = pk.contains_segment(t.p[i], t.a[i], t.p[(i + 1) % 3], t.a[(i + 1) % 3]);
       if (all) return {true, true};
     }
     if (in > 0) return {false, true};
@@ -505,11 +506,12 @@ class Prover {
     const int a = e, b = (e + 1) % 3, c = (e + 2) % 3;
     const Point m{(t.p[a].x + t.p[b].x) / 2, (t.p[a].y + t.p[b].y) / 2};
     const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
+    const PointD ma = to_double(m);
     const auto bit = [&t](int i, int to) { return ((t.checked >> i) & 1u) << to; };
-    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, t.depth + 1, t.pocket, bit(a, 0) | bit(c, 2),
-                        t.root, t.path << 1});
-    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, t.depth + 1, t.pocket, bit(b, 1) | bit(c, 2),
-                        t.root, t.path << 1 | 1});
+    queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, {t.a[a], ma, t.a[c]}, t.depth + 1, t.pocket,
+                        bit(a, 0) | bit(c, 2), t.root, t.path << 1});
+    queue.push_back(Tri{{m, t.p[b], t.p[c]}, {md, t.d[b], t.d[c]}, {ma, t.a[b], t.a[c]}, t.depth + 1, t.pocket,
+                        bit(b, 1) | bit(c, 2), t.root, t.path << 1 | 1});
   }
 
   /// The first triangles: the pockets' and the rest's, each triangulated on its own, so that
@@ -520,13 +522,14 @@ class Prover {
       std::vector<CellStrategy::CoverTriangle> out;
       const auto add = [&](const std::vector<Point>& ring, int pocket) {
         const std::vector<std::array<int, 3>> tris = triangulate_ring_indices(ring);
-        std::vector<PointD> f(ring.size());
-        std::vector<char> framed(ring.size(), 0);  // each vertex framed once, as it is used
+        std::vector<PointD> f(ring.size()), a(ring.size());
+        std::vector<char> framed(ring.size(), 0);  // each vertex converted once, as it is used
         for (const std::array<int, 3>& t : tris)
           for (int v : t)
-            if (!framed[v]) f[v] = frame(ring[v]), framed[v] = 1;
+            if (!framed[v]) f[v] = frame(ring[v]), a[v] = to_double(ring[v]), framed[v] = 1;
         for (const std::array<int, 3>& t : tris)
-          out.push_back({{ring[t[0]], ring[t[1]], ring[t[2]]}, {f[t[0]], f[t[1]], f[t[2]]}, pocket});
+          out.push_back({{ring[t[0]], ring[t[1]], ring[t[2]]}, {f[t[0]], f[t[1]], f[t[2]]}, {a[t[0]], a[t[1]], a[t[2]]},
+                         pocket});
       };
       std::vector<Point> rest = cell_.ring;
       bool cut = true;
@@ -545,7 +548,7 @@ class Prover {
     std::deque<Tri> queue;
     const std::vector<CellStrategy::CoverTriangle>& first = s_.cover_triangles(make);
     for (std::size_t i = 0; i < first.size(); ++i)
-      queue.push_back(Tri{first[i].p, first[i].d, 0, first[i].pocket, 0, static_cast<std::uint32_t>(i), 1});
+      queue.push_back(Tri{first[i].p, first[i].d, first[i].a, 0, first[i].pocket, 0, static_cast<std::uint32_t>(i), 1});
     return queue;
   }
 
@@ -632,18 +635,12 @@ class Prover {
       // For each group of the guard set, the hull of the triangle and the group, side by side
       // inside the cell.
       bool ok = true;
-      std::array<PointD, 3> corners;  // the triangle's absolute doubles (the ring's frame)
-      bool have_corners = false;
       for (std::size_t g = 0; g < guard.size() && ok; ++g) {
         const std::uint64_t key = kinds[g] >= -1 ? cover_key(t, kinds[g]) : 0;
         if (key && s_.cover_check_passed(key)) continue;  // passed in a proof at other radii
-        if (!have_corners) {
-          for (int e = 0; e < 3; ++e) corners[e] = to_double(t.p[e]);
-          have_corners = true;
-        }
         hull_in_.clear();
         for (const Point& q : guard[g]) hull_in_.push_back({&q, to_double(q)});
-        for (int e = 0; e < 3; ++e) hull_in_.push_back({&t.p[e], corners[e]});
+        for (int e = 0; e < 3; ++e) hull_in_.push_back({&t.p[e], t.a[e]});
         convex_hull(hull_in_, hull_);
         for (std::size_t i = 0; i < hull_.size() && ok; ++i) {
           const PointWithD &a = hull_[i], &b = hull_[(i + 1) % hull_.size()];

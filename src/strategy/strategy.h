@@ -82,7 +82,8 @@ class CellStrategy {
   /// A triangle the proof starts from, with its doubles in the frame at the ring's first vertex.
   struct CoverTriangle {
     std::array<Point, 3> p;
-    std::array<PointD, 3> d;
+    std::array<PointD, 3> d;  ///< in the prover's frame
+    std::array<PointD, 3> a;  ///< to_double of each corner
     int pocket = -2;  ///< inside pocket j (j >= 0), outside every pocket (-1), or not known (-2)
   };
   /// What the prover builds that does not depend on the zone radii (its first triangles), built
