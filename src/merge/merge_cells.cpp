@@ -93,6 +93,8 @@ std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const s
     x0 = std::min(x0, v[i].x), y0 = std::min(y0, v[i].y), x1 = std::max(x1, v[i].x), y1 = std::max(y1, v[i].y);
   }
   std::vector<PointD> poly{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, next;
+  poly.reserve(m + 4);
+  next.reserve(m + 4);
   for (int i = 0; i < m && poly.size() >= 3; ++i) {
     const PointD a = v[i], b = v[(i + 1) % m];
     const auto side = [&](const PointD& p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
@@ -346,6 +348,7 @@ class Merger {
     }
     if (bp < 0) return {};
     std::vector<int> cycle;
+    cycle.reserve(count);
     thread_local std::vector<char> seen;  // per polygon vertex; all 0 between calls
     if (seen.size() < r_.polygon.vertices.size()) seen.assign(r_.polygon.vertices.size(), 0);
     bool repeated = false;
