@@ -164,33 +164,44 @@ void write_plot(const std::vector<Row>& rows, std::ostream& out) {
       << "</svg>\n";
 }
 
-/// The proof's and the merge's cost on the largest plan: solve each way, best of nine each,
-/// alternating, in this run (this machine's speed drifts by 20% and more between runs).
+/// The proof's and the merge's cost on the largest plan: solve each way, alternating, in this run
+/// (this machine's speed drifts by 20% and more between runs, and in bursts within one): the best
+/// of fifteen solves each, and the median of the fifteen ratios of back-to-back pairs.
 void print_timings() {
   const std::string big = std::string(GUARDSPEED_DATA_DIR) + "/agplib/randsimple-2500-1.pol";
-  // Best wall time of nine solves of `big` with options a and with options b.
-  const auto best_pair = [&big](const SolveOptions& a, const SolveOptions& b) {
+  struct Timing {
     double best[2] = {1e300, 1e300};
-    for (int rep = 0; rep < 9; ++rep)
+    double median_ratio = 0;
+  };
+  const auto time_pair = [&big](const SolveOptions& a, const SolveOptions& b) {
+    Timing t;
+    std::vector<double> ratios;
+    for (int rep = 0; rep < 15; ++rep) {
+      double ms[2];
       for (int k = 0; k < 2; ++k) {
         const auto t0 = std::chrono::steady_clock::now();
         (void)solve_file(big, k == 0 ? a : b);
-        best[k] = std::min(best[k], std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        ms[k] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        t.best[k] = std::min(t.best[k], ms[k]);
       }
-    return std::make_pair(best[0], best[1]);
+      ratios.push_back(ms[0] / ms[1]);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    t.median_ratio = ratios[ratios.size() / 2];
+    return t;
   };
   SolveOptions skip, proof, unmerged;
   skip.verify = false;
   proof.merge = MergeMethod::kNone;  // the proof alone; merging is timed next
   unmerged.merge = MergeMethod::kNone;
-  const auto [with, without] = best_pair(proof, skip);
+  const Timing v = time_pair(proof, skip);
   std::printf("\nagplib/randsimple-2500-1.pol: solve %.1f ms with the proof (and re-planning), %.1f ms with "
-              "--no-verify: %.2fx (goal <= 10x)\n",
-              with, without, with / without);
-  const auto [merged_ms, unmerged_ms] = best_pair(SolveOptions{}, unmerged);
-  std::printf("agplib/randsimple-2500-1.pol: solve %.1f ms merged (default), %.1f ms with --no-merge: %.2fx (goal "
-              "<= 3x)\n",
-              merged_ms, unmerged_ms, merged_ms / unmerged_ms);
+              "--no-verify (best of 15): %.2fx, median of 15 pairs %.2fx (goal <= 10x)\n",
+              v.best[0], v.best[1], v.best[0] / v.best[1], v.median_ratio);
+  const Timing m = time_pair(SolveOptions{}, unmerged);
+  std::printf("agplib/randsimple-2500-1.pol: solve %.1f ms merged (default), %.1f ms with --no-merge (best of 15): "
+              "%.2fx, median of 15 pairs %.2fx (goal <= 3x)\n",
+              m.best[0], m.best[1], m.best[0] / m.best[1], m.median_ratio);
 }
 
 }  // namespace
