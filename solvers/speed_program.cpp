@@ -14,20 +14,7 @@ namespace guardspeed::solvers {
 
 SpeedProgram make_speed_program(const std::vector<Point>& points, const std::vector<int>& reflex,
                                 const Roadmap& roadmap, double evader_speed) {
-  SpeedProgram p;
-  p.evader_speed = evader_speed;
-  for (const Spoke& s : roadmap.spokes) {
-    p.d.push_back(s.path.length);
-    p.corners.push_back(s.corner);
-    double c = std::numeric_limits<double>::infinity();
-    for (int k : reflex)
-      if (k != s.corner) c = std::min(c, segment_length(points[s.corner], points[k]));
-    p.clearance.push_back(c);
-  }
-  for (int j = 0; j < p.size(); ++j)
-    for (int k = j + 1; k < p.size(); ++k)
-      p.pairs.push_back({j, k, segment_length(points[p.corners[j]], points[p.corners[k]])});
-  return p;
+  return make_speed_program(CornerDistances(points, reflex), roadmap, evader_speed);
 }
 
 CornerDistances::CornerDistances(const std::vector<Point>& points, const std::vector<int>& reflex)

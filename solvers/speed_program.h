@@ -64,7 +64,7 @@ class CornerDistances {
   int index(int corner) const;
 };
 
-/// make_speed_program with the distances taken from `distances` (same result).
+/// make_speed_program with the distances taken from `distances` (the same program).
 SpeedProgram make_speed_program(const CornerDistances& distances, const Roadmap& roadmap, double evader_speed);
 
 /// Solves with the named solver. Never throws for a solver failure: see SpeedSolution::status.
