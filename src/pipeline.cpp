@@ -268,10 +268,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
       say(progress, "partition rule " + partition_rule_name(rule));
       Report r = solve_polygon(polygon, one, progress_in);
       trials.push_back({rule, r.guards_total, r.speed_ratio, r.proved()});
-      const StageTimings& t = r.timings;
-      total.read_ms += t.read_ms, total.triangulate_ms += t.triangulate_ms, total.partition_ms += t.partition_ms;
-      total.analyse_ms += t.analyse_ms, total.plan_ms += t.plan_ms, total.verify_ms += t.verify_ms;
-      total.merge_ms += t.merge_ms;
+      total += r.timings;
       if (!best || key(r) < key(*best)) best = std::move(r);
     }
     best->rule_trials = std::move(trials);

@@ -95,6 +95,11 @@ struct MobilePlan {
 
 struct StageTimings {
   double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0, verify_ms = 0, merge_ms = 0;
+  StageTimings& operator+=(const StageTimings& o) {
+    read_ms += o.read_ms, triangulate_ms += o.triangulate_ms, partition_ms += o.partition_ms;
+    analyse_ms += o.analyse_ms, plan_ms += o.plan_ms, verify_ms += o.verify_ms, merge_ms += o.merge_ms;
+    return *this;
+  }
 };
 
 /// A guard cell of the delivered plan: one piece with its own proved plan (one guard or more), or

@@ -475,43 +475,15 @@ bool strictly_in_kernel(const Frame& f, const Point& g) {
   return true;
 }
 
-}  // namespace
-
-namespace {
-PieceGeometry analyse_frame(const Frame& f, const std::vector<int>& cycle, std::vector<SymbolicRing>* rings);
-}  // namespace
-
-PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<int>& cycle) {
-  RoundingGuard guard;
-  return analyse_frame(make_frame(points, cycle), cycle, nullptr);
-}
-
-struct AnalysedPiece::Kept {
-  Frame frame;
-  std::vector<SymbolicRing> rings;  // of geometry.reflex, in order
-};
-
-AnalysedPiece::AnalysedPiece(const std::vector<Point>& points, const std::vector<int>& cycle)
-    : kept_(std::make_unique<Kept>()) {
-  RoundingGuard guard;
-  kept_->frame = make_frame(points, cycle);
-  geometry_ = analyse_frame(kept_->frame, cycle, &kept_->rings);
-}
-
-AnalysedPiece::~AnalysedPiece() = default;
-AnalysedPiece::AnalysedPiece(AnalysedPiece&&) noexcept = default;
-
-std::vector<std::vector<Point>> AnalysedPiece::exact_star_regions() const {
-  RoundingGuard guard;
-  std::vector<std::vector<Point>> out;
-  for (const SymbolicRing& ring : kept_->rings) {
-    out.emplace_back();
-    for (const RingVertex& v : ring.vertices) out.back().push_back(exact_point(kept_->frame, ring, v));
-  }
+/// The exact boundary of a star region held symbolically.
+std::vector<Point> exact_ring(const Frame& f, const SymbolicRing& ring) {
+  std::vector<Point> out;
+  for (const RingVertex& v : ring.vertices) out.push_back(exact_point(f, ring, v));
   return out;
 }
 
-namespace {
+/// analyse_piece on a frame; with `rings`, also the symbolic star regions of its reflex
+/// vertices, in order.
 PieceGeometry analyse_frame(const Frame& f, const std::vector<int>& cycle, std::vector<SymbolicRing>* rings) {
   const int m = f.size();
   PieceGeometry g;
@@ -563,7 +535,36 @@ PieceGeometry analyse_frame(const Frame& f, const std::vector<int>& cycle, std::
   g.kernel_point = convex_centroid(exact);
   return g;
 }
+
 }  // namespace
+
+PieceGeometry analyse_piece(const std::vector<Point>& points, const std::vector<int>& cycle) {
+  RoundingGuard guard;
+  return analyse_frame(make_frame(points, cycle), cycle, nullptr);
+}
+
+struct AnalysedPiece::Kept {
+  Frame frame;
+  std::vector<SymbolicRing> rings;  // of geometry.reflex, in order
+};
+
+AnalysedPiece::AnalysedPiece(const std::vector<Point>& points, const std::vector<int>& cycle)
+    : kept_(std::make_unique<Kept>()) {
+  RoundingGuard guard;
+  kept_->frame = make_frame(points, cycle);
+  geometry_ = analyse_frame(kept_->frame, cycle, &kept_->rings);
+}
+
+AnalysedPiece::~AnalysedPiece() = default;
+AnalysedPiece::AnalysedPiece(AnalysedPiece&&) noexcept = default;
+
+std::vector<std::vector<Point>> AnalysedPiece::exact_star_regions() const {
+  RoundingGuard guard;
+  std::vector<std::vector<Point>> out;
+  for (const SymbolicRing& ring : kept_->rings) out.push_back(exact_ring(kept_->frame, ring));
+  return out;
+}
+
 
 std::vector<Point> exact_star_region(const std::vector<Point>& points, const std::vector<int>& cycle,
                                      int i) {
@@ -575,11 +576,7 @@ std::vector<std::vector<Point>> exact_star_regions(const std::vector<Point>& poi
   RoundingGuard guard;
   const Frame f = make_frame(points, cycle);
   std::vector<std::vector<Point>> out;
-  for (int i : positions) {
-    const SymbolicRing ring = symbolic_star_region(f, i);
-    out.emplace_back();
-    for (const RingVertex& v : ring.vertices) out.back().push_back(exact_point(f, ring, v));
-  }
+  for (int i : positions) out.push_back(exact_ring(f, symbolic_star_region(f, i)));
   return out;
 }
 

@@ -430,7 +430,7 @@ class Merger {
     while (hi / lo > 1.02) {
       double s = std::sqrt(lo * hi);
       if (newest >= 0) {
-        // Seen at lo (every point is), missed at hi: narrow to where it is first missed.
+        // Not refuting at lo (proved), refuting at hi: narrow to where it starts to refute.
         const Point& x = o.witnesses[newest];
         double a = lo;
         while (hi / a > 1.0025) {
