@@ -37,6 +37,9 @@ guardspeed_require(PKG_CONFIG_FOUND pkg-config "pkg-config")
 # Ipopt 3.11 ships no CMake config; its pkg-config flags carry -DHAVE_CSTDDEF.
 pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 guardspeed_require(IPOPT_FOUND coinor-libipopt-dev "Ipopt")
+# COIN-OR CBC solves the static cover's integer programs (src/cover/set_cover.cpp).
+pkg_check_modules(CBC QUIET IMPORTED_TARGET cbc)
+guardspeed_require(CBC_FOUND coinor-libcbc-dev "COIN-OR CBC")
 
 if(GUARDSPEED_BUILD_TESTS)
   find_package(GTest QUIET)

@@ -28,6 +28,16 @@ target_link_libraries(guardspeed_core
   PUBLIC ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL LibLZMA::LibLZMA)
 
+# The static cover (the art gallery problem): visibility polygons (CGAL), exact sight tests and
+# the integer program (COIN-OR CBC).
+add_library(guardspeed_cover
+  cover/floor_index.cpp
+  cover/set_cover.cpp
+  cover/static_cover.cpp
+  cover/visibility_polygon.cpp
+)
+target_link_libraries(guardspeed_cover PUBLIC guardspeed_core Threads::Threads PRIVATE CGAL::CGAL PkgConfig::CBC)
+
 # The facade and the report writers sit above the core, the roadmap and the solvers.
 add_library(guardspeed_app
   merge/guard_front.cpp
@@ -45,14 +55,14 @@ add_library(guardspeed_app
   strategy/strategy.cpp
   strategy/verify_strategy.cpp
 )
-target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_roadmap guardspeed_solvers Threads::Threads)
+target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_cover guardspeed_roadmap guardspeed_solvers Threads::Threads)
 
 # The installed library: every stage in one shared library, libguardspeed.so, whose interface is
 # the plain data of the headers (GMP rationals, nlohmann::json); CGAL, OMPL, Ipopt and NLopt stay
 # inside it.
 add_library(guardspeed_library SHARED library_version.cpp)
 target_link_libraries(guardspeed_library PRIVATE
-  -Wl,--whole-archive guardspeed_app guardspeed_roadmap guardspeed_solvers guardspeed_core -Wl,--no-whole-archive)
+  -Wl,--whole-archive guardspeed_app guardspeed_cover guardspeed_roadmap guardspeed_solvers guardspeed_core -Wl,--no-whole-archive)
 target_link_libraries(guardspeed_library INTERFACE ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json)
 target_include_directories(guardspeed_library INTERFACE $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/guardspeed>)
 target_include_directories(guardspeed_library PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/roadmap

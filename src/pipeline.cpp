@@ -239,12 +239,93 @@ void check_options(const SolveOptions& options) {
   if (options.merge_max_reflex < 1 || options.merge_max_reflex > 16)
     throw Error("--merge-max-reflex must be between 1 and 16");
   if (options.threads < 0 || options.threads > 256) throw Error("--threads must be between 0 (one per core) and 256");
+  if (options.cover_max_vertices < 0) throw Error("--cover-max-vertices must not be negative");
+  if (!(options.cover.time_limit_seconds >= 0) || !std::isfinite(options.cover.time_limit_seconds))
+    throw Error("the static cover's time limit must be a finite number of seconds, 0 for none");
   if (options.max_speed_ratio && !options.verify)
     throw Error("--max-speed-ratio needs verification (it caps proved speeds); drop --no-verify");
 }
 
+CoverOutcome compute_static_cover(const Polygon& polygon, const SolveOptions& options, const ProgressFn& progress_in) {
+  CoverOutcome out;
+  int n = polygon.size();
+  for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());
+  const ProgressFn quiet;
+  const ProgressFn& progress = n >= options.progress_min_vertices ? progress_in : quiet;
+  if (!options.verify) {
+    out.note = "the static cover needs verification (its proof); drop --no-verify";
+    return out;
+  }
+  if (n > options.cover_max_vertices) {
+    out.note = "the static cover was not tried: " + std::to_string(n) + " vertices, above --cover-max-vertices " +
+               std::to_string(options.cover_max_vertices);
+    return out;
+  }
+  const auto t0 = Clock::now();
+  say(progress, "static cover of " + std::to_string(n) + " vertices");
+  const Triangulation floor_triangles = triangulate_polygon(polygon);
+  cover::StaticCoverOptions co = options.cover;
+  co.threads = worker_threads(options);
+  out.cover = cover::solve_static_cover(polygon, floor_triangles, co, [&](const std::string& m) { say(progress, m); });
+  if (out.cover->verdict == cover::CoverVerdict::kProved) {
+    out.check = cover::check_cover_proof(polygon, floor_triangles, *out.cover);
+    if (!out.check.empty()) out.note = "the static cover's proof did not check: " + out.check;
+  } else {
+    out.note = "the static cover did not finish (" + out.cover->reason + ")";
+  }
+  out.ms = ms_since(t0);
+  return out;
+}
+
+Polygon report_floor(const Report& r) {
+  if (!r.cut) return r.polygon;
+  Polygon floor = r.polygon;
+  floor.vertices = r.cut->outer;
+  floor.holes = r.cut->holes;
+  return floor;
+}
+
+PlanChoice resolved_plan(const SolveOptions& options) {
+  if (options.plan != PlanChoice::kAuto) return options.plan;
+  return options.max_speed_ratio && *options.max_speed_ratio == 0 ? PlanChoice::kFewest : PlanChoice::kCells;
+}
+
+namespace {
+Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in);
+}  // namespace
+
 Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
   check_options(options);
+  const PlanChoice plan = resolved_plan(options);
+  if (plan == PlanChoice::kCells) {
+    Report r = solve_cell_plan(std::move(polygon), options, progress_in);
+    r.cell_guards_total = r.guards_total, r.cell_speed_ratio = r.speed_ratio;
+    return r;
+  }
+  // The static cover works on the floor as given (holes and all); the cell plan beside it.
+  CoverOutcome outcome = compute_static_cover(polygon, options, progress_in);
+  Report r = solve_cell_plan(std::move(polygon), options, progress_in);
+  r.cell_guards_total = r.guards_total, r.cell_speed_ratio = r.speed_ratio;
+  r.timings.cover_ms = outcome.ms;
+  r.cover_check = outcome.check;
+  r.cover_note = outcome.note.empty() ? "" : outcome.note + "; the cell plan is delivered";
+  if (outcome.ok()) {
+    const int g = static_cast<int>(outcome.cover->guards.size());
+    // The cover's speed is 0: it wins unless the cells need fewer guards, or as few at speed 0.
+    const bool cells_better = r.proved() && (r.guards_total < g || (r.guards_total == g && r.speed_ratio == 0));
+    if (plan == PlanChoice::kCover || !cells_better) {
+      r.cover_delivered = true;
+      r.guards_total = g;
+      r.speed_ratio = 0;
+    }
+  }
+  r.static_cover = std::move(outcome.cover);
+  return r;
+}
+
+namespace {
+
+Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
   if (options.best_rule) {
     // Every rule's partition, each merged; the proved plan with the fewest guards, then the
     // lowest speed, then the earlier rule, wins.
@@ -266,7 +347,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
       one.best_rule = false;
       one.rule = rule;
       say(progress, "partition rule " + partition_rule_name(rule));
-      Report r = solve_polygon(polygon, one, progress_in);
+      Report r = solve_cell_plan(polygon, one, progress_in);
       trials.push_back({rule, r.guards_total, r.speed_ratio, r.proved()});
       total += r.timings;
       if (!best || key(r) < key(*best)) best = std::move(r);
@@ -280,8 +361,8 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     SolveOptions shortest = options, longest = options;
     shortest.hole_cuts = HoleCuts::kShortest;
     longest.hole_cuts = HoleCuts::kLongest;
-    Report a = solve_polygon(polygon, shortest, progress_in);
-    Report b = solve_polygon(std::move(polygon), longest, progress_in);
+    Report a = solve_cell_plan(polygon, shortest, progress_in);
+    Report b = solve_cell_plan(std::move(polygon), longest, progress_in);
     const auto key = [](const Report& r) { return std::make_tuple(!r.proved(), r.guards_total, r.speed_ratio); };
     return key(b) < key(a) ? std::move(b) : std::move(a);
   }
@@ -392,7 +473,11 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   return report;
 }
 
+}  // namespace
+
 bool Report::proved() const {
+  if (cover_delivered)
+    return static_cover && static_cover->verdict == cover::CoverVerdict::kProved && cover_check.empty();
   if (!handover.empty() || verification.size() != plans.size()) return false;
   if (!cells.empty())
     return std::all_of(cells.begin(), cells.end(), [](const MergedCell& c) { return c.check.ok(); });

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "cover/static_cover.h"
 #include "ompl_roadmap.h"
 #include "partition/cut_holes.h"
 #include "speed_program.h"
@@ -22,6 +23,14 @@ enum class MergeMethod {
   kGreedy,      ///< grow cells by adjacent pieces while the union stays feasible
   kOptimal,     ///< fewest cells: a tree dynamic program over connected sets of pieces
   kExhaustive,  ///< fewest cells over every way to cut the piece tree (small instances only)
+};
+
+/// Which plan `solve` delivers.
+enum class PlanChoice {
+  kAuto,    ///< kFewest when every guard must be static (max_speed_ratio 0), else kCells
+  kCells,   ///< guard cells: each guard owns a union of partition pieces (mobile guards allowed)
+  kCover,   ///< the static cover: static guards that share what they see (the art gallery problem)
+  kFewest,  ///< both; the proved plan with fewer guards, then the lower speed (the cells on a tie)
 };
 
 struct SolveOptions {
@@ -60,7 +69,16 @@ struct SolveOptions {
   /// guards, then the lowest speed, then the earlier rule (`--partition-rule best`); `rule` is
   /// then ignored.
   bool best_rule = false;
+  /// Which plan to deliver, and the static cover's own options and limits.
+  PlanChoice plan = PlanChoice::kAuto;
+  cover::StaticCoverOptions cover;
+  /// The static cover runs for plans of at most this many vertices (every ring); a larger plan
+  /// gets the cell plan, and the report says so.
+  int cover_max_vertices = 5000;
 };
+
+/// The plan choice `options` resolves to (kAuto resolved).
+PlanChoice resolved_plan(const SolveOptions& options);
 
 /// One rule's plan, tried by SolveOptions::best_rule.
 struct RuleTrial {
@@ -95,9 +113,11 @@ struct MobilePlan {
 
 struct StageTimings {
   double read_ms = 0, triangulate_ms = 0, partition_ms = 0, analyse_ms = 0, plan_ms = 0, verify_ms = 0, merge_ms = 0;
+  double cover_ms = 0;  ///< the static cover, when computed
   StageTimings& operator+=(const StageTimings& o) {
     read_ms += o.read_ms, triangulate_ms += o.triangulate_ms, partition_ms += o.partition_ms;
     analyse_ms += o.analyse_ms, plan_ms += o.plan_ms, verify_ms += o.verify_ms, merge_ms += o.merge_ms;
+    cover_ms += o.cover_ms;
     return *this;
   }
 };
@@ -161,7 +181,17 @@ struct Report {
   MergeMethod merge = MergeMethod::kNone;
   long merge_candidates = 0;     ///< sets of pieces the merge tested
   long merge_mobile_tried = 0;   ///< of which with a mobile guard
-  /// True when every cell of the delivered plan is proved (and the hand-over premises hold).
+  /// The static cover, when one was computed (PlanChoice kCover or kFewest), and whether it is
+  /// the delivered plan. Then `guards_total` and `speed_ratio` are the cover's (0), and
+  /// `cell_guards_total` the cell plan's beside it.
+  std::optional<cover::StaticCover> static_cover;
+  bool cover_delivered = false;
+  std::string cover_check;       ///< check_cover_proof's verdict on the cover ("" when it holds)
+  std::string cover_note;        ///< why the cover was asked for and not delivered ("" otherwise)
+  int cell_guards_total = 0;
+  double cell_speed_ratio = 0;
+  /// True when the delivered plan is proved: every cell (and the hand-over premises), or the
+  /// static cover and its independent check.
   bool proved() const;
   StageTimings timings;
   /// The hand-over premises of model §6 across the cells' diagonals (check_handover): "" when
@@ -175,6 +205,19 @@ struct Report {
 
 /// Called with a short message at each stage (and every few thousand pieces).
 using ProgressFn = std::function<void(const std::string&)>;
+
+/// The static cover of a floor as `solve` computes it for PlanChoice kCover and kFewest.
+struct CoverOutcome {
+  std::optional<cover::StaticCover> cover;  ///< unset when it was not tried (`note` says why)
+  std::string check;                        ///< check_cover_proof's verdict ("" when it holds)
+  std::string note;                         ///< why it cannot be delivered ("" when it can)
+  double ms = 0;
+  bool ok() const { return cover && cover->verdict == cover::CoverVerdict::kProved && check.empty(); }
+};
+CoverOutcome compute_static_cover(const Polygon& floor, const SolveOptions& options, const ProgressFn& progress = {});
+
+/// The floor a report's plan stands on: the input's rings (with holes, before they were cut).
+Polygon report_floor(const Report& report);
 
 /// Throws Error when an option is out of range (speed <= 0, NaN, infinite).
 void check_options(const SolveOptions& options);

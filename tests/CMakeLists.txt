@@ -17,6 +17,7 @@ add_executable(guardspeed_tests
   test_simulate.cpp
   test_holes.cpp
   test_scale_free.cpp
+  test_static_cover.cpp
   kernel_identity.cpp
   test_support.cpp
 )
@@ -97,7 +98,7 @@ guardspeed_cli_exit(verify_certificate 0 "\"schema\": \"guardspeed-certificate/1
 guardspeed_cli_exit(no_merge 0 "guards: 47 .*47 cells merged none" solve ${RS200} --no-merge)
 guardspeed_cli_exit(merge_office 0 "guards: (1[01]|[0-9]) .*from 16 pieces, which need 17"
                     solve ${EX}/office.wkt)
-guardspeed_cli_exit(front 0 "guards +V_g\\*/V_e.*\n +[0-9]+ +0\\.000000 +0 .*solve --max-speed-ratio 0\n"
+guardspeed_cli_exit(front 0 "guards +V_g\\*/V_e.*\n +[0-9]+ +0\\.000000 +0 .*solve --max-speed-ratio 0   \\(the static cover\\)\n"
                     front ${RS200} --csv ${CMAKE_CURRENT_BINARY_DIR}/front.csv --svg ${CMAKE_CURRENT_BINARY_DIR}/front.svg)
 guardspeed_cli_exit(front_json 0 "\"schema\": \"guardspeed-front/1\"" front ${EX}/office.wkt --json -)
 guardspeed_bad_cli(bad_max_speed_ratio "--max-speed-ratio must be a number from 0 to 1e12"

@@ -342,6 +342,10 @@ TEST(Holes, SimplePlansGiveTheSameReportsAsBeforeHoles) {
     EXPECT_EQ(now["input"]["holes"], 0) << name;
     EXPECT_EQ(now["bounds"]["holes_cut"], now["bounds"]["chvatal"]) << name;
     EXPECT_EQ(now["bounds"]["holes_static"], now["bounds"]["chvatal"]) << name;
+    EXPECT_EQ(now["plan_kind"], "cells") << name;  // since the static cover: the delivered plan's kind
+    EXPECT_EQ(now["cell_guards_total"], now["guards_total"]) << name;
+    now.erase("plan_kind");
+    now.erase("cell_guards_total");
     now.erase("holes");
     now.erase("hole_cuts");
     now["input"].erase("holes");

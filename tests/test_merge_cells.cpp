@@ -137,6 +137,7 @@ TEST(Merge, SpeedCapIsNeverExceededAndZeroMeansStaticGuards) {
   for (const double cap : {0.0, 0.3, 0.6, 5.0}) {
     SolveOptions o;
     o.max_speed_ratio = cap;
+    o.plan = PlanChoice::kCells;  // the cell plan (at cap 0 solve would deliver the static cover)
     const Report r = solve_file(file, o);
     const std::string where = "cap " + std::to_string(cap);
     expect_valid_cells(r, where);
@@ -259,9 +260,13 @@ TEST(Front, PointsAreNonDominatedProvedAndReproducedBySolve) {
   partition.merge = MergeMethod::kNone;
   const Report r = solve_file(file, partition);
   const std::vector<FrontPoint> front = guard_speed_front(r, {});
-  ASSERT_GE(front.size(), 3u);
+  // The static cover (29 guards) beats every cell plan slower than 4.47 here (36 guards all static
+  // down to 31 at 0.87), so the front starts at it and goes straight to the uncapped plan.
+  ASSERT_GE(front.size(), 2u);
   EXPECT_EQ(front.front().speed_ratio, 0.0);  // all static first
   EXPECT_EQ(front.front().mobile, 0);
+  EXPECT_TRUE(front.front().static_cover);
+  EXPECT_LT(front.front().guards, r.guards_total);
   for (std::size_t i = 1; i < front.size(); ++i) {
     EXPECT_LT(front[i].guards, front[i - 1].guards);  // each faster point saves guards
     EXPECT_GT(front[i].speed_ratio, front[i - 1].speed_ratio);

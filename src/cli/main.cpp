@@ -105,6 +105,24 @@ void print_verdict_line(const Report& r, std::ostream& out) {
     out << "  warning: " << unproved << " piece(s) could not be proved; see their sampled check (exit 2)\n";
 }
 
+/// The static cover: what it is, its lower bound, and which plan was delivered.
+void print_cover(const Report& r, std::ostream& out) {
+  if (r.static_cover && r.static_cover->verdict == cover::CoverVerdict::kProved) {
+    const cover::StaticCover& c = *r.static_cover;
+    const int g = static_cast<int>(c.guards.size());
+    out << "  static cover: " << g << " static guards that share what they see (the art gallery problem), "
+        << (r.cover_check.empty() ? "proved" : "NOT proved: " + r.cover_check) << " by " << c.pieces.size()
+        << " convex pieces; lower bound " << c.lower_bound() << " (gap " << g - c.lower_bound()
+        << ")\n";
+  }
+  if (r.cover_delivered)
+    out << "  delivered: the static cover (" << r.guards_total << " static guards; the cell plan needs "
+        << r.cell_guards_total << " at V_g*/V_e " << r.cell_speed_ratio << ")\n";
+  else if (r.static_cover || !r.cover_note.empty())
+    out << "  delivered: the cell plan (" << r.cell_guards_total << " guards)"
+        << (r.cover_note.empty() ? "" : "; " + r.cover_note) << "\n";
+}
+
 /// One line per piece that is not trivially verified (mobile, split or re-planned), then the verdict.
 /// "n = 72" or, with holes, "n = 100 in 11 rings (10 holes)".
 std::string size_text(const Report& r) {
@@ -158,7 +176,9 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   for (const GuardCell& g : guard_cells(r)) mobile_guards += g.kind == GuardKind::kMobile;
   out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", " << size_text(r) << ")\n";
   out << "  guards: " << r.guards_total << "   (";
-  if (!r.cells.empty())
+  if (r.cover_delivered)
+    out << "the static cover; ";
+  else if (!r.cells.empty())
     out << r.cells.size() << " cells merged " << merge_method_name(r.merge) << " from " << r.plans.size()
         << " pieces, which need " << r.partition_guards_total << "; ";
   if (r.cut)
@@ -186,7 +206,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
     out << "  (an orthogonal polygon: --partition-rule orthogonal plans groups of convex quadrilaterals, against "
            "floor(n/4) = "
         << r.polygon.size() / 4 << ")\n";
-  if (mobile_guards == 0) {
+  if (mobile_guards == 0 || r.cover_delivered) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
     out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio
@@ -212,6 +232,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   out << "  pieces: " << r.plans.size() << "   static " << counts[0] << ", mobile " << counts[1]
       << ", split " << counts[2] << (leftover ? ", one leftover" : "") << "\n";
   print_verdict_line(r, out);
+  print_cover(r, out);
   if (!json_path.empty() && json_path != "-") out << "  json: " << json_path << "\n";
   if (!svg_path.empty() && svg_path != "-") out << "  svg:  " << svg_path << "\n";
 }
@@ -226,7 +247,8 @@ struct PlanArgs {
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
-  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best";
+  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto";
+  int cover_max_vertices = 5000;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
     cmd->add_option("FILE", file,
@@ -281,6 +303,14 @@ struct PlanArgs {
     cmd->add_option("--hole-cuts", hole_cuts,
                     "Which diagonals cut holes open: best (default: plan both and keep the fewer guards), "
                     "shortest, longest");
+    cmd->add_option("--plan", plan,
+                    "Which plan: cells (each guard owns cells of the partition; mobile guards allowed), cover (the "
+                    "static cover: the fewest static guards that together see the floor, the art gallery problem), "
+                    "fewest (both; the one with fewer guards), auto (default: fewest at --max-speed-ratio 0, "
+                    "else cells)");
+    cmd->add_option("--cover-max-vertices", cover_max_vertices,
+                    "The static cover runs on plans of at most this many vertices, else the cell plan is "
+                    "delivered and the report says so (default 5000)");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -330,6 +360,11 @@ struct PlanArgs {
         throw Error("--max-speed-ratio must be a number from 0 to 1e12");
       o.max_speed_ratio = v;
     }
+    if (plan == "cells") o.plan = PlanChoice::kCells;
+    else if (plan == "cover") o.plan = PlanChoice::kCover;
+    else if (plan == "fewest") o.plan = PlanChoice::kFewest;
+    else if (plan != "auto") throw Error("unknown --plan '" + plan + "' (auto, cells, cover, fewest)");
+    o.cover_max_vertices = cover_max_vertices;
     check_options(o);
     return o;
   }
@@ -651,8 +686,9 @@ int main(int argc, char** argv) {
       out << "  guards   V_g*/V_e   mobile   cells   reproduce with\n";
       char line[160];
       for (const FrontPoint& p : front) {
-        std::snprintf(line, sizeof line, "  %6d   %8.6f   %6d   %5d   solve --max-speed-ratio %.17g\n", p.guards,
-                      p.speed_ratio, p.mobile, p.cells, p.cap);
+        std::snprintf(line, sizeof line, "  %6d   %8.6f   %6d   %5s   solve --max-speed-ratio %.17g%s\n", p.guards,
+                      p.speed_ratio, p.mobile, p.static_cover ? "-" : std::to_string(p.cells).c_str(), p.cap,
+                      p.static_cover ? "   (the static cover)" : "");
         out << line;
       }
       if (!front_csv.empty()) write_output(front_csv, [&](std::ostream& o) { write_front_csv(front, o); });

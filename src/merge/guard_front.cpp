@@ -38,6 +38,22 @@ std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOp
     p.proved = std::all_of(q.cells.begin(), q.cells.end(), [](const MergedCell& c) { return c.check.ok(); });
     all.push_back(p);
   }
+  // The static cover at cap 0, as solve --max-speed-ratio 0 would deliver it.
+  if (options.verify) {
+    const CoverOutcome c = compute_static_cover(report_floor(partition), options, progress);
+    if (c.ok()) {
+      FrontPoint p;
+      p.guards = static_cast<int>(c.cover->guards.size());
+      p.proved = true;
+      p.static_cover = true;
+      // On a tie at speed 0 solve keeps the cells: the cover then does not appear.
+      const auto cells0 = std::find_if(all.begin(), all.end(), [](const FrontPoint& q) { return q.cap == 0; });
+      if (cells0 == all.end() || !(cells0->proved && cells0->guards <= p.guards && cells0->speed_ratio == 0)) {
+        if (cells0 != all.end()) all.erase(cells0);
+        all.push_back(p);
+      }
+    }
+  }
   // Non-dominated: no other point has at most as many guards and a lower speed, or fewer guards
   // and at most the speed. Slowest first.
   std::sort(all.begin(), all.end(), [](const FrontPoint& a, const FrontPoint& b) {

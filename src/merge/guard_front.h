@@ -16,11 +16,14 @@ struct FrontPoint {
   int mobile = 0;          ///< how many of its guards move
   int cells = 0;
   bool proved = false;     ///< every cell proved (always, by construction; checked)
+  bool static_cover = false;  ///< the static cover (static guards that share what they see)
 };
 
 /// The Pareto front of (guards, proved V_g*/V_e) for the plan `partition` (verified, not merged):
 /// merged plans at the caps 0 (all static), the distinct proved speeds of its pieces (at most
 /// `max_caps` of them, spread over their range), the partition's own ratio, and no cap (1e12).
+/// At cap 0 the static cover competes too (computed as `solve --plan fewest` does, within
+/// `options.cover_max_vertices`): `solve --max-speed-ratio 0` delivers the better of the two.
 /// Only the non-dominated points are kept, fewest guards last.
 std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOptions& options, int max_caps = 8,
                                           const ProgressFn& progress = {});

@@ -124,7 +124,8 @@ void renumber(json& j, const std::vector<int>& origin) {
 /// scale by powers of two without rounding in their normal range).
 void unframe(json& j, int k) {
   static const char* const points[] = {"polygon", "holes", "kernel", "position", "hub", "end", "path",
-                                       "counterexample", "counterexample_guard"};
+                                       "counterexample", "counterexample_guard", "private_witness",
+                                       "lower_bound_witnesses"};
   static const char* const lengths[] = {"length", "radius"};
   static const char* const areas[] = {"area", "kernel_area"};
   const auto in = [](const auto& keys, const std::string& key) {
@@ -142,6 +143,36 @@ void unframe(json& j, int k) {
 }
 
 }  // namespace
+
+static json static_cover_json(const Report& r) {
+  json c;
+  c["delivered"] = r.cover_delivered;
+  if (!r.cover_note.empty()) c["note"] = r.cover_note;
+  if (!r.static_cover) return c;
+  const cover::StaticCover& s = *r.static_cover;
+  c["verdict"] = s.verdict == cover::CoverVerdict::kProved ? "proved" : "unfinished";
+  if (!s.reason.empty()) c["reason"] = s.reason;
+  c["check"] = r.cover_check.empty() ? json("passed") : json(r.cover_check);
+  // Each guard with what it must see: the proof's pieces it holds, and a point no other guard sees.
+  std::vector<int> pieces(s.guards.size(), 0);
+  std::vector<Rational> area(s.guards.size(), 0);
+  for (const cover::CoverPiece& p : s.pieces) ++pieces[p.guard], area[p.guard] += twice_signed_area(p.polygon) / 2;
+  json guards = json::array();
+  for (std::size_t i = 0; i < s.guards.size(); ++i)
+    guards.push_back({{"position", point_json(s.guards[i])},
+                      {"private_witness", point_json(s.private_witness[i])},
+                      {"pieces", pieces[i]},
+                      {"area", nearest_double(area[i])}});
+  c["guards"] = guards;
+  c["lower_bound"] = s.lower_bound();
+  c["lower_bound_witnesses"] = ring_json(s.lower_bound_witnesses);
+  c["discretisation_optimal"] = s.discretisation_optimal;
+  c["proof_pieces"] = s.pieces.size();
+  c["rounds"] = s.iterations;
+  c["witnesses"] = s.witnesses;
+  c["candidates"] = s.candidates;
+  return c;
+}
 
 json report_to_json(const Report& r) {
   json out;
@@ -254,6 +285,9 @@ json report_to_json(const Report& r) {
   out["speed_ratio"] = r.speed_ratio;
   out["guard_speed"] = r.speed_ratio * r.evader_speed;
   out["guards_total"] = r.guards_total;
+  out["plan_kind"] = r.cover_delivered ? "static-cover" : "cells";
+  out["cell_guards_total"] = r.cell_guards_total;
+  if (r.static_cover || !r.cover_note.empty()) out["static_cover"] = static_cover_json(r);
   out["partition_guards_total"] = r.cells.empty() ? r.guards_total : r.partition_guards_total;
   if (!r.cells.empty()) {
     json cells = json::array();
@@ -290,6 +324,11 @@ json report_to_json(const Report& r) {
                                           ? json(nullptr)
                                           : r.handover.empty() ? json("proved") : json(r.handover)}};
   out["bounds"] = {{"chvatal", r.chvatal_bound}, {"holes_cut", r.holes_cut_bound}, {"holes_static", r.holes_static_bound}};
+  if (r.static_cover && r.static_cover->verdict == cover::CoverVerdict::kProved) {
+    // A certified lower bound for static guards, and how far the static cover can be from it.
+    out["bounds"]["static_lower"] = r.static_cover->lower_bound();
+    out["bounds"]["static_gap"] = static_cast<int>(r.static_cover->guards.size()) - r.static_cover->lower_bound();
+  }
   if (r.cut) {
     for (const char* key : {"pieces", "cells"})
       if (out.contains(key)) renumber(out[key], r.cut->origin);
@@ -300,7 +339,7 @@ json report_to_json(const Report& r) {
     out["quadrilaterals"] = r.quadrilaterals;
   }
   if (r.frame_exponent != 0) {
-    for (const char* key : {"polygon", "holes", "pieces", "cells"})
+    for (const char* key : {"polygon", "holes", "pieces", "cells", "static_cover"})
       if (out.contains(key)) {
         json wrapped = {{key, out[key]}};
         unframe(wrapped, r.frame_exponent);
@@ -314,7 +353,8 @@ json report_to_json(const Report& r) {
                        {"analyse", r.timings.analyse_ms},
                        {"plan", r.timings.plan_ms},
                        {"verify", r.timings.verify_ms},
-                       {"merge", r.timings.merge_ms}};
+                       {"merge", r.timings.merge_ms},
+                       {"cover", r.timings.cover_ms}};
   return out;
 }
 

@@ -1,0 +1,22 @@
+#pragma once
+/// @file set_cover.h
+/// The integer program of the static cover: choose the fewest columns (guard candidates) so
+/// that every row (witness) holds a chosen column. Solved by COIN-OR CBC (branch and cut).
+#include <vector>
+
+namespace guardspeed::cover {
+
+struct SetCoverResult {
+  std::vector<int> chosen;  ///< ascending column indices
+  bool optimal = false;     ///< CBC proved no smaller choice covers the rows
+  double lower_bound = 0;   ///< CBC's best bound on the optimum (its LP bound when stopped early)
+};
+
+/// Minimum set cover. `rows[i]` lists the columns that cover row i (each non-empty); `start`,
+/// when it covers every row, is handed to CBC as a first solution. Stops after `seconds` and
+/// then returns the best cover found (or `start` when CBC found none).
+/// @throws Error when a row is empty.
+SetCoverResult solve_set_cover(int columns, const std::vector<std::vector<int>>& rows,
+                               const std::vector<int>& start, double seconds);
+
+}  // namespace guardspeed::cover

@@ -1,0 +1,676 @@
+#include "cover/static_cover.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "cover/floor_index.h"
+#include "cover/set_cover.h"
+#include "cover/visibility_polygon.h"
+#include "error.h"
+#include "geometry/exact_geometry.h"
+#include "parallel_for.h"
+
+namespace guardspeed::cover {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// A convex piece of a proof: its vertices and, per edge, two original points on the edge's
+/// line (so that every vertex made by a cut is the meet of two lines through input points, and
+/// its numbers stay as short as the inputs').
+struct ConvexPiece {
+  std::vector<Point> v;
+  std::vector<std::array<Point, 2>> line;  // line[i] holds edge v[i] -> v[i + 1]
+};
+
+Point intersect_lines(const std::array<Point, 2>& l, const std::array<Point, 2>& m) {
+  const Rational dx = l[1].x - l[0].x, dy = l[1].y - l[0].y;
+  const Rational ex = m[1].x - m[0].x, ey = m[1].y - m[0].y;
+  const Rational d = dx * ey - dy * ex;
+  const Rational t = ((m[0].x - l[0].x) * ey - (m[0].y - l[0].y) * ex) / d;
+  return {l[0].x + t * dx, l[0].y + t * dy};
+}
+
+/// The part of `c` on the side `side` (+1 left, -1 right) of the line a -> b, or nothing when
+/// it has no area there.
+std::optional<ConvexPiece> clip(const ConvexPiece& c, const std::array<Point, 2>& cut, const std::vector<int>& s, int side) {
+  const int m = static_cast<int>(c.v.size());
+  ConvexPiece out;
+  for (int i = 0; i < m; ++i) {
+    const int j = (i + 1) % m;
+    const int si = s[i] * side, sj = s[j] * side;
+    if (si >= 0) {
+      out.v.push_back(c.v[i]);
+      out.line.push_back(si == 0 && sj < 0 ? cut : c.line[i]);
+      if (si > 0 && sj < 0) {
+        out.v.push_back(intersect_lines(cut, c.line[i]));
+        out.line.push_back(cut);
+      }
+    } else if (sj > 0) {
+      out.v.push_back(intersect_lines(cut, c.line[i]));
+      out.line.push_back(c.line[i]);
+    }
+  }
+  if (out.v.size() < 3) return std::nullopt;
+  if (twice_signed_area(out.v) <= 0) return std::nullopt;
+  return out;
+}
+
+/// Splits c by the line through a and b; pieces without area are dropped.
+std::vector<ConvexPiece> split(const ConvexPiece& c, const Point& a, const Point& b) {
+  std::vector<int> s(c.v.size());
+  bool pos = false, neg = false;
+  for (std::size_t i = 0; i < c.v.size(); ++i) {
+    s[i] = orientation(a, b, c.v[i]);
+    pos = pos || s[i] > 0;
+    neg = neg || s[i] < 0;
+  }
+  if (!pos || !neg) return {c};
+  const std::array<Point, 2> cut{a, b};
+  std::vector<ConvexPiece> out;
+  for (int side : {1, -1})
+    if (auto p = clip(c, cut, s, side)) out.push_back(std::move(*p));
+  return out;
+}
+
+Point centroid(const std::vector<Point>& v) {
+  Rational x = 0, y = 0;
+  for (const Point& p : v) x += p.x, y += p.y;
+  const Rational k(static_cast<long>(v.size()));
+  return {x / k, y / k};
+}
+
+bool strictly_inside(const std::vector<Point>& convex, const Point& p) {
+  for (std::size_t i = 0; i < convex.size(); ++i)
+    if (orientation(convex[i], convex[(i + 1) % convex.size()], p) <= 0) return false;
+  return true;
+}
+
+/// A point strictly inside the convex polygon with short numbers: the centroid's nearest
+/// doubles when they stay inside, else the centroid itself.
+Point simple_interior_point(const std::vector<Point>& convex) {
+  const Point c = centroid(convex);
+  const PointD d = nearest_double(c);
+  Point r{Rational(d.x), Rational(d.y)};
+  if (std::isfinite(d.x) && std::isfinite(d.y) && strictly_inside(convex, r)) return r;
+  return c;
+}
+
+/// Where pd lies against the ring in doubles: -1 clearly outside, +1 clearly inside, 0 within
+/// `margin` of its boundary (decide exactly).
+int prefilter(const VisibilityPolygon& vis, const PointD& pd, double margin) {
+  if (pd.x < vis.x0 - margin || pd.x > vis.x1 + margin || pd.y < vis.y0 - margin || pd.y > vis.y1 + margin) return -1;
+  bool inside = false;
+  const std::size_t m = vis.ring_d.size();
+  for (std::size_t i = 0, j = m - 1; i < m; j = i++) {
+    const PointD &a = vis.ring_d[i], &b = vis.ring_d[j];
+    if (distance_to_segment(a, b, pd) <= margin) return 0;
+    if ((a.y > pd.y) != (b.y > pd.y) && pd.x < (b.x - a.x) * (pd.y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+  }
+  return inside ? 1 : -1;
+}
+
+struct Witness {
+  Point p;
+  PointD d;
+  VisibilityPolygon vis;
+  std::vector<int> seers;  // candidates that see p, ascending
+  int triangle = -1;
+};
+
+/// The proof of one triangle against one set of guards.
+struct TriangleProof {
+  bool proved = false;
+  bool limit = false;
+  int tested = 0;  // pieces tried
+  std::vector<std::pair<std::vector<Point>, int>> leaves;  // piece, candidate
+  std::vector<int> used;                                   // candidates of the leaves, ascending
+  std::vector<Point> counterexamples;  // unseen points, one per unseen piece found (a few at most)
+};
+
+/// Exact: the closed simple polygons a and b share no point.
+bool rings_disjoint(const std::vector<Point>& a, const std::vector<PointD>& ad, const std::vector<Point>& b,
+                    const std::vector<PointD>& bd) {
+  const std::size_t m = a.size(), k = b.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const PointD &p = ad[i], &q = ad[(i + 1) % m];
+    const double x0 = std::min(p.x, q.x), x1 = std::max(p.x, q.x), y0 = std::min(p.y, q.y), y1 = std::max(p.y, q.y);
+    const double e = 1e-9 * (std::fabs(x0) + std::fabs(x1) + std::fabs(y0) + std::fabs(y1) + 1e-300);
+    for (std::size_t j = 0; j < k; ++j) {
+      const PointD &r = bd[j], &s = bd[(j + 1) % k];
+      if (std::max(r.x, s.x) < x0 - e || std::min(r.x, s.x) > x1 + e || std::max(r.y, s.y) < y0 - e ||
+          std::min(r.y, s.y) > y1 + e)
+        continue;
+      if (segments_intersect(a[i], p, a[(i + 1) % m], q, b[j], r, b[(j + 1) % k], s)) return false;
+    }
+  }
+  // No boundaries meet: disjoint unless one lies inside the other.
+  return locate_in_polygon(b, bd, a[0], ad[0]) < 0 && locate_in_polygon(a, ad, b[0], bd[0]) < 0;
+}
+
+class CoverSolver {
+ public:
+  CoverSolver(const Polygon& polygon, const Triangulation& triangulation, const StaticCoverOptions& options,
+              const CoverProgress& progress)
+      : polygon_(polygon), tri_(triangulation), options_(options), progress_(progress), floor_(polygon),
+        oracle_(polygon), start_(Clock::now()) {
+    margin_ = floor_.scale() * 1e-9;
+    grid_n_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(floor_.size()))), 1, 2048);
+    double x1 = -1e300, y1 = -1e300;
+    gx0_ = gy0_ = 1e300;
+    for (const PointD& p : floor_.vertices_d()) {
+      gx0_ = std::min(gx0_, p.x), gy0_ = std::min(gy0_, p.y);
+      x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    }
+    gcell_ = std::max(x1 - gx0_, y1 - gy0_) / grid_n_ * (1 + 1e-9);
+    if (!(gcell_ > 0)) gcell_ = 1;
+    grid_.assign(static_cast<std::size_t>(grid_n_) * grid_n_, {});
+  }
+
+  StaticCover run();
+
+ private:
+  int cell_of(double v, double o) const { return std::clamp(static_cast<int>(std::floor((v - o) / gcell_)), 0, grid_n_ - 1); }
+  int add_candidate(const Point& p, int vertex);
+  int add_witness(const Point& p, int triangle);
+  TriangleProof prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list) const;
+  bool prove_piece(const ConvexPiece& c, std::vector<int>& local, const std::vector<int>& chosen_list, int depth,
+                   TriangleProof& out) const;
+  std::vector<Point> lower_bound() const;
+  void add_chord_candidates();
+  bool out_of_time() const {
+    return options_.time_limit_seconds > 0 && seconds_since(start_) > options_.time_limit_seconds;
+  }
+  void say(const std::string& s) const {
+    if (progress_) progress_(s);
+  }
+
+  const Polygon& polygon_;
+  const Triangulation& tri_;
+  const StaticCoverOptions& options_;
+  const CoverProgress& progress_;
+  FloorIndex floor_;
+  VisibilityOracle oracle_;
+  Clock::time_point start_;
+  double margin_ = 0;
+  double visibility_seconds_ = 0;
+
+  std::vector<Point> cand_;
+  std::vector<PointD> cand_d_;
+  std::vector<int> cand_vertex_;
+  std::map<Point, int> cand_index_;
+  int grid_n_ = 1;
+  double gx0_ = 0, gy0_ = 0, gcell_ = 1;
+  std::vector<std::vector<int>> grid_;  // candidates by cell
+
+  std::vector<Witness> wit_;
+  std::map<Point, int> wit_index_;
+  std::vector<std::vector<int>> tri_witnesses_;  // per triangle: witnesses inside it
+};
+
+int CoverSolver::add_candidate(const Point& p, int vertex) {
+  const auto it = cand_index_.find(p);
+  if (it != cand_index_.end()) return it->second;
+  const int id = static_cast<int>(cand_.size());
+  cand_index_.emplace(p, id);
+  cand_.push_back(p);
+  const PointD pd = to_double(p);
+  cand_d_.push_back(pd);
+  cand_vertex_.push_back(vertex);
+  grid_[static_cast<std::size_t>(cell_of(pd.y, gy0_)) * grid_n_ + cell_of(pd.x, gx0_)].push_back(id);
+  for (Witness& w : wit_)
+    if (prefilter(w.vis, pd, margin_) >= 0 && floor_.sees(p, pd, w.p, w.d)) w.seers.push_back(id);
+  return id;
+}
+
+int CoverSolver::add_witness(const Point& p, int triangle) {
+  const auto it = wit_index_.find(p);
+  if (it != wit_index_.end()) return it->second;
+  const auto t0 = Clock::now();
+  Witness w;
+  w.p = p;
+  w.d = to_double(p);
+  w.vis = oracle_.visibility(p);
+  w.triangle = triangle;
+  const int i0 = cell_of(w.vis.x0 - margin_, gx0_), i1 = cell_of(w.vis.x1 + margin_, gx0_);
+  const int j0 = cell_of(w.vis.y0 - margin_, gy0_), j1 = cell_of(w.vis.y1 + margin_, gy0_);
+  for (int j = j0; j <= j1; ++j)
+    for (int i = i0; i <= i1; ++i)
+      for (int c : grid_[static_cast<std::size_t>(j) * grid_n_ + i])
+        if (prefilter(w.vis, cand_d_[c], margin_) >= 0 && floor_.sees(cand_[c], cand_d_[c], w.p, w.d))
+          w.seers.push_back(c);
+  std::sort(w.seers.begin(), w.seers.end());
+  const int id = static_cast<int>(wit_.size());
+  wit_index_.emplace(p, id);
+  wit_.push_back(std::move(w));
+  if (triangle >= 0) tri_witnesses_[triangle].push_back(id);
+  visibility_seconds_ += seconds_since(t0);
+  return id;
+}
+
+bool CoverSolver::prove_piece(const ConvexPiece& c, std::vector<int>& local, const std::vector<int>& chosen_list,
+                              int depth, TriangleProof& out) const {
+  if (depth > 64 || ++out.tested > options_.max_pieces_per_triangle) {
+    out.limit = true;
+    return false;
+  }
+  for (int g : local)
+    if (floor_.sees_convex(cand_[g], c.v)) {
+      out.leaves.emplace_back(c.v, g);
+      return true;
+    }
+  const Point x = centroid(c.v);
+  const PointD xd = to_double(x);
+  int guard = -1;
+  for (int g : local)
+    if (floor_.sees(cand_[g], cand_d_[g], x, xd)) {
+      guard = g;
+      break;
+    }
+  if (guard < 0) {
+    for (int g : chosen_list)
+      if (!std::binary_search(local.begin(), local.end(), g) && floor_.sees(cand_[g], cand_d_[g], x, xd)) {
+        guard = g;
+        local.insert(std::upper_bound(local.begin(), local.end(), g), g);
+        break;
+      }
+  }
+  if (guard < 0) {
+    // x is unseen; its rounding is kept as the witness when it is unseen too.
+    const Point r = simple_interior_point(c.v);
+    const PointD rd = to_double(r);
+    bool seen = false;
+    for (int g : chosen_list) seen = seen || floor_.sees(cand_[g], cand_d_[g], r, rd);
+    out.counterexamples.push_back(seen ? x : r);
+    return false;
+  }
+  // The guard sees x but not all of c: cut c along the lines of the walls through the guard and
+  // the lines from the guard through the floor's vertices in the closed hull of the guard and c.
+  // Every wall that meets the hull's interior then either ends on one of these lines or crosses
+  // the hull from side to side, so each slice is seen whole or not at all.
+  std::vector<ConvexPiece> slices{c};
+  const auto cut_all = [&](const Point& a, const Point& b) {
+    std::vector<ConvexPiece> next;
+    for (const ConvexPiece& s : slices)
+      for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
+    slices = std::move(next);
+  };
+  for (int e : floor_.edges_containing(cand_[guard]))
+    cut_all(floor_.vertices()[e], floor_.vertices()[floor_.next(e)]);
+  for (int v : floor_.vertices_inside_hull(cand_[guard], c.v, true)) cut_all(cand_[guard], floor_.vertices()[v]);
+  if (slices.size() == 1) {
+    // No vertex to cut along (a hole's edge seen edge-on): halve the piece instead.
+    const Point mid((c.v[0].x + c.v[1].x) / 2, (c.v[0].y + c.v[1].y) / 2);
+    slices = split(c, mid, c.v[2 % c.v.size()]);
+  }
+  // Every slice is tried, so that one round finds each unseen part of the triangle (up to a few).
+  bool all = true;
+  for (const ConvexPiece& s : slices) {
+    if (floor_.sees_convex(cand_[guard], s.v)) {
+      out.leaves.emplace_back(s.v, guard);
+      continue;
+    }
+    if (!prove_piece(s, local, chosen_list, depth + 1, out)) {
+      all = false;
+      if (out.limit || out.counterexamples.size() >= 16) return false;
+    }
+  }
+  return all;
+}
+
+TriangleProof CoverSolver::prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list) const {
+  TriangleProof out;
+  std::vector<int> local;
+  for (int w : tri_witnesses_[t])
+    for (int g : wit_[w].seers)
+      if (chosen[g]) local.push_back(g);
+  std::sort(local.begin(), local.end());
+  local.erase(std::unique(local.begin(), local.end()), local.end());
+  ConvexPiece c;
+  const auto& tr = tri_.triangles[t];
+  for (int k = 0; k < 3; ++k) {
+    c.v.push_back(floor_.vertices()[tr[k]]);
+    c.line.push_back({floor_.vertices()[tr[k]], floor_.vertices()[tr[(k + 1) % 3]]});
+  }
+  out.proved = prove_piece(c, local, chosen_list, 0, out);
+  for (const auto& leaf : out.leaves) out.used.push_back(leaf.second);
+  std::sort(out.used.begin(), out.used.end());
+  out.used.erase(std::unique(out.used.begin(), out.used.end()), out.used.end());
+  return out;
+}
+
+std::vector<Point> CoverSolver::lower_bound() const {
+  // Greedy: witnesses seen by the fewest candidates first; keep one when its visibility polygon
+  // meets none kept. Only polygons checked to contain the true one take part (each edge runs
+  // along a wall or along a ray from the witness, turning counter-clockwise round it).
+  std::vector<int> order(wit_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return wit_[a].seers.size() < wit_[b].seers.size();
+  });
+  const auto contains_true_polygon = [&](const Witness& w) {
+    const auto& r = w.vis.ring;
+    const std::size_t m = r.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const Point &a = r[i], &b = r[(i + 1) % m];
+      const int o = orientation(w.p, a, b);
+      if (o < 0) return false;
+      if (o == 0) continue;  // along a ray from the witness
+      // Along a wall: a wall edge holds both ends.
+      bool wall = false;
+      for (int v = 0; v < floor_.size() && !wall; ++v) {
+        const Point &p = floor_.vertices()[v], &q = floor_.vertices()[floor_.next(v)];
+        const PointD &pd = floor_.vertices_d()[v], &qd = floor_.vertices_d()[floor_.next(v)];
+        const PointD ad = w.vis.ring_d[i], bd = w.vis.ring_d[(i + 1) % m];
+        if (std::max(ad.x, bd.x) < std::min(pd.x, qd.x) - margin_ || std::min(ad.x, bd.x) > std::max(pd.x, qd.x) + margin_ ||
+            std::max(ad.y, bd.y) < std::min(pd.y, qd.y) - margin_ || std::min(ad.y, bd.y) > std::max(pd.y, qd.y) + margin_)
+          continue;
+        wall = on_segment(p, q, a) && on_segment(p, q, b);
+      }
+      if (!wall) return false;
+    }
+    return true;
+  };
+  std::vector<int> kept;
+  for (int w : order) {
+    if (out_of_time()) break;
+    const Witness& a = wit_[w];
+    bool ok = true;
+    for (int k : kept) {
+      const Witness& b = wit_[k];
+      if (a.vis.x1 < b.vis.x0 || b.vis.x1 < a.vis.x0 || a.vis.y1 < b.vis.y0 || b.vis.y1 < a.vis.y0) continue;
+      if (!rings_disjoint(a.vis.ring, a.vis.ring_d, b.vis.ring, b.vis.ring_d)) {
+        ok = false;
+        break;
+      }
+    }
+    if (ok && contains_true_polygon(a)) kept.push_back(w);
+  }
+  std::vector<Point> out;
+  for (int k : kept) out.push_back(wit_[k].p);
+  return out;
+}
+
+void CoverSolver::add_chord_candidates() {
+  // The extensions of the two walls at each reflex vertex, up to the first wall they meet: a
+  // guard sees round the corner on both sides exactly in the wedge they bound. Their ends and
+  // their crossings are candidates (in orthogonal plans, the grid that optimal guards stand on).
+  struct Chord {
+    Point a, b;
+    PointD ad, bd;
+  };
+  std::vector<Chord> chords;
+  for (int v = 0; v < floor_.size(); ++v) {
+    if (!floor_.reflex(v)) continue;
+    const Point& p = floor_.vertices()[v];
+    for (int u : {floor_.prev(v), floor_.next(v)}) {
+      const Point& q = floor_.vertices()[u];
+      const Point beyond(2 * p.x - q.x, 2 * p.y - q.y);  // on the extension of wall q-p
+      if (auto hit = floor_.shoot(p, beyond)) {
+        chords.push_back({p, *hit, to_double(p), to_double(*hit)});
+        add_candidate(*hit, -1);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < chords.size(); ++i) {
+    const Chord& c = chords[i];
+    for (std::size_t j = i + 1; j < chords.size(); ++j) {
+      const Chord& d = chords[j];
+      if (std::max(c.ad.x, c.bd.x) < std::min(d.ad.x, d.bd.x) || std::min(c.ad.x, c.bd.x) > std::max(d.ad.x, d.bd.x) ||
+          std::max(c.ad.y, c.bd.y) < std::min(d.ad.y, d.bd.y) || std::min(c.ad.y, c.bd.y) > std::max(d.ad.y, d.bd.y))
+        continue;
+      const int o1 = orientation(c.a, c.b, d.a), o2 = orientation(c.a, c.b, d.b);
+      const int o3 = orientation(d.a, d.b, c.a), o4 = orientation(d.a, d.b, c.b);
+      if (o1 * o2 >= 0 || o3 * o4 >= 0) continue;  // proper crossings only
+      add_candidate(intersect_lines({c.a, c.b}, {d.a, d.b}), -1);
+    }
+  }
+}
+
+StaticCover CoverSolver::run() {
+  StaticCover cover;
+  const int nt = static_cast<int>(tri_.triangles.size());
+  tri_witnesses_.assign(nt, {});
+  for (int v = 0; v < floor_.size(); ++v) add_candidate(floor_.vertices()[v], v);
+  if (options_.chord_candidates) add_chord_candidates();
+  // First witnesses: each triangle's centre, and a point near each convex corner.
+  std::vector<int> corner_triangle(floor_.size(), -1);
+  for (int t = 0; t < nt; ++t)
+    for (int v : tri_.triangles[t])
+      if (corner_triangle[v] < 0) corner_triangle[v] = t;
+  say("static cover: " + std::to_string(nt) + " triangles, " + std::to_string(floor_.size()) + " vertices");
+  for (int t = 0; t < nt; ++t) {
+    std::vector<Point> tr;
+    for (int v : tri_.triangles[t]) tr.push_back(floor_.vertices()[v]);
+    add_witness(simple_interior_point(tr), t);
+  }
+  for (int v = 0; v < floor_.size(); ++v) {
+    if (floor_.reflex(v) || corner_triangle[v] < 0) continue;
+    const int t = corner_triangle[v];
+    std::vector<Point> tr;
+    for (int u : tri_.triangles[t]) tr.push_back(floor_.vertices()[u]);
+    const Point c = centroid(tr), &p = floor_.vertices()[v];
+    // An eighth of the way from the corner to the centre, rounded where it stays inside.
+    Point q(p.x + (c.x - p.x) / 8, p.y + (c.y - p.y) / 8);
+    const PointD qd = nearest_double(q);
+    const Point r{Rational(qd.x), Rational(qd.y)};
+    add_witness(strictly_inside(tr, r) ? r : q, t);
+  }
+  std::vector<int> solution;
+  std::vector<TriangleProof> proofs(nt);
+  std::vector<char> proof_valid(nt, 0);
+  double ilp_seconds = 0, proof_seconds = 0;
+  for (cover.iterations = 1;; ++cover.iterations) {
+    if (out_of_time()) {
+      cover.reason = "time limit";
+      break;
+    }
+    if (cover.iterations > options_.max_iterations) {
+      cover.reason = "round limit";
+      break;
+    }
+    // Witnesses no candidate sees become candidates themselves.
+    for (std::size_t w = 0; w < wit_.size(); ++w)
+      if (wit_[w].seers.empty()) add_candidate(wit_[w].p, -1);
+    std::vector<std::vector<int>> rows;
+    rows.reserve(wit_.size());
+    for (const Witness& w : wit_) rows.push_back(w.seers);
+    // Start from the last round's cover, completed greedily for the new witnesses.
+    std::vector<char> in(cand_.size(), 0);
+    for (int g : solution) in[g] = 1;
+    for (const auto& r : rows)
+      if (std::none_of(r.begin(), r.end(), [&](int c) { return in[c] != 0; })) in[r.front()] = 1;
+    std::vector<int> start;
+    for (std::size_t c = 0; c < in.size(); ++c)
+      if (in[c]) start.push_back(static_cast<int>(c));
+    auto t0 = Clock::now();
+    double budget = options_.ilp_seconds;
+    if (options_.time_limit_seconds > 0)
+      budget = std::min(budget, std::max(0.5, options_.time_limit_seconds - seconds_since(start_)));
+    const SetCoverResult ilp = solve_set_cover(static_cast<int>(cand_.size()), rows, start, budget);
+    ilp_seconds += seconds_since(t0);
+    solution = ilp.chosen;
+    cover.discretisation_optimal = ilp.optimal;
+    std::vector<char> chosen(cand_.size(), 0);
+    for (int g : solution) chosen[g] = 1;
+    // Prove triangle by triangle; a triangle's earlier proof stands while its guards remain.
+    t0 = Clock::now();
+    std::vector<int> todo;
+    for (int t = 0; t < nt; ++t) {
+      bool valid = proof_valid[t] && proofs[t].proved;
+      for (int g : proofs[t].used) valid = valid && chosen[g];
+      if (!valid) todo.push_back(t);
+    }
+    parallel_for(static_cast<int>(todo.size()), std::max(1, options_.threads), [&](int k, int) {
+      proofs[todo[k]] = prove_triangle(todo[k], chosen, solution);
+    });
+    for (int t : todo) proof_valid[t] = 1;
+    proof_seconds += seconds_since(t0);
+    int failed = 0, limited = 0;
+    std::vector<std::pair<Point, int>> found;
+    for (int t = 0; t < nt; ++t) {
+      if (proofs[t].proved) continue;
+      ++failed;
+      for (const Point& p : proofs[t].counterexamples) found.emplace_back(p, t);
+      if (proofs[t].counterexamples.empty()) ++limited;
+    }
+    say("static cover: round " + std::to_string(cover.iterations) + ": " + std::to_string(solution.size()) +
+        " guards" + (ilp.optimal ? "" : " (not proved optimal)") + ", " + std::to_string(wit_.size()) + " witnesses, " +
+        std::to_string(cand_.size()) + " candidates, " + std::to_string(failed) + " triangles not yet seen");
+    if (failed == 0) {
+      cover.verdict = CoverVerdict::kProved;
+      break;
+    }
+    if (found.empty()) {
+      cover.reason = "proof limit";
+      break;
+    }
+    // Each unseen point becomes a witness. (Its visibility polygon's corners as candidates, as some
+    // solvers do, sit exactly where sight ends: covers then leave ever thinner slivers unseen and
+    // the rounds do not end. The chord crossings see round corners with room to spare.)
+    for (const auto& [p, t] : found) {
+      add_witness(p, t);
+      proof_valid[t] = 0;
+    }
+  }
+  cover.witnesses = static_cast<int>(wit_.size());
+  cover.candidates = static_cast<int>(cand_.size());
+  cover.ilp_seconds = ilp_seconds;
+  cover.proof_seconds = proof_seconds;
+  cover.visibility_seconds = visibility_seconds_;
+  if (cover.verdict != CoverVerdict::kProved) {
+    cover.seconds = seconds_since(start_);
+    return cover;
+  }
+  // Irredundant: each guard needs a witness no other guard sees. A guard without one is dropped
+  // when the proof holds without it.
+  std::vector<char> chosen(cand_.size(), 0);
+  for (int g : solution) chosen[g] = 1;
+  std::map<int, Point> private_of;
+  for (std::size_t k = 0; k < solution.size(); ++k) {
+    const int g = solution[k];
+    std::optional<Point> mine;
+    for (const Witness& w : wit_) {
+      if (!std::binary_search(w.seers.begin(), w.seers.end(), g)) continue;
+      bool alone = true;
+      for (int h : solution)
+        if (h != g && chosen[h] && floor_.sees(cand_[h], cand_d_[h], w.p, w.d)) {
+          alone = false;
+          break;
+        }
+      if (alone) {
+        mine = w.p;
+        break;
+      }
+    }
+    if (mine) {
+      private_of.emplace(g, *mine);
+      continue;
+    }
+    // Try without g: re-prove the triangles that used it.
+    chosen[g] = 0;
+    std::vector<int> rest;
+    for (int h : solution)
+      if (chosen[h]) rest.push_back(h);
+    bool holds = true;
+    std::vector<std::pair<int, TriangleProof>> redone;
+    for (int t = 0; t < nt && holds; ++t) {
+      if (!std::binary_search(proofs[t].used.begin(), proofs[t].used.end(), g)) continue;
+      TriangleProof p = prove_triangle(t, chosen, rest);
+      if (!p.proved) {
+        holds = false;
+        if (!p.counterexamples.empty()) mine = p.counterexamples.front();
+      }
+      redone.emplace_back(t, std::move(p));
+    }
+    if (holds) {
+      for (auto& [t, p] : redone) proofs[t] = std::move(p);
+      continue;  // g dropped
+    }
+    chosen[g] = 1;
+    if (!mine) throw Error("internal error: a static guard with no private witness");
+    private_of.emplace(g, *mine);
+  }
+  std::map<int, int> guard_of;
+  for (int g : solution) {
+    if (!chosen[g]) continue;
+    guard_of[g] = static_cast<int>(cover.guards.size());
+    cover.guards.push_back(cand_[g]);
+    cover.guard_vertex.push_back(cand_vertex_[g]);
+    cover.private_witness.push_back(private_of.at(g));
+  }
+  for (int t = 0; t < nt; ++t)
+    for (const auto& [piece, g] : proofs[t].leaves) cover.pieces.push_back({piece, guard_of.at(g), t});
+  say("static cover: lower bound");
+  cover.lower_bound_witnesses = lower_bound();
+  cover.seconds = seconds_since(start_);
+  return cover;
+}
+
+}  // namespace
+
+StaticCover solve_static_cover(const Polygon& polygon, const Triangulation& triangulation,
+                               const StaticCoverOptions& options, const CoverProgress& progress) {
+  CoverSolver solver(polygon, triangulation, options, progress);
+  return solver.run();
+}
+
+std::string check_cover_proof(const Polygon& polygon, const Triangulation& triangulation, const StaticCover& cover) {
+  const FloorIndex floor(polygon);
+  std::vector<std::vector<int>> by_triangle(triangulation.triangles.size());
+  for (std::size_t i = 0; i < cover.pieces.size(); ++i) {
+    const CoverPiece& p = cover.pieces[i];
+    if (p.triangle < 0 || p.triangle >= static_cast<int>(by_triangle.size())) return "piece " + std::to_string(i) + ": no such triangle";
+    if (p.guard < 0 || p.guard >= static_cast<int>(cover.guards.size())) return "piece " + std::to_string(i) + ": no such guard";
+    by_triangle[p.triangle].push_back(static_cast<int>(i));
+  }
+  for (std::size_t t = 0; t < by_triangle.size(); ++t) {
+    std::vector<Point> tr;
+    for (int v : triangulation.triangles[t]) tr.push_back(floor.vertices()[v]);
+    Rational area = 0;
+    for (int i : by_triangle[t]) {
+      const CoverPiece& p = cover.pieces[i];
+      const std::size_t m = p.polygon.size();
+      if (m < 3) return "piece " + std::to_string(i) + ": fewer than 3 corners";
+      for (std::size_t k = 0; k < m; ++k)
+        if (orientation(p.polygon[k], p.polygon[(k + 1) % m], p.polygon[(k + 2) % m]) <= 0)
+          return "piece " + std::to_string(i) + ": not strictly convex and counter-clockwise";
+      for (const Point& q : p.polygon)
+        for (int k = 0; k < 3; ++k)
+          if (orientation(tr[k], tr[(k + 1) % 3], q) < 0) return "piece " + std::to_string(i) + ": outside its triangle";
+      if (!floor.sees_convex(cover.guards[p.guard], p.polygon))
+        return "piece " + std::to_string(i) + ": its guard does not see it whole";
+      area += twice_signed_area(p.polygon);
+    }
+    // Pairwise disjoint interiors (a separating edge line), and the areas add up.
+    const auto& ids = by_triangle[t];
+    for (std::size_t a = 0; a < ids.size(); ++a)
+      for (std::size_t b = a + 1; b < ids.size(); ++b) {
+        const auto &P = cover.pieces[ids[a]].polygon, &Q = cover.pieces[ids[b]].polygon;
+        const auto separates = [](const std::vector<Point>& A, const std::vector<Point>& B) {
+          for (std::size_t k = 0; k < A.size(); ++k) {
+            bool all = true;
+            for (const Point& q : B)
+              if (orientation(A[k], A[(k + 1) % A.size()], q) > 0) {
+                all = false;
+                break;
+              }
+            if (all) return true;
+          }
+          return false;
+        };
+        if (!separates(P, Q) && !separates(Q, P))
+          return "pieces " + std::to_string(ids[a]) + " and " + std::to_string(ids[b]) + " overlap";
+      }
+    if (area != twice_signed_area(tr)) return "triangle " + std::to_string(t) + ": its pieces do not fill it";
+  }
+  return "";
+}
+
+}  // namespace guardspeed::cover

@@ -1,0 +1,78 @@
+#pragma once
+/// @file static_cover.h
+/// The static cover (the art gallery problem with point guards, docs/static_cover.md): the
+/// fewest points of the floor whose closed visibility polygons together cover it, holes
+/// included. An iterative integer program over finite sets of guard candidates and witnesses
+/// (after Couto, de Rezende and de Souza, and Tozoni, de Rezende and de Souza's AGSol), solved
+/// by CBC; every delivered cover proved exactly, irredundant, with a certified lower bound.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "types.h"
+
+namespace guardspeed::cover {
+
+struct StaticCoverOptions {
+  /// Stop (the cover is then `kUnfinished`) after this many seconds of the cover's own work;
+  /// 0: no limit.
+  double time_limit_seconds = 0;
+  int max_iterations = 500;       ///< rounds of integer program and proof
+  double ilp_seconds = 60;        ///< CBC's budget per round (the round's best cover is kept)
+  int max_pieces_per_triangle = 4096;  ///< proof pieces of one triangle before giving up there
+  int threads = 1;                ///< proof workers (the result does not depend on it)
+  /// Guard candidates at the ends and crossings of the walls' extensions at reflex vertices.
+  bool chord_candidates = true;
+};
+
+enum class CoverVerdict {
+  kProved,      ///< every point of the floor is seen by a guard: `pieces` is the proof
+  kUnfinished,  ///< the time or round limit came first (`reason`)
+};
+
+/// A piece of the proof: a convex polygon of the floor that one guard sees entirely (the convex
+/// hull of the piece and the guard lies in the floor).
+struct CoverPiece {
+  std::vector<Point> polygon;  ///< counter-clockwise
+  int guard = 0;               ///< index into StaticCover::guards
+  int triangle = 0;            ///< the triangle of the floor's triangulation it lies in
+};
+
+struct StaticCover {
+  CoverVerdict verdict = CoverVerdict::kUnfinished;
+  std::string reason;                  ///< why unfinished ("time limit", "round limit")
+  std::vector<Point> guards;           ///< in the order found; exact points of the floor
+  std::vector<int> guard_vertex;       ///< per guard: the floor vertex it stands on, or -1
+  std::vector<CoverPiece> pieces;      ///< the proof, triangle by triangle
+  /// Per guard: a witness no other guard sees (exact), so that no guard can be dropped.
+  std::vector<Point> private_witness;
+  /// Witnesses whose visibility polygons are pairwise disjoint: no point sees two, so every
+  /// static cover has at least this many guards.
+  std::vector<Point> lower_bound_witnesses;
+  int lower_bound() const { return static_cast<int>(lower_bound_witnesses.size()); }
+  /// The last integer program was solved to optimality: no cover from the final candidates
+  /// that sees the final witnesses is smaller.
+  bool discretisation_optimal = false;
+  int iterations = 0;
+  int witnesses = 0;
+  int candidates = 0;
+  double seconds = 0;          ///< wall time of the cover's own work
+  double ilp_seconds = 0;      ///< of which in CBC
+  double visibility_seconds = 0;  ///< of which in visibility polygons and the sight matrix
+  double proof_seconds = 0;    ///< of which in the proof
+};
+
+using CoverProgress = std::function<void(const std::string&)>;
+
+/// Computes a proved static cover of the validated polygon (outer ring and holes), given its
+/// triangulation (triangulate_polygon). Deterministic for given options.
+StaticCover solve_static_cover(const Polygon& polygon, const Triangulation& triangulation,
+                               const StaticCoverOptions& options, const CoverProgress& progress = {});
+
+/// Exact check of a cover's proof, independent of how it was found: every piece is convex,
+/// its guard sees it whole, and the pieces of each triangle of `triangulation` add up to the
+/// triangle's area. Returns "" when it holds, else what fails.
+std::string check_cover_proof(const Polygon& polygon, const Triangulation& triangulation, const StaticCover& cover);
+
+}  // namespace guardspeed::cover

@@ -1,0 +1,227 @@
+// The static cover (src/cover/): exact sight tests, visibility polygons, the cover and its proof.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "cover/floor_index.h"
+#include "cover/static_cover.h"
+#include "cover/visibility_polygon.h"
+#include "geometry/exact_geometry.h"
+#include "geometry/triangulate.h"
+#include "test_support.h"
+
+using namespace guardspeed;
+using namespace guardspeed::cover;
+using guardspeed::test::load;
+
+namespace {
+
+const std::string kData = GUARDSPEED_DATA_DIR;
+
+Point centre(const Polygon& p, const Triangulation& t, int k) {
+  const FloorIndex f(p);
+  Rational x = 0, y = 0;
+  for (int v : t.triangles[k]) x += f.vertices()[v].x, y += f.vertices()[v].y;
+  return {x / 3, y / 3};
+}
+
+}  // namespace
+
+// Two exact answers that share no code: the floor's segment test, and membership in CGAL's
+// visibility polygon (triangular expansion), for every vertex against many interior points.
+TEST(StaticCover, SightTestAgreesWithVisibilityPolygons) {
+  for (const std::string name : {"agplib/random-100-1.pol", "agplib/randsimple-100-1.pol", "agplib/randvon-100-1.pol",
+                                  "with_holes/gB_simple-simple_25_100v-10h_1.pol", "with_holes/gD_ortho-ortho_20-100v-10h_1.pol"}) {
+    const Polygon polygon = load(kData + "/" + name);
+    const Triangulation tri = triangulate_polygon(polygon);
+    const FloorIndex floor(polygon);
+    const VisibilityOracle oracle(polygon);
+    int checked = 0;
+    for (std::size_t k = 0; k < tri.triangles.size(); k += 3) {
+      const Point w = centre(polygon, tri, static_cast<int>(k));
+      const VisibilityPolygon vis = oracle.visibility(w);
+      for (int v = 0; v < floor.size(); ++v) {
+        const bool in_polygon = locate_in_polygon(vis.ring, floor.vertices()[v]) >= 0;
+        ASSERT_EQ(floor.sees(floor.vertices()[v], w), in_polygon)
+            << name << ": vertex " << v << " (" << floor.vertices_d()[v].x << ", " << floor.vertices_d()[v].y
+            << ") against the centre of triangle " << k;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 1000) << name;
+  }
+}
+
+namespace {
+
+using guardspeed::test::polygon_from;
+
+StaticCover cover_of(const Polygon& p) {
+  StaticCoverOptions o;
+  o.threads = 2;
+  return solve_static_cover(p, triangulate_polygon(p), o);
+}
+
+/// A comb: a base 1 high and k teeth 1 wide and `depth` high, gaps 1 wide between them.
+Polygon comb(int k, int depth) {
+  std::vector<std::pair<std::string, std::string>> c{{"0", "0"}, {std::to_string(2 * k - 1), "0"}};
+  for (int i = k - 1; i >= 0; --i) {
+    c.emplace_back(std::to_string(2 * i + 1), std::to_string(1 + depth));
+    c.emplace_back(std::to_string(2 * i), std::to_string(1 + depth));
+    if (i > 0) {
+      c.emplace_back(std::to_string(2 * i), "1");
+      c.emplace_back(std::to_string(2 * i - 1), "1");
+    }
+  }
+  return polygon_from(c);
+}
+
+/// Exact, with code the cover does not use: the closed segment [p, q] in the closed floor.
+bool floor_segment(const Polygon& p, const Point& a, const Point& b) {
+  if (!guardspeed::test::reference_segment_inside(p.vertices, a, b)) return false;
+  for (const auto& hole : p.holes)
+    if (!segment_avoids_interior(hole, a, b)) return false;
+  return true;
+}
+
+/// The checks every delivered cover must pass, with assertions.
+void expect_sound(const Polygon& p, const StaticCover& c, const std::string& label) {
+  ASSERT_EQ(c.verdict, CoverVerdict::kProved) << label << ": " << c.reason;
+  EXPECT_EQ(check_cover_proof(p, triangulate_polygon(p), c), "") << label;
+  EXPECT_GE(static_cast<int>(c.guards.size()), c.lower_bound()) << label;
+  ASSERT_EQ(c.private_witness.size(), c.guards.size()) << label;
+  // Sampled, with code the cover does not use: every grid point of the floor is seen by a guard.
+  const BoxD box = bounding_box(p.vertices);
+  int samples = 0;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j) {
+      const Point x(Rational(box.x0) + (Rational(box.x1) - Rational(box.x0)) * Rational(2 * i + 1, 41),
+                    Rational(box.y0) + (Rational(box.y1) - Rational(box.y0)) * Rational(2 * j + 1, 40));
+      if (guardspeed::test::reference_locate(p.vertices, x) < 0) continue;
+      bool in_hole = false;
+      for (const auto& h : p.holes) in_hole = in_hole || guardspeed::test::reference_locate(h, x) > 0;
+      if (in_hole) continue;
+      ++samples;
+      bool seen = false;
+      for (const Point& g : c.guards) seen = seen || floor_segment(p, g, x);
+      EXPECT_TRUE(seen) << label << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") is seen by no guard";
+    }
+  EXPECT_GT(samples, 20) << label;
+  // Irredundant: each guard's private witness is seen by it and by no other guard.
+  for (std::size_t i = 0; i < c.guards.size(); ++i) {
+    EXPECT_TRUE(floor_segment(p, c.guards[i], c.private_witness[i])) << label << ": guard " << i;
+    for (std::size_t j = 0; j < c.guards.size(); ++j) {
+      if (j != i) {
+        EXPECT_FALSE(floor_segment(p, c.guards[j], c.private_witness[i])) << label << ": guards " << i << ", " << j;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST(StaticCover, CombWithKTeethNeedsK) {
+  for (int k : {1, 2, 5, 9}) {
+    const Polygon p = comb(k, 10);
+    const StaticCover c = cover_of(p);
+    expect_sound(p, c, "comb " + std::to_string(k));
+    EXPECT_EQ(static_cast<int>(c.guards.size()), k) << "comb with " << k << " teeth";
+    EXPECT_EQ(c.lower_bound(), k) << "comb with " << k << " teeth: the teeth's tips are pairwise invisible";
+  }
+}
+
+TEST(StaticCover, StarShapedPolygonNeedsOne) {
+  // A five-pointed star (its kernel is the inner pentagon) and the office-like hexagon H2.
+  const Polygon star = polygon_from({{"0", "-10"}, {"3", "-4"}, {"10", "-3"}, {"5", "1"}, {"6", "8"}, {"0", "4"},
+                                     {"-6", "8"}, {"-5", "1"}, {"-10", "-3"}, {"-3", "-4"}});
+  const Polygon h2 = polygon_from({{"0", "0"}, {"10", "0"}, {"10", "6"}, {"6", "2"}, {"4", "2"}, {"0", "6"}});
+  for (const Polygon* p : {&star, &h2}) {
+    const StaticCover c = cover_of(*p);
+    expect_sound(*p, c, "star-shaped");
+    EXPECT_EQ(c.guards.size(), 1u);
+  }
+}
+
+TEST(StaticCover, FindsAnOptimumThatNeedsAGuardOffTheVertices) {
+  // A pinwheel: four arms round a 4 x 4 square, each off-centre. Only the centre (2, 2) sees
+  // all four arms' ends, and it is no vertex: every vertex guard plan needs 2 or more.
+  const Polygon p = polygon_from({{"0", "-4"}, {"2", "-4"}, {"2", "0"}, {"8", "0"}, {"8", "2"}, {"4", "2"}, {"4", "8"},
+                                  {"2", "8"}, {"2", "4"}, {"-4", "4"}, {"-4", "2"}, {"0", "2"}});
+  const StaticCover c = cover_of(p);
+  expect_sound(p, c, "pinwheel");
+  ASSERT_EQ(c.guards.size(), 1u);
+  EXPECT_TRUE(c.guards[0] == Point(2, 2)) << c.guards[0].x << ", " << c.guards[0].y;
+  for (const Point& v : p.vertices) EXPECT_FALSE(c.guards[0] == v);
+  // No single vertex sees everything (so a vertex-only solver would need 2).
+  const FloorIndex floor(p);
+  for (const Point& v : p.vertices) {
+    bool all = true;
+    for (const Point& w : p.vertices) all = all && floor.sees(v, w);
+    EXPECT_FALSE(all);
+  }
+}
+
+TEST(StaticCover, SharedPlansAreProvedIrredundantAndAboveTheirLowerBound) {
+  for (const std::string name :
+       {"agplib/randsimple-20-1.pol", "agplib/random-40-1.pol", "agplib/randvon-100-1.pol", "agplib/vonkoch-100-1.pol",
+        "agplib/min-50-1.pol", "ipa_csv/skimage-horse.csv", "ipa_csv/held-7a.csv", "sbd_cgal_poly/srpg_iso0000059.poly",
+        "with_holes/gB_simple-simple_25_100v-10h_1.pol", "with_holes/gD_ortho-ortho_20-100v-10h_1.pol",
+        "with_holes/spike100n1.pol", "with_holes/general_120_4.graphml.xz"}) {
+    const Polygon p = load(kData + "/" + name);
+    expect_sound(p, cover_of(p), name);
+  }
+}
+
+// The lower bound's witnesses, against visibility polygons of another CGAL algorithm (rotational
+// sweep) and plain exact predicates: no two of them have a common point in sight.
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Rotational_sweep_visibility_2.h>
+
+#include "geometry/cgal_exact.h"
+
+TEST(StaticCover, LowerBoundWitnessesShareNoPointInSight) {
+  using K = CGAL::Epeck;
+  using Arr = CGAL::Arrangement_2<CGAL::Arr_segment_traits_2<K>>;
+  const auto exact = [](const K::Point_2& q) { return cgal::to_exact(q); };
+  const auto point = [](const Point& p) { return cgal::to_point(p); };
+  for (const std::string name : {"agplib/randsimple-60-1.pol", "agplib/random-100-1.pol", "with_holes/gB_simple-simple_25_100v-10h_1.pol"}) {
+    const Polygon p = load(kData + "/" + name);
+    const StaticCover c = cover_of(p);
+    ASSERT_EQ(c.verdict, CoverVerdict::kProved) << name;
+    ASSERT_GE(c.lower_bound(), 2) << name;
+    Arr env;
+    std::vector<Arr::X_monotone_curve_2> segs;
+    const auto add = [&](const std::vector<Point>& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) segs.emplace_back(point(r[i]), point(r[(i + 1) % r.size()]));
+    };
+    add(p.vertices);
+    for (const auto& h : p.holes) add(h);
+    CGAL::insert_non_intersecting_curves(env, segs.begin(), segs.end());
+    Arr::Face_const_handle floor;
+    for (auto e = env.halfedges_begin(); e != env.halfedges_end(); ++e)
+      if (e->source()->point() == point(p.vertices[0]) && e->target()->point() == point(p.vertices[1])) floor = e->face();
+    CGAL::Rotational_sweep_visibility_2<Arr> sweep(env);
+    std::vector<std::vector<Point>> vis;
+    for (const Point& w : c.lower_bound_witnesses) {
+      Arr out;
+      const auto f = sweep.compute_visibility(point(w), floor, out);
+      std::vector<Point> ring;
+      auto e = f->outer_ccb();
+      const auto first = e;
+      do ring.push_back(exact(e->source()->point()));
+      while (++e != first);
+      vis.push_back(ring);
+    }
+    for (std::size_t a = 0; a < vis.size(); ++a)
+      for (std::size_t b = a + 1; b < vis.size(); ++b) {
+        bool meet = locate_in_polygon(vis[a], vis[b][0]) >= 0 || locate_in_polygon(vis[b], vis[a][0]) >= 0;
+        for (std::size_t i = 0; i < vis[a].size() && !meet; ++i)
+          for (std::size_t j = 0; j < vis[b].size() && !meet; ++j)
+            meet = segments_intersect(vis[a][i], vis[a][(i + 1) % vis[a].size()], vis[b][j], vis[b][(j + 1) % vis[b].size()]);
+        EXPECT_FALSE(meet) << name << ": lower-bound witnesses " << a << " and " << b << " see a common point";
+      }
+  }
+}
