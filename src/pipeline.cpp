@@ -285,6 +285,14 @@ Polygon report_floor(const Report& r) {
   return floor;
 }
 
+PlanChoice parse_plan_choice(const std::string& name) {
+  if (name == "auto") return PlanChoice::kAuto;
+  if (name == "cells") return PlanChoice::kCells;
+  if (name == "cover") return PlanChoice::kCover;
+  if (name == "fewest") return PlanChoice::kFewest;
+  throw Error("unknown --plan '" + name + "' (auto, cells, cover, fewest)");
+}
+
 PlanChoice resolved_plan(const SolveOptions& options) {
   if (options.plan != PlanChoice::kAuto) return options.plan;
   return options.max_speed_ratio && *options.max_speed_ratio == 0 ? PlanChoice::kFewest : PlanChoice::kCells;

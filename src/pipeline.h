@@ -77,6 +77,9 @@ struct SolveOptions {
   int cover_max_vertices = 5000;
 };
 
+/// "auto", "cells", "cover", "fewest". @throws Error for any other name.
+PlanChoice parse_plan_choice(const std::string& name);
+
 /// The plan choice `options` resolves to (kAuto resolved).
 PlanChoice resolved_plan(const SolveOptions& options);
 

@@ -63,12 +63,24 @@ guardspeed_bad_cli(nan_speed "evader-speed must be a positive" solve ${EX}/offic
 guardspeed_bad_cli(non_numeric_speed "evader-speed" solve ${EX}/office.wkt --evader-speed fast)
 guardspeed_bad_cli(bad_rule "unknown partition rule" solve ${EX}/office.wkt --partition-rule greedy)
 guardspeed_bad_cli(no_subcommand "subcommand")
+guardspeed_bad_cli(bad_plan "unknown --plan 'static' \\(auto, cells, cover, fewest\\)" solve ${EX}/office.wkt --plan static)
+guardspeed_bad_cli(negative_cover_max_vertices "--cover-max-vertices must not be negative"
+                   solve ${EX}/office.wkt --cover-max-vertices -1)
 guardspeed_bad_cli(orthogonal_rule_on_a_slanted_polygon "the polygon is not orthogonal"
                    solve ${EX}/office.wkt --partition-rule orthogonal)
 guardspeed_bad_cli(orthogonal_rule_with_a_straight_angle "vertex 10 \\(743, -87\\) is a straight angle"
                    solve ${GUARDSPEED_DATA_DIR}/ipa_csv/mapbox-building.csv --partition-rule orthogonal)
 guardspeed_bad_cli(self_intersecting "self-intersecting boundary: edge 1-2 and edge 3-0 intersect"
                    solve ${CMAKE_CURRENT_SOURCE_DIR}/data/bowtie.wkt)
+
+# The static cover: delivered at --max-speed-ratio 0 with fewer guards than the cells, proved, with
+# its lower bound; above --cover-max-vertices the cell plan is delivered and the summary says so.
+add_test(NAME cli.static_cover COMMAND ${GS} solve ${EX}/office.wkt --max-speed-ratio 0)
+set_tests_properties(cli.static_cover PROPERTIES PASS_REGULAR_EXPRESSION
+  "guards: 9 +\\(the static cover.*static cover: 9 static guards .* proved by [0-9]+ convex pieces; lower bound 9 \\(gap 0\\).*delivered: the static cover \\(9 static guards; the cell plan needs 1[0-9] at V_g\\*/V_e 0\\)")
+add_test(NAME cli.static_cover_over_its_vertex_cap COMMAND ${GS} solve ${EX}/office.wkt --plan cover --cover-max-vertices 50)
+set_tests_properties(cli.static_cover_over_its_vertex_cap PROPERTIES PASS_REGULAR_EXPRESSION
+  "delivered: the cell plan \\(11 guards\\); the static cover was not tried: 72 vertices, above --cover-max-vertices 50; the cell plan is delivered")
 
 # Verification and simulation through the command line: exit 0 when verified, 2 when a plan in
 # the final report is not.

@@ -360,10 +360,7 @@ struct PlanArgs {
         throw Error("--max-speed-ratio must be a number from 0 to 1e12");
       o.max_speed_ratio = v;
     }
-    if (plan == "cells") o.plan = PlanChoice::kCells;
-    else if (plan == "cover") o.plan = PlanChoice::kCover;
-    else if (plan == "fewest") o.plan = PlanChoice::kFewest;
-    else if (plan != "auto") throw Error("unknown --plan '" + plan + "' (auto, cells, cover, fewest)");
+    o.plan = parse_plan_choice(plan);
     o.cover_max_vertices = cover_max_vertices;
     check_options(o);
     return o;

@@ -44,8 +44,9 @@ py::object to_python(const nlohmann::ordered_json& j) {
 }
 
 SolveOptions options_from(double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
-                          const std::string& partition_rule, bool verify) {
+                          const std::string& partition_rule, bool verify, const std::string& plan) {
   SolveOptions o;
+  o.plan = parse_plan_choice(plan);
   o.evader_speed = evader_speed;
   if (partition_rule == "best")
     o.best_rule = true;
@@ -75,9 +76,9 @@ PYBIND11_MODULE(guardspeed, m) {
   m.def(
       "solve",
       [](const std::string& path, double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
-         const std::string& partition_rule, bool verify, std::optional<std::string> format) {
+         const std::string& partition_rule, bool verify, std::optional<std::string> format, const std::string& plan) {
         return guarded([&] {
-          SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify);
+          SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan);
           if (format) o.format = parse_format_name(*format);
           py::gil_scoped_release release;
           return solve_file(path, o);
@@ -85,16 +86,17 @@ PYBIND11_MODULE(guardspeed, m) {
       },
       py::arg("path"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
-      py::arg("format") = py::none(),
+      py::arg("format") = py::none(), py::arg("plan") = "auto",
       "Plans and proves the floor plan in `path` (pol, poly, wkt, geojson, csv, graphml[.xz]); returns the "
-      "report as a dict (the JSON report's fields).");
+      "report as a dict (the JSON report's fields). `plan`: auto, cells, cover (the static cover, the art "
+      "gallery problem) or fewest, as for `guardspeed solve --plan`.");
   m.def(
       "solve_polygon",
       [](const std::vector<std::pair<double, double>>& points, double evader_speed, const std::string& merge,
          std::optional<double> max_speed_ratio, const std::string& partition_rule, bool verify,
-         const std::vector<std::vector<std::pair<double, double>>>& holes) {
+         const std::vector<std::vector<std::pair<double, double>>>& holes, const std::string& plan) {
         return guarded([&] {
-          const SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify);
+          const SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan);
           RawPolygon raw;
           raw.source = "<points>";
           for (const auto& [x, y] : points) {
@@ -115,7 +117,7 @@ PYBIND11_MODULE(guardspeed, m) {
       },
       py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
-      py::arg("holes") = std::vector<std::vector<std::pair<double, double>>>{},
+      py::arg("holes") = std::vector<std::vector<std::pair<double, double>>>{}, py::arg("plan") = "auto",
       "Plans and proves the polygon with vertices `points` ([(x, y), ...], either orientation, each double "
       "taken exactly) and holes `holes` ([[(x, y), ...], ...]); returns the report as a dict.");
 }

@@ -32,6 +32,25 @@ def test_solve_returns_the_json_report():
         assert r[key] == cli[key], key
 
 
+def test_static_cover_plan():
+    r = guardspeed.solve(OFFICE, plan="cover")
+    assert r["plan_kind"] == "static-cover" and r["static_cover"]["delivered"]
+    c = r["static_cover"]
+    assert c["verdict"] == "proved" and c["check"] == "passed"
+    assert r["guards_total"] == len(c["guards"]) and r["speed_ratio"] == 0
+    assert r["bounds"]["static_lower"] == c["lower_bound"] <= r["guards_total"] < r["cell_guards_total"]
+    assert r["bounds"]["static_gap"] == r["guards_total"] - c["lower_bound"]
+    # Every guard holds a share of the proof, and the shares add up to the floor's area.
+    assert all(g["pieces"] > 0 for g in c["guards"])
+    ring = r["polygon"]
+    area = sum(ring[i - 1][0] * ring[i][1] - ring[i][0] * ring[i - 1][1] for i in range(len(ring))) / 2
+    assert math.isclose(sum(g["area"] for g in c["guards"]), area, rel_tol=1e-9)
+    # The cells stay the default where guards may move.
+    assert guardspeed.solve(OFFICE)["plan_kind"] == "cells"
+    with pytest.raises(ValueError, match="unknown --plan"):
+        guardspeed.solve(OFFICE, plan="bogus")
+
+
 def test_solve_polygon_takes_points_in_either_orientation():
     h1 = [(0, 0), (10, 0), (10, 6), (6, 1), (3, 1), (0, 4)]  # ORACLES H1: V_g*/V_e = 2/5
     a = guardspeed.solve_polygon(h1)

@@ -15,9 +15,10 @@ SCHEMA = json.load(open(os.environ["GUARDSPEED_SCHEMA"]))
 
 PLANS = [OFFICE] + [os.path.join(DATA, f) for f in (
     "agplib/randsimple-200-1.pol", "agplib/random-100-1.pol", "ipa_csv/skimage-horse.csv",
-    "sbd_cgal_poly/srpg_iso0000143.poly", "office_like/simple_200_1.graphml.xz")]
+    "sbd_cgal_poly/srpg_iso0000143.poly", "office_like/simple_200_1.graphml.xz",
+    "with_holes/gB_simple-simple_25_100v-10h_1.pol")]
 VARIANTS = [[], ["--no-merge"], ["--no-verify"], ["--no-replan"], ["--max-speed-ratio", "0"],
-            ["--merge", "greedy"]]
+            ["--merge", "greedy"], ["--plan", "cover"], ["--plan", "cover", "--cover-max-vertices", "10"]]
 
 
 def report(path, extra):
