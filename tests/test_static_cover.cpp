@@ -225,3 +225,64 @@ TEST(StaticCover, LowerBoundWitnessesShareNoPointInSight) {
       }
   }
 }
+
+#include "report/write_certificate.h"
+
+// The certificate's static cover re-checked from its JSON alone, with the tests' own predicates:
+// the pieces fill the floor's triangles (areas, containment), and each guard sees its pieces'
+// corners (the hull's boundary then lies in the simply connected floor).
+TEST(StaticCover, CertificateRechecksIndependently) {
+  SolveOptions o;
+  o.plan = PlanChoice::kCover;
+  const Report r = solve_file(std::string(GUARDSPEED_EXAMPLES_DIR) + "/office.wkt", o);
+  ASSERT_TRUE(r.cover_delivered);
+  const auto cert = certificate_to_json(r, {});
+  const auto& c = cert.at("static_cover");
+  const auto point = [](const nlohmann::ordered_json& j) {
+    return Point(Rational(j.at(0).get<std::string>()), Rational(j.at(1).get<std::string>()));
+  };
+  std::vector<Point> ring, guards;
+  for (const auto& p : cert.at("polygon")) ring.push_back(point(p));
+  for (const auto& g : c.at("guards")) guards.push_back(point(g));
+  const auto twice_area = [](const std::vector<Point>& v) {
+    Rational a = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) a += v[i].x * v[(i + 1) % v.size()].y - v[(i + 1) % v.size()].x * v[i].y;
+    return a;
+  };
+  std::vector<Rational> filled(c.at("triangles").size(), 0);
+  int corners = 0;
+  for (const auto& piece : c.at("pieces")) {
+    std::vector<Point> poly;
+    for (const auto& p : piece.at("polygon")) poly.push_back(point(p));
+    const int t = piece.at("triangle").get<int>();
+    std::vector<Point> tri;
+    for (const auto& v : c.at("triangles").at(t)) tri.push_back(ring.at(v.get<int>()));
+    for (const Point& q : poly) {
+      EXPECT_GE(guardspeed::test::reference_locate(tri, q), 0) << "a piece leaves its triangle";
+      EXPECT_TRUE(guardspeed::test::reference_segment_inside(ring, guards.at(piece.at("guard").get<int>()), q))
+          << "a guard does not see its piece's corner";
+      ++corners;
+    }
+    EXPECT_GT(twice_area(poly), 0);
+    filled[t] += twice_area(poly);
+  }
+  Rational floor_area = 0;
+  for (std::size_t t = 0; t < filled.size(); ++t) {
+    std::vector<Point> tri;
+    for (const auto& v : c.at("triangles").at(t)) tri.push_back(ring.at(v.get<int>()));
+    EXPECT_EQ(filled[t], twice_area(tri)) << "triangle " << t;
+    floor_area += twice_area(tri);
+  }
+  EXPECT_EQ(floor_area, twice_area(ring));
+  EXPECT_GT(corners, 100);
+  // Disjoint interiors within a triangle (so the equal areas mean they fill it).
+  for (std::size_t a = 0; a < c.at("pieces").size(); ++a)
+    for (std::size_t b = a + 1; b < c.at("pieces").size(); ++b) {
+      const auto &pa = c.at("pieces").at(a), &pb = c.at("pieces").at(b);
+      if (pa.at("triangle") != pb.at("triangle")) continue;
+      std::vector<Point> A, B;
+      for (const auto& p : pa.at("polygon")) A.push_back(point(p));
+      for (const auto& p : pb.at("polygon")) B.push_back(point(p));
+      EXPECT_TRUE(guardspeed::test::separated(A, B)) << "pieces " << a << " and " << b << " overlap";
+    }
+}

@@ -607,6 +607,7 @@ StaticCover CoverSolver::run() {
   }
   for (int t = 0; t < nt; ++t)
     for (const auto& [piece, g] : proofs[t].leaves) cover.pieces.push_back({piece, guard_of.at(g), t});
+  cover.triangles = tri_.triangles;
   say("static cover: lower bound");
   cover.lower_bound_witnesses = lower_bound();
   cover.seconds = seconds_since(start_);

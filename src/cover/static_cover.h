@@ -5,6 +5,7 @@
 /// included. An iterative integer program over finite sets of guard candidates and witnesses
 /// (after Couto, de Rezende and de Souza, and Tozoni, de Rezende and de Souza's AGSol), solved
 /// by CBC; every delivered cover proved exactly, irredundant, with a certified lower bound.
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -45,6 +46,9 @@ struct StaticCover {
   std::vector<Point> guards;           ///< in the order found; exact points of the floor
   std::vector<int> guard_vertex;       ///< per guard: the floor vertex it stands on, or -1
   std::vector<CoverPiece> pieces;      ///< the proof, triangle by triangle
+  /// The floor's triangulation the pieces refer to (indices into the outer ring's vertices, then
+  /// each hole's), so that a checker can see the pieces fill the floor.
+  std::vector<std::array<int, 3>> triangles;
   /// Per guard: a witness no other guard sees (exact), so that no guard can be dropped.
   std::vector<Point> private_witness;
   /// Witnesses whose visibility polygons are pairwise disjoint: no point sees two, so every

@@ -76,6 +76,23 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
               {"polygon", exact_ring(report.polygon.vertices)},
               {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
               {"cells", cells}};
+  if (report.static_cover && report.static_cover->verdict == cover::CoverVerdict::kProved) {
+    const cover::StaticCover& c = *report.static_cover;
+    json pieces = json::array();
+    for (const cover::CoverPiece& p : c.pieces)
+      pieces.push_back({{"polygon", exact_ring(p.polygon)}, {"guard", p.guard}, {"triangle", p.triangle}});
+    out["static_cover"] = {
+        {"delivered", report.cover_delivered},
+        {"test", "each piece is convex, lies in its triangle, and the convex hull of the piece and its guard lies in "
+                 "the floor; the pieces of a triangle have disjoint interiors and add up to its area"},
+        {"guards", exact_ring(c.guards)},
+        {"triangles", c.triangles},
+        {"pieces", pieces},
+        {"private_witnesses", exact_ring(c.private_witness)},
+        {"lower_bound_witnesses", exact_ring(c.lower_bound_witnesses)},
+        {"check", report.cover_check.empty() ? json("passed") : json(report.cover_check)}};
+    if (!report.cut) out["holes"] = json::array();
+  }
   // Exact coordinates of the stages' frame: the input's times 2^frame_exponent (a similar plan).
   if (report.frame_exponent != 0) out["frame_exponent"] = report.frame_exponent;
   if (report.cut) {  // with holes `polygon` is the cut polygon the cells index; the rings beside it
