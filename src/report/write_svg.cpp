@@ -78,7 +78,78 @@ void draw_segment(std::ostream& out, const Frame& f, const Point& a, const Point
 
 }  // namespace
 
+/// The delivered static cover: each guard's share of the proof in its colour, the guards, and the
+/// lower bound's witnesses (no one point sees two of them).
+void write_cover_svg(const Report& r, std::ostream& out) {
+  const cover::StaticCover& c = *r.static_cover;
+  const auto& v = r.cut ? r.cut->outer : r.polygon.vertices;
+  const auto [minx, miny, maxx, maxy] = bounding_box(v);
+  const double span = std::max(maxx - minx, maxy - miny);
+  const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
+  const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;
+  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 300.0);
+  const int g = static_cast<int>(c.guards.size());
+  const double mark = g > 300 ? 2.0 : g > 60 ? 3.0 : 4.5;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
+      << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height) << "\" font-family=\"sans-serif\">\n";
+  out << "<title>guardspeed: " << xml_escape(r.path) << " (static cover)</title>\n";
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g id=\"cover-pieces\" stroke=\"none\">\n";
+  for (const cover::CoverPiece& p : c.pieces)
+    draw_ring(out, f, p.polygon, "fill=\"" + piece_colour(p.guard) + "\" fill-opacity=\"0.55\"");
+  out << "</g>\n<g id=\"boundary\">\n";
+  draw_ring(out, f, v, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
+  if (r.cut)
+    for (const auto& hole : r.cut->holes) draw_ring(out, f, hole, "fill=\"#9a9a9a\" stroke=\"black\" stroke-width=\"1.2\"");
+  out << "</g>\n<g id=\"lower-bound-witnesses\" stroke=\"#d00000\" stroke-width=\"1.2\">\n";
+  for (const Point& w : c.lower_bound_witnesses) {
+    const PointD d = f.map(w);
+    const double k = mark * 0.7;
+    out << "<path d=\"M" << fmt(d.x - k) << "," << fmt(d.y - k) << " L" << fmt(d.x + k) << "," << fmt(d.y + k) << " M"
+        << fmt(d.x - k) << "," << fmt(d.y + k) << " L" << fmt(d.x + k) << "," << fmt(d.y - k) << "\"/>\n";
+  }
+  out << "</g>\n<g id=\"static-guards\" stroke=\"white\" stroke-width=\"0.8\">\n";
+  for (int i = 0; i < g; ++i) {
+    const PointD d = f.map(c.guards[i]);
+    out << "<rect x=\"" << fmt(d.x - mark) << "\" y=\"" << fmt(d.y - mark) << "\" width=\"" << fmt(2 * mark)
+        << "\" height=\"" << fmt(2 * mark) << "\" fill=\"#0d47a1\"/>\n";
+  }
+  const double lx = width - kLegend + 10;
+  double ly = kMargin + 10;
+  out << "</g>\n<g id=\"legend\" font-size=\"12\">\n";
+  out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
+      << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
+  ly += 18;
+  const std::string facts[] = {"the static cover: " + std::to_string(g) + " guards",
+                               "lower bound " + std::to_string(c.lower_bound()) + " (gap " +
+                                   std::to_string(g - c.lower_bound()) + ")",
+                               "the cell plan: " + std::to_string(r.cell_guards_total) + " guards",
+                               std::string(r.proved() ? "proved" : "NOT proved") + " by " +
+                                   std::to_string(c.pieces.size()) + " convex pieces",
+                               "guard speed 0 (every guard static)"};
+  for (const std::string& line : facts) {
+    out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << xml_escape(line) << "</text>\n";
+    ly += 16;
+  }
+  ly += 8;
+  auto entry = [&](const std::string& swatch, const std::string& label) {
+    out << "<g transform=\"translate(" << fmt(lx) << "," << fmt(ly) << ")\">" << swatch << "<text x=\"26\" y=\"5\">"
+        << label << "</text></g>\n";
+    ly += 20;
+  };
+  entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
+  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(1) + "\" fill-opacity=\"0.55\"/>",
+        "what one guard is proved to see");
+  entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#d00000\" stroke-width=\"1.2\"/>",
+        "lower bound: no point sees two");
+  if (r.cut) entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#9a9a9a\" stroke=\"black\"/>", "hole");
+  out << "</g>\n</svg>\n";
+}
+
 void write_svg(const Report& r, std::ostream& out) {
+  if (r.cover_delivered && r.static_cover) {
+    write_cover_svg(r, out);
+    return;
+  }
   const auto& v = r.polygon.vertices;
   const auto [minx, miny, maxx, maxy] = bounding_box(v);
   const double span = std::max(maxx - minx, maxy - miny);
