@@ -246,7 +246,8 @@ void check_options(const SolveOptions& options) {
     throw Error("--max-speed-ratio needs verification (it caps proved speeds); drop --no-verify");
 }
 
-CoverOutcome compute_static_cover(const Polygon& polygon, const SolveOptions& options, const ProgressFn& progress_in) {
+CoverOutcome compute_static_cover(const Polygon& polygon, const SolveOptions& options, const ProgressFn& progress_in,
+                                  std::vector<cover::MobileCellOffer> mobile, const Triangulation* mobile_triangulation) {
   CoverOutcome out;
   int n = polygon.size();
   for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());
@@ -264,9 +265,12 @@ CoverOutcome compute_static_cover(const Polygon& polygon, const SolveOptions& op
   const auto t0 = Clock::now();
   say(progress, "static cover of " + std::to_string(n) + " vertices");
   const Triangulation floor_triangles = triangulate_polygon(polygon);
+  if (!mobile.empty() && (!mobile_triangulation || mobile_triangulation->triangles != floor_triangles.triangles))
+    mobile.clear();  // the cells stand on another triangulation (holes cut open, quadrilaterals)
   cover::StaticCoverOptions co = options.cover;
   co.threads = worker_threads(options);
-  out.cover = cover::solve_static_cover(polygon, floor_triangles, co, [&](const std::string& m) { say(progress, m); });
+  out.cover = cover::solve_static_cover(polygon, floor_triangles, co, [&](const std::string& m) { say(progress, m); },
+                                        mobile);
   if (out.cover->verdict == cover::CoverVerdict::kProved) {
     out.check = cover::check_cover_proof(polygon, floor_triangles, *out.cover);
     if (!out.check.empty()) out.note = "the static cover's proof did not check: " + out.check;
@@ -310,21 +314,45 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     r.cell_guards_total = r.guards_total, r.cell_speed_ratio = r.speed_ratio;
     return r;
   }
-  // The static cover works on the floor as given (holes and all); the cell plan beside it.
-  CoverOutcome outcome = compute_static_cover(polygon, options, progress_in);
+  // The static cover works on the floor as given (holes and all); the cell plan beside it. With
+  // `fewest` the cell plan's proved mobile cells are offered to it: a mixed plan.
+  const Polygon floor = polygon;
   Report r = solve_cell_plan(std::move(polygon), options, progress_in);
   r.cell_guards_total = r.guards_total, r.cell_speed_ratio = r.speed_ratio;
+  std::vector<cover::MobileCellOffer> offers;
+  std::vector<int> offer_cell;
+  if (plan == PlanChoice::kFewest && !r.cut && r.proved()) {
+    for (std::size_t i = 0; i < r.cells.size(); ++i) {
+      const MergedCell& c = r.cells[i];
+      if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
+      cover::MobileCellOffer o;
+      for (int p : c.pieces)
+        for (int t : r.partition.pieces[p].triangles) o.triangles.push_back(t);
+      o.speed_ratio = c.speed_ratio;
+      offers.push_back(std::move(o));
+      offer_cell.push_back(static_cast<int>(i));
+    }
+  }
+  CoverOutcome outcome = compute_static_cover(floor, options, progress_in, std::move(offers), &r.triangulation);
   r.timings.cover_ms = outcome.ms;
   r.cover_check = outcome.check;
   r.cover_note = outcome.note.empty() ? "" : outcome.note + "; the cell plan is delivered";
   if (outcome.ok()) {
-    const int g = static_cast<int>(outcome.cover->guards.size());
-    // The cover's speed is 0: it wins unless the cells need fewer guards, or as few at speed 0.
-    const bool cells_better = r.proved() && (r.guards_total < g || (r.guards_total == g && r.speed_ratio == 0));
+    const cover::StaticCover& c = *outcome.cover;
+    double speed = 0;
+    std::vector<int> cells;
+    for (int m : c.mobile_cells) {
+      cells.push_back(offer_cell.at(m));
+      speed = std::max(speed, r.cells[offer_cell.at(m)].speed_ratio);
+    }
+    const int g = static_cast<int>(c.guards.size() + cells.size());
+    // It wins unless the cells need fewer guards, or as few at no higher speed.
+    const bool cells_better = r.proved() && (r.guards_total < g || (r.guards_total == g && r.speed_ratio <= speed));
     if (plan == PlanChoice::kCover || !cells_better) {
       r.cover_delivered = true;
+      r.cover_mobile_cells = cells;
       r.guards_total = g;
-      r.speed_ratio = 0;
+      r.speed_ratio = speed;
     }
   }
   r.static_cover = std::move(outcome.cover);

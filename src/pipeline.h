@@ -191,6 +191,9 @@ struct Report {
   bool cover_delivered = false;
   std::string cover_check;       ///< check_cover_proof's verdict on the cover ("" when it holds)
   std::string cover_note;        ///< why the cover was asked for and not delivered ("" otherwise)
+  /// A mixed plan (the static cover with some of the cell plan's mobile cells): those cells, as
+  /// indices into `cells`; empty for a static cover.
+  std::vector<int> cover_mobile_cells;
   int cell_guards_total = 0;
   double cell_speed_ratio = 0;
   /// True when the delivered plan is proved: every cell (and the hand-over premises), or the
@@ -217,7 +220,11 @@ struct CoverOutcome {
   double ms = 0;
   bool ok() const { return cover && cover->verdict == cover::CoverVerdict::kProved && check.empty(); }
 };
-CoverOutcome compute_static_cover(const Polygon& floor, const SolveOptions& options, const ProgressFn& progress = {});
+/// With `mobile` (a cell plan's proved mobile cells, as triangles of `floor`'s triangulation): a
+/// mixed plan. Offers are dropped (and `note` says so) when that triangulation is not theirs.
+CoverOutcome compute_static_cover(const Polygon& floor, const SolveOptions& options, const ProgressFn& progress = {},
+                                  std::vector<cover::MobileCellOffer> mobile = {},
+                                  const Triangulation* mobile_triangulation = nullptr);
 
 /// The floor a report's plan stands on: the input's rings (with holes, before they were cut).
 Polygon report_floor(const Report& report);

@@ -286,3 +286,59 @@ TEST(StaticCover, CertificateRechecksIndependently) {
       EXPECT_TRUE(guardspeed::test::separated(A, B)) << "pieces " << a << " and " << b << " overlap";
     }
 }
+
+// Mixed plans: static guards that share what they see, plus some of the cell plan's proved mobile
+// cells. Fewer guards than the static cover on these two and better than the cell plan, every point of the floor in a chosen
+// mobile cell or seen by a static guard (sampled, with the tests' own predicates), speed within
+// the cell plan's.
+TEST(StaticCover, MixedPlansUseMobileCellsToGoBelowTheStaticCover) {
+  for (const std::string name : {"agplib/random-40-1.pol", "agplib/random-100-1.pol"}) {
+    const std::string path = kData + "/" + name;
+    SolveOptions fewest, cover, cells;
+    fewest.plan = PlanChoice::kFewest;
+    cover.plan = PlanChoice::kCover;
+    cells.plan = PlanChoice::kCells;
+    const Report r = solve_file(path, fewest), s = solve_file(path, cover), c = solve_file(path, cells);
+    ASSERT_TRUE(r.cover_delivered) << name;
+    ASSERT_FALSE(r.cover_mobile_cells.empty()) << name;
+    EXPECT_TRUE(r.proved()) << name;
+    EXPECT_EQ(r.cover_check, "") << name;
+    EXPECT_EQ(r.guards_total, static_cast<int>(r.static_cover->guards.size() + r.cover_mobile_cells.size())) << name;
+    EXPECT_LT(r.guards_total, s.guards_total) << name << ": below the static cover";
+    // Better than the cell plan: fewer guards, or as many at a lower speed.
+    EXPECT_TRUE(r.guards_total < c.guards_total || (r.guards_total == c.guards_total && r.speed_ratio < c.speed_ratio))
+        << name << ": " << r.guards_total << " at " << r.speed_ratio << " against the cells' " << c.guards_total << " at "
+        << c.speed_ratio;
+    EXPECT_LE(r.speed_ratio, c.speed_ratio) << name;
+    std::vector<std::vector<Point>> rings;
+    for (int id : r.cover_mobile_cells) {
+      const MergedCell& m = r.cells.at(id);
+      ASSERT_EQ(m.guards.size(), 1u);
+      EXPECT_EQ(m.guards[0].kind, GuardKind::kMobile);
+      EXPECT_TRUE(m.check.ok());
+      EXPECT_LE(m.speed_ratio, r.speed_ratio);
+      rings.push_back(cycle_points(r.polygon.vertices, m.vertices));
+    }
+    const Polygon& p = r.polygon;
+    const BoxD box = bounding_box(p.vertices);
+    int in_cells = 0, by_static = 0;
+    for (int i = 0; i < 30; ++i)
+      for (int j = 0; j < 30; ++j) {
+        const Point x(Rational(box.x0) + (Rational(box.x1) - Rational(box.x0)) * Rational(2 * i + 1, 61),
+                      Rational(box.y0) + (Rational(box.y1) - Rational(box.y0)) * Rational(2 * j + 1, 60));
+        if (guardspeed::test::reference_locate(p.vertices, x) < 0) continue;
+        bool held = false;
+        for (const auto& ring : rings) held = held || guardspeed::test::reference_locate(ring, x) >= 0;
+        if (held) {
+          ++in_cells;
+          continue;
+        }
+        bool seen = false;
+        for (const Point& g : r.static_cover->guards) seen = seen || guardspeed::test::reference_segment_inside(p.vertices, g, x);
+        EXPECT_TRUE(seen) << name << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") in no mobile cell and seen by no static guard";
+        by_static += seen;
+      }
+    EXPECT_GT(in_cells, 0) << name;
+    EXPECT_GT(by_static, 0) << name;
+  }
+}

@@ -112,10 +112,19 @@ void print_cover(const Report& r, std::ostream& out) {
     const int g = static_cast<int>(c.guards.size());
     out << "  static cover: " << g << " static guards that share what they see (the art gallery problem), "
         << (r.cover_check.empty() ? "proved" : "NOT proved: " + r.cover_check) << " by " << c.pieces.size()
-        << " convex pieces; lower bound " << c.lower_bound() << " (gap " << g - c.lower_bound()
-        << ")\n";
+        << " convex pieces";
+    if (c.mobile_cells.empty())
+      out << "; lower bound " << c.lower_bound() << " (gap " << g - c.lower_bound() << ")\n";
+    else
+      out << " with " << c.mobile_cells.size() << " mobile cells; an all-static plan needs at least " << c.lower_bound()
+          << "\n";
   }
-  if (r.cover_delivered)
+  if (r.cover_delivered && !r.cover_mobile_cells.empty())
+    out << "  delivered: a mixed plan (" << r.guards_total << " guards: " << r.static_cover->guards.size()
+        << " static that share what they see, " << r.cover_mobile_cells.size()
+        << " mobile holding cells of the cell plan, V_g*/V_e " << r.speed_ratio << "; the cell plan needs "
+        << r.cell_guards_total << " at " << r.cell_speed_ratio << ")\n";
+  else if (r.cover_delivered)
     out << "  delivered: the static cover (" << r.guards_total << " static guards; the cell plan needs "
         << r.cell_guards_total << " at V_g*/V_e " << r.cell_speed_ratio << ")\n";
   else if (r.static_cover || !r.cover_note.empty())
@@ -177,7 +186,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", " << size_text(r) << ")\n";
   out << "  guards: " << r.guards_total << "   (";
   if (r.cover_delivered)
-    out << "the static cover; ";
+    out << (r.cover_mobile_cells.empty() ? "the static cover; " : "a mixed plan; ");
   else if (!r.cells.empty())
     out << r.cells.size() << " cells merged " << merge_method_name(r.merge) << " from " << r.plans.size()
         << " pieces, which need " << r.partition_guards_total << "; ";
@@ -206,7 +215,10 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
     out << "  (an orthogonal polygon: --partition-rule orthogonal plans groups of convex quadrilaterals, against "
            "floor(n/4) = "
         << r.polygon.size() / 4 << ")\n";
-  if (mobile_guards == 0 || r.cover_delivered) {
+  if (r.cover_delivered && !r.cover_mobile_cells.empty()) {
+    out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio << ", "
+        << r.cover_mobile_cells.size() << " mobile guard(s), the rest static)\n";
+  } else if (mobile_guards == 0 || r.cover_delivered) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
     out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio

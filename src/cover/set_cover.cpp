@@ -13,7 +13,7 @@ namespace guardspeed::cover {
 namespace {
 
 SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& rows, const std::vector<int>& start,
-                             double seconds);
+                             double seconds, const std::vector<double>& costs);
 
 bool covers(const std::vector<std::vector<int>>& rows, const std::vector<char>& in) {
   return std::all_of(rows.begin(), rows.end(), [&](const std::vector<int>& r) {
@@ -25,8 +25,8 @@ bool subset(const std::vector<int>& a, const std::vector<int>& b) {  // both asc
   return std::includes(b.begin(), b.end(), a.begin(), a.end());
 }
 
-/// The two exact reductions of a unit-cost set cover: a column whose rows all lie in another
-/// column's can be swapped for it (dominated: dropped, the lower index kept of two equal ones),
+/// The two exact reductions of a set cover: a column whose rows all lie in another column's of
+/// no higher cost can be swapped for it (dominated: dropped, the lower index kept of two equal ones),
 /// and a row whose columns include all of another row's is covered whenever that one is.
 /// Returns the kept columns (ascending) and, per kept row, its kept columns.
 struct Reduced {
@@ -35,7 +35,7 @@ struct Reduced {
   std::vector<std::vector<int>> rows;
 };
 
-Reduced reduce(int columns, const std::vector<std::vector<int>>& rows) {
+Reduced reduce(int columns, const std::vector<std::vector<int>>& rows, const std::vector<double>& cost) {
   std::vector<std::vector<int>> by_column(columns);
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (int c : rows[i]) by_column[c].push_back(static_cast<int>(i));
@@ -56,7 +56,7 @@ Reduced reduce(int columns, const std::vector<std::vector<int>>& rows) {
     for (int d : rows[rare]) {
       if (d == c || dropped[d]) continue;
       const auto& rd = by_column[d];
-      if (rd.size() < rc.size() || (rd.size() == rc.size() && d > c)) continue;
+      if (cost[d] > cost[c] || rd.size() < rc.size() || (rd.size() == rc.size() && cost[d] == cost[c] && d > c)) continue;
       if (subset(rc, rd)) {
         dropped[c] = 1;
         out.dominator[c] = d;
@@ -99,11 +99,12 @@ Reduced reduce(int columns, const std::vector<std::vector<int>>& rows) {
 }  // namespace
 
 SetCoverResult solve_set_cover(int all_columns, const std::vector<std::vector<int>>& all_rows,
-                               const std::vector<int>& all_start, double seconds) {
+                               const std::vector<int>& all_start, double seconds, const std::vector<double>& all_costs) {
   for (const auto& r : all_rows)
     if (r.empty()) throw Error("internal error: a witness that no candidate sees");
+  const std::vector<double> cost = all_costs.empty() ? std::vector<double>(all_columns, 1.0) : all_costs;
   // Solve the reduced program over the kept columns, renumbered.
-  const Reduced red = reduce(all_columns, all_rows);
+  const Reduced red = reduce(all_columns, all_rows, cost);
   std::vector<int> index_of(all_columns, -1);
   for (std::size_t k = 0; k < red.columns.size(); ++k) index_of[red.columns[k]] = static_cast<int>(k);
   const int columns = static_cast<int>(red.columns.size());
@@ -114,7 +115,9 @@ SetCoverResult solve_set_cover(int all_columns, const std::vector<std::vector<in
   for (int c : all_start) start.push_back(index_of[red.dominator[c]]);
   std::sort(start.begin(), start.end());
   start.erase(std::unique(start.begin(), start.end()), start.end());
-  SetCoverResult reduced = solve_reduced(columns, rows, start, seconds);
+  std::vector<double> kept_cost;
+  for (int c : red.columns) kept_cost.push_back(cost[c]);
+  SetCoverResult reduced = solve_reduced(columns, rows, start, seconds, kept_cost);
   for (int& c : reduced.chosen) c = red.columns[c];
   std::sort(reduced.chosen.begin(), reduced.chosen.end());
   return reduced;
@@ -123,7 +126,7 @@ SetCoverResult solve_set_cover(int all_columns, const std::vector<std::vector<in
 namespace {
 
 SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& rows,
-                             const std::vector<int>& start, double seconds) {
+                             const std::vector<int>& start, double seconds, const std::vector<double>& obj) {
   SetCoverResult result;
   if (rows.empty()) {
     result.optimal = true;
@@ -141,7 +144,7 @@ SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& r
     index.insert(index.end(), by_column[c].begin(), by_column[c].end());
     col_start[c + 1] = static_cast<CoinBigIndex>(index.size());
   }
-  const std::vector<double> value(index.size(), 1.0), lb(columns, 0.0), ub(columns, 1.0), obj(columns, 1.0);
+  const std::vector<double> value(index.size(), 1.0), lb(columns, 0.0), ub(columns, 1.0);
   const std::vector<double> row_lb(rows.size(), 1.0), row_ub(rows.size(), 1e30);
 
   std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> model(Cbc_newModel(), Cbc_deleteModel);
@@ -175,7 +178,7 @@ SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& r
   for (int c = 0; c < columns; ++c)
     if (in[c]) result.chosen.push_back(c);
   result.optimal = Cbc_isProvenOptimal(model.get()) != 0 && x != nullptr;
-  result.lower_bound = result.optimal ? static_cast<double>(result.chosen.size()) : Cbc_getBestPossibleObjValue(model.get());
+  result.lower_bound = Cbc_getBestPossibleObjValue(model.get());
   return result;
 }
 

@@ -157,8 +157,8 @@ bool rings_disjoint(const std::vector<Point>& a, const std::vector<PointD>& ad, 
 class CoverSolver {
  public:
   CoverSolver(const Polygon& polygon, const Triangulation& triangulation, const StaticCoverOptions& options,
-              const CoverProgress& progress)
-      : polygon_(polygon), tri_(triangulation), options_(options), progress_(progress), floor_(polygon),
+              const CoverProgress& progress, const std::vector<MobileCellOffer>& offers)
+      : polygon_(polygon), tri_(triangulation), options_(options), progress_(progress), offers_(offers), floor_(polygon),
         oracle_(polygon), start_(Clock::now()) {
     margin_ = floor_.scale() * 1e-9;
     grid_n_ = std::clamp(static_cast<int>(std::sqrt(static_cast<double>(floor_.size()))), 1, 2048);
@@ -195,6 +195,8 @@ class CoverSolver {
   const Triangulation& tri_;
   const StaticCoverOptions& options_;
   const CoverProgress& progress_;
+  const std::vector<MobileCellOffer>& offers_;
+  std::vector<int> tri_offer_;  // per triangle: the offered mobile cell holding it, or -1
   FloorIndex floor_;
   VisibilityOracle oracle_;
   Clock::time_point start_;
@@ -462,7 +464,16 @@ StaticCover CoverSolver::run() {
     const Point r{Rational(qd.x), Rational(qd.y)};
     add_witness(strictly_inside(tr, r) ? r : q, t);
   }
-  std::vector<int> solution;
+  tri_offer_.assign(nt, -1);
+  for (std::size_t m = 0; m < offers_.size(); ++m)
+    for (int t : offers_[m].triangles) {
+      if (t < 0 || t >= nt || tri_offer_[t] >= 0) throw Error("internal error: mobile cells offered that overlap");
+      tri_offer_[t] = static_cast<int>(m);
+    }
+  const int offers = static_cast<int>(offers_.size());
+  std::vector<int> solution;               // static candidates
+  std::vector<char> mobile_on(offers, 0);  // offered mobile cells chosen
+  const auto in_mobile = [&](int t) { return t >= 0 && tri_offer_[t] >= 0 && mobile_on[tri_offer_[t]]; };
   std::vector<TriangleProof> proofs(nt);
   std::vector<char> proof_valid(nt, 0);
   double ilp_seconds = 0, proof_seconds = 0;
@@ -478,12 +489,18 @@ StaticCover CoverSolver::run() {
     // Witnesses no candidate sees become candidates themselves.
     for (std::size_t w = 0; w < wit_.size(); ++w)
       if (wit_[w].seers.empty()) add_candidate(wit_[w].p, -1);
+    // Columns: the static candidates, then the offered mobile cells (each covers its witnesses).
+    const int columns = static_cast<int>(cand_.size());
     std::vector<std::vector<int>> rows;
     rows.reserve(wit_.size());
-    for (const Witness& w : wit_) rows.push_back(w.seers);
+    for (const Witness& w : wit_) {
+      rows.push_back(w.seers);
+      if (w.triangle >= 0 && tri_offer_[w.triangle] >= 0) rows.back().push_back(columns + tri_offer_[w.triangle]);
+    }
     // Start from the last round's cover, completed greedily for the new witnesses.
-    std::vector<char> in(cand_.size(), 0);
+    std::vector<char> in(columns + offers, 0);
     for (int g : solution) in[g] = 1;
+    for (int m = 0; m < offers; ++m) in[columns + m] = mobile_on[m];
     for (const auto& r : rows)
       if (std::none_of(r.begin(), r.end(), [&](int c) { return in[c] != 0; })) in[r.front()] = 1;
     std::vector<int> start;
@@ -493,9 +510,18 @@ StaticCover CoverSolver::run() {
     double budget = options_.ilp_seconds;
     if (options_.time_limit_seconds > 0)
       budget = std::min(budget, std::max(0.5, options_.time_limit_seconds - seconds_since(start_)));
-    const SetCoverResult ilp = solve_set_cover(static_cast<int>(cand_.size()), rows, start, budget);
+    // A mobile cell costs a little more than a static guard: on a tie the static plan (speed 0)
+    // wins, and never a guard more for it (the offers' extra costs add up to less than one).
+    std::vector<double> costs(columns, 1.0);
+    costs.resize(columns + offers, 1.0 + 0.5 / std::max(1, offers));
+    const SetCoverResult ilp = solve_set_cover(columns + offers, rows, start, budget, costs);
     ilp_seconds += seconds_since(t0);
-    solution = ilp.chosen;
+    solution.clear();
+    std::fill(mobile_on.begin(), mobile_on.end(), 0);
+    for (int c : ilp.chosen) {
+      if (c < columns) solution.push_back(c);
+      else mobile_on[c - columns] = 1;
+    }
     cover.discretisation_optimal = ilp.optimal;
     std::vector<char> chosen(cand_.size(), 0);
     for (int g : solution) chosen[g] = 1;
@@ -503,6 +529,7 @@ StaticCover CoverSolver::run() {
     t0 = Clock::now();
     std::vector<int> todo;
     for (int t = 0; t < nt; ++t) {
+      if (in_mobile(t)) continue;  // a chosen mobile cell's own proof holds there
       bool valid = proof_valid[t] && proofs[t].proved;
       for (int g : proofs[t].used) valid = valid && chosen[g];
       if (!valid) todo.push_back(t);
@@ -515,13 +542,14 @@ StaticCover CoverSolver::run() {
     int failed = 0, limited = 0;
     std::vector<std::pair<Point, int>> found;
     for (int t = 0; t < nt; ++t) {
-      if (proofs[t].proved) continue;
+      if (in_mobile(t) || proofs[t].proved) continue;
       ++failed;
       for (const Point& p : proofs[t].counterexamples) found.emplace_back(p, t);
       if (proofs[t].counterexamples.empty()) ++limited;
     }
+    const int mobile_count = static_cast<int>(std::count(mobile_on.begin(), mobile_on.end(), 1));
     say("static cover: round " + std::to_string(cover.iterations) + ": " + std::to_string(solution.size()) +
-        " guards" + (ilp.optimal ? "" : " (not proved optimal)") + ", " + std::to_string(wit_.size()) + " witnesses, " +
+        " guards" + (offers ? " + " + std::to_string(mobile_count) + " mobile cells" : std::string()) + (ilp.optimal ? "" : " (not proved optimal)") + ", " + std::to_string(wit_.size()) + " witnesses, " +
         std::to_string(cand_.size()) + " candidates, " + std::to_string(failed) + " triangles not yet seen");
     if (failed == 0) {
       cover.verdict = CoverVerdict::kProved;
@@ -557,7 +585,7 @@ StaticCover CoverSolver::run() {
     const int g = solution[k];
     std::optional<Point> mine;
     for (const Witness& w : wit_) {
-      if (!std::binary_search(w.seers.begin(), w.seers.end(), g)) continue;
+      if (in_mobile(w.triangle) || !std::binary_search(w.seers.begin(), w.seers.end(), g)) continue;
       bool alone = true;
       for (int h : solution)
         if (h != g && chosen[h] && floor_.sees(cand_[h], cand_d_[h], w.p, w.d)) {
@@ -581,7 +609,7 @@ StaticCover CoverSolver::run() {
     bool holds = true;
     std::vector<std::pair<int, TriangleProof>> redone;
     for (int t = 0; t < nt && holds; ++t) {
-      if (!std::binary_search(proofs[t].used.begin(), proofs[t].used.end(), g)) continue;
+      if (in_mobile(t) || !std::binary_search(proofs[t].used.begin(), proofs[t].used.end(), g)) continue;
       TriangleProof p = prove_triangle(t, chosen, rest);
       if (!p.proved) {
         holds = false;
@@ -597,6 +625,29 @@ StaticCover CoverSolver::run() {
     if (!mine) throw Error("internal error: a static guard with no private witness");
     private_of.emplace(g, *mine);
   }
+  // A chosen mobile cell is dropped when the static guards prove its triangles without it.
+  std::vector<int> kept_static;
+  for (int g : solution)
+    if (chosen[g]) kept_static.push_back(g);
+  for (int m = 0; m < offers; ++m) {
+    if (!mobile_on[m]) continue;
+    std::vector<std::pair<int, TriangleProof>> redone;
+    bool holds = true;
+    for (int t : offers_[m].triangles) {
+      TriangleProof p = prove_triangle(t, chosen, kept_static);
+      holds = holds && p.proved;
+      if (!holds) break;
+      redone.emplace_back(t, std::move(p));
+    }
+    if (!holds) continue;
+    mobile_on[m] = 0;
+    for (auto& [t, p] : redone) proofs[t] = std::move(p);
+  }
+  for (int m = 0; m < offers; ++m)
+    if (mobile_on[m]) {
+      cover.mobile_cells.push_back(m);
+      cover.mobile_cell_triangles.push_back(offers_[m].triangles);
+    }
   std::map<int, int> guard_of;
   for (int g : solution) {
     if (!chosen[g]) continue;
@@ -606,7 +657,8 @@ StaticCover CoverSolver::run() {
     cover.private_witness.push_back(private_of.at(g));
   }
   for (int t = 0; t < nt; ++t)
-    for (const auto& [piece, g] : proofs[t].leaves) cover.pieces.push_back({piece, guard_of.at(g), t});
+    if (!in_mobile(t))
+      for (const auto& [piece, g] : proofs[t].leaves) cover.pieces.push_back({piece, guard_of.at(g), t});
   cover.triangles = tri_.triangles;
   say("static cover: lower bound");
   cover.lower_bound_witnesses = lower_bound();
@@ -617,8 +669,9 @@ StaticCover CoverSolver::run() {
 }  // namespace
 
 StaticCover solve_static_cover(const Polygon& polygon, const Triangulation& triangulation,
-                               const StaticCoverOptions& options, const CoverProgress& progress) {
-  CoverSolver solver(polygon, triangulation, options, progress);
+                               const StaticCoverOptions& options, const CoverProgress& progress,
+                               const std::vector<MobileCellOffer>& mobile) {
+  CoverSolver solver(polygon, triangulation, options, progress, mobile);
   return solver.run();
 }
 
@@ -631,7 +684,17 @@ std::string check_cover_proof(const Polygon& polygon, const Triangulation& trian
     if (p.guard < 0 || p.guard >= static_cast<int>(cover.guards.size())) return "piece " + std::to_string(i) + ": no such guard";
     by_triangle[p.triangle].push_back(static_cast<int>(i));
   }
+  std::vector<char> mobile(by_triangle.size(), 0);
+  for (const auto& cell : cover.mobile_cell_triangles)
+    for (int t : cell) {
+      if (t < 0 || t >= static_cast<int>(mobile.size()) || mobile[t]) return "mobile cells overlap or leave the floor";
+      mobile[t] = 1;
+    }
   for (std::size_t t = 0; t < by_triangle.size(); ++t) {
+    if (mobile[t]) {
+      if (!by_triangle[t].empty()) return "triangle " + std::to_string(t) + ": in a mobile cell and in pieces";
+      continue;  // the mobile cell's own proof holds there
+    }
     std::vector<Point> tr;
     for (int v : triangulation.triangles[t]) tr.push_back(floor.vertices()[v]);
     Rational area = 0;

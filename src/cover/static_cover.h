@@ -27,6 +27,14 @@ struct StaticCoverOptions {
   bool chord_candidates = true;
 };
 
+/// A proved mobile guard's cell that a mixed plan may use instead of static guards there: the
+/// triangles of the floor's triangulation it consists of (its own proof holds for them, and its
+/// hand-over, docs/proof.md, needs no other guard to own a cell).
+struct MobileCellOffer {
+  std::vector<int> triangles;
+  double speed_ratio = 0;
+};
+
 enum class CoverVerdict {
   kProved,      ///< every point of the floor is seen by a guard: `pieces` is the proof
   kUnfinished,  ///< the time or round limit came first (`reason`)
@@ -45,7 +53,11 @@ struct StaticCover {
   std::string reason;                  ///< why unfinished ("time limit", "round limit")
   std::vector<Point> guards;           ///< in the order found; exact points of the floor
   std::vector<int> guard_vertex;       ///< per guard: the floor vertex it stands on, or -1
-  std::vector<CoverPiece> pieces;      ///< the proof, triangle by triangle
+  std::vector<CoverPiece> pieces;      ///< the proof, triangle by triangle (outside mobile cells)
+  /// Mixed plans: the offered mobile cells chosen (indices, ascending) and their triangles; the
+  /// static guards see every other triangle. Empty for a static cover.
+  std::vector<int> mobile_cells;
+  std::vector<std::vector<int>> mobile_cell_triangles;
   /// The floor's triangulation the pieces refer to (indices into the outer ring's vertices, then
   /// each hole's), so that a checker can see the pieces fill the floor.
   std::vector<std::array<int, 3>> triangles;
@@ -70,13 +82,17 @@ struct StaticCover {
 using CoverProgress = std::function<void(const std::string&)>;
 
 /// Computes a proved static cover of the validated polygon (outer ring and holes), given its
-/// triangulation (triangulate_polygon). Deterministic for given options.
+/// triangulation (triangulate_polygon). Deterministic for given options. With `mobile` (pairwise
+/// disjoint sets of triangles), a mixed plan: the fewest static guards plus offered mobile cells
+/// such that every point of the floor lies in a chosen cell or is seen by a static guard.
 StaticCover solve_static_cover(const Polygon& polygon, const Triangulation& triangulation,
-                               const StaticCoverOptions& options, const CoverProgress& progress = {});
+                               const StaticCoverOptions& options, const CoverProgress& progress = {},
+                               const std::vector<MobileCellOffer>& mobile = {});
 
 /// Exact check of a cover's proof, independent of how it was found: every piece is convex,
 /// its guard sees it whole, and the pieces of each triangle of `triangulation` add up to the
-/// triangle's area. Returns "" when it holds, else what fails.
+/// triangle's area, except for the triangles of the chosen mobile cells (each in one cell, with no
+/// pieces). Returns "" when it holds, else what fails.
 std::string check_cover_proof(const Polygon& polygon, const Triangulation& triangulation, const StaticCover& cover);
 
 }  // namespace guardspeed::cover

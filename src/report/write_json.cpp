@@ -164,6 +164,7 @@ static json static_cover_json(const Report& r) {
                       {"pieces", pieces[i]},
                       {"area", nearest_double(area[i])}});
   c["guards"] = guards;
+  c["mobile_cells"] = r.cover_mobile_cells;  // mixed plans: the cells (ids of `cells`) whose mobile guards hold them
   c["lower_bound"] = s.lower_bound();
   c["lower_bound_witnesses"] = ring_json(s.lower_bound_witnesses);
   c["discretisation_optimal"] = s.discretisation_optimal;
@@ -285,7 +286,7 @@ json report_to_json(const Report& r) {
   out["speed_ratio"] = r.speed_ratio;
   out["guard_speed"] = r.speed_ratio * r.evader_speed;
   out["guards_total"] = r.guards_total;
-  out["plan_kind"] = r.cover_delivered ? "static-cover" : "cells";
+  out["plan_kind"] = !r.cover_delivered ? "cells" : r.cover_mobile_cells.empty() ? "static-cover" : "mixed";
   out["cell_guards_total"] = r.cell_guards_total;
   if (r.static_cover || !r.cover_note.empty()) out["static_cover"] = static_cover_json(r);
   out["partition_guards_total"] = r.cells.empty() ? r.guards_total : r.partition_guards_total;
@@ -327,7 +328,8 @@ json report_to_json(const Report& r) {
   if (r.static_cover && r.static_cover->verdict == cover::CoverVerdict::kProved) {
     // A certified lower bound for static guards, and how far the static cover can be from it.
     out["bounds"]["static_lower"] = r.static_cover->lower_bound();
-    out["bounds"]["static_gap"] = static_cast<int>(r.static_cover->guards.size()) - r.static_cover->lower_bound();
+    if (r.static_cover->mobile_cells.empty())  // a gap only means something for an all-static cover
+      out["bounds"]["static_gap"] = static_cast<int>(r.static_cover->guards.size()) - r.static_cover->lower_bound();
   }
   if (r.cut) {
     for (const char* key : {"pieces", "cells"})

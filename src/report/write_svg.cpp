@@ -96,6 +96,26 @@ void write_cover_svg(const Report& r, std::ostream& out) {
   out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g id=\"cover-pieces\" stroke=\"none\">\n";
   for (const cover::CoverPiece& p : c.pieces)
     draw_ring(out, f, p.polygon, "fill=\"" + piece_colour(p.guard) + "\" fill-opacity=\"0.55\"");
+  // A mixed plan's mobile cells: their guards hold them (the cell plan's roadmaps).
+  out << "</g>\n<g id=\"mobile-cells\">\n";
+  for (int id : r.cover_mobile_cells) {
+    const MergedCell& m = r.cells.at(id);
+    draw_ring(out, f, cycle_points(r.polygon.vertices, m.vertices),
+              "fill=\"#c00000\" fill-opacity=\"0.12\" stroke=\"#c00000\" stroke-width=\"1.6\" stroke-dasharray=\"5,2\"");
+    for (const GuardCell& g : m.guards) {
+      for (const Spoke& sp : g.roadmap.spokes) {
+        std::string pts;
+        for (const Point& q : sp.path.points) {
+          const PointD d = f.map(q);
+          pts += fmt(d.x) + "," + fmt(d.y) + " ";
+        }
+        out << "<polyline points=\"" << pts << "\" fill=\"none\" stroke=\"#e65100\" stroke-width=\"1.6\"/>\n";
+      }
+      const PointD h = f.map(g.roadmap.hub);
+      out << "<polygon points=\"" << fmt(h.x) << "," << fmt(h.y - mark) << " " << fmt(h.x + mark) << "," << fmt(h.y) << " "
+          << fmt(h.x) << "," << fmt(h.y + mark) << " " << fmt(h.x - mark) << "," << fmt(h.y) << "\" fill=\"#b71c1c\"/>\n";
+    }
+  }
   out << "</g>\n<g id=\"boundary\">\n";
   draw_ring(out, f, v, "fill=\"none\" stroke=\"black\" stroke-width=\"1.2\"");
   if (r.cut)
@@ -119,13 +139,18 @@ void write_cover_svg(const Report& r, std::ostream& out) {
   out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
       << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
   ly += 18;
-  const std::string facts[] = {"the static cover: " + std::to_string(g) + " guards",
-                               "lower bound " + std::to_string(c.lower_bound()) + " (gap " +
-                                   std::to_string(g - c.lower_bound()) + ")",
+  const bool mixed = !r.cover_mobile_cells.empty();
+  const std::string facts[] = {mixed ? "mixed: " + std::to_string(g) + " static + " +
+                                           std::to_string(r.cover_mobile_cells.size()) + " mobile"
+                                     : "the static cover: " + std::to_string(g) + " guards",
+                               mixed ? "V_g*/V_e " + fmt_ratio(r.speed_ratio) + "; static >= " +
+                                           std::to_string(c.lower_bound())
+                                     : "lower bound " + std::to_string(c.lower_bound()) + " (gap " +
+                                           std::to_string(g - c.lower_bound()) + ")",
                                "the cell plan: " + std::to_string(r.cell_guards_total) + " guards",
                                std::string(r.proved() ? "proved" : "NOT proved") + " by " +
                                    std::to_string(c.pieces.size()) + " convex pieces",
-                               "guard speed 0 (every guard static)"};
+                               mixed ? "mobile guards in the dashed cells" : "guard speed 0 (every guard static)"};
   for (const std::string& line : facts) {
     out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << xml_escape(line) << "</text>\n";
     ly += 16;
@@ -142,6 +167,13 @@ void write_cover_svg(const Report& r, std::ostream& out) {
   entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#d00000\" stroke-width=\"1.2\"/>",
         "lower bound: no point sees two");
   if (r.cut) entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#9a9a9a\" stroke=\"black\"/>", "hole");
+  if (mixed) {
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#c00000\" fill-opacity=\"0.12\" stroke=\"#c00000\" "
+          "stroke-dasharray=\"5,2\"/>",
+          "cell held by a mobile guard");
+    entry("<polygon points=\"9,-5 15,1 9,7 3,1\" fill=\"#b71c1c\"/>", "its hub");
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#e65100\" stroke-width=\"1.6\"/>", "its spokes");
+  }
   out << "</g>\n</svg>\n";
 }
 
