@@ -85,6 +85,22 @@ bool floor_segment(const Polygon& p, const Point& a, const Point& b) {
   return true;
 }
 
+/// The points of a k x k grid over the polygon's box that lie in its floor (not strictly in a hole).
+std::vector<Point> floor_grid(const Polygon& p, int k) {
+  const BoxD box = bounding_box(p.vertices);
+  std::vector<Point> out;
+  for (int i = 0; i < k; ++i)
+    for (int j = 0; j < k; ++j) {
+      const Point x(Rational(box.x0) + (Rational(box.x1) - Rational(box.x0)) * Rational(2 * i + 1, 2 * k + 1),
+                    Rational(box.y0) + (Rational(box.y1) - Rational(box.y0)) * Rational(2 * j + 1, 2 * k));
+      if (guardspeed::test::reference_locate(p.vertices, x) < 0) continue;
+      bool in_hole = false;
+      for (const auto& h : p.holes) in_hole = in_hole || guardspeed::test::reference_locate(h, x) > 0;
+      if (!in_hole) out.push_back(x);
+    }
+  return out;
+}
+
 /// The checks every delivered cover must pass, with assertions.
 void expect_sound(const Polygon& p, const StaticCover& c, const std::string& label) {
   ASSERT_EQ(c.verdict, CoverVerdict::kProved) << label << ": " << c.reason;
@@ -92,22 +108,13 @@ void expect_sound(const Polygon& p, const StaticCover& c, const std::string& lab
   EXPECT_GE(static_cast<int>(c.guards.size()), c.lower_bound()) << label;
   ASSERT_EQ(c.private_witness.size(), c.guards.size()) << label;
   // Sampled, with code the cover does not use: every grid point of the floor is seen by a guard.
-  const BoxD box = bounding_box(p.vertices);
-  int samples = 0;
-  for (int i = 0; i < 20; ++i)
-    for (int j = 0; j < 20; ++j) {
-      const Point x(Rational(box.x0) + (Rational(box.x1) - Rational(box.x0)) * Rational(2 * i + 1, 41),
-                    Rational(box.y0) + (Rational(box.y1) - Rational(box.y0)) * Rational(2 * j + 1, 40));
-      if (guardspeed::test::reference_locate(p.vertices, x) < 0) continue;
-      bool in_hole = false;
-      for (const auto& h : p.holes) in_hole = in_hole || guardspeed::test::reference_locate(h, x) > 0;
-      if (in_hole) continue;
-      ++samples;
-      bool seen = false;
-      for (const Point& g : c.guards) seen = seen || floor_segment(p, g, x);
-      EXPECT_TRUE(seen) << label << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") is seen by no guard";
-    }
-  EXPECT_GT(samples, 20) << label;
+  const std::vector<Point> samples = floor_grid(p, 20);
+  for (const Point& x : samples) {
+    bool seen = false;
+    for (const Point& g : c.guards) seen = seen || floor_segment(p, g, x);
+    EXPECT_TRUE(seen) << label << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") is seen by no guard";
+  }
+  EXPECT_GT(samples.size(), 20u) << label;
   // Irredundant: each guard's private witness is seen by it and by no other guard.
   for (std::size_t i = 0; i < c.guards.size(); ++i) {
     EXPECT_TRUE(floor_segment(p, c.guards[i], c.private_witness[i])) << label << ": guard " << i;
@@ -320,24 +327,19 @@ TEST(StaticCover, MixedPlansUseMobileCellsToGoBelowTheStaticCover) {
       rings.push_back(cycle_points(r.polygon.vertices, m.vertices));
     }
     const Polygon& p = r.polygon;
-    const BoxD box = bounding_box(p.vertices);
     int in_cells = 0, by_static = 0;
-    for (int i = 0; i < 30; ++i)
-      for (int j = 0; j < 30; ++j) {
-        const Point x(Rational(box.x0) + (Rational(box.x1) - Rational(box.x0)) * Rational(2 * i + 1, 61),
-                      Rational(box.y0) + (Rational(box.y1) - Rational(box.y0)) * Rational(2 * j + 1, 60));
-        if (guardspeed::test::reference_locate(p.vertices, x) < 0) continue;
-        bool held = false;
-        for (const auto& ring : rings) held = held || guardspeed::test::reference_locate(ring, x) >= 0;
-        if (held) {
-          ++in_cells;
-          continue;
-        }
-        bool seen = false;
-        for (const Point& g : r.static_cover->guards) seen = seen || guardspeed::test::reference_segment_inside(p.vertices, g, x);
-        EXPECT_TRUE(seen) << name << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") in no mobile cell and seen by no static guard";
-        by_static += seen;
+    for (const Point& x : floor_grid(p, 30)) {
+      bool held = false;
+      for (const auto& ring : rings) held = held || guardspeed::test::reference_locate(ring, x) >= 0;
+      if (held) {
+        ++in_cells;
+        continue;
       }
+      bool seen = false;
+      for (const Point& g : r.static_cover->guards) seen = seen || guardspeed::test::reference_segment_inside(p.vertices, g, x);
+      EXPECT_TRUE(seen) << name << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") in no mobile cell and seen by no static guard";
+      by_static += seen;
+    }
     EXPECT_GT(in_cells, 0) << name;
     EXPECT_GT(by_static, 0) << name;
   }

@@ -78,6 +78,14 @@ void draw_segment(std::ostream& out, const Frame& f, const Point& a, const Point
 
 }  // namespace
 
+/// Opens the legend group with the plan's file name in bold at (lx, ly), and moves ly below it.
+void legend_title(std::ostream& out, const Report& r, double lx, double& ly) {
+  out << "<g id=\"legend\" font-size=\"12\">\n";
+  out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
+      << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
+  ly += 18;
+}
+
 /// The delivered static cover: each guard's share of the proof in its colour, the guards, and the
 /// lower bound's witnesses (no one point sees two of them).
 void write_cover_svg(const Report& r, std::ostream& out) {
@@ -135,10 +143,8 @@ void write_cover_svg(const Report& r, std::ostream& out) {
   }
   const double lx = width - kLegend + 10;
   double ly = kMargin + 10;
-  out << "</g>\n<g id=\"legend\" font-size=\"12\">\n";
-  out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
-      << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
-  ly += 18;
+  out << "</g>\n";
+  legend_title(out, r, lx, ly);
   const bool mixed = !r.cover_mobile_cells.empty();
   const std::string facts[] = {mixed ? "mixed: " + std::to_string(g) + " static + " +
                                            std::to_string(r.cover_mobile_cells.size()) + " mobile"
@@ -353,10 +359,7 @@ void write_svg(const Report& r, std::ostream& out) {
   // Legend, to the right of the drawing.
   const double lx = width - kLegend + 10;
   double ly = kMargin + 10;
-  out << "<g id=\"legend\" font-size=\"12\">\n";
-  out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
-      << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
-  ly += 18;
+  legend_title(out, r, lx, ly);
   int mobile_pieces = 0, split_pieces = 0;
   for (const PiecePlan& p : r.plans) {
     mobile_pieces += p.plan == PlanKind::kMobile;
