@@ -461,8 +461,11 @@ StaticCover CoverSolver::run() {
     // An eighth of the way from the corner to the centre, rounded where it stays inside.
     Point q(p.x + (c.x - p.x) / 8, p.y + (c.y - p.y) / 8);
     const PointD qd = nearest_double(q);
-    const Point r{Rational(qd.x), Rational(qd.y)};
-    add_witness(strictly_inside(tr, r) ? r : q, t);
+    if (std::isfinite(qd.x) && std::isfinite(qd.y)) {
+      Point r{Rational(qd.x), Rational(qd.y)};
+      if (strictly_inside(tr, r)) q = std::move(r);
+    }
+    add_witness(q, t);
   }
   tri_offer_.assign(nt, -1);
   for (std::size_t m = 0; m < offers_.size(); ++m)
