@@ -178,7 +178,6 @@ SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& r
   for (int c = 0; c < columns; ++c)
     if (in[c]) result.chosen.push_back(c);
   result.optimal = Cbc_isProvenOptimal(model.get()) != 0 && x != nullptr;
-  result.lower_bound = Cbc_getBestPossibleObjValue(model.get());
   return result;
 }
 

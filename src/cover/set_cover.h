@@ -9,7 +9,6 @@ namespace guardspeed::cover {
 struct SetCoverResult {
   std::vector<int> chosen;  ///< ascending column indices
   bool optimal = false;     ///< CBC proved no smaller choice covers the rows
-  double lower_bound = 0;   ///< CBC's best bound on the optimum (its LP bound when stopped early)
 };
 
 /// Minimum set cover. `rows[i]` lists the columns that cover row i (each non-empty); `start`,

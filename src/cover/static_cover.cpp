@@ -177,7 +177,7 @@ class CoverSolver {
 
  private:
   int cell_of(double v, double o) const { return std::clamp(static_cast<int>(std::floor((v - o) / gcell_)), 0, grid_n_ - 1); }
-  int add_candidate(const Point& p, int vertex);
+  int add_candidate(const Point& p);
   int add_witness(const Point& p, int triangle);
   TriangleProof prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list) const;
   bool prove_piece(const ConvexPiece& c, std::vector<int>& local, const std::vector<int>& chosen_list, int depth,
@@ -205,7 +205,6 @@ class CoverSolver {
 
   std::vector<Point> cand_;
   std::vector<PointD> cand_d_;
-  std::vector<int> cand_vertex_;
   std::map<Point, int> cand_index_;
   int grid_n_ = 1;
   double gx0_ = 0, gy0_ = 0, gcell_ = 1;
@@ -216,7 +215,7 @@ class CoverSolver {
   std::vector<std::vector<int>> tri_witnesses_;  // per triangle: witnesses inside it
 };
 
-int CoverSolver::add_candidate(const Point& p, int vertex) {
+int CoverSolver::add_candidate(const Point& p) {
   const auto it = cand_index_.find(p);
   if (it != cand_index_.end()) return it->second;
   const int id = static_cast<int>(cand_.size());
@@ -224,7 +223,6 @@ int CoverSolver::add_candidate(const Point& p, int vertex) {
   cand_.push_back(p);
   const PointD pd = to_double(p);
   cand_d_.push_back(pd);
-  cand_vertex_.push_back(vertex);
   grid_[static_cast<std::size_t>(cell_of(pd.y, gy0_)) * grid_n_ + cell_of(pd.x, gx0_)].push_back(id);
   for (Witness& w : wit_)
     if (prefilter(w.vis, pd, margin_) >= 0 && floor_.sees(p, pd, w.p, w.d)) w.seers.push_back(id);
@@ -416,7 +414,7 @@ void CoverSolver::add_chord_candidates() {
       const Point beyond(2 * p.x - q.x, 2 * p.y - q.y);  // on the extension of wall q-p
       if (auto hit = floor_.shoot(p, beyond)) {
         chords.push_back({p, *hit, to_double(p), to_double(*hit)});
-        add_candidate(*hit, -1);
+        add_candidate(*hit);
       }
     }
   }
@@ -430,7 +428,7 @@ void CoverSolver::add_chord_candidates() {
       const int o1 = orientation(c.a, c.b, d.a), o2 = orientation(c.a, c.b, d.b);
       const int o3 = orientation(d.a, d.b, c.a), o4 = orientation(d.a, d.b, c.b);
       if (o1 * o2 >= 0 || o3 * o4 >= 0) continue;  // proper crossings only
-      add_candidate(intersect_lines({c.a, c.b}, {d.a, d.b}), -1);
+      add_candidate(intersect_lines({c.a, c.b}, {d.a, d.b}));
     }
   }
 }
@@ -439,7 +437,7 @@ StaticCover CoverSolver::run() {
   StaticCover cover;
   const int nt = static_cast<int>(tri_.triangles.size());
   tri_witnesses_.assign(nt, {});
-  for (int v = 0; v < floor_.size(); ++v) add_candidate(floor_.vertices()[v], v);
+  for (int v = 0; v < floor_.size(); ++v) add_candidate(floor_.vertices()[v]);
   if (options_.chord_candidates) add_chord_candidates();
   // First witnesses: each triangle's centre, and a point near each convex corner.
   std::vector<int> corner_triangle(floor_.size(), -1);
@@ -491,7 +489,7 @@ StaticCover CoverSolver::run() {
     }
     // Witnesses no candidate sees become candidates themselves.
     for (std::size_t w = 0; w < wit_.size(); ++w)
-      if (wit_[w].seers.empty()) add_candidate(wit_[w].p, -1);
+      if (wit_[w].seers.empty()) add_candidate(wit_[w].p);
     // Columns: the static candidates, then the offered mobile cells (each covers its witnesses).
     const int columns = static_cast<int>(cand_.size());
     std::vector<std::vector<int>> rows;
@@ -656,7 +654,6 @@ StaticCover CoverSolver::run() {
     if (!chosen[g]) continue;
     guard_of[g] = static_cast<int>(cover.guards.size());
     cover.guards.push_back(cand_[g]);
-    cover.guard_vertex.push_back(cand_vertex_[g]);
     cover.private_witness.push_back(private_of.at(g));
   }
   for (int t = 0; t < nt; ++t)

@@ -52,7 +52,6 @@ struct StaticCover {
   CoverVerdict verdict = CoverVerdict::kUnfinished;
   std::string reason;                  ///< why unfinished ("time limit", "round limit")
   std::vector<Point> guards;           ///< in the order found; exact points of the floor
-  std::vector<int> guard_vertex;       ///< per guard: the floor vertex it stands on, or -1
   std::vector<CoverPiece> pieces;      ///< the proof, triangle by triangle (outside mobile cells)
   /// Mixed plans: the offered mobile cells chosen (indices, ascending) and their triangles; the
   /// static guards see every other triangle. Empty for a static cover.
