@@ -20,6 +20,7 @@ add_library(guardspeed_core
   partition/partition.cpp
   partition/quadrilateralize.cpp
   strategy/plan_guards.cpp
+  stop.cpp
 )
 add_library(guardspeed::core ALIAS guardspeed_core)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/version.h @ONLY)
@@ -47,6 +48,7 @@ add_library(guardspeed_app
   report/write_certificate.cpp
   report/write_front.cpp
   report/write_geojson.cpp
+  report/output_files.cpp
   report/write_json.cpp
   report/write_svg.cpp
   strategy/prove_strategy.cpp

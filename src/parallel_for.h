@@ -8,18 +8,26 @@
 #include <thread>
 #include <vector>
 
+#include "stop.h"
+
 namespace guardspeed {
 
 /// Calls work(index, worker) for every index in [0, count), on `workers` threads (the calling
 /// thread is worker 0). Items must not depend on each other; results go where each index says.
+/// The caller's StopToken (stop.h) goes to every worker, and is checked before each item.
 template <typename Work>
 void parallel_for(int count, int workers, Work&& work) {
   std::atomic<int> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
+  const StopToken* stop = current_stop();
   const auto run = [&](int worker) {
+    const StopScope scope(stop);
     try {
-      for (int i = next++; i < count; i = next++) work(i, worker);
+      for (int i = next++; i < count; i = next++) {
+        check_stop();
+        work(i, worker);
+      }
     } catch (...) {
       const std::lock_guard<std::mutex> lock(failure_mutex);
       if (!failure) failure = std::current_exception();

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "error.h"
+#include "stop.h"
 #include "exact_roadmap.h"
 #include "geometry/exact_geometry.h"
 #include "geometry/star_region.h"
@@ -34,9 +35,24 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+/// A stage boundary: the time limit's message names the stage, the run stops here if it must,
+/// and the progress callback hears of it.
 void say(const ProgressFn& progress, const std::string& message) {
+  set_stop_stage(message);
+  check_stop();
   if (progress) progress(message);
 }
+
+/// The run's own StopToken when `options` has a time limit and the caller installed none.
+struct OwnStop {
+  std::optional<StopToken> token;
+  std::optional<StopScope> scope;
+  explicit OwnStop(const SolveOptions& options) {
+    if (current_stop() || !(options.time_limit_seconds > 0)) return;
+    token.emplace(options.time_limit_seconds);
+    scope.emplace(&*token);
+  }
+};
 
 /// The fan triangle of star region `star` (star-shaped from its first vertex) holding p, as
 /// half-planes a.x <= c; empty if none holds it.
@@ -231,6 +247,12 @@ int worker_threads(const SolveOptions& options) {
 void check_options(const SolveOptions& options) {
   if (!std::isfinite(options.evader_speed) || options.evader_speed <= 0)
     throw Error("--evader-speed must be a positive finite number");
+  // A guard's speed is V_e times a ratio of lengths; within this range it is a normal double.
+  if (options.evader_speed < 1e-250 || options.evader_speed > 1e250)
+    throw Error("--evader-speed must be between 1e-250 and 1e250 (a guard's speed V_g* = ratio x V_e must stay a "
+                "normal number)");
+  if (!(options.time_limit_seconds >= 0) || options.time_limit_seconds > 1e9)
+    throw Error("--time-limit must be a number of seconds from 0 (no limit) to 1e9");
   if (options.max_speed_ratio && !(*options.max_speed_ratio >= 0 && *options.max_speed_ratio <= 1e12))
     throw Error("--max-speed-ratio must be a number from 0 to 1e12");
   if (options.merge_group < 1 || options.merge_group > 12) throw Error("--merge-group must be between 1 and 12");
@@ -308,6 +330,7 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
 
 Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress_in) {
   check_options(options);
+  const OwnStop stop(options);
   const PlanChoice plan = resolved_plan(options);
   if (plan == PlanChoice::kCells) {
     Report r = solve_cell_plan(std::move(polygon), options, progress_in);
@@ -532,6 +555,8 @@ int Report::count(VerifyStatus status) const {
 
 Report solve_file(const std::string& path, const SolveOptions& options, const ProgressFn& progress) {
   check_options(options);
+  const OwnStop stop(options);
+  set_stop_stage("reading " + path);
   if (options.progress_min_vertices == 0) say(progress, "reading " + path);
   const auto t0 = Clock::now();
   RawPolygon raw = read_polygon(path, options.format);

@@ -75,6 +75,9 @@ struct SolveOptions {
   /// The static cover runs for plans of at most this many vertices (every ring); a larger plan
   /// gets the cell plan, and the report says so.
   int cover_max_vertices = 5000;
+  /// Stop with TimeLimitError (stop.h) after this many seconds (0: no limit). A caller that has
+  /// installed its own StopToken (the command line does) sets its limit there instead.
+  double time_limit_seconds = 0;
 };
 
 /// "auto", "cells", "cover", "fewest". @throws Error for any other name.

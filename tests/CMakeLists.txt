@@ -134,7 +134,7 @@ set_tests_properties(cli.solve_best_rule PROPERTIES PASS_REGULAR_EXPRESSION
                      "partition rule: [a-z-]+, the best of hybrid [0-9]+ guards at [0-9.e+-]+; fewest-arcs [0-9]+ guards")
 guardspeed_bad_cli(output_is_the_input "--json would overwrite the floor plan being read" solve ${EX}/office.wkt --json ${EX}/office.wkt)
 guardspeed_bad_cli(two_outputs_one_file "given for both --json and --svg" solve ${EX}/office.wkt --json ${CMAKE_CURRENT_BINARY_DIR}/same.out --svg ${CMAKE_CURRENT_BINARY_DIR}/same.out)
-guardspeed_bad_cli(full_disk "/dev/full: write failed" solve ${EX}/office.wkt --svg /dev/full)
+guardspeed_bad_cli(device_output "/dev/full: --svg names a device, not a regular file" solve ${EX}/office.wkt --svg /dev/full)
 add_test(NAME cli.stdin COMMAND sh -c "$<TARGET_FILE:guardspeed> solve - --format wkt < ${EX}/office.wkt")
 set_tests_properties(cli.stdin PROPERTIES PASS_REGULAR_EXPRESSION "guardspeed solve: <stdin> \\(wkt, n = 72")
 guardspeed_bad_cli(stdin_without_format "standard input needs --format" solve -)
@@ -173,6 +173,13 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   set_tests_properties(python.pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_SCHEMA=${PROJECT_SOURCE_DIR}/docs/report.schema.json"
     TIMEOUT 600)
+  # Faults: signals inside the write, a full disk, read-only folders, the time limit (strace's
+  # fault injection; about a minute).
+  add_test(NAME python.faults COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/faults)
+  set_tests_properties(python.faults PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR}"
+    TIMEOUT 900 LABELS slow)
 endif()
 
 # Every input a fuzzer ever crashed on (fuzz/regression), replayed through the same targets.

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "error.h"
+#include "report/output_files.h"
 
 namespace guardspeed::cli {
 
@@ -54,6 +55,12 @@ int run_batch(const BatchOptions& options, const std::string& self) {
   std::error_code ec;
   std::filesystem::create_directories(options.out_dir, ec);
   if (!std::filesystem::is_directory(options.out_dir)) throw Error(options.out_dir + ": cannot create the output folder");
+  // summary.csv is opened before any plan is solved, and replaced whole at the end.
+  OutputFiles summary;
+  const std::string summary_path = (std::filesystem::path(options.out_dir) / "summary.csv").string();
+  std::vector<InputFile> inputs;
+  for (const std::string& f : options.files) inputs.push_back({"a floor plan", f});
+  summary.add("summary.csv", summary_path, inputs);
   const int jobs = options.jobs > 0 ? options.jobs : usable_cpus();
   std::vector<Job> all;
   std::map<std::string, int> used;
@@ -121,7 +128,7 @@ int run_batch(const BatchOptions& options, const std::string& self) {
       std::cerr << (tty ? "\r" : "") << "guardspeed batch: " << done << " / " << all.size() << " done (" << failed
                 << " not proved or failed)" << (tty && done < all.size() ? "" : "\n") << std::flush;
   }
-  std::ofstream csv(std::filesystem::path(options.out_dir) / "summary.csv");
+  std::ostringstream csv;
   csv << "file,report,exit_code,error,n,guards,partition_guards,speed_ratio,guard_speed,pieces,cells,proved,failed,"
          "unproved,handover,ms\n";
   for (const Job& j : all) {
@@ -155,8 +162,8 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     }
     csv << j.ms << '\n';
   }
-  csv.close();
-  if (!csv) throw Error(options.out_dir + "/summary.csv: write failed");
+  summary.write(summary_path, [&](std::ostream& o) { o << csv.str(); });
+  summary.commit();
   return failed;
 }
 

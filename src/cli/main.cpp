@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
+#include <thread>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 #include <iostream>
@@ -19,6 +21,7 @@
 #include "partition/partition.h"
 #include "partition/quadrilateralize.h"
 #include "pipeline.h"
+#include "report/output_files.h"
 #include "report/write_animation.h"
 #include "report/write_certificate.h"
 #include "report/write_front.h"
@@ -28,6 +31,7 @@
 #include "strategy/plan_guards.h"
 #include "strategy/simulate.h"
 #include "strategy/strategy.h"
+#include "stop.h"
 #include "version.h"
 
 namespace {
@@ -37,6 +41,7 @@ using namespace guardspeed;
 constexpr int kExitBadInput = 1;
 constexpr int kExitUnverified = 2;
 constexpr int kExitInternal = 3;
+constexpr int kExitTimeLimit = 4;
 
 /// Solves FILE, or standard input for "-" (which needs --format; at most 512 MiB are read).
 Report solve_input(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
@@ -55,31 +60,47 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
   return r;
 }
 
-/// True when two paths name the same file (the same inode if both exist, else the same path).
-bool same_file(const std::string& a, const std::string& b) {
-  std::error_code ea, eb;
-  const bool xa = std::filesystem::exists(a, ea), xb = std::filesystem::exists(b, eb);
-  if (xa && xb) {
-    std::error_code e;
-    return std::filesystem::equivalent(a, b, e);
-  }
-  return std::filesystem::weakly_canonical(a, ea) == std::filesystem::weakly_canonical(b, eb);
-}
+/// The run's outputs, opened before any work (main) and renamed over their targets at the end.
+OutputFiles* g_outputs = nullptr;
 
-/// Writes to `path`, or to stdout for "-".
+/// Writes the output `path` ("-": stdout) whole, to be renamed over its target by commit_outputs.
 template <class Writer>
 void write_output(const std::string& path, Writer&& writer) {
-  if (path == "-") {
-    writer(std::cout);
-    return;
-  }
-  std::ofstream out(path);
-  if (!out) throw Error(path + ": cannot write output file");
-  writer(out);
-  out.flush();
-  out.close();
-  if (!out) throw Error(path + ": write failed (disk full?)");
-  if (!out) throw Error(path + ": write failed");
+  g_outputs->write(path, writer);
+}
+
+/// Set once the run's outputs are in place, or its end is being reported: the time limit's
+/// watchdog then leaves the process alone.
+std::atomic<bool> g_finished{false};
+
+void commit_outputs() { g_outputs->commit(&g_finished); }
+
+std::unique_ptr<StopToken> g_stop;
+std::unique_ptr<StopScope> g_stop_scope;
+
+/// The time limit: the run checks it at stage boundaries and in its long loops (TimeLimitError);
+/// a watchdog ends the process 0.3 s after the limit if the run is inside one long step (a CGAL
+/// triangulation, an integer program), removing any temporary output first. The outputs are
+/// either all renamed into place or none is.
+void start_time_limit(double seconds) {
+  if (!(seconds > 0)) return;
+  g_stop = std::make_unique<StopToken>(seconds);
+  g_stop_scope = std::make_unique<StopScope>(g_stop.get());
+  const auto wake = g_stop->deadline() + std::chrono::milliseconds(300);
+  const StopToken* token = g_stop.get();
+  std::thread([wake, token] {
+    std::this_thread::sleep_until(wake);
+    if (g_finished) return;
+    const std::lock_guard<std::mutex> lock(output_commit_mutex());
+    if (g_finished.exchange(true)) return;
+    remove_pending_output_files();
+    std::ostringstream seconds;
+    seconds << token->limit_seconds();
+    const std::string line = "guardspeed: error: time limit of " + seconds.str() + " s reached while " +
+                             one_line(token->stage()) + "; nothing was written (exit 4)\n";
+    (void)!::write(2, line.data(), line.size());
+    ::_exit(kExitTimeLimit);
+  }).detach();
 }
 
 void print_verdict_line(const Report& r, std::ostream& out) {
@@ -261,6 +282,7 @@ struct PlanArgs {
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
   std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto";
   int cover_max_vertices = 5000;
+  double time_limit = 0;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
     cmd->add_option("FILE", file,
@@ -323,6 +345,9 @@ struct PlanArgs {
     cmd->add_option("--cover-max-vertices", cover_max_vertices,
                     "The static cover runs on plans of at most this many vertices, else the cell plan is "
                     "delivered and the report says so (default 5000)");
+    cmd->add_option("--time-limit", time_limit,
+                    "Stop after this many seconds (default 0: no limit): nothing is written, exit 4, and one line "
+                    "names the stage reached");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -374,6 +399,8 @@ struct PlanArgs {
     }
     o.plan = parse_plan_choice(plan);
     o.cover_max_vertices = cover_max_vertices;
+    if (!(time_limit >= 0) || time_limit > 1e9)
+      throw Error("--time-limit must be a number of seconds from 0 (no limit) to 1e9");
     check_options(o);
     return o;
   }
@@ -618,6 +645,9 @@ int main(int argc, char** argv) {
   sim_args.add_to(simulate_cmd);
   simulate_cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
 
+  OutputFiles outputs;
+  g_outputs = &outputs;
+  install_output_signal_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -632,27 +662,16 @@ int main(int argc, char** argv) {
   }
 
   try {
-    // Outputs are checked before any work: at most one on stdout, no two on one file, none on the
-    // floor plan itself.
+    // Outputs are checked and opened before any work: at most one on stdout, no two on one file,
+    // none on a file being read, each in a folder that exists and can be written.
     {
-      std::vector<std::pair<std::string, std::string>> outputs{
+      std::vector<InputFile> inputs{{"the floor plan", plan_args.file}};
+      if (simulate_cmd->parsed()) inputs.push_back({"the --path file", sim_args.path_file});
+      const std::vector<std::pair<std::string, std::string>> named{
           {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--certificate", certificate_path},
           {"--csv", front_csv}, {"--json", front_json}, {"--svg", front_svg}, {"--animation", sim_args.animation},
           {"--json", sim_args.json}};
-      int dashes = 0;
-      for (std::size_t i = 0; i < outputs.size(); ++i) {
-        const std::string& p = outputs[i].second;
-        if (p.empty()) continue;
-        if (p == "-") {
-          if (++dashes > 1) throw Error("only one output can be '-' (stdout)");
-          continue;
-        }
-        for (std::size_t k = 0; k < i; ++k)
-          if (!outputs[k].second.empty() && outputs[k].second != "-" && same_file(outputs[k].second, p))
-            throw Error(p + ": given for both " + outputs[k].first + " and " + outputs[i].first);
-        if (plan_args.file != "-" && same_file(plan_args.file, p))
-          throw Error(p + ": " + outputs[i].first + " would overwrite the floor plan being read");
-      }
+      for (const auto& [option, path] : named) outputs.add(option, path, inputs);
     }
     if (batch_cmd->parsed()) {
       (void)batch_plan.options();  // every option checked before any plan is read
@@ -677,6 +696,7 @@ int main(int argc, char** argv) {
       return failed ? kExitUnverified : 0;
     }
     const SolveOptions options = plan_args.options();
+    start_time_limit(plan_args.time_limit);
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
     if (front_cmd->parsed()) {
       if (options.max_speed_ratio) throw Error("front sweeps --max-speed-ratio itself; drop it");
@@ -707,6 +727,7 @@ int main(int argc, char** argv) {
       if (!front_svg.empty())
         write_output(front_svg,
                      [&](std::ostream& o) { write_front_svg(r.path, front, r.guards_total, r.speed_ratio, o); });
+      commit_outputs();
       const bool all = std::all_of(front.begin(), front.end(), [](const FrontPoint& p) { return p.proved; });
       return all && r.handover.empty() ? 0 : kExitUnverified;
     }
@@ -717,6 +738,7 @@ int main(int argc, char** argv) {
     if (!certificate_path.empty())
       write_output(certificate_path,
                    [&](std::ostream& o) { write_certificate(report, options.verify_options.proof, o); });
+    if (!simulate_cmd->parsed()) commit_outputs();
     const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || certificate_path == "-" ||
                               sim_args.json == "-";
     std::ostream null_stream(nullptr);
@@ -724,6 +746,7 @@ int main(int argc, char** argv) {
     if (simulate_cmd->parsed()) {
       const int verdict = verdict_exit(report);
       const int sim = run_simulate(report, plan_args, sim_args, out);
+      commit_outputs();
       return verdict ? verdict : sim;
     }
     if (verify->parsed()) {
@@ -732,6 +755,11 @@ int main(int argc, char** argv) {
       print_summary(report, json_path, svg_path, out);
     }
     return verdict_exit(report);
+  } catch (const TimeLimitError& e) {
+    outputs.discard();
+    if (!g_finished.exchange(true))
+      std::cerr << "guardspeed: error: " << one_line(e.what()) << "; nothing was written (exit 4)\n";
+    return kExitTimeLimit;
   } catch (const Error& e) {
     std::cerr << "guardspeed: error: " << one_line(e.what()) << "\n";
     return kExitBadInput;

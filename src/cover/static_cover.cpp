@@ -13,6 +13,7 @@
 #include "error.h"
 #include "geometry/exact_geometry.h"
 #include "parallel_for.h"
+#include "stop.h"
 
 namespace guardspeed::cover {
 
@@ -479,6 +480,7 @@ StaticCover CoverSolver::run() {
   std::vector<char> proof_valid(nt, 0);
   double ilp_seconds = 0, proof_seconds = 0;
   for (cover.iterations = 1;; ++cover.iterations) {
+    check_stop();
     if (out_of_time()) {
       cover.reason = "time limit";
       break;
@@ -511,6 +513,8 @@ StaticCover CoverSolver::run() {
     double budget = options_.ilp_seconds;
     if (options_.time_limit_seconds > 0)
       budget = std::min(budget, std::max(0.5, options_.time_limit_seconds - seconds_since(start_)));
+    if (const StopToken* stop = current_stop(); stop && stop->has_deadline())
+      budget = std::min(budget, std::max(0.05, stop->seconds_left()));
     // A mobile cell costs a little more than a static guard: on a tie the static plan (speed 0)
     // wins, and never a guard more for it (the offers' extra costs add up to less than one).
     std::vector<double> costs(columns, 1.0);

@@ -137,6 +137,8 @@ RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const
 }
 
 RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> format) {
+  if (path.find('\0') != std::string::npos)
+    throw Error(one_line(path) + ": a file name with a NUL character (no file has such a name)");
   if (!format) format = format_from_extension(path);
   if (!format)
     throw Error(path + ": unknown format (extension not one of .pol .poly .wkt .geojson .json "

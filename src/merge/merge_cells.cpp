@@ -199,6 +199,7 @@ class Merger {
   /// error it met is raised, only when a plain call asks for the set, so the plan, the counts
   /// and the errors are those of forming cells one by one.
   const Option& option(const std::vector<int>& ids, bool mobile = true, bool speculative = false) {
+    check_stop();
     Option* entry = nullptr;
     {
       const std::lock_guard<std::mutex> lock(memo_mutex_);
@@ -763,7 +764,8 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
       for (std::size_t h = at + 1; h < mobile.size() && static_cast<int>(ahead.size()) < m.idle_workers(); ++h) {
         if (have && mobile[h].first >= best[v].guards) break;
         if (m.formed(sets[mobile[h].second].first)) continue;
-        ahead.emplace_back([&m, &ids = sets[mobile[h].second].first] {
+        ahead.emplace_back([&m, &ids = sets[mobile[h].second].first, stop = current_stop()] {
+          const StopScope scope(stop);
           try {
             m.option(ids, true, true);
           } catch (...) {  // (the set is formed again, by the plain call, if it is reached)
@@ -794,7 +796,9 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
     std::condition_variable wake;
     int done = 0, busy = 0;
     std::exception_ptr failure;
+    const StopToken* stop = current_stop();
     const auto work = [&] {
+      const StopScope scope(stop);
       std::unique_lock<std::mutex> lock(mutex);
       while (true) {
         wake.wait(lock, [&] { return !ready.empty() || done == k || failure || busy == 0; });

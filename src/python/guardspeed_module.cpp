@@ -13,6 +13,7 @@
 #include "merge/merge_cells.h"
 #include "partition/partition.h"
 #include "pipeline.h"
+#include "stop.h"
 #include "report/write_json.h"
 #include "version.h"
 
@@ -44,8 +45,10 @@ py::object to_python(const nlohmann::ordered_json& j) {
 }
 
 SolveOptions options_from(double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
-                          const std::string& partition_rule, bool verify, const std::string& plan) {
+                          const std::string& partition_rule, bool verify, const std::string& plan,
+                          std::optional<double> time_limit) {
   SolveOptions o;
+  if (time_limit) o.time_limit_seconds = *time_limit;
   o.plan = parse_plan_choice(plan);
   o.evader_speed = evader_speed;
   if (partition_rule == "best")
@@ -59,10 +62,25 @@ SolveOptions options_from(double evader_speed, const std::string& merge, std::op
   return o;
 }
 
+/// Runs `solve` (which releases the GIL) with a StopToken for the time limit whose poll answers
+/// Ctrl-C: every 50 ms the solving thread takes the GIL and runs Python's signal handlers. Errors:
+/// bad input ValueError, the time limit TimeoutError, Ctrl-C KeyboardInterrupt (from its handler).
 template <class F>
-py::object guarded(F&& f) {
+py::object guarded(const SolveOptions& options, F&& solve) {
   try {
-    return to_python(report_to_json(f()));
+    StopToken token(options.time_limit_seconds);
+    token.set_poll([] {
+      const py::gil_scoped_acquire gil;
+      return PyErr_CheckSignals() != 0;
+    });
+    const StopScope scope(&token);
+    return to_python(report_to_json(solve()));
+  } catch (const TimeLimitError& e) {
+    PyErr_SetString(PyExc_TimeoutError, one_line(e.what()).c_str());
+    throw py::error_already_set();
+  } catch (const Cancelled&) {
+    if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
   } catch (const Error& e) {
     throw py::value_error(one_line(e.what()));
   }
@@ -76,27 +94,46 @@ PYBIND11_MODULE(guardspeed, m) {
   m.def(
       "solve",
       [](const std::string& path, double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
-         const std::string& partition_rule, bool verify, std::optional<std::string> format, const std::string& plan) {
-        return guarded([&] {
-          SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan);
+         const std::string& partition_rule, bool verify, std::optional<std::string> format, const std::string& plan,
+         std::optional<double> time_limit, std::optional<int> threads) {
+        SolveOptions o;
+        try {
+          o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan, time_limit);
           if (format) o.format = parse_format_name(*format);
+          if (threads) o.threads = *threads;
+          check_options(o);
+        } catch (const Error& e) {
+          throw py::value_error(one_line(e.what()));
+        }
+        return guarded(o, [&] {
           py::gil_scoped_release release;
           return solve_file(path, o);
         });
       },
       py::arg("path"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
-      py::arg("format") = py::none(), py::arg("plan") = "auto",
+      py::arg("format") = py::none(), py::arg("plan") = "auto", py::arg("time_limit") = py::none(),
+      py::arg("threads") = py::none(),
       "Plans and proves the floor plan in `path` (pol, poly, wkt, geojson, csv, graphml[.xz]); returns the "
       "report as a dict (the JSON report's fields). `plan`: auto, cells, cover (the static cover, the art "
-      "gallery problem) or fewest, as for `guardspeed solve --plan`.");
+      "gallery problem) or fewest, as for `guardspeed solve --plan`. `time_limit`: seconds, then TimeoutError; "
+      "`threads`: worker threads (default: one per core, at most 8). The GIL is released while solving, and "
+      "Ctrl-C stops the run within a tenth of a second.");
   m.def(
       "solve_polygon",
       [](const std::vector<std::pair<double, double>>& points, double evader_speed, const std::string& merge,
          std::optional<double> max_speed_ratio, const std::string& partition_rule, bool verify,
-         const std::vector<std::vector<std::pair<double, double>>>& holes, const std::string& plan) {
-        return guarded([&] {
-          const SolveOptions o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan);
+         const std::vector<std::vector<std::pair<double, double>>>& holes, const std::string& plan,
+         std::optional<double> time_limit, std::optional<int> threads) {
+        SolveOptions o;
+        try {
+          o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan, time_limit);
+          if (threads) o.threads = *threads;
+          check_options(o);
+        } catch (const Error& e) {
+          throw py::value_error(one_line(e.what()));
+        }
+        return guarded(o, [&] {
           RawPolygon raw;
           raw.source = "<points>";
           for (const auto& [x, y] : points) {
@@ -118,6 +155,8 @@ PYBIND11_MODULE(guardspeed, m) {
       py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
       py::arg("holes") = std::vector<std::vector<std::pair<double, double>>>{}, py::arg("plan") = "auto",
+      py::arg("time_limit") = py::none(), py::arg("threads") = py::none(),
       "Plans and proves the polygon with vertices `points` ([(x, y), ...], either orientation, each double "
-      "taken exactly) and holes `holes` ([[(x, y), ...], ...]); returns the report as a dict.");
+      "taken exactly) and holes `holes` ([[(x, y), ...], ...]); returns the report as a dict. `time_limit`, "
+      "`threads`: as for solve.");
 }

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "geometry/exact_geometry.h"
+#include "stop.h"
 
 namespace guardspeed {
 
@@ -559,6 +560,7 @@ class Prover {
     std::vector<int> kinds;
     std::vector<std::pair<double, double>> range(k);
     while (!queue.empty()) {
+      check_stop();
       Tri t = std::move(queue.front());
       queue.pop_front();
       if (++out_.tested > o_.max_subcells || t.depth > o_.max_depth) {
