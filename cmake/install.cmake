@@ -9,7 +9,9 @@ set(GUARDSPEED_PUBLIC_HEADERS
   src/guardspeed.h src/error.h src/types.h src/pipeline.h
   src/geometry/exact_geometry.h src/strategy/strategy.h src/strategy/prove_strategy.h
   src/strategy/verify_strategy.h src/strategy/replan.h src/merge/merge_cells.h src/merge/guard_front.h
-  src/report/write_json.h src/report/write_svg.h src/partition/cut_holes.h src/cover/static_cover.h)
+  src/report/write_json.h src/report/write_svg.h src/partition/cut_holes.h src/cover/static_cover.h
+  src/io/validate_polygon.h src/stop.h src/report/output_files.h src/report/write_geojson.h src/report/write_front.h
+  src/report/write_certificate.h)
 foreach(header ${GUARDSPEED_PUBLIC_HEADERS})
   get_filename_component(folder ${header} DIRECTORY)
   string(REGEX REPLACE "^src/?" "" folder "${folder}")

@@ -251,6 +251,8 @@ void check_options(const SolveOptions& options) {
   if (options.evader_speed < 1e-250 || options.evader_speed > 1e250)
     throw Error("--evader-speed must be between 1e-250 and 1e250 (a guard's speed V_g* = ratio x V_e must stay a "
                 "normal number)");
+  if (options.max_coordinate_bits < 64 || options.max_coordinate_bits > 1 << 20)
+    throw Error("--max-coordinate-bits must be between 64 and 1048576");
   if (!(options.time_limit_seconds >= 0) || options.time_limit_seconds > 1e9)
     throw Error("--time-limit must be a number of seconds from 0 (no limit) to 1e9");
   if (options.max_speed_ratio && !(*options.max_speed_ratio >= 0 && *options.max_speed_ratio <= 1e12))
@@ -443,7 +445,13 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
                 " here); use --partition-rule hybrid");
   if (options.rule == PartitionRule::kOrthogonal) {
     say(progress, "quadrilateralizing " + std::to_string(n) + " vertices");
-    report.quadrilaterals = quadrilateralize(polygon.vertices);
+    try {
+      report.quadrilaterals = quadrilateralize(polygon.vertices);
+    } catch (const TimeLimitError&) {
+      throw;
+    } catch (const Error& e) {
+      throw Error(polygon.source + ": " + e.what());
+    }
     report.triangulation = split_quadrilaterals(report.quadrilaterals);
     report.timings.triangulate_ms = ms_since(t0);
     say(progress, "grouping " + std::to_string(report.quadrilaterals.size()) + " quadrilaterals");
@@ -561,7 +569,7 @@ Report solve_file(const std::string& path, const SolveOptions& options, const Pr
   const auto t0 = Clock::now();
   RawPolygon raw = read_polygon(path, options.format);
   const InputFormat format = raw.format;
-  Polygon polygon = validate_polygon(std::move(raw));
+  Polygon polygon = validate_polygon(std::move(raw), options.max_coordinate_bits);
   const double read_ms = ms_since(t0);
   Report report = solve_polygon(std::move(polygon), options, progress);
   report.path = path;

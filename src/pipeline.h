@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cover/static_cover.h"
+#include "io/validate_polygon.h"
 #include "ompl_roadmap.h"
 #include "partition/cut_holes.h"
 #include "speed_program.h"
@@ -78,6 +79,8 @@ struct SolveOptions {
   /// Stop with TimeLimitError (stop.h) after this many seconds (0: no limit). A caller that has
   /// installed its own StopToken (the command line does) sets its limit there instead.
   double time_limit_seconds = 0;
+  /// Bits allowed in an exact coordinate's numerator and denominator (validate_polygon.h).
+  int max_coordinate_bits = kDefaultMaxCoordinateBits;
 };
 
 /// "auto", "cells", "cover", "fewest". @throws Error for any other name.

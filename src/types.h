@@ -56,6 +56,8 @@ struct RawPolygon {
   std::vector<std::vector<Point>> holes;  ///< inner rings (obstacles), as read
   std::string source;  ///< file name, used in error messages
   InputFormat format = InputFormat::kPol;
+  /// What the reader dropped or assumed, one line each (a WKT POLYGON Z's heights).
+  std::vector<std::string> notes;
 };
 
 /// A validated simple polygon: >= 3 vertices, no duplicates, non-zero area, counter-clockwise.
@@ -63,6 +65,7 @@ struct RawPolygon {
 struct Polygon {
   std::vector<Point> vertices;  ///< counter-clockwise, closing vertex not repeated
   std::string source;           ///< file name, for messages
+  std::vector<std::string> notes;  ///< the reader's notes (RawPolygon::notes)
   bool reversed = false;        ///< true when the input ring was clockwise
   /// Holes (obstacles strictly inside, pairwise disjoint), each clockwise, closing vertex not
   /// repeated; empty for a simple polygon. The stages after validation see the cut polygon

@@ -201,6 +201,71 @@ TEST(BadInput, BadOptions) {
     EXPECT_THROW(check_options(options), Error) << v;
   }
   EXPECT_THROW(parse_format_name("dxf"), Error);
+  // A guard's speed V_e x ratio must stay a normal double.
+  for (double v : {1e-300, 5e-324, 1e251, 1e308}) {
+    options.evader_speed = v;
+    EXPECT_THROW(check_options(options), Error) << v;
+  }
+  for (double v : {1e-250, 1e250}) {
+    options.evader_speed = v;
+    EXPECT_NO_THROW(check_options(options)) << v;
+  }
+  options.evader_speed = 1;
+  for (double v : {-1.0, std::nan(""), 2e9}) {
+    options.time_limit_seconds = v;
+    EXPECT_THROW(check_options(options), Error) << v;
+  }
+}
+
+// Issue 23: bounded cost per byte of input, numbers the report can write, and readings that are
+// not silently chosen.
+TEST(BadInput, CoordinatesWiderThanTheBitLimitAreRefused) {
+  const std::string q = "1" + std::string(700, '0') + "7";  // a 2330-bit denominator
+  EXPECT_ERROR("3 1/" + q + " 0/1 1/1 0/1 0/1 1/1", InputFormat::kPol,
+               "vertex 0 has a coordinate whose denominator has 2329 bits (limit 2048; --max-coordinate-bits");
+  RawPolygon raw = parse_polygon_text("3 1/" + q + " 0/1 1/1 0/1 0/1 1/1", InputFormat::kPol, "plan.txt");
+  EXPECT_NO_THROW(validate_polygon(raw, 4096));
+  EXPECT_THROW(validate_polygon(raw, 10), Error);
+}
+
+TEST(BadInput, VerticesEqualAsDoublesAreRefused) {
+  EXPECT_ERROR("POLYGON((0 0, 10 0, 10 1e-400, 0 10, 0 0))", InputFormat::kWkt,
+               "vertex 1 and vertex 2 differ but are the same point as doubles, (10, 0)");
+  // Across rings too: a hole's vertex a hair from the outer ring's.
+  EXPECT_ERROR("POLYGON((0 0, 10 0, 10 10, 0 10), (2 2, 2.0000000000000000001 2, 3 3))", InputFormat::kWkt,
+               "same point as doubles");
+}
+
+TEST(BadInput, DuplicateJsonMembersAreRefused) {
+  EXPECT_ERROR(R"({"type": "Polygon", "type": "Point", "coordinates": [[[0,0],[1,0],[0,1],[0,0]]]})",
+               InputFormat::kGeoJson, "duplicate member \"type\" in one JSON object");
+  EXPECT_ERROR(R"({"type": "Polygon", "coordinates": [[[0,0],[1,0],[0,1],[0,0]]], "coordinates": []})",
+               InputFormat::kGeoJson, "duplicate member \"coordinates\"");
+  // The same name in two objects is fine.
+  EXPECT_EQ(error_of(R"({"type": "Feature", "properties": {"type": "room"}, "geometry": {"type": "Polygon",
+               "coordinates": [[[0,0],[1,0],[0,1],[0,0]]]}})", InputFormat::kGeoJson), "");
+}
+
+TEST(BadInput, WktDimensionsAndEmptyGeometriesSayWhatTheyAre) {
+  EXPECT_ERROR("POLYGON EMPTY", InputFormat::kWkt, "WKT POLYGON EMPTY has no vertices");
+  EXPECT_ERROR("POLYGON Z EMPTY", InputFormat::kWkt, "WKT POLYGON Z EMPTY has no vertices");
+  EXPECT_ERROR("POLYGON((0 0 1, 4 0 1, 0 4 1, 0 0 1))", InputFormat::kWkt, "a 3-D ring is written POLYGON Z");
+  EXPECT_ERROR("POLYGON Z((0 0, 4 0, 0 4, 0 0))", InputFormat::kWkt, "Z coordinate with fewer than 3 values");
+  // Z, M and ZM rings are planned in 2-D, with a note; so is PostGIS EWKT with an SRID.
+  for (const std::string wkt : {"POLYGON Z ((0 0 1, 4 0 2, 0 4 3, 0 0 1))", "POLYGONM((0 0 1, 4 0 2, 0 4 3, 0 0 1))",
+                                "SRID=4326;POLYGON ZM ((0 0 1 9, 4 0 2 9, 0 4 3 9, 0 0 1 9))",
+                                "\xEF\xBB\xBFPOLYGON((0 0, 4 0, 0 4, 0 0))"}) {
+    const Polygon p = validate_polygon(parse_polygon_text(wkt, InputFormat::kWkt, "plan.txt"));
+    EXPECT_EQ(p.vertices.size(), 3u) << wkt;
+    EXPECT_EQ(p.notes.size(), wkt.rfind("SRID", 0) == 0 ? 2u : wkt[0] == 'P' ? 1u : 0u) << wkt;
+  }
+}
+
+TEST(BadInput, ByteOrderMarksAndCsvLayouts) {
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" "0,0,4,0,0,4", InputFormat::kCsv), "");
+  EXPECT_EQ(error_of("\xEF\xBB\xBF" "3 0 0 4 0 0 4", InputFormat::kPoly), "");
+  EXPECT_ERROR("x,y\n0,0\n4,0\n0,4\n", InputFormat::kCsv, "one x,y pair per row is not the CSV layout");
+  EXPECT_ERROR("3 0/1 0/1 1/1 0/1 0/1 1/1 99999999999", InputFormat::kPol, "hole count '99999999999' is too large");
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ TEST(ScaleFree, ScaledCopiesGetTheSamePlan) {
     const nlohmann::json base_json = nlohmann::json::parse(report_to_json(base).dump());
     for (int e : {-300, -200, -20, 200}) {
       const Rational factor = power_of_ten(e);
-      const Polygon p = validate_polygon(scaled(raw, factor));
+      // gB_simple's 1073-bit coordinates times 10^-300 need more than the default 2048 bits.
+      const Polygon p = validate_polygon(scaled(raw, factor), 4096);
       EXPECT_NE(p.frame_exponent, 0) << f << " at 1e" << e;
       const Report r = solve_polygon(p, {});
       const std::string at = f + " scaled by 1e" + std::to_string(e);

@@ -53,7 +53,7 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
     text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
     if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
   }
-  Polygon polygon = validate_polygon(parse_polygon_text(text, *options.format, "<stdin>"));
+  Polygon polygon = validate_polygon(parse_polygon_text(text, *options.format, "<stdin>"), options.max_coordinate_bits);
   Report r = solve_polygon(std::move(polygon), options, progress);
   r.path = "<stdin>";
   r.format = *options.format;
@@ -205,6 +205,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   }
   for (const GuardCell& g : guard_cells(r)) mobile_guards += g.kind == GuardKind::kMobile;
   out << "guardspeed solve: " << r.path << " (" << format_name(r.format) << ", " << size_text(r) << ")\n";
+  for (const std::string& note : r.polygon.notes) out << "  note: " << note << "\n";
   out << "  guards: " << r.guards_total << "   (";
   if (r.cover_delivered)
     out << (r.cover_mobile_cells.empty() ? "the static cover; " : "a mixed plan; ");
@@ -283,6 +284,7 @@ struct PlanArgs {
   std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto";
   int cover_max_vertices = 5000;
   double time_limit = 0;
+  int max_coordinate_bits = kDefaultMaxCoordinateBits;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
     cmd->add_option("FILE", file,
@@ -295,7 +297,7 @@ struct PlanArgs {
     cmd->add_option("--partition-rule", rule,
                     "Diagonal rule: hybrid (default, linear), fewest-arcs (O'Rourke, quadratic), "
                     "leaf-rooted (can reach floor(n/3); for study), orthogonal (orthogonal polygons "
-                    "only: groups of convex quadrilaterals, against floor(n/4)), best (every rule that "
+                    "only, without holes, at most 5000 vertices: groups of convex quadrilaterals, against floor(n/4)), best (every rule that "
                     "applies, each merged: the fewest guards, then the lowest speed)");
     cmd->add_option("--solver", solver,
                     "Speed program solver: closed-form (default, exact optimum), ipopt, nlopt-slsqp, "
@@ -348,6 +350,9 @@ struct PlanArgs {
     cmd->add_option("--time-limit", time_limit,
                     "Stop after this many seconds (default 0: no limit): nothing is written, exit 4, and one line "
                     "names the stage reached");
+    cmd->add_option("--max-coordinate-bits", max_coordinate_bits,
+                    "Most bits in an exact coordinate's numerator or denominator (default 2048; 64 to 1048576): exact "
+                    "arithmetic costs grow with them");
     cmd->add_flag("--progress", progress, "Report each stage on stderr (automatic for n >= 20000)");
   }
 
@@ -399,6 +404,7 @@ struct PlanArgs {
     }
     o.plan = parse_plan_choice(plan);
     o.cover_max_vertices = cover_max_vertices;
+    o.max_coordinate_bits = max_coordinate_bits;
     if (!(time_limit >= 0) || time_limit > 1e9)
       throw Error("--time-limit must be a number of seconds from 0 (no limit) to 1e9");
     check_options(o);
@@ -576,8 +582,15 @@ int main(int argc, char** argv) {
       "Input limits (each refused with one line and exit 1): files and standard input up to 512 MiB, .xz\n"
       "expanding to at most 200 times its size (and 512 MiB), at most 1,000,000 vertices, numbers of at most\n"
       "4096 characters and exponents within +-400, JSON nested at most 64 deep, coordinates up to 1e300, a\n"
-      "span of at least 1e-300, at most 1e15 spans from the origin; only regular files (pipe others to -).\n"
-      "Holes: rings must not cross or touch, holes lie inside the outer ring and not inside each other.");
+      "span of at least 1e-300, at most 1e15 spans from the origin, at most 2048 bits in an exact coordinate's\n"
+      "numerator and denominator (--max-coordinate-bits), no two vertices equal as doubles, no JSON member twice;\n"
+      "only regular files (pipe others to -). The orthogonal rule: at most 5000 vertices, no holes; the static\n"
+      "cover: at most --cover-max-vertices (5000). Evader speeds from 1e-250 to 1e250.\n"
+      "Holes: rings must not cross or touch, holes lie inside the outer ring and not inside each other.\n"
+      "Outputs: checked before any work (the folder exists and can be written; not a folder, FIFO or device; not\n"
+      "an input), written to a temporary file and renamed into place when all are written; a failed or stopped\n"
+      "run leaves the old files as they were.\n"
+      "Exit codes: 0 proved, 1 bad input or options, 2 not proved, 3 internal error, 4 time limit (--time-limit).");
   app.require_subcommand(1);
   app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
@@ -635,6 +648,8 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--max-speed-ratio", batch_plan.max_speed_ratio, "Cap on any guard's proved V_g*/V_e");
   batch_cmd->add_flag("--no-merge", batch_plan.no_merge, "The paper's partition, one cell per piece");
   batch_cmd->add_flag("--no-replan", batch_plan.no_replan, "Do not re-plan pieces that are not proved");
+  batch_cmd->add_option("--time-limit", batch_plan.time_limit,
+                        "Seconds per plan (default 0: no limit); a plan stopped by it is a row with exit code 4");
   batch_cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
 
   CLI::App* simulate_cmd = app.add_subcommand(
@@ -684,6 +699,12 @@ int main(int argc, char** argv) {
       if (!batch_plan.max_speed_ratio.empty())
         batch.solve_args.insert(batch.solve_args.end(), {"--max-speed-ratio", batch_plan.max_speed_ratio});
       if (batch_plan.no_replan) batch.solve_args.push_back("--no-replan");
+      if (batch_plan.time_limit > 0) {
+        std::ostringstream limit;
+        limit.precision(17);
+        limit << batch_plan.time_limit;
+        batch.solve_args.insert(batch.solve_args.end(), {"--time-limit", limit.str()});
+      }
       for (const std::string& f : batch.files)
         if (f == "-") throw Error("batch reads files; '-' (standard input) is for solve, verify and simulate");
       std::error_code ec;

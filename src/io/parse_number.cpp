@@ -117,9 +117,9 @@ Rational parse_decimal(std::string_view token, const std::string& where) {
   return r;
 }
 
-long parse_count(std::string_view token, const std::string& where) {
-  if (!all_digits(token) || token.size() > 9)
-    throw Error(where + ": vertex count " + quoted(token) + " is not a count");
+long parse_count(std::string_view token, const std::string& where, const std::string& what) {
+  if (!all_digits(token)) throw Error(where + ": " + what + " " + quoted(token) + " is not a count");
+  if (token.size() > 9) throw Error(where + ": " + what + " " + quoted(token) + " is too large (at most 999999999)");
   return std::stol(std::string(token));
 }
 

@@ -17,6 +17,7 @@ Rational parse_rational(std::string_view token, const std::string& where);
 Rational parse_decimal(std::string_view token, const std::string& where);
 
 /// Parses a decimal integer count (a vertex count), rejecting signs, fractions and huge values.
-long parse_count(std::string_view token, const std::string& where);
+/// `what` names it in messages ("vertex count", "hole count").
+long parse_count(std::string_view token, const std::string& where, const std::string& what = "vertex count");
 
 }  // namespace guardspeed

@@ -1,4 +1,5 @@
 // Interesting Polygon Archive CSV: one contour per line, x0,y0,x1,y1,... with y down.
+#include <algorithm>
 #include <sstream>
 
 #include "error.h"
@@ -22,6 +23,10 @@ std::vector<Point> parse_csv(const std::string& text, const std::string& where, 
   for (std::string line; std::getline(in, line);)
     if (!trim(line).empty()) lines.push_back(trim(line));
   if (lines.empty()) throw Error(where + ": empty file");
+  const auto fields_of = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+  if (lines.size() >= 3 && std::all_of(lines.begin(), lines.end(), [&](const std::string& l) { return fields_of(l) == 2; }))
+    throw Error(where + ": one x,y pair per row is not the CSV layout guardspeed reads (the Interesting Polygon "
+                        "Archive's: one ring per line, x0,y0,x1,y1,..., y down); put each ring on one line, or use WKT");
   if (lines.size() > 1 && !holes) throw Error(holes_message(where));
   std::vector<Point> outer;
   for (std::size_t r = 0; r < lines.size(); ++r) {

@@ -1,6 +1,8 @@
 // GeoJSON Polygon / Feature / FeatureCollection with one polygon. Numbers are read from their
 // source text, so decimals stay exact (nlohmann's DOM would round them to double).
 #include <nlohmann/json.hpp>
+#include <set>
+#include <vector>
 
 #include "error.h"
 #include "io/parse_number.h"
@@ -24,9 +26,21 @@ class ExactNumberSax {
   bool number_float(json::number_float_t, const json::string_t& s) { return tagged(s); }
   bool string(json::string_t& s) { return dom_.string(s); }
   bool binary(json::binary_t& b) { return dom_.binary(b); }
-  bool start_object(std::size_t n) { return deeper() && dom_.start_object(n); }
-  bool key(json::string_t& k) { return dom_.key(k); }
-  bool end_object() { return --depth_, dom_.end_object(); }
+  bool start_object(std::size_t n) {
+    keys_.emplace_back();
+    return deeper() && dom_.start_object(n);
+  }
+  // A member named twice is refused: readers differ on which one wins (nlohmann keeps the last,
+  // others the first), so a validator could see another plan than guardspeed does.
+  bool key(json::string_t& k) {
+    if (!keys_.back().insert(k).second)
+      throw Error("duplicate member \"" + k.substr(0, 40) + "\" in one JSON object (which one counts is ambiguous)");
+    return dom_.key(k);
+  }
+  bool end_object() {
+    keys_.pop_back();
+    return --depth_, dom_.end_object();
+  }
   bool start_array(std::size_t n) { return deeper() && dom_.start_array(n); }
   bool end_array() { return --depth_, dom_.end_array(); }
   bool parse_error(std::size_t pos, const std::string& token, const nlohmann::detail::exception& e) {
@@ -38,6 +52,7 @@ class ExactNumberSax {
   // deeper input is refused before it is built (a DOM thousands deep overflows the stack).
   static constexpr int kMaxDepth = 64;
   int depth_ = 0;
+  std::vector<std::set<std::string>> keys_;
   bool deeper() {
     if (++depth_ > kMaxDepth) throw Error("JSON nested deeper than " + std::to_string(kMaxDepth) + " levels");
     return true;

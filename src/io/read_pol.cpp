@@ -2,6 +2,8 @@
 #include <cctype>
 #include <string_view>
 
+#include <algorithm>
+
 #include "error.h"
 #include "io/parse_number.h"
 #include "io/read_polygon.h"
@@ -53,10 +55,9 @@ std::vector<Point> parse_counted(const std::string& text, const std::string& whe
   if (next == tokens.size()) return ring;
   // AGPLIB continues with a hole count (POL-H); 0 holes is a simple polygon.
   long holes = -1;
-  try {
-    holes = parse_count(tokens[next], where);
-  } catch (const Error&) {
-  }
+  const std::string_view count = tokens[next];
+  if (!count.empty() && std::all_of(count.begin(), count.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
+    holes = parse_count(count, where, "hole count");  // a count too large is named as the hole count
   if (holes < 0)
     throw Error(where + ": wrong vertex count: header says " + std::to_string(n) +
                 " vertices but " + std::to_string(available) + " coordinates follow");

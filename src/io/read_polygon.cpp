@@ -120,13 +120,18 @@ RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const
   RawPolygon raw;
   raw.source = where;
   raw.format = format;
+  // A UTF-8 byte order mark (editors on Windows write one) is not part of the text.
+  const std::string_view body =
+      text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? std::string_view(text).substr(3) : std::string_view(text);
+  const std::string unmarked = body.size() == text.size() ? std::string() : std::string(body);
+  const std::string& t = body.size() == text.size() ? text : unmarked;
   switch (format) {
-    case InputFormat::kPol: raw.ring = parse_pol(text, where, &raw.holes); break;
-    case InputFormat::kPoly: raw.ring = parse_cgal_poly(text, where, &raw.holes); break;
-    case InputFormat::kWkt: raw.ring = parse_wkt(text, where, &raw.holes); break;
-    case InputFormat::kGeoJson: raw.ring = parse_geojson(text, where, &raw.holes); break;
-    case InputFormat::kCsv: raw.ring = parse_csv(text, where, &raw.holes); break;
-    case InputFormat::kGraphml: raw.ring = parse_graphml(text, where, &raw.holes); break;
+    case InputFormat::kPol: raw.ring = parse_pol(t, where, &raw.holes); break;
+    case InputFormat::kPoly: raw.ring = parse_cgal_poly(t, where, &raw.holes); break;
+    case InputFormat::kWkt: raw.ring = parse_wkt(t, where, &raw.holes, &raw.notes); break;
+    case InputFormat::kGeoJson: raw.ring = parse_geojson(t, where, &raw.holes); break;
+    case InputFormat::kCsv: raw.ring = parse_csv(t, where, &raw.holes); break;
+    case InputFormat::kGraphml: raw.ring = parse_graphml(t, where, &raw.holes); break;
   }
   std::size_t vertices = raw.ring.size();
   for (const auto& hole : raw.holes) vertices += hole.size();

@@ -17,7 +17,10 @@ std::vector<Point> parse_pol(const std::string& text, const std::string& where, 
 /// CGAL `Polygon_2` stream `.poly` (`n x1 y1 ...`, decimals); the same hole layout as POL-H.
 std::vector<Point> parse_cgal_poly(const std::string& text, const std::string& where, Rings* holes = nullptr);
 /// WKT `POLYGON((x y, ...), (hole), ...)`.
-std::vector<Point> parse_wkt(const std::string& text, const std::string& where, Rings* holes = nullptr);
+/// WKT or PostGIS EWKT: an optional `SRID=n;` prefix, `POLYGON`, `POLYGON Z`, `M` or `ZM` (the
+/// extra ordinates are dropped, with a note in `notes`), or a one-part `MULTIPOLYGON`.
+std::vector<Point> parse_wkt(const std::string& text, const std::string& where, Rings* holes = nullptr,
+                             std::vector<std::string>* notes = nullptr);
 /// GeoJSON Polygon (rings after the first are holes), or a Feature / FeatureCollection holding
 /// exactly one.
 std::vector<Point> parse_geojson(const std::string& text, const std::string& where, Rings* holes = nullptr);

@@ -39,7 +39,9 @@ std::string describe_edge(const Polygon& polygon, int i) {
   return "edge " + std::to_string(a) + "-" + std::to_string(b);
 }
 
-Polygon validate_polygon(const RawPolygon& raw) { return validate_polygon(RawPolygon(raw)); }
+Polygon validate_polygon(const RawPolygon& raw, int max_coordinate_bits) {
+  return validate_polygon(RawPolygon(raw), max_coordinate_bits);
+}
 
 int floor_log2(const Rational& positive) {
   // 2^(bits(p) - bits(q) - 1) < p/q < 2^(bits(p) - bits(q) + 1): one exact comparison decides.
@@ -63,10 +65,20 @@ namespace {
 
 /// The checks of one ring: `what` is "" for the outer ring, "hole k: " for a hole (1-based).
 /// Drops a repeated closing vertex. Returns the sign of its area (0 for a bow tie).
-int check_ring(std::vector<Point>& ring, const std::string& src, const std::string& what) {
+int check_ring(std::vector<Point>& ring, const std::string& src, const std::string& what, int max_bits) {
   if (ring.size() >= 2 && ring.front() == ring.back()) ring.pop_back();  // closing vertex
   const int n = static_cast<int>(ring.size());
   if (n < 3) throw Error(src + ": " + what + "fewer than 3 vertices (" + std::to_string(n) + ")");
+  // Bits first: every later check does exact arithmetic on these numbers.
+  for (int i = 0; i < n; ++i)
+    for (const Rational* c : {&ring[i].x, &ring[i].y}) {
+      const long num = static_cast<long>(mpz_sizeinbase(c->get_num_mpz_t(), 2));
+      const long den = static_cast<long>(mpz_sizeinbase(c->get_den_mpz_t(), 2));
+      if (num > max_bits || den > max_bits)
+        throw Error(src + ": " + what + "vertex " + std::to_string(i) + " has a coordinate whose " +
+                    (num > max_bits ? "numerator" : "denominator") + " has " + std::to_string(std::max(num, den)) +
+                    " bits (limit " + std::to_string(max_bits) + "; --max-coordinate-bits raises it)");
+    }
 
   std::vector<PointD> approx(n);
   for (int i = 0; i < n; ++i) {
@@ -125,10 +137,12 @@ int check_ring(std::vector<Point>& ring, const std::string& src, const std::stri
 
 }  // namespace
 
-Polygon validate_polygon(RawPolygon&& raw) {
+Polygon validate_polygon(RawPolygon&& raw, int max_coordinate_bits) {
+  if (max_coordinate_bits < 64 || max_coordinate_bits > 1 << 20)
+    throw Error("--max-coordinate-bits must be between 64 and 1048576");
   const std::string src = raw.source;
   std::vector<Point> ring = std::move(raw.ring);
-  const int area = check_ring(ring, src, "");
+  const int area = check_ring(ring, src, "", max_coordinate_bits);
   // Span and offset: doubles must tell the vertices apart, in the report and in every stage.
   Rational span;
   {
@@ -160,17 +174,49 @@ Polygon validate_polygon(RawPolygon&& raw) {
   // tie); triangulate_polygon names the crossing edges, so keep the input orientation here.
   Polygon polygon;
   polygon.source = src;
+  polygon.notes = std::move(raw.notes);
   polygon.reversed = area < 0;
   if (polygon.reversed) std::reverse(ring.begin(), ring.end());
   polygon.vertices = std::move(ring);
   for (std::size_t k = 0; k < raw.holes.size(); ++k) {
     std::vector<Point> hole = std::move(raw.holes[k]);
-    const int sign = check_ring(hole, src, "hole " + std::to_string(k + 1) + ": ");
+    const int sign = check_ring(hole, src, "hole " + std::to_string(k + 1) + ": ", max_coordinate_bits);
     // Holes run clockwise (the floor lies to their left). A bow tie keeps its order: the
     // triangulation names the crossing.
     if (sign > 0) std::reverse(hole.begin(), hole.end());
     polygon.holes.push_back(std::move(hole));
     polygon.holes_reversed.push_back(sign > 0);
+  }
+  // Vertices that differ exactly but not as doubles (in any two rings): the report could not tell
+  // them apart.
+  {
+    struct At {
+      PointD p;
+      int ring, index;
+      const Point* exact;
+    };
+    std::vector<At> all;
+    for (std::size_t i = 0; i < polygon.vertices.size(); ++i)
+      all.push_back({to_double(polygon.vertices[i]), 0, static_cast<int>(i), &polygon.vertices[i]});
+    for (std::size_t h = 0; h < polygon.holes.size(); ++h)
+      for (std::size_t i = 0; i < polygon.holes[h].size(); ++i)
+        all.push_back({to_double(polygon.holes[h][i]), static_cast<int>(h + 1), static_cast<int>(i), &polygon.holes[h][i]});
+    std::sort(all.begin(), all.end(), [](const At& a, const At& b) {
+      return a.p.x != b.p.x ? a.p.x < b.p.x : a.p.y != b.p.y ? a.p.y < b.p.y : a.ring != b.ring ? a.ring < b.ring : a.index < b.index;
+    });
+    const auto name = [&](const At& a) {
+      const std::size_t size = a.ring == 0 ? polygon.vertices.size() : polygon.holes[a.ring - 1].size();
+      const bool reversed = a.ring == 0 ? polygon.reversed : polygon.holes_reversed[a.ring - 1];
+      const int input = reversed ? static_cast<int>(size) - 1 - a.index : a.index;
+      return (a.ring == 0 ? std::string() : "hole " + std::to_string(a.ring) + " ") + "vertex " + std::to_string(input);
+    };
+    for (std::size_t k = 1; k < all.size(); ++k)
+      if (all[k].p.x == all[k - 1].p.x && all[k].p.y == all[k - 1].p.y && *all[k].exact != *all[k - 1].exact) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "(%.17g, %.17g)", all[k].p.x, all[k].p.y);
+        throw Error(src + ": " + name(all[k - 1]) + " and " + name(all[k]) + " differ but are the same point as doubles, " +
+                    buf + ": a report could not tell them apart (move them apart)");
+      }
   }
   // A plan spanning less than 2^-20 or more than 2^40: scaled exactly by 2^k to span [1, 2).
   const int e = floor_log2(span);

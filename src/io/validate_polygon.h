@@ -18,15 +18,22 @@ constexpr double kMaxOffsetRatio = 1e15;
 /// and the plan is the same at any scale. Reports map every coordinate back.
 constexpr int kMinPlainSpanExponent = -20, kMaxPlainSpanExponent = 40;
 
+/// The default limit on the bits of an exact coordinate's numerator and of its denominator (in
+/// lowest terms). Exact arithmetic costs grow with the bits: without a limit a small file of long
+/// rationals buys minutes of CPU. The widest AGPLIB coordinate in the test data has 1073 bits.
+constexpr int kDefaultMaxCoordinateBits = 2048;
+
 /// Drops a repeated closing vertex, checks the ring and orients it counter-clockwise.
 /// Collinear vertices are kept; a plan spanning less than 2^-20 or more than 2^40 is scaled by a
 /// power of two (frame_exponent). Checks here: >= 3 (distinct) vertices, coordinate range,
 /// consecutive and non-consecutive duplicates, a boundary that doubles back on itself,
 /// not all collinear (zero area). Crossing and touching edges are found by triangulate_polygon (O(n log n)).
+/// Vertices that differ exactly but are equal as doubles are refused (a report could not tell
+/// them apart), and so is a coordinate with more than `max_coordinate_bits` bits.
 /// @throws Error "<source>: <problem>" naming the vertices involved (input numbering).
-Polygon validate_polygon(const RawPolygon& raw);
+Polygon validate_polygon(const RawPolygon& raw, int max_coordinate_bits = kDefaultMaxCoordinateBits);
 /// The same, taking the ring over instead of copying it.
-Polygon validate_polygon(RawPolygon&& raw);
+Polygon validate_polygon(RawPolygon&& raw, int max_coordinate_bits = kDefaultMaxCoordinateBits);
 
 /// floor(log2(x)) for an exact x > 0.
 int floor_log2(const Rational& positive);

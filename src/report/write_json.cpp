@@ -182,6 +182,7 @@ json report_to_json(const Report& r) {
                   {"format", format_name(r.format)},
                   {"n", r.cut ? r.cut->input_vertices() : r.polygon.size()},
                   {"holes", r.holes}};
+  if (!r.polygon.notes.empty()) out["input"]["notes"] = r.polygon.notes;
   out["polygon"] = ring_json(r.cut ? r.cut->outer : r.polygon.vertices);
   out["holes"] = json::array();
   json hole_cuts = json::array();
