@@ -177,6 +177,20 @@ echo "ro|$rc|$(cat {m}/r.json)|$(ls -A {m} | grep -vc '^r.json$')|$(echo "$e - $
             os.remove(t)
         t = os.path.join(work, "long", "long.json")
         run_row("the 1,900-digit plan at the default bit limit", [GS, "solve", longpol, "--json", t], t, ["long.json"])
+        # Python: Ctrl-C in the middle of the static cover (the module from the build next to GS).
+        env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(GS), "python"))
+        code = ("import guardspeed, sys, time\nprint('start', flush=True)\ntry:\n"
+                "    guardspeed.solve(sys.argv[1], max_speed_ratio=0)\nexcept KeyboardInterrupt:\n"
+                "    print('interrupted', flush=True)\n")
+        p = subprocess.Popen([sys.executable, "-c", code, BIG], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True, env=env)
+        p.stdout.readline()
+        time.sleep(2)
+        t0 = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate()
+        row("Python: Ctrl-C 2 s into solve(randsimple-2500-1, max_speed_ratio=0)", p.returncode,
+            "answered in %.2f s" % (time.monotonic() - t0), "-", out.strip().splitlines()[-1] if out.strip() else err[-80:])
         t0 = time.monotonic()
         subprocess.run([GS, "solve", os.path.join(DATA, "agplib", "randsimple-200-1.pol"), "-q"], check=True)
         row("(randsimple-200-1 as given, for comparison)", 0, "%.2f s" % (time.monotonic() - t0), "-", "-")

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "error.h"
+#include "stop.h"
 #include "geodesic.h"
 #include "geometry/exact_geometry.h"
 
@@ -229,6 +230,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
   };
 
   for (int s = 1; s <= o.steps; ++s) {
+    if (s % 64 == 0) check_stop();
     // 1. The intruder moves.
     Point next = x;
     switch (o.model) {

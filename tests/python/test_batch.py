@@ -39,3 +39,17 @@ def test_batch_options_are_checked_before_any_plan():
         run = subprocess.run([CLI, "batch", os.path.join(DATA, "agplib", "min-8-1.pol"), "--out", out,
                               "--evader-speed", "-1"], capture_output=True, text=True)
         assert run.returncode == 1 and "evader-speed" in run.stderr and not os.listdir(out)
+
+
+def test_batch_time_limit_is_per_plan_and_a_row():
+    slow = os.path.join(DATA, "agplib", "randsimple-2500-1.pol")
+    quick = os.path.join(DATA, "agplib", "min-8-1.pol")
+    with tempfile.TemporaryDirectory() as out:
+        run = subprocess.run([CLI, "batch", slow, quick, "--out", out, "--max-speed-ratio", "0", "--time-limit", "0.5"],
+                             capture_output=True, text=True)
+        assert run.returncode == 2, run.stderr
+        rows = list(csv.DictReader(open(os.path.join(out, "summary.csv"))))
+        assert [r["exit_code"] for r in rows] == ["4", "0"]
+        assert "time limit of 0.5 s reached while" in rows[0]["error"] and rows[0]["report"] == ""
+        assert not os.path.exists(os.path.join(out, "randsimple-2500-1.json"))
+        assert sorted(os.listdir(out)) == ["min-8-1.json", "summary.csv"]
