@@ -18,10 +18,11 @@ add_executable(guardspeed_tests
   test_holes.cpp
   test_scale_free.cpp
   test_static_cover.cpp
+  test_rigorous_speeds.cpp
   kernel_identity.cpp
   test_support.cpp
 )
-target_link_libraries(guardspeed_tests PRIVATE guardspeed_app CGAL::CGAL GTest::gtest GTest::gtest_main)
+target_link_libraries(guardspeed_tests PRIVATE guardspeed_app CGAL::CGAL mpfr GTest::gtest GTest::gtest_main)
 target_compile_definitions(guardspeed_tests PRIVATE GUARDSPEED_DATA_DIR="${GUARDSPEED_DATA_DIR}"
                                                     GUARDSPEED_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
                                                     GUARDSPEED_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -180,6 +181,11 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   set_tests_properties(python.faults PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR}"
     TIMEOUT 900 LABELS slow)
+  # The README's and docs' printed examples, run and compared line by line.
+  add_test(NAME docs.examples COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+  set_tests_properties(docs.examples PROPERTIES
+    ENVIRONMENT "GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_ROOT=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
 endif()
 
 # Every input a fuzzer ever crashed on (fuzz/regression), replayed through the same targets.

@@ -1,6 +1,7 @@
 // Floor plans with holes (docs/holes.md): reading every format, exact validation, the cut
 // polygon, pieces that tile the floor, static guards on loops round holes, proofs, simulated
 // intruders round holes and across cuts, the report's numbering, and simple plans unchanged.
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -325,6 +326,33 @@ nlohmann::json stable(const Report& r) {
   return j;
 }
 
+/// Where two reports differ: "" when equal, except that floating-point values may differ by 1e-12
+/// relative (speeds are rounded up from the exact spoke lengths since 0.11, issue 22; a
+/// merged cell's zones may be shrunk by as much to meet the cap).
+std::string difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& at = "") {
+  if (a.is_number_float() || b.is_number_float()) {
+    if (!a.is_number() || !b.is_number()) return at + ": " + a.dump() + " vs " + b.dump();
+    const double x = a.get<double>(), y = b.get<double>();
+    return std::fabs(x - y) <= 1e-12 * std::max(std::fabs(x), std::fabs(y)) ? "" : at + ": " + a.dump() + " vs " + b.dump();
+  }
+  if (a.type() != b.type()) return at + ": " + a.dump() + " vs " + b.dump();
+  if (a.is_object()) {
+    if (a.size() != b.size()) return at + ": members differ";
+    for (auto it = a.begin(); it != a.end(); ++it) {
+      if (!b.contains(it.key())) return at + "/" + it.key() + ": missing";
+      if (std::string d = difference(it.value(), b[it.key()], at + "/" + it.key()); !d.empty()) return d;
+    }
+    return "";
+  }
+  if (a.is_array()) {
+    if (a.size() != b.size()) return at + ": lengths differ";
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::string d = difference(a[i], b[i], at + "[" + std::to_string(i) + "]"); !d.empty()) return d;
+    return "";
+  }
+  return a == b ? "" : at + ": " + a.dump() + " vs " + b.dump();
+}
+
 TEST(Holes, SimplePlansGiveTheSameReportsAsBeforeHoles) {
   // Reports written by guardspeed 0.3.0 before holes were read (tests/data/reports); a simple
   // plan's report now only gains the empty hole fields.
@@ -351,7 +379,7 @@ TEST(Holes, SimplePlansGiveTheSameReportsAsBeforeHoles) {
     now["input"].erase("holes");
     now["bounds"].erase("holes_cut");
     now["bounds"].erase("holes_static");
-    EXPECT_EQ(now, before) << name;
+    EXPECT_EQ(difference(now, before), "") << name;
   }
 }
 

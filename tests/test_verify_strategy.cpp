@@ -267,8 +267,25 @@ GuardCell worked_hexagon(double radius) {
   s.path.length = 24.0 / 5;
   c.roadmap.spokes.push_back(s);
   c.radii = {radius};
-  c.speed_ratio = (24.0 / 5) / radius;
+  c.speed_ratio = proved_speed_ratio(c.roadmap, c.radii);  // (24/5) / radius, rounded up
   return c;
+}
+
+TEST(Prove, TheClaimedSpeedIsAnUpperBoundOfTheExactOne) {
+  // The spoke is exactly 24/5 long: 4.8 as a double is below it, so (24.0 / 5) / r may be too.
+  for (double radius : {8.0, 7.0, 6.5, 3.0, 1.0 / 3}) {
+    GuardCell c = worked_hexagon(radius);
+    const Rational exact = Rational(24, 5) / Rational(radius);
+    EXPECT_GE(Rational(c.speed_ratio), exact) << radius;
+    double lower = c.speed_ratio;  // and tight: within 3 ulps
+    for (int k = 0; k < 3; ++k) lower = std::nextafter(lower, 0.0);
+    EXPECT_LT(Rational(lower), exact) << radius;
+    // A claim one ulp lower is refused for its speed, whatever else holds.
+    c.speed_ratio = std::nextafter(c.speed_ratio, 0.0);
+    const CellProof p = prove_cell(CellStrategy(c), {});
+    EXPECT_EQ(p.verdict, ProofVerdict::kFailed) << radius;
+    EXPECT_EQ(p.reason, "speed") << radius;
+  }
 }
 
 TEST(Prove, WorkedHexagonThresholdIsFoundWithinOnePercent) {

@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <filesystem>
 #include <cstdio>
 #include <thread>
 #include <unistd.h>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <iostream>
 
@@ -58,6 +60,19 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
   r.path = "<stdin>";
   r.format = *options.format;
   return r;
+}
+
+/// A proved speed, printed rounded up at the stream's precision: the printed number is never
+/// below the bound it stands for (glibc's conversions honour the rounding mode).
+struct Up {
+  double value;
+};
+std::ostream& operator<<(std::ostream& out, Up u) {
+  const int mode = std::fegetround();
+  std::fesetround(FE_UPWARD);
+  out << u.value;
+  std::fesetround(mode);
+  return out;
 }
 
 /// The run's outputs, opened before any work (main) and renamed over their targets at the end.
@@ -143,11 +158,11 @@ void print_cover(const Report& r, std::ostream& out) {
   if (r.cover_delivered && !r.cover_mobile_cells.empty())
     out << "  delivered: a mixed plan (" << r.guards_total << " guards: " << r.static_cover->guards.size()
         << " static that share what they see, " << r.cover_mobile_cells.size()
-        << " mobile holding cells of the cell plan, V_g*/V_e " << r.speed_ratio << "; the cell plan needs "
-        << r.cell_guards_total << " at " << r.cell_speed_ratio << ")\n";
+        << " mobile holding cells of the cell plan, V_g*/V_e " << Up{r.speed_ratio} << "; the cell plan needs "
+        << r.cell_guards_total << " at " << Up{r.cell_speed_ratio} << ")\n";
   else if (r.cover_delivered)
     out << "  delivered: the static cover (" << r.guards_total << " static guards; the cell plan needs "
-        << r.cell_guards_total << " at V_g*/V_e " << r.cell_speed_ratio << ")\n";
+        << r.cell_guards_total << " at V_g*/V_e " << Up{r.cell_speed_ratio} << ")\n";
   else if (r.static_cover || !r.cover_note.empty())
     out << "  delivered: the cell plan (" << r.cell_guards_total << " guards)"
         << (r.cover_note.empty() ? "" : "; " + r.cover_note) << "\n";
@@ -238,12 +253,12 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
            "floor(n/4) = "
         << r.polygon.size() / 4 << ")\n";
   if (r.cover_delivered && !r.cover_mobile_cells.empty()) {
-    out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio << ", "
-        << r.cover_mobile_cells.size() << " mobile guard(s), the rest static)\n";
+    out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << "  (V_g*/V_e = " << Up{r.speed_ratio}
+        << ", " << r.cover_mobile_cells.size() << " mobile guard(s), the rest static)\n";
   } else if (mobile_guards == 0 || r.cover_delivered) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
-    out << "  guard speed: V_g* = " << r.speed_ratio * r.evader_speed << "  (V_g*/V_e = " << r.speed_ratio
+    out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << "  (V_g*/V_e = " << Up{r.speed_ratio}
         << ", " << mobile_guards << " mobile guard(s), solver " << solvers::solver_name(r.solver) << ")\n";
     double fixed = 0;
     bool any_joint = false;
@@ -254,7 +269,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
           fixed = std::max(fixed, m.joint->fixed_ratio);
         }
     if (any_joint)
-      out << "  joint program: V_g*/V_e " << fixed << " with the fixed roadmap -> " << r.speed_ratio
+      out << "  joint program: V_g*/V_e " << Up{fixed} << " with the fixed roadmap -> " << Up{r.speed_ratio}
           << " with hubs and spoke ends moved\n";
     int unsolved = 0;
     for (const auto& ms : r.mobile)
@@ -467,7 +482,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
   }
   if (args.start_piece >= 0) o.start_cell = first_cell_of(strategy, args.start_piece);
   out << "guardspeed simulate: " << report.path << " (" << size_text(report) << ", " << strategy.size()
-      << " guards, system V_g*/V_e = " << report.speed_ratio << ")\n";
+      << " guards, system V_g*/V_e = " << Up{report.speed_ratio} << ")\n";
   if (args.sweep) {
     out << "  sweep, intruder " << args.model << ", " << o.steps << " steps per run\n";
     out << "  (tracking breaks when the guard of the intruder's piece loses sight of it)\n";
@@ -502,7 +517,10 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
                       {"first_loss_time", sw.first_loss_time}});
       const double at_one = sw.tracked_at_one;
       char line[200];
-      std::snprintf(line, sizeof line, "  %5d  %9.6f  %12.1f%%   %s\n", c.piece, c.speed_ratio, 100 * at_one, breaks.c_str());
+      std::ostringstream speed;
+      speed << std::fixed << std::setprecision(6) << Up{c.speed_ratio};
+      std::snprintf(line, sizeof line, "  %5d  %9s  %12.1f%%   %s\n", c.piece, speed.str().c_str(), 100 * at_one,
+                    breaks.c_str());
       out << line;
     }
     if (!args.json.empty())
@@ -732,12 +750,14 @@ int main(int argc, char** argv) {
       std::ostream null_stream(nullptr);
       std::ostream& out = quiet ? null_stream : dashes ? std::cerr : std::cout;
       out << "guardspeed front: " << r.path << " (" << size_text(r) << "; the paper's partition: "
-          << r.guards_total << " guards at V_g*/V_e " << r.speed_ratio << ")\n";
+          << r.guards_total << " guards at V_g*/V_e " << Up{r.speed_ratio} << ")\n";
       out << "  guards   V_g*/V_e   mobile   cells   reproduce with\n";
       char line[160];
       for (const FrontPoint& p : front) {
-        std::snprintf(line, sizeof line, "  %6d   %8.6f   %6d   %5s   solve --max-speed-ratio %.17g%s\n", p.guards,
-                      p.speed_ratio, p.mobile, p.static_cover ? "-" : std::to_string(p.cells).c_str(), p.cap,
+        std::ostringstream speed;
+        speed << std::fixed << std::setprecision(6) << Up{p.speed_ratio};
+        std::snprintf(line, sizeof line, "  %6d   %8s   %6d   %5s   solve --max-speed-ratio %.17g%s\n", p.guards,
+                      speed.str().c_str(), p.mobile, p.static_cover ? "-" : std::to_string(p.cells).c_str(), p.cap,
                       p.static_cover ? "   (the static cover)" : "");
         out << line;
       }

@@ -502,6 +502,44 @@ double segment_length(const Point& a, const PointD& ad, const Point& b, const Po
   return std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
 }
 
+double segment_length_up(const Point& a, const Point& b) {
+  const Rational dx = b.x - a.x, dy = b.y - a.y;
+  const Rational squared = dx * dx + dy * dy;
+  if (squared == 0) return 0;
+  double s = std::sqrt(squared.get_d());  // get_d truncates and sqrt rounds: a few ulps off
+  const auto below = [&](double v) {
+    const Rational r(v);
+    return r * r < squared;
+  };
+  for (int step = 0; step < 8 && below(s); ++step) s = std::nextafter(s, HUGE_VAL);
+  while (below(s)) s = s > 0 ? 2 * s : 0x1p-1022;  // (the square underflowed: never in a plan's frame)
+  return s;
+}
+
+double path_length_up(const std::vector<Point>& points) {
+  double total = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) total = add_up(total, segment_length_up(points[i - 1], points[i]));
+  return total;
+}
+
+double add_up(double a, double b) {
+  const double s = a + b;
+  // TwoSum: s + e == a + b exactly.
+  const double bb = s - a;
+  const double e = (a - (s - bb)) + (b - bb);
+  return e > 0 ? std::nextafter(s, HUGE_VAL) : s;
+}
+
+double mul_up(double a, double b) {
+  const double p = a * b;
+  return std::fma(a, b, -p) > 0 ? std::nextafter(p, HUGE_VAL) : p;  // the fma is the exact error
+}
+
+double div_up(double a, double b) {
+  const double q = a / b;
+  return std::fma(-q, b, a) > 0 ? std::nextafter(q, HUGE_VAL) : q;  // a - q b, exact
+}
+
 double nearest_double(const Rational& q) {
   const double t = q.get_d();  // truncated toward zero
   if (!std::isfinite(t) || Rational(t) == q) return t;

@@ -79,6 +79,17 @@ inline double segment_length(const Point& a, const Point& b) {
   return segment_length(a, to_double(a), b, to_double(b));
 }
 
+/// Rigorous upper bounds in doubles (round-to-nearest arithmetic, checked exactly): each returns
+/// a double at least the exact value, and at most a few ulps above it.
+/// |b - a|, from the exact squared length.
+double segment_length_up(const Point& a, const Point& b);
+/// The length of the polyline through `points`.
+double path_length_up(const std::vector<Point>& points);
+/// a + b, a * b and a / b for finite a, b >= 0 (b > 0 for the quotient).
+double add_up(double a, double b);
+double mul_up(double a, double b);
+double div_up(double a, double b);
+
 /// The double nearest to an exact rational (ties to even), for output: GMP's get_d truncates
 /// toward zero, so 49/5 would print as 9.799999999999999. Stages keep using to_double (its error
 /// bound is what the filters assume).

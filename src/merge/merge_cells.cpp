@@ -402,15 +402,27 @@ class Merger {
   static GuardCell scaled(const GuardCell& c, double s) {
     GuardCell d = c;
     for (double& rr : d.radii) rr *= s;
-    d.speed_ratio = c.speed_ratio / s;
+    d.speed_ratio = std::max(c.speed_ratio / s, proved_speed_ratio(d.roadmap, d.radii));
     return d;
+  }
+
+  /// c with its radii shrunk as far as `cap` allows: scaled by about c.speed_ratio / cap, and a
+  /// few ulps more where the rounded-up speed would land just above the cap.
+  static std::pair<GuardCell, double> at_cap(const GuardCell& c, double cap) {
+    double s = c.speed_ratio / cap;
+    GuardCell d = scaled(c, s);
+    for (int k = 0; k < 16 && d.speed_ratio > cap; ++k) {
+      s = std::nextafter(s, 2.0) * (1 + 0x1p-50);
+      d = scaled(c, s);
+    }
+    return {std::move(d), s};
   }
 
   /// `strategy` (of cell c) with c's radii times s, as scaled(c, s) but rebuilding nothing.
   static void rescale(CellStrategy& strategy, const GuardCell& c, double s) {
     std::vector<double> radii = c.radii;
     for (double& rr : radii) rr *= s;
-    strategy.set_radii(radii, c.speed_ratio / s);
+    strategy.set_radii(radii, std::max(c.speed_ratio / s, proved_speed_ratio(c.roadmap, radii)));
   }
 
  public:
@@ -424,7 +436,7 @@ class Merger {
   void refine(Option& o) const {
     if (!o.refine) return;
     const GuardCell& c = *o.refine;
-    double lo = c.speed_ratio / cap_, hi = 1;  // lo proved, hi refuted
+    double lo = at_cap(c, cap_).second, hi = 1;  // lo proved, hi refuted
     CellStrategy strategy(c);
     int newest = o.witnesses.empty() ? -1 : static_cast<int>(o.witnesses.size()) - 1;
     int failed = 0;
@@ -583,8 +595,12 @@ class Merger {
     const double give_up = plain.solver == solvers::SolverKind::kClosedForm ? cap_ : std::numeric_limits<double>::infinity();
     const std::vector<std::vector<Point>> stars = analysed.exact_star_regions();
     MobilePlan m = plan_mobile_guard(pts, o.vertices, g, plain, give_up, &stars);
-    if (!(m.speed.ratio <= cap_)) return;  // a proof can only raise it
+    // A proof can only raise the speed. A plan above the cap by a rounding error (its claim is
+    // rounded up from the exact spoke lengths) has its zones shrunk by as much to meet it.
+    if (!(m.speed.ratio <= cap_ * (1 + 0x1p-40))) return;
     GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
+    if (c.speed_ratio > cap_) c = at_cap(c, cap_).first;
+    if (!(c.speed_ratio <= cap_)) return;
     CellStrategy strategy(c);
     CellCheck check = verify_cell(strategy, o_.verify_options);
     if (!check.ok()) {
@@ -592,7 +608,7 @@ class Merger {
       // cell is feasible at a speed within the cap; the largest proved scale is searched only
       // for the cells the merge keeps (refine).
       keep_witness(check, o.witnesses);
-      GuardCell low = scaled(c, c.speed_ratio / cap_);
+      GuardCell low = at_cap(c, cap_).first;
       strategy.set_radii(low.radii, low.speed_ratio);
       if (refuted(strategy, o.witnesses)) return;
       check = verify_cell(strategy, o_.verify_options);

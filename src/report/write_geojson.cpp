@@ -66,7 +66,7 @@ json report_to_geojson(const Report& r) {
                                           {"holes", r.holes},
                                           {"guards", r.guards_total},
                                           {"speed_ratio", r.speed_ratio},
-                                          {"guard_speed", r.speed_ratio * r.evader_speed},
+                                          {"guard_speed", mul_up(r.speed_ratio, r.evader_speed)},
                                           {"proved", r.proved()}}));
   for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
     const bool verified = k < r.verification.size();

@@ -285,7 +285,7 @@ json report_to_json(const Report& r) {
   out["plans"] = {{"static", counts[0]}, {"mobile", counts[1]}, {"split", counts[2]}};
   out["solver"] = solvers::solver_name(r.solver);
   out["speed_ratio"] = r.speed_ratio;
-  out["guard_speed"] = r.speed_ratio * r.evader_speed;
+  out["guard_speed"] = mul_up(r.speed_ratio, r.evader_speed);  // rounded up: never below V_e x speed_ratio
   out["guards_total"] = r.guards_total;
   out["plan_kind"] = !r.cover_delivered ? "cells" : r.cover_mobile_cells.empty() ? "static-cover" : "mixed";
   out["cell_guards_total"] = r.cell_guards_total;

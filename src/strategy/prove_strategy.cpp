@@ -224,7 +224,8 @@ struct SpokeData {
   double len = 0;       // the ray's length
   bool short_ray = false;  // under 1e-4 of the cell's scale: distances bounded through the corner
   double r = 0;         // the zone's radius
-  double L = 0;         // the spoke's length
+  double L = 0;         // the spoke's length (doubles: the arc lengths)
+  double bound = 0;     // d_j / r_j with the exact d_j, rounded up
   Point end;            // b_j
   BoxD pocket_box{0, 0, -1, -1};
   bool has_pocket = false;
@@ -336,16 +337,18 @@ class Prover {
                           std::max(d.pocket_box.x1, f.x), std::max(d.pocket_box.y1, f.y)};
         }
       }
-      out_.lipschitz = std::max(out_.lipschitz, d.L / d.r);
+      // The exact spoke length, rounded up: the speed bound below has no slack.
+      d.bound = div_up(path_length_up(rm.spokes[j].path.points), d.r);
+      out_.lipschitz = std::max(out_.lipschitz, d.bound);
       spokes_.push_back(d);
     }
     // Speed: in zone j the guard's arc length is d_j (1 - delta / r_j), and delta is
-    // 1-Lipschitz, so the map moves at most d_j / r_j times as fast as the intruder. The arc
-    // lengths are doubles: 1e-9 relative covers their rounding.
-    if (out_.lipschitz > cell_.speed_ratio * (1 + 1e-9)) {
+    // 1-Lipschitz, so the map moves at most d_j / r_j times as fast as the intruder; d_j / r_j is
+    // bounded above in doubles from the exact d_j, and must not exceed the claim.
+    if (out_.lipschitz > cell_.speed_ratio) {
       int worst = 0;
       for (int j = 0; j < k; ++j)
-        if (spokes_[j].L / spokes_[j].r > spokes_[worst].L / spokes_[worst].r) worst = j;
+        if (spokes_[j].bound > spokes_[worst].bound) worst = j;
       fail("speed", s_.shadows()[worst].corner, spokes_[worst].end);
       return false;
     }

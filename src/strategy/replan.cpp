@@ -36,7 +36,7 @@ std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& optio
   const auto at = [&](double s) {
     GuardCell d = c;
     for (double& r : d.radii) r *= s;
-    d.speed_ratio = c.speed_ratio / s;
+    d.speed_ratio = std::max(c.speed_ratio / s, proved_speed_ratio(d.roadmap, d.radii));
     return check(d, options);
   };
   double lo = 0, hi = 1;
@@ -76,7 +76,7 @@ namespace {
 
 void apply_scale(MobilePlan& m, double s) {
   for (double& r : m.speed.radii) r *= s;
-  m.speed.ratio /= s;
+  m.speed.ratio = std::max(m.speed.ratio / s, proved_speed_ratio(m.roadmap, m.speed.radii));
   m.speed.binding = {"visibility"};
 }
 

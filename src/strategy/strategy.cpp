@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <map>
 
+#include "error.h"
 #include "geometry/exact_geometry.h"
 #include "pipeline.h"
 
@@ -198,6 +200,16 @@ RoadmapPosition CellStrategy::advance(const RoadmapPosition& from, const Roadmap
   }
   if (lf >= step) return {from.spoke, lf - step};
   return {to.spoke, step - lf};
+}
+
+double proved_speed_ratio(const Roadmap& roadmap, const std::vector<double>& radii) {
+  if (radii.size() != roadmap.spokes.size()) throw Error("internal error: one radius per spoke expected");
+  double ratio = 0;
+  for (std::size_t j = 0; j < radii.size(); ++j) {
+    if (!(radii[j] > 0) || !std::isfinite(radii[j])) return std::numeric_limits<double>::infinity();
+    ratio = std::max(ratio, div_up(path_length_up(roadmap.spokes[j].path.points), radii[j]));
+  }
+  return ratio;
 }
 
 GuardCell static_guard_cell(const std::vector<Point>& points, int piece, int part, const std::vector<int>& vertices,

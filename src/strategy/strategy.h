@@ -125,6 +125,11 @@ class CellStrategy {
 struct MobilePlan;
 
 /// The cell of a static guard at `at` over the sub-polygon `vertices` of piece `piece`.
+/// The speed a mobile guard with `roadmap` and zone radii `radii` is claimed to need, V_g*/V_e:
+/// max_j d_j / r_j with each spoke length d_j exact (the polyline through exact points), as a
+/// double rounded up, so never below the exact value (docs/proof.md, Speed). 0 without spokes.
+double proved_speed_ratio(const Roadmap& roadmap, const std::vector<double>& radii);
+
 GuardCell static_guard_cell(const std::vector<Point>& points, int piece, int part, const std::vector<int>& vertices,
                             const Point& at);
 /// The cell of mobile guard `m` (its roadmap, radii and speed) over `vertices`.
