@@ -6,7 +6,7 @@ include(CMakePackageConfigHelpers)
 # The public headers keep the source tree's folders (they include each other as "stage/file.h",
 # and the roadmap's and solvers' headers by name, all from include/guardspeed/).
 set(GUARDSPEED_PUBLIC_HEADERS
-  src/guardspeed.h src/error.h src/types.h src/pipeline.h
+  src/guardspeed.h src/error.h src/types.h src/pipeline.h src/plan_types.h src/strategy/plan_mobile_guard.h
   src/geometry/exact_geometry.h src/strategy/strategy.h src/strategy/prove_strategy.h
   src/strategy/verify_strategy.h src/strategy/replan.h src/merge/merge_cells.h src/merge/guard_front.h
   src/report/write_json.h src/report/write_svg.h src/partition/cut_holes.h src/cover/static_cover.h

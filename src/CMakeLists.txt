@@ -39,11 +39,13 @@ add_library(guardspeed_cover
 )
 target_link_libraries(guardspeed_cover PUBLIC guardspeed_core Threads::Threads PRIVATE CGAL::CGAL PkgConfig::CBC)
 
-# The facade and the report writers sit above the core, the roadmap and the solvers.
+# The orchestrator (pipeline), the data it hands on (plan_types), the mobile planner, the proof,
+# the merge and the report writers sit above the core, the roadmap and the solvers.
 add_library(guardspeed_app
   merge/guard_front.cpp
   merge/merge_cells.cpp
   pipeline.cpp
+  plan_types.cpp
   report/write_animation.cpp
   report/write_certificate.cpp
   report/write_front.cpp
@@ -51,6 +53,7 @@ add_library(guardspeed_app
   report/output_files.cpp
   report/write_json.cpp
   report/write_svg.cpp
+  strategy/plan_mobile_guard.cpp
   strategy/prove_strategy.cpp
   strategy/replan.cpp
   strategy/simulate.cpp

@@ -10,6 +10,7 @@
 #include "geometry/star_region.h"
 #include "pipeline.h"
 #include "test_support.h"
+#include "strategy/plan_mobile_guard.h"
 
 namespace guardspeed {
 namespace {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "merge/merge_cells.h"
+#include "pipeline.h"
 
 namespace guardspeed {
 

@@ -4,7 +4,7 @@
 /// point of the front is a full plan that `solve --max-speed-ratio R` reproduces.
 #include <vector>
 
-#include "pipeline.h"
+#include "plan_types.h"
 
 namespace guardspeed {
 

@@ -21,6 +21,7 @@
 #include "strategy/prove_strategy.h"
 #include "strategy/replan.h"
 #include "strategy/strategy.h"
+#include "strategy/plan_mobile_guard.h"
 
 namespace guardspeed {
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "pipeline.h"
+#include "plan_types.h"
 
 namespace guardspeed {
 

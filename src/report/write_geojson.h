@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "pipeline.h"
+#include "plan_types.h"
 
 namespace guardspeed {
 

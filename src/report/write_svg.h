@@ -3,7 +3,7 @@
 /// Stage 6, report: an SVG picture of the partition and plans, kept out of the core.
 #include <ostream>
 
-#include "pipeline.h"
+#include "plan_types.h"
 
 namespace guardspeed {
 

@@ -13,6 +13,7 @@
 #include "parallel_for.h"
 #include "strategy/plan_guards.h"
 #include "strategy/prove_strategy.h"
+#include "strategy/plan_mobile_guard.h"
 
 namespace guardspeed {
 

@@ -4,7 +4,7 @@
 /// verified speed) or, where no zone radius verifies, more guards (model §6).
 #include <optional>
 
-#include "pipeline.h"
+#include "plan_types.h"
 #include "strategy/strategy.h"
 
 namespace guardspeed {

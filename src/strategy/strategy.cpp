@@ -8,7 +8,7 @@
 
 #include "error.h"
 #include "geometry/exact_geometry.h"
-#include "pipeline.h"
+#include "plan_types.h"
 
 namespace guardspeed {
 
