@@ -30,7 +30,9 @@ install(EXPORT guardspeedTargets NAMESPACE guardspeed:: DESTINATION ${CMAKE_INST
 if(GUARDSPEED_BUILD_PYTHON)
   set(GUARDSPEED_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
       CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
-  install(TARGETS guardspeed_python LIBRARY DESTINATION ${GUARDSPEED_PYTHON_DIR})
+  install(TARGETS guardspeed_python LIBRARY DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)
+  install(FILES ${PROJECT_SOURCE_DIR}/src/python/guardspeed/__init__.py ${PROJECT_SOURCE_DIR}/src/python/guardspeed/py.typed
+          DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)
 endif()
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/guardspeedConfig.cmake.in

@@ -79,8 +79,14 @@ if(GUARDSPEED_BUILD_PYTHON)
   # `import guardspeed`: the stages linked in statically, so the module needs no libguardspeed.so.
   pybind11_add_module(guardspeed_python MODULE NO_EXTRAS python/guardspeed_module.cpp)
   target_link_libraries(guardspeed_python PRIVATE guardspeed_app)
-  set_target_properties(guardspeed_python PROPERTIES OUTPUT_NAME guardspeed
-                                                     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  # The package: build/python/guardspeed/ holds __init__.py (copied) and _guardspeed*.so, so that
+  # PYTHONPATH=build/python imports it as installed.
+  set_target_properties(guardspeed_python PROPERTIES OUTPUT_NAME _guardspeed
+                                                     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/guardspeed)
+  foreach(file __init__.py py.typed)
+    configure_file(${CMAKE_CURRENT_SOURCE_DIR}/python/guardspeed/${file} ${PROJECT_BINARY_DIR}/python/guardspeed/${file}
+                   COPYONLY)
+  endforeach()
 endif()
 
 add_executable(guardspeed cli/main.cpp cli/batch.cpp)

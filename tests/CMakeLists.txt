@@ -181,6 +181,10 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   set_tests_properties(python.faults PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR}"
     TIMEOUT 900 LABELS slow)
+  # The Python package through pip, offline, as a user installs it (about two minutes).
+  add_test(NAME package.pip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/pip_install.sh ${PROJECT_SOURCE_DIR}
+           ${CMAKE_BINARY_DIR} $<TARGET_FILE:guardspeed>)
+  set_tests_properties(package.pip PROPERTIES TIMEOUT 1800 LABELS slow)
   # The README's and docs' printed examples, run and compared line by line.
   add_test(NAME docs.examples COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/docs)

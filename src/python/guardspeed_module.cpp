@@ -1,5 +1,6 @@
-// The Python module `guardspeed`: solve a floor plan file or a list of points; the report comes
-// back as the same dict the JSON report holds. Errors in the input raise ValueError.
+// The compiled module `guardspeed._guardspeed` under the pure-Python package `guardspeed`
+// (src/python/guardspeed/__init__.py): solve a floor plan file or a list of points; the report
+// comes back as the same dict the JSON report holds. Errors in the input raise ValueError.
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -88,8 +89,8 @@ py::object guarded(const SolveOptions& options, F&& solve) {
 
 }  // namespace
 
-PYBIND11_MODULE(guardspeed, m) {
-  m.doc() = "guardspeed: how fast guards must move to keep an intruder in sight in a floor plan (proved)";
+PYBIND11_MODULE(_guardspeed, m) {
+  m.doc() = "guardspeed's compiled core; import the package `guardspeed` instead";
   m.attr("__version__") = GUARDSPEED_VERSION;
   m.def(
       "solve",

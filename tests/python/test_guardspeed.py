@@ -90,3 +90,45 @@ def test_bad_options_and_files_raise_value_error():
         guardspeed.solve(OFFICE, merge="best")
     with pytest.raises(ValueError, match="cannot open"):
         guardspeed.solve(os.path.join(os.path.dirname(OFFICE), "no-such-plan.wkt"))
+
+
+# ---- a package that scales out (issue 26) -------------------------------------------------------
+
+def _plans():
+    data = os.environ["GUARDSPEED_DATA"]
+    return [OFFICE, os.path.join(data, "agplib", "min-8-1.pol"), os.path.join(data, "agplib", "randsimple-20-1.pol")]
+
+
+def test_the_functions_pickle_and_keep_their_docs():
+    import pickle
+    for f in (guardspeed.solve, guardspeed.solve_polygon):
+        assert pickle.loads(pickle.dumps(f)) is f
+        assert f.__doc__ and "time_limit" in (guardspeed.solve.__doc__ or "")
+    assert guardspeed.__all__ == ["solve", "solve_polygon", "__version__"]
+
+
+def test_a_process_pool_gives_the_same_reports():
+    import concurrent.futures
+    import functools
+    import multiprocessing
+    alone = [guardspeed.solve(p, threads=1)["guards_total"] for p in _plans()]
+    with concurrent.futures.ProcessPoolExecutor(2) as pool:
+        assert [r["guards_total"] for r in pool.map(functools.partial(guardspeed.solve, threads=1), _plans())] == alone
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        assert [r["guards_total"] for r in pool.map(guardspeed.solve, _plans())] == alone
+
+
+def test_dask_distributed_runs_it_in_worker_processes():
+    distributed = pytest.importorskip("distributed")  # Debian's python3-distributed
+    alone = [guardspeed.solve(p, threads=1)["guards_total"] for p in _plans()]
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            futures = [client.submit(guardspeed.solve, p, threads=1, pure=False) for p in _plans()]
+            assert [f.result(timeout=120)["guards_total"] for f in futures] == alone
+
+
+def test_path_objects_and_bad_threads():
+    import pathlib
+    assert guardspeed.solve(pathlib.Path(OFFICE))["guards_total"] > 0
+    with pytest.raises(ValueError, match="threads"):
+        guardspeed.solve(OFFICE, threads=-1)
