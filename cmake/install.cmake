@@ -3,23 +3,33 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-# The public headers keep the source tree's folders (they include each other as "stage/file.h",
-# and the roadmap's and solvers' headers by name, all from include/guardspeed/).
+# The public headers keep the source tree's folders under include/guardspeed/. In the source tree
+# they include each other as "stage/file.h" (and the roadmap's, solvers' and generated headers by
+# name); the installed copies say <guardspeed/stage/file.h>, so that only include/ goes on a
+# consumer's include path and no header of ours (error.h) can shadow a system one.
 set(GUARDSPEED_PUBLIC_HEADERS
   src/guardspeed.h src/error.h src/types.h src/pipeline.h src/plan_types.h src/strategy/plan_mobile_guard.h
   src/geometry/exact_geometry.h src/strategy/strategy.h src/strategy/prove_strategy.h
   src/strategy/verify_strategy.h src/strategy/replan.h src/merge/merge_cells.h src/merge/guard_front.h
   src/report/write_json.h src/report/write_svg.h src/partition/cut_holes.h src/cover/static_cover.h
   src/io/validate_polygon.h src/stop.h src/report/output_files.h src/report/write_geojson.h src/report/write_front.h
-  src/report/write_certificate.h)
+  src/report/write_certificate.h roadmap/ompl_roadmap.h solvers/speed_program.h)
+set(GUARDSPEED_PUBLIC_DIR ${PROJECT_BINARY_DIR}/public/guardspeed)
+function(guardspeed_public_header source relative)
+  file(READ ${source} text)
+  string(REGEX REPLACE "#include \"([A-Za-z0-9_./]+)\"" "#include <guardspeed/\\1>" text "${text}")
+  file(WRITE ${GUARDSPEED_PUBLIC_DIR}/${relative}.tmp "${text}")
+  configure_file(${GUARDSPEED_PUBLIC_DIR}/${relative}.tmp ${GUARDSPEED_PUBLIC_DIR}/${relative} COPYONLY)
+  file(REMOVE ${GUARDSPEED_PUBLIC_DIR}/${relative}.tmp)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  get_filename_component(folder ${relative} DIRECTORY)
+  install(FILES ${GUARDSPEED_PUBLIC_DIR}/${relative} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed/${folder})
+endfunction()
 foreach(header ${GUARDSPEED_PUBLIC_HEADERS})
-  get_filename_component(folder ${header} DIRECTORY)
-  string(REGEX REPLACE "^src/?" "" folder "${folder}")
-  install(FILES ${PROJECT_SOURCE_DIR}/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed/${folder})
+  string(REGEX REPLACE "^(src|roadmap|solvers)/" "" relative "${header}")
+  guardspeed_public_header(${PROJECT_SOURCE_DIR}/${header} ${relative})
 endforeach()
-install(FILES ${PROJECT_SOURCE_DIR}/roadmap/ompl_roadmap.h ${PROJECT_SOURCE_DIR}/solvers/speed_program.h
-              ${PROJECT_BINARY_DIR}/generated/version.h
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed)
+install(FILES ${PROJECT_BINARY_DIR}/generated/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed)
 
 install(TARGETS guardspeed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS guardspeed_library EXPORT guardspeedTargets

@@ -69,7 +69,7 @@ add_library(guardspeed_library SHARED library_version.cpp)
 target_link_libraries(guardspeed_library PRIVATE
   -Wl,--whole-archive guardspeed_app guardspeed_cover guardspeed_roadmap guardspeed_solvers guardspeed_core -Wl,--no-whole-archive)
 target_link_libraries(guardspeed_library INTERFACE ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json)
-target_include_directories(guardspeed_library INTERFACE $<INSTALL_INTERFACE:include> $<INSTALL_INTERFACE:include/guardspeed>)
+target_include_directories(guardspeed_library INTERFACE $<INSTALL_INTERFACE:include>)
 target_include_directories(guardspeed_library PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/roadmap
                                                       ${PROJECT_SOURCE_DIR}/solvers ${PROJECT_BINARY_DIR}/generated)
 set_target_properties(guardspeed_library PROPERTIES OUTPUT_NAME guardspeed EXPORT_NAME guardspeed

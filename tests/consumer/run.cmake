@@ -7,7 +7,14 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/pre
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed (${rc})")
 endif()
-foreach(f include/guardspeed/guardspeed.h include/guardspeed/version.h bin/guardspeed
+file(GLOB_RECURSE installed_headers ${WORK}/prefix/include/guardspeed/*.h)
+foreach(h ${installed_headers})
+  file(STRINGS ${h} quoted REGEX "#include \"")
+  if(quoted)
+    message(FATAL_ERROR "${h} includes by a quoted name (needs include/guardspeed on the path): ${quoted}")
+  endif()
+endforeach()
+foreach(f include/guardspeed/guardspeed.h include/guardspeed/version.h include/guardspeed/report/write_geojson.h bin/guardspeed
           lib/cmake/guardspeed/guardspeedConfig.cmake lib/pkgconfig/guardspeed.pc)
   if(NOT EXISTS ${WORK}/prefix/${f})
     message(FATAL_ERROR "not installed: ${f}")
@@ -36,8 +43,8 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "pkg-config does not know guardspeed")
 endif()
 separate_arguments(flags UNIX_COMMAND "${flags}")
+# pkg-config's flags alone: its Libs carry the rpath, so the program runs without LD_LIBRARY_PATH.
 execute_process(COMMAND c++ -std=c++17 ${SOURCE}/main.cpp -o ${WORK}/consumer_pc ${flags}
-                        -Wl,-rpath,${WORK}/prefix/lib
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "compiling with pkg-config flags failed:\n${out}\n${err}")
