@@ -29,7 +29,8 @@ int usable_cpus() {
 namespace {
 
 struct Job {
-  std::string file, name, json, err;
+  std::string file, name, json, err, svg, geojson;
+  bool resumed = false;
   pid_t pid = -1;
   int exit_code = -1;
   double ms = 0;
@@ -46,7 +47,80 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
+/// The fields of one CSV line as csv_field writes them (quotes, doubled quotes inside).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+      else if (c == '"') quoted = false;
+      else out.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return out;
+}
+
+constexpr const char* kHeader =
+    "file,report,exit_code,error,n,guards,partition_guards,speed_ratio,guard_speed,pieces,cells,proved,failed,"
+    "unproved,handover,ms";
+
+/// The summary row of a plan from its report (everything but the file, the exit code, the error
+/// and the time).
+std::string report_fields(const nlohmann::json& r) {
+  std::ostringstream csv;
+  csv << r["input"]["n"] << ',' << r["guards_total"] << ',' << r["partition_guards_total"] << ',' << r["speed_ratio"]
+      << ',' << r["guard_speed"] << ',' << r["pieces"].size() << ',' << (r.contains("cells") ? r["cells"].size() : 0)
+      << ',' << r["verification"]["proved"] << ',' << r["verification"]["failed"] << ','
+      << r["verification"]["unproved"] << ','
+      << csv_field(r["verification"]["handover"].is_string() ? r["verification"]["handover"].get<std::string>() : "")
+      << ',';
+  return csv.str();
+}
+
+/// The report at `path` when it is a complete guardspeed report of `file`, else null.
+nlohmann::json finished_report(const std::string& path, const std::string& file) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    nlohmann::json r;
+    in >> r;
+    if (r.value("schema", "") != "guardspeed-report/1") return nullptr;
+    std::error_code ec;
+    const std::string was = r["input"]["path"].get<std::string>();
+    if (was != file && !std::filesystem::equivalent(was, file, ec)) return nullptr;
+    return r;
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
 }  // namespace
+
+std::vector<std::string> read_file_list(const std::string& list) {
+  std::ifstream file;
+  if (list != "-") {
+    file.open(list);
+    if (!file) throw Error(list + ": cannot open the list of floor plans");
+  }
+  std::istream& in = list == "-" ? std::cin : file;
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
+    const std::size_t b = line.find_first_not_of(" \t");
+    if (b == std::string::npos || line[b] == '#') continue;
+    out.push_back(line.substr(b));
+  }
+  if (in.bad()) throw Error((list == "-" ? std::string("<stdin>") : list) + ": cannot read the list of floor plans");
+  return out;
+}
 
 int run_batch(const BatchOptions& options, const std::string& self) {
   if (options.files.empty()) throw Error("batch: no floor plans given");
@@ -61,6 +135,20 @@ int run_batch(const BatchOptions& options, const std::string& self) {
   std::vector<InputFile> inputs;
   for (const std::string& f : options.files) inputs.push_back({"a floor plan", f});
   summary.add("summary.csv", summary_path, inputs);
+  // The rows already there (an earlier chunk of the list, or the run being resumed), by file.
+  std::vector<std::pair<std::string, std::string>> old_rows;
+  {
+    std::ifstream in(summary_path);
+    std::string line;
+    if (in && std::getline(in, line) && line == kHeader)
+      while (std::getline(in, line))
+        if (!line.empty()) old_rows.emplace_back(csv_fields(line)[0], line);
+  }
+  const auto old_row = [&](const std::string& file) -> const std::string* {
+    for (const auto& [f, row] : old_rows)
+      if (f == file) return &row;
+    return nullptr;
+  };
   const int jobs = options.jobs > 0 ? options.jobs : usable_cpus();
   std::vector<Job> all;
   std::map<std::string, int> used;
@@ -75,14 +163,24 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     j.name = k ? stem + "-" + std::to_string(k + 1) : stem;
     j.json = (std::filesystem::path(options.out_dir) / (j.name + ".json")).string();
     j.err = (std::filesystem::path(options.out_dir) / ("." + j.name + ".err")).string();
+    if (options.svg) j.svg = (std::filesystem::path(options.out_dir) / (j.name + ".svg")).string();
+    if (options.geojson) j.geojson = (std::filesystem::path(options.out_dir) / (j.name + ".geojson")).string();
+    j.resumed = options.resume && !finished_report(j.json, f).is_null() &&
+                (j.svg.empty() || std::filesystem::exists(j.svg)) &&
+                (j.geojson.empty() || std::filesystem::exists(j.geojson));
     all.push_back(std::move(j));
   }
+  std::size_t resumed = 0;
+  for (const Job& j : all) resumed += j.resumed;
+  if (resumed) std::cerr << "guardspeed batch: resuming: " << resumed << " of " << all.size() << " plans already done\n";
   std::size_t next = 0, done = 0;
   int running = 0, failed = 0;
   std::map<pid_t, std::size_t> by_pid;
   const auto start = [&](std::size_t i) {
     Job& j = all[i];
     std::vector<std::string> words{self, "solve", j.file, "--json", j.json, "-q"};
+    if (!j.svg.empty()) words.insert(words.end(), {"--svg", j.svg});
+    if (!j.geojson.empty()) words.insert(words.end(), {"--geojson", j.geojson});
     // One thread per worker process unless the solve options say otherwise (the processes
     // already fill the cores).
     if (std::find(options.solve_args.begin(), options.solve_args.end(), "--threads") == options.solve_args.end())
@@ -109,8 +207,19 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     by_pid[pid] = i;
     ++running;
   };
+  // Resumed plans are done already: their rows come from the old summary, else from the report.
+  for (Job& j : all)
+    if (j.resumed) ++done;
+  const std::size_t to_run = all.size() - done;
+  std::size_t ran = 0;
   while (done < all.size()) {
-    while (running < jobs && next < all.size()) start(next++);
+    while (running < jobs && next < all.size()) {
+      if (all[next].resumed) {
+        ++next;
+        continue;
+      }
+      start(next++);
+    }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, 0);
     if (pid < 0) throw Error("batch: lost a worker process");
@@ -122,16 +231,31 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     failed += j.exit_code != 0;
     --running;
     ++done;
+    ++ran;
     // One line that updates itself on a terminal; a line every tenth of the way in a log.
     const bool tty = isatty(2);
-    if (tty || done == all.size() || done % std::max<std::size_t>(1, all.size() / 10) == 0)
-      std::cerr << (tty ? "\r" : "") << "guardspeed batch: " << done << " / " << all.size() << " done (" << failed
-                << " not proved or failed)" << (tty && done < all.size() ? "" : "\n") << std::flush;
+    if (tty || ran == to_run || ran % std::max<std::size_t>(1, to_run / 10) == 0)
+      std::cerr << (tty ? "\r" : "") << "guardspeed batch: " << ran << " / " << to_run << " done (" << failed
+                << " not proved or failed)" << (tty && ran < to_run ? "" : "\n") << std::flush;
   }
-  std::ostringstream csv;
-  csv << "file,report,exit_code,error,n,guards,partition_guards,speed_ratio,guard_speed,pieces,cells,proved,failed,"
-         "unproved,handover,ms\n";
+  // This run's rows replace the old ones of the same plans; the others stay, in their order.
+  std::vector<std::pair<std::string, std::string>> rows;
   for (const Job& j : all) {
+    std::ostringstream csv;
+    if (j.resumed) {
+      if (const std::string* row = old_row(j.file)) {
+        rows.emplace_back(j.file, *row);
+        failed += csv_fields(*row).size() > 2 && csv_fields(*row)[2] != "0";
+        continue;
+      }
+      const nlohmann::json r = finished_report(j.json, j.file);
+      const bool proved = r["verification"]["failed"] == 0 && r["verification"]["unproved"] == 0 &&
+                          r["verification"]["skipped"] == 0 && r["verification"]["handover"] == "proved";
+      failed += !proved;
+      csv << csv_field(j.file) << ',' << csv_field(j.json) << ',' << (proved ? 0 : 2) << ",\"\"," << report_fields(r);
+      rows.emplace_back(j.file, csv.str());
+      continue;
+    }
     std::string error;
     {
       std::ifstream e(j.err);
@@ -140,28 +264,24 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     std::filesystem::remove(j.err, ec);
     csv << csv_field(j.file) << ',' << csv_field(j.exit_code == 1 || j.exit_code >= 3 ? "" : j.json) << ','
         << j.exit_code << ',' << csv_field(error) << ',';
-    nlohmann::json r;
-    bool have = false;
-    if (j.exit_code == 0 || j.exit_code == 2) {
-      std::ifstream in(j.json);
-      try {
-        in >> r;
-        have = true;
-      } catch (const std::exception&) {
-      }
-    }
-    if (have) {
-      csv << r["input"]["n"] << ',' << r["guards_total"] << ',' << r["partition_guards_total"] << ',' << r["speed_ratio"]
-          << ',' << r["guard_speed"] << ',' << r["pieces"].size() << ',' << (r.contains("cells") ? r["cells"].size() : 0)
-          << ',' << r["verification"]["proved"] << ',' << r["verification"]["failed"] << ','
-          << r["verification"]["unproved"] << ','
-          << csv_field(r["verification"]["handover"].is_string() ? r["verification"]["handover"].get<std::string>() : "")
-          << ',';
-    } else {
-      csv << ",,,,,,,,,,,";
-    }
-    csv << j.ms << '\n';
+    const nlohmann::json r = j.exit_code == 0 || j.exit_code == 2 ? finished_report(j.json, j.file) : nlohmann::json();
+    csv << (r.is_null() ? std::string(",,,,,,,,,,,") : report_fields(r)) << j.ms;
+    rows.emplace_back(j.file, csv.str());
   }
+  std::ostringstream csv;
+  csv << kHeader << '\n';
+  std::vector<char> used_row(rows.size(), 0);
+  for (const auto& [file, row] : old_rows) {
+    const auto mine = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.first == file; });
+    if (mine == rows.end()) {
+      csv << row << '\n';
+    } else if (!used_row[mine - rows.begin()]) {
+      csv << mine->second << '\n';
+      used_row[mine - rows.begin()] = 1;
+    }
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!used_row[i]) csv << rows[i].second << '\n';
   summary.write(summary_path, [&](std::ostream& o) { o << csv.str(); });
   summary.commit();
   return failed;

@@ -12,13 +12,24 @@ struct BatchOptions {
   int jobs = 0;  ///< 0: the CPUs this process may use
   /// Passed to every `solve`: planning options as command-line words.
   std::vector<std::string> solve_args;
+  /// Skip plans whose report is already in out_dir (a complete report: outputs are atomic), and
+  /// keep their rows.
+  bool resume = false;
+  /// Also write out_dir/<name>.svg and out_dir/<name>.geojson per plan.
+  bool svg = false, geojson = false;
 };
+
+/// The floor plans listed in `list` ("-": standard input): one path per line; blank lines and
+/// lines starting with '#' are skipped. Relative paths are taken from the current folder.
+std::vector<std::string> read_file_list(const std::string& list);
 
 /// The CPUs this process may run on (its affinity mask), at least 1.
 int usable_cpus();
 
-/// Runs the batch; writes out_dir/<name>.json per plan and out_dir/summary.csv. Returns the
-/// number of plans whose solve did not exit 0.
+/// Runs the batch; writes out_dir/<name>.json per plan and out_dir/summary.csv. An existing
+/// summary.csv keeps its rows for other plans (a plan solved again replaces its row), so a long
+/// list can be run in chunks into one folder. Returns the number of plans whose solve did not
+/// exit 0 (this run's, and the resumed ones').
 int run_batch(const BatchOptions& options, const std::string& self);
 
 }  // namespace guardspeed::cli

@@ -656,7 +656,15 @@ int main(int argc, char** argv) {
                "DIR/summary.csv (one row per plan; a plan that fails is a row, not a stop)");
   cli::BatchOptions batch;
   PlanArgs batch_plan;
-  batch_cmd->add_option("FILES", batch.files, "Floor plans")->required();
+  batch_cmd->add_option("FILES", batch.files, "Floor plans");
+  std::string files_from;
+  batch_cmd->add_option("--files-from", files_from,
+                        "Also solve the plans listed in this file, one path per line ('#' comments; '-' for stdin)");
+  batch_cmd->add_flag("--resume", batch.resume,
+                      "Skip plans whose report is already in --out (written whole: a killed run leaves none half "
+                      "done) and keep their rows");
+  batch_cmd->add_flag("--svg", batch.svg, "Also write DIR/<name>.svg per plan");
+  batch_cmd->add_flag("--geojson", batch.geojson, "Also write DIR/<name>.geojson per plan");
   batch_cmd->add_option("--out", batch.out_dir, "Folder for the reports and summary.csv")->required();
   batch_cmd->add_option("-j,--jobs", batch.jobs, "Plans solved at once (default: the CPUs this process may use)");
   batch_cmd->add_option("--evader-speed", batch_plan.evader_speed, "Intruder's top speed V_e (> 0, default 1)");
@@ -725,6 +733,9 @@ int main(int argc, char** argv) {
       }
       for (const std::string& f : batch.files)
         if (f == "-") throw Error("batch reads files; '-' (standard input) is for solve, verify and simulate");
+      if (!files_from.empty())
+        for (std::string& f : cli::read_file_list(files_from)) batch.files.push_back(std::move(f));
+      if (batch.files.empty()) throw Error("batch: no floor plans given (FILES or --files-from)");
       std::error_code ec;
       const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();
       if (ec) throw Error("batch: cannot find its own executable");

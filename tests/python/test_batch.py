@@ -53,3 +53,40 @@ def test_batch_time_limit_is_per_plan_and_a_row():
         assert "time limit of 0.5 s reached while" in rows[0]["error"] and rows[0]["report"] == ""
         assert not os.path.exists(os.path.join(out, "randsimple-2500-1.json"))
         assert sorted(os.listdir(out)) == ["min-8-1.json", "summary.csv"]
+
+
+def test_batch_in_chunks_files_from_and_resume(tmp_path):
+    plans = sorted(glob.glob(os.path.join(DATA, "agplib", "min-*.pol")))[:5]
+    assert len(plans) == 5
+    out = tmp_path / "out"
+    listing = tmp_path / "plans.txt"
+    listing.write_text("# the first three\n" + "\n".join(plans[:3]) + "\n\n")
+    # Two chunks into one folder: every row stays (xargs used to overwrite summary.csv).
+    run = subprocess.run([CLI, "batch", "--files-from", str(listing), "--out", str(out), "-j", "2", "--svg",
+                          "--geojson"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    run = subprocess.run([CLI, "batch"] + plans[3:] + ["--out", str(out)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    rows = list(csv.DictReader(open(out / "summary.csv")))
+    assert [r["file"] for r in rows] == plans
+    for p in plans[:3]:
+        name = os.path.basename(p)[:-4]
+        assert (out / (name + ".svg")).read_text().startswith("<svg") or "<svg" in (out / (name + ".svg")).read_text()
+        assert json.load(open(out / (name + ".geojson")))["type"] == "FeatureCollection"
+    # Resume after a lost report (a run killed before it was written): only that plan runs again.
+    lost = out / (os.path.basename(plans[1])[:-4] + ".json")
+    lost.unlink()
+    kept = out / (os.path.basename(plans[0])[:-4] + ".json")
+    before = kept.stat().st_mtime_ns
+    run = subprocess.run([CLI, "batch"] + plans + ["--out", str(out), "--resume"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert "resuming: 4 of 5 plans already done" in run.stderr
+    assert kept.stat().st_mtime_ns == before and lost.exists()
+    again = list(csv.DictReader(open(out / "summary.csv")))
+    assert [r["file"] for r in again] == plans
+    assert [r["guards"] for r in again] == [r["guards"] for r in rows]
+    # An empty list is refused in one line.
+    empty = tmp_path / "empty.txt"
+    empty.write_text("# nothing\n")
+    run = subprocess.run([CLI, "batch", "--files-from", str(empty), "--out", str(out)], capture_output=True, text=True)
+    assert run.returncode == 1 and "no floor plans given" in run.stderr
