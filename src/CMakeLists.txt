@@ -14,6 +14,7 @@ add_library(guardspeed_core
   io/read_pol.cpp
   io/read_polygon.cpp
   io/read_wkt.cpp
+  io/sha256.cpp
   io/validate_polygon.cpp
   partition/cut_holes.cpp
   partition/group_quadrilaterals.cpp

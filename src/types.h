@@ -58,6 +58,7 @@ struct RawPolygon {
   InputFormat format = InputFormat::kPol;
   /// What the reader dropped or assumed, one line each (a WKT POLYGON Z's heights).
   std::vector<std::string> notes;
+  std::string sha256;  ///< of the bytes read (before any xz decompression)
 };
 
 /// A validated simple polygon: >= 3 vertices, no duplicates, non-zero area, counter-clockwise.
@@ -66,6 +67,7 @@ struct Polygon {
   std::vector<Point> vertices;  ///< counter-clockwise, closing vertex not repeated
   std::string source;           ///< file name, for messages
   std::vector<std::string> notes;  ///< the reader's notes (RawPolygon::notes)
+  std::string sha256;              ///< RawPolygon::sha256
   bool reversed = false;        ///< true when the input ring was clockwise
   /// Holes (obstacles strictly inside, pairwise disjoint), each clockwise, closing vertex not
   /// repeated; empty for a simple polygon. The stages after validation see the cut polygon

@@ -17,6 +17,7 @@
 #include "error.h"
 #include "geometry/exact_geometry.h"
 #include "io/read_polygon.h"
+#include "io/sha256.h"
 #include "io/validate_polygon.h"
 #include "merge/guard_front.h"
 #include "merge/merge_cells.h"
@@ -55,7 +56,9 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
     text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
     if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
   }
-  Polygon polygon = validate_polygon(parse_polygon_text(text, *options.format, "<stdin>"), options.max_coordinate_bits);
+  RawPolygon raw = parse_polygon_text(text, *options.format, "<stdin>");
+  raw.sha256 = sha256_hex(text);
+  Polygon polygon = validate_polygon(std::move(raw), options.max_coordinate_bits);
   Report r = solve_polygon(std::move(polygon), options, progress);
   r.path = "<stdin>";
   r.format = *options.format;

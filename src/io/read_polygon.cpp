@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "error.h"
+#include "io/sha256.h"
 #include "io/readers.h"
 
 namespace guardspeed {
@@ -150,9 +151,12 @@ RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> form
                        ".csv .graphml[.xz]; use --format)");
   std::string text = read_file_bytes(path);
   if (text.empty()) throw Error(path + ": empty file");
+  const std::string digest = sha256_hex(text);
   if (ends_with(path, ".xz")) text = xz_decompress(text, path);
   if (text.find('\0') != std::string::npos) throw Error(path + ": binary data, not a text floor plan");
-  return parse_polygon_text(text, *format, path);
+  RawPolygon raw = parse_polygon_text(text, *format, path);
+  raw.sha256 = digest;
+  return raw;
 }
 
 }  // namespace guardspeed

@@ -175,6 +175,7 @@ Polygon validate_polygon(RawPolygon&& raw, int max_coordinate_bits) {
   Polygon polygon;
   polygon.source = src;
   polygon.notes = std::move(raw.notes);
+  polygon.sha256 = std::move(raw.sha256);
   polygon.reversed = area < 0;
   if (polygon.reversed) std::reverse(ring.begin(), ring.end());
   polygon.vertices = std::move(ring);

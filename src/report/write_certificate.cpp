@@ -1,7 +1,14 @@
 #include "report/write_certificate.h"
 
+#include <filesystem>
+
+#include "geometry/exact_geometry.h"
+#include "io/read_polygon.h"
+#include "merge/merge_cells.h"
+#include "partition/partition.h"
 #include "strategy/prove_strategy.h"
 #include "strategy/strategy.h"
+#include "version.h"
 
 namespace guardspeed {
 
@@ -27,9 +34,17 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
   for (const GuardCell& c : guard_cells(report)) {
     const CellStrategy s(c);
     const CellProof proof = prove_cell(s, options);
+    // The cell's sides that are not polygon sides: diagonals (or hole cuts), shared with a neighbour.
+    json diagonals = json::array();
+    const int n = static_cast<int>(report.polygon.vertices.size());
+    for (std::size_t i = 0; i < c.vertices.size(); ++i) {
+      const int a = c.vertices[i], b = c.vertices[(i + 1) % c.vertices.size()];
+      if (b != (a + 1) % n) diagonals.push_back({a, b});
+    }
     json cell = {{"piece", c.piece},
                  {"part", c.part},
                  {"vertices", c.vertices},
+                 {"diagonals", diagonals},
                  {"ring", exact_ring(c.ring)},
                  {"kind", c.kind == GuardKind::kStatic ? "static" : "mobile"},
                  {"speed_ratio", c.speed_ratio},
@@ -46,6 +61,7 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
         spokes.push_back({{"corner", c.roadmap.spokes[j].corner},
                           {"path", exact_ring(c.roadmap.spokes[j].path.points)},
                           {"length", s.spoke_length(static_cast<int>(j))},
+                          {"length_upper", path_length_up(c.roadmap.spokes[j].path.points)},
                           {"radius", c.radii[j]},
                           {"ray", exact_ring({sh.corner, sh.end})},
                           {"pocket", exact_ring(sh.pocket)}});
@@ -71,8 +87,20 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
     }
     cells.push_back(cell);
   }
-  json out = {{"schema", "guardspeed-certificate/1"},
-              {"input", report.path},
+  std::error_code ec;
+  const std::string name = std::filesystem::path(report.path).filename().string();
+  json out = {{"schema", "guardspeed-certificate/2"},
+              {"version", GUARDSPEED_VERSION},
+              {"input", {{"path", report.path}, {"name", name}, {"format", format_name(report.format)},
+                         {"sha256", report.polygon.sha256}}},
+              {"options", {{"evader_speed", report.evader_speed},
+                           {"partition_rule", partition_rule_name(report.rule)},
+                           {"merge", merge_method_name(report.merge)},
+                           {"speed_cap", report.speed_cap},
+                           {"plan_kind", !report.cover_delivered ? "cells"
+                                         : report.cover_mobile_cells.empty() ? "static-cover" : "mixed"}}},
+              {"guards_total", report.guards_total},
+              {"speed_ratio", report.speed_ratio},
               {"polygon", exact_ring(report.polygon.vertices)},
               {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
               {"cells", cells}};
