@@ -185,6 +185,12 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   add_test(NAME package.pip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/pip_install.sh ${PROJECT_SOURCE_DIR}
            ${CMAKE_BINARY_DIR} $<TARGET_FILE:guardspeed>)
   set_tests_properties(package.pip PROPERTIES TIMEOUT 1800 LABELS slow)
+  # The independent checker re-checks every test plan's certificate; tampered ones are refused.
+  add_test(NAME checker.certificates COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/checker)
+  set_tests_properties(checker.certificates PROPERTIES
+    ENVIRONMENT "GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CHECKER=${PROJECT_SOURCE_DIR}/checker/guardspeed_check.py"
+    TIMEOUT 1800 LABELS slow)
   # The README's and docs' printed examples, run and compared line by line.
   add_test(NAME docs.examples COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/docs)

@@ -522,6 +522,64 @@ double path_length_up(const std::vector<Point>& points) {
   return total;
 }
 
+namespace {
+
+/// floor(sqrt(q) * 2^k) / 2^k and that plus 2^-k: rationals around sqrt(q) (q >= 0).
+std::pair<Rational, Rational> root_bounds(const Rational& q, unsigned long k) {
+  mpz_class scaled;
+  mpz_class num = q.get_num(), den = q.get_den();
+  mpz_mul_2exp(num.get_mpz_t(), num.get_mpz_t(), 2 * k);
+  mpz_tdiv_q(scaled.get_mpz_t(), num.get_mpz_t(), den.get_mpz_t());
+  mpz_class root;
+  mpz_sqrt(root.get_mpz_t(), scaled.get_mpz_t());
+  Rational lo(root), hi(root + 1);
+  mpq_div_2exp(lo.get_mpq_t(), lo.get_mpq_t(), k);
+  mpq_div_2exp(hi.get_mpq_t(), hi.get_mpq_t(), k);
+  return {lo, hi};
+}
+
+/// 1: the polyline with these squared leg lengths is at most `bound` long; 0: longer; -1: not
+/// decided at this precision.
+int length_at_most(const std::vector<Rational>& squares, const Rational& bound) {
+  if (bound < 0) return 0;
+  if (squares.size() == 1) return squares[0] <= bound * bound ? 1 : 0;
+  // k bits below the unit of the largest leg's magnitude: 2^-200 relative, about.
+  long top = 0;
+  for (const Rational& q : squares)
+    top = std::max(top, static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
+                            static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2)));
+  const unsigned long k = static_cast<unsigned long>(std::max(0L, 200 - top / 2));
+  Rational lo = 0, hi = 0;
+  for (const Rational& q : squares) {
+    const auto [a, b] = root_bounds(q, k);
+    lo += a, hi += b;
+  }
+  if (hi <= bound) return 1;
+  if (lo > bound) return 0;
+  return -1;
+}
+
+}  // namespace
+
+double least_ratio_bound(const std::vector<Point>& points, double r) {
+  const double start = div_up(path_length_up(points), r);
+  std::vector<Rational> squares;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Rational dx = points[i].x - points[i - 1].x, dy = points[i].y - points[i - 1].y;
+    squares.push_back(dx * dx + dy * dy);
+  }
+  if (squares.empty()) return 0;
+  const Rational radius(r);
+  double q = start;
+  // `start` is a bound (a few ulps high at most): step down while the next double down is one too.
+  for (int step = 0; step < 16 && q > 0; ++step) {
+    const double lower = std::nextafter(q, 0.0);
+    if (length_at_most(squares, Rational(lower) * radius) != 1) break;
+    q = lower;
+  }
+  return q;
+}
+
 double add_up(double a, double b) {
   const double s = a + b;
   // TwoSum: s + e == a + b exactly.

@@ -85,6 +85,11 @@ inline double segment_length(const Point& a, const Point& b) {
 double segment_length_up(const Point& a, const Point& b);
 /// The length of the polyline through `points`.
 double path_length_up(const std::vector<Point>& points);
+/// The least double q with q * r >= the exact length of the polyline through `points` (r > 0,
+/// finite), decided exactly for one segment (squares compared) and with square roots bounded to
+/// 2^-200 for several; where that cannot decide, a double a few ulps above. So a claim one ulp
+/// lower is false (docs/proof.md, Speed).
+double least_ratio_bound(const std::vector<Point>& points, double r);
 /// a + b, a * b and a / b for finite a, b >= 0 (b > 0 for the quotient).
 double add_up(double a, double b);
 double mul_up(double a, double b);

@@ -403,7 +403,7 @@ class Merger {
   static GuardCell scaled(const GuardCell& c, double s) {
     GuardCell d = c;
     for (double& rr : d.radii) rr *= s;
-    d.speed_ratio = std::max(c.speed_ratio / s, proved_speed_ratio(d.roadmap, d.radii));
+    d.speed_ratio = proved_speed_ratio(d.roadmap, d.radii);
     return d;
   }
 
@@ -423,7 +423,7 @@ class Merger {
   static void rescale(CellStrategy& strategy, const GuardCell& c, double s) {
     std::vector<double> radii = c.radii;
     for (double& rr : radii) rr *= s;
-    strategy.set_radii(radii, std::max(c.speed_ratio / s, proved_speed_ratio(c.roadmap, radii)));
+    strategy.set_radii(radii, proved_speed_ratio(c.roadmap, radii));
   }
 
  public:

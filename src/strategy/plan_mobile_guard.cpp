@@ -176,12 +176,13 @@ MobilePlan plan_mobile_guard(const std::vector<Point>& points, const std::vector
   // pair may overlap by a rounding error in exact arithmetic, and the map would jump there.
   // Radii 2^-42 smaller make every constraint hold exactly (the prover checks it), at a speed
   // 2^-42 higher.
-  // The claim is also never below max_j d_j / r_j with the exact spoke lengths, rounded up: the
-  // solver's lengths are doubles that may fall short of the exact ones by more than the margin.
+  // The claim is max_j d_j / r_j with the exact spoke lengths, as the least double above it (the
+  // solver's lengths are doubles that may fall short of the exact ones).
   for (double& r : plan.speed.radii) r *= 1 - kFeasibilityMargin;
-  plan.speed.ratio /= 1 - kFeasibilityMargin;
   if (plan.speed.radii.size() == plan.roadmap.spokes.size())
-    plan.speed.ratio = std::max(plan.speed.ratio, proved_speed_ratio(plan.roadmap, plan.speed.radii));
+    plan.speed.ratio = proved_speed_ratio(plan.roadmap, plan.speed.radii);
+  else
+    plan.speed.ratio /= 1 - kFeasibilityMargin;
   return plan;
 }
 

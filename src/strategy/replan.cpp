@@ -37,7 +37,7 @@ std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& optio
   const auto at = [&](double s) {
     GuardCell d = c;
     for (double& r : d.radii) r *= s;
-    d.speed_ratio = std::max(c.speed_ratio / s, proved_speed_ratio(d.roadmap, d.radii));
+    d.speed_ratio = proved_speed_ratio(d.roadmap, d.radii);
     return check(d, options);
   };
   double lo = 0, hi = 1;
@@ -77,7 +77,7 @@ namespace {
 
 void apply_scale(MobilePlan& m, double s) {
   for (double& r : m.speed.radii) r *= s;
-  m.speed.ratio = std::max(m.speed.ratio / s, proved_speed_ratio(m.roadmap, m.speed.radii));
+  m.speed.ratio = proved_speed_ratio(m.roadmap, m.speed.radii);
   m.speed.binding = {"visibility"};
 }
 

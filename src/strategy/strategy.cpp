@@ -207,7 +207,7 @@ double proved_speed_ratio(const Roadmap& roadmap, const std::vector<double>& rad
   double ratio = 0;
   for (std::size_t j = 0; j < radii.size(); ++j) {
     if (!(radii[j] > 0) || !std::isfinite(radii[j])) return std::numeric_limits<double>::infinity();
-    ratio = std::max(ratio, div_up(path_length_up(roadmap.spokes[j].path.points), radii[j]));
+    ratio = std::max(ratio, least_ratio_bound(roadmap.spokes[j].path.points, radii[j]));
   }
   return ratio;
 }

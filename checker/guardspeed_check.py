@@ -1,0 +1,689 @@
+#!/usr/bin/env python3
+"""guardspeed-check: re-checks a guardspeed certificate (`guardspeed verify --certificate`) against
+its floor plan, independently of guardspeed: Python's fractions only, its own readers, its own exact
+predicates, rational bounds for square roots. Nothing is imported from, or shared with, the C++ core.
+
+    checker/guardspeed_check.py CERTIFICATE.json FLOOR_PLAN [--quiet]
+
+One line per guard cell, then a verdict: VERIFIED (exit 0), REFUTED (exit 1: a claim is false or
+unsupported; the line says which), INCOMPLETE (exit 2: every claim checked holds, but some claim
+is beyond this checker, e.g. the hand-over round holes). README.md maps each check to docs/proof.md.
+"""
+import hashlib
+import json
+import lzma
+import math
+import re
+import sys
+import xml.etree.ElementTree as ET
+from fractions import Fraction as F
+
+# ---------------------------------------------------------------------------------------------
+# Readers (the formats of docs: .pol, .poly, .wkt, .geojson/.json, .csv, .graphml[.xz])
+# ---------------------------------------------------------------------------------------------
+
+
+class Refuted(Exception):
+    pass
+
+
+def num(token):
+    t = token.strip()
+    if not re.fullmatch(r"[-+]?(\d+(/\d+)?|\d*\.?\d+([eE][-+]?\d+)?|\d+\.\d*([eE][-+]?\d+)?)", t):
+        raise Refuted("not a number: %r" % t[:40])
+    return F(t)
+
+
+def read_counted(text):
+    toks = text.split()
+    n = int(toks[0])
+    pts = [(num(toks[1 + 2 * i]), num(toks[2 + 2 * i])) for i in range(n)]
+    at = 1 + 2 * n
+    holes = []
+    if at < len(toks):
+        h = int(toks[at])
+        at += 1
+        for _ in range(h):
+            m = int(toks[at])
+            holes.append([(num(toks[at + 1 + 2 * i]), num(toks[at + 2 + 2 * i])) for i in range(m)])
+            at += 1 + 2 * m
+    return pts, holes
+
+
+def read_wkt(text):
+    t = text.strip()
+    if t.upper().startswith("SRID="):
+        t = t[t.index(";") + 1:]
+    m = re.match(r"\s*(MULTI)?POLYGON\s*(ZM|Z|M)?\s*\(", t, re.I)
+    if not m:
+        raise Refuted("not a WKT POLYGON")
+    dims = {None: 2, "Z": 3, "M": 3, "ZM": 4}[m.group(2).upper() if m.group(2) else None]
+    rings = []
+    for body in re.findall(r"\(([^()]*)\)", t):
+        ring = []
+        for pair in body.split(","):
+            vals = pair.split()
+            if len(vals) != dims:
+                raise Refuted("WKT coordinate with %d values" % len(vals))
+            ring.append((num(vals[0]), num(vals[1])))
+        rings.append(ring)
+    return rings[0], rings[1:]
+
+
+def read_geojson(text):
+    doc = json.loads(text, parse_float=F, parse_int=F)
+    if doc.get("type") == "FeatureCollection":
+        feats = doc["features"]
+        if len(feats) != 1:
+            raise Refuted("a FeatureCollection with %d features" % len(feats))
+        doc = feats[0]
+    if doc.get("type") == "Feature":
+        doc = doc["geometry"]
+    coords = doc["coordinates"]
+    if doc["type"] == "MultiPolygon":
+        if len(coords) != 1:
+            raise Refuted("a MultiPolygon with %d parts" % len(coords))
+        coords = coords[0]
+    rings = [[(F(p[0]), F(p[1])) for p in ring] for ring in coords]
+    return rings[0], rings[1:]
+
+
+def read_csv(text):
+    rings = []
+    for line in text.splitlines():
+        if line.strip():
+            v = [num(x) for x in line.split(",") if x.strip()]
+            rings.append([(v[2 * i], -v[2 * i + 1]) for i in range(len(v) // 2)])
+    return rings[0], rings[1:]
+
+
+def read_graphml(text):
+    root = ET.fromstring(text)
+    ns = re.match(r"\{.*\}", root.tag)
+    ns = ns.group(0) if ns else ""
+    keys = {k.get("id"): k.get("attr.name") for k in root.iter(ns + "key")}
+    xy = {}
+    for node in root.iter(ns + "node"):
+        d = {keys.get(e.get("key")): e.text for e in node.iter(ns + "data")}
+        xy[node.get("id")] = (num(d["vertex-coordinate-x"]), num(d["vertex-coordinate-y"]))
+    adj = {v: [] for v in xy}
+    for e in root.iter(ns + "edge"):
+        adj[e.get("source")].append(e.get("target"))
+        adj[e.get("target")].append(e.get("source"))
+    seen, rings = set(), []
+    for start in xy:
+        if start in seen:
+            continue
+        ring, prev, cur = [], None, start
+        while True:
+            seen.add(cur)
+            ring.append(xy[cur])
+            nxt = [w for w in adj[cur] if w != prev]
+            if not nxt or nxt[0] == start:
+                break
+            prev, cur = cur, nxt[0]
+        rings.append(ring)
+    rings.sort(key=lambda r: -abs(area2(r)))
+    return rings[0], rings[1:]
+
+
+def read_plan(path, fmt):
+    raw = open(path, "rb").read()
+    digest = hashlib.sha256(raw).hexdigest()
+    if path.endswith(".xz"):
+        raw = lzma.decompress(raw)
+    text = raw.decode("utf-8")
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    outer, holes = {"pol": read_counted, "poly": read_counted, "wkt": read_wkt, "geojson": read_geojson,
+                    "csv": read_csv, "graphml": read_graphml}[fmt](text)
+    return digest, outer, holes
+
+
+# ---------------------------------------------------------------------------------------------
+# Exact predicates
+# ---------------------------------------------------------------------------------------------
+
+
+def P(pair):
+    return (F(pair[0]), F(pair[1]))
+
+
+def sub(a, b):
+    return (a[0] - b[0], a[1] - b[1])
+
+
+def cross(u, v):
+    return u[0] * v[1] - u[1] * v[0]
+
+
+def dot(u, v):
+    return u[0] * v[0] + u[1] * v[1]
+
+
+def orient(a, b, c):
+    d = cross(sub(b, a), sub(c, a))
+    return (d > 0) - (d < 0)
+
+
+def area2(ring):
+    return sum(cross(ring[i], ring[(i + 1) % len(ring)]) for i in range(len(ring)))
+
+
+def on_segment(p, a, b):
+    return orient(a, b, p) == 0 and min(a[0], b[0]) <= p[0] <= max(a[0], b[0]) and \
+        min(a[1], b[1]) <= p[1] <= max(a[1], b[1])
+
+
+def segments_meet(a, b, c, d):
+    o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
+    if o1 * o2 < 0 and o3 * o4 < 0:
+        return True
+    return on_segment(c, a, b) or on_segment(d, a, b) or on_segment(a, c, d) or on_segment(b, c, d)
+
+
+def locate(p, ring):
+    """1 inside, 0 on the boundary, -1 outside (a closed, possibly weakly simple ring)."""
+    n = len(ring)
+    inside = False
+    for i in range(n):
+        a, b = ring[i], ring[(i + 1) % n]
+        if on_segment(p, a, b):
+            return 0
+        if (a[1] > p[1]) != (b[1] > p[1]):
+            x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])
+            if x > p[0]:
+                inside = not inside
+    return 1 if inside else -1
+
+
+def segment_in(p, q, ring):
+    """The closed segment pq lies in the closed polygon `ring`."""
+    if p == q:
+        return locate(p, ring) >= 0
+    d = sub(q, p)
+    dd = dot(d, d)
+    ts = {F(0), F(1)}
+    n = len(ring)
+    for i in range(n):
+        a, b = ring[i], ring[(i + 1) % n]
+        o1, o2, o3, o4 = orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)
+        if o1 * o2 < 0 and o3 * o4 < 0:
+            return False  # a proper crossing
+        for x in (a, b):
+            if on_segment(x, p, q):
+                ts.add(dot(sub(x, p), d) / dd)
+    ts = sorted(ts)
+    for t in ts:
+        if locate((p[0] + t * d[0], p[1] + t * d[1]), ring) < 0:
+            return False
+    for t0, t1 in zip(ts, ts[1:]):
+        m = (t0 + t1) / 2
+        if locate((p[0] + m * d[0], p[1] + m * d[1]), ring) < 0:
+            return False
+    return True
+
+
+def hull(points):
+    pts = sorted(set(points))
+    if len(pts) <= 2:
+        return pts
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and orient(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and orient(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def in_hull(p, h):
+    if len(h) == 1:
+        return p == h[0]
+    if len(h) == 2:
+        return on_segment(p, h[0], h[1])
+    return all(orient(h[i], h[(i + 1) % len(h)], p) >= 0 for i in range(len(h)))
+
+
+def clip(subject, convex):
+    """Sutherland-Hodgman: `subject` clipped by the counter-clockwise convex polygon `convex`."""
+    out = list(subject)
+    for i in range(len(convex)):
+        a, b = convex[i], convex[(i + 1) % len(convex)]
+        inp, out = out, []
+        if not inp:
+            break
+        for j in range(len(inp)):
+            p, q = inp[j - 1], inp[j]
+            sp, sq = cross(sub(b, a), sub(p, a)), cross(sub(b, a), sub(q, a))
+            if sq >= 0:
+                if sp < 0:
+                    t = sp / (sp - sq)
+                    out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+                out.append(q)
+            elif sp >= 0:
+                t = sp / (sp - sq)
+                out.append((p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])))
+    return out
+
+
+def ccw(tri):
+    return tri if area2(tri) > 0 else [tri[0], tri[2], tri[1]]
+
+
+def overlap_area2(ring, tri):
+    """Twice the area where `ring` and the triangle `tri` overlap."""
+    c = clip(ring, ccw(tri))
+    return abs(area2(c)) if len(c) >= 3 else F(0)
+
+
+def sq_point_segment(p, a, b):
+    d = sub(b, a)
+    dd = dot(d, d)
+    if dd == 0:
+        return dot(sub(p, a), sub(p, a))
+    t = min(F(1), max(F(0), dot(sub(p, a), d) / dd))
+    x = (a[0] + t * d[0] - p[0], a[1] + t * d[1] - p[1])
+    return dot(x, x)
+
+
+def sq_segments(a, b, c, d):
+    if segments_meet(a, b, c, d):
+        return F(0)
+    return min(sq_point_segment(a, c, d), sq_point_segment(b, c, d), sq_point_segment(c, a, b),
+               sq_point_segment(d, a, b))
+
+
+def sq_triangle_segment(tri, a, b):
+    """The squared distance from the closed triangle to the segment ab (min over the triangle)."""
+    if locate(a, tri) >= 0 or locate(b, tri) >= 0:
+        return F(0)
+    return min(sq_segments(tri[i], tri[(i + 1) % 3], a, b) for i in range(3))
+
+
+PREC = 1 << 100
+
+
+def sqrt_bounds(q):
+    """Rationals lo <= sqrt(q) <= hi, hi - lo <= 2^-100 hi (q >= 0)."""
+    if q == 0:
+        return F(0), F(0)
+    k = 0
+    while q * 4 ** k < PREC * PREC:
+        k += 1
+    scaled = q * 4 ** k
+    s = math.isqrt(scaled.numerator // scaled.denominator)
+    return F(s, 2 ** k), F(s + 1, 2 ** k)
+
+
+# ---------------------------------------------------------------------------------------------
+# The checks (docs/proof.md)
+# ---------------------------------------------------------------------------------------------
+
+
+class Counts:
+    def __init__(self):
+        self.cells = self.mobile = self.leaves = self.guard_sets = self.hull_sides = self.spokes = 0
+
+
+def simple_ring(ring, what):
+    """Counter-clockwise, positive area, and no two non-adjacent sides meet (sides bucketed on a
+    grid, so that only sides in one bucket are compared: about linear for a floor plan)."""
+    n = len(ring)
+    if n < 3 or area2(ring) <= 0:
+        raise Refuted(what + ": not a counter-clockwise ring of positive area")
+    xs, ys = [p[0] for p in ring], [p[1] for p in ring]
+    x0, y0 = min(xs), min(ys)
+    size = max(max(xs) - x0, max(ys) - y0) / max(1, math.isqrt(n)) or F(1)
+    buckets = {}
+    for i in range(n):
+        a, b = ring[i], ring[(i + 1) % n]
+        for gx in range(int((min(a[0], b[0]) - x0) / size), int((max(a[0], b[0]) - x0) / size) + 1):
+            for gy in range(int((min(a[1], b[1]) - y0) / size), int((max(a[1], b[1]) - y0) / size) + 1):
+                buckets.setdefault((gx, gy), []).append(i)
+    done = set()
+    for sides in buckets.values():
+        for x in range(len(sides)):
+            for y in range(x + 1, len(sides)):
+                i, j = sides[x], sides[y]
+                if j == (i + 1) % n or i == (j + 1) % n or (i, j) in done:
+                    continue
+                done.add((i, j))
+                if segments_meet(ring[i], ring[(i + 1) % n], ring[j], ring[(j + 1) % n]):
+                    raise Refuted(what + ": not simple (sides %d and %d meet)" % (i, j))
+
+
+def check_static(cell, ring, counts):
+    g = P(cell["guard"])
+    if locate(g, ring) < 0:
+        raise Refuted("the guard lies outside the cell")
+    for i in range(len(ring)):
+        if orient(ring[i], ring[(i + 1) % len(ring)], g) < 0:
+            raise Refuted("the guard is outside side %d's half-plane: it does not see the whole cell" % i)
+    counts.hull_sides += len(ring)
+
+
+def pocket_of(ring, corner, end, hub):
+    """The part of the cell the chord corner-end cuts off from the hub, as a ring."""
+    n = len(ring)
+    c = ring.index(corner)
+    best = None
+    for step in (1, -1):
+        chain, i = [corner], c
+        for _ in range(n):
+            a, b = ring[i], ring[(i + step) % n]
+            if on_segment(end, a, b) and end != a:
+                if end != b:
+                    chain.append(end)
+                else:
+                    chain.append(b)
+                break
+            i = (i + step) % n
+            chain.append(ring[i])
+        else:
+            continue
+        cand = chain if area2(chain) > 0 else chain[::-1]
+        if len(cand) >= 3 and locate(hub, cand) < 0:
+            best = cand
+    return best
+
+
+def same_cycle(a, b):
+    if len(a) != len(b):
+        return False
+    if not a:
+        return True
+    for seq in (b, b[::-1]):
+        if a[0] in seq:
+            k = seq.index(a[0])
+            if seq[k:] + seq[:k] == a:
+                return True
+    return False
+
+
+def check_mobile(cell, ring, system_speed, counts):
+    hub = P(cell["hub"])
+    if locate(hub, ring) < 0:
+        raise Refuted("the hub lies outside the cell")
+    V = F(cell["speed_ratio"])
+    if V > system_speed:
+        raise Refuted("the cell's speed ratio is above the system's")
+    spokes = []
+    for j, s in enumerate(cell["spokes"]):
+        path = [P(p) for p in s["path"]]
+        r = F(s["radius"])
+        if not r > 0:
+            raise Refuted("spoke %d: radius not positive" % j)
+        if path[0] != hub:
+            raise Refuted("spoke %d does not start at the hub" % j)
+        for a, b in zip(path, path[1:]):
+            if not segment_in(a, b, ring):
+                raise Refuted("spoke %d leaves the cell" % j)
+        legs = [sqrt_bounds(dot(sub(b, a), sub(b, a))) for a, b in zip(path, path[1:])]
+        d_hi = sum(h for _, h in legs)
+        if d_hi > V * r:  # speed: d_j / r_j <= V, with d_j bounded above
+            raise Refuted("spoke %d: d/r is above the claimed speed ratio %r" % (j, float(V)))
+        corner = P(s["ray"][0])
+        end = P(s["ray"][1])
+        if corner not in ring:
+            raise Refuted("spoke %d: its corner is not a vertex of the cell" % j)
+        if cross(sub(corner, hub), sub(end, corner)) != 0 or dot(sub(corner, hub), sub(end, corner)) < 0:
+            raise Refuted("spoke %d: the shadow ray does not continue hub -> corner" % j)
+        pocket = [P(p) for p in s["pocket"]]
+        if end != corner:
+            if not segment_in(corner, end, ring) or locate(end, ring) != 0:
+                raise Refuted("spoke %d: the shadow ray does not end on the cell's boundary" % j)
+            want = pocket_of(ring, corner, end, hub)
+            if want is None or not same_cycle([p for p in (pocket if area2(pocket) > 0 else pocket[::-1])], want):
+                raise Refuted("spoke %d: the pocket is not the part of the cell the ray cuts off" % j)
+        elif pocket and abs(area2(pocket)) > 0:
+            raise Refuted("spoke %d: a zero-length ray with a pocket" % j)
+        spokes.append({"path": path, "legs": legs, "r": r, "ray": (corner, end),
+                       "pocket": pocket if pocket and abs(area2(pocket)) > 0 else None, "end": path[-1]})
+        counts.spokes += 1
+    k = len(spokes)
+    for a in range(k):  # pockets pairwise disjoint (closed)
+        for b in range(a + 1, k):
+            pa, pb = spokes[a]["pocket"], spokes[b]["pocket"]
+            if pa and pb:
+                meet = any(segments_meet(pa[i], pa[(i + 1) % len(pa)], pb[m], pb[(m + 1) % len(pb)])
+                           for i in range(len(pa)) for m in range(len(pb)))
+                if meet or locate(pa[0], pb) >= 0 or locate(pb[0], pa) >= 0:
+                    raise Refuted("pockets %d and %d meet: the map would jump" % (a, b))
+    overlapping = [(a, b) for a in range(k) for b in range(a + 1, k)
+                   if sq_segments(*spokes[a]["ray"], *spokes[b]["ray"]) < (spokes[a]["r"] + spokes[b]["r"]) ** 2]
+    leaves = [[P(p) for p in leaf["triangle"]] for leaf in cell["subcells"]]
+    # The leaves cover the cell: each inside it, interiors pairwise disjoint, areas adding up.
+    total = F(0)
+    boxes = []
+    for t in leaves:
+        a = abs(area2(t))
+        if a == 0:
+            raise Refuted("a degenerate leaf")
+        for i in range(3):
+            if not segment_in(t[i], t[(i + 1) % 3], ring):
+                raise Refuted("a leaf sticks out of the cell")
+        total += a
+        boxes.append((min(p[0] for p in t), min(p[1] for p in t), max(p[0] for p in t), max(p[1] for p in t)))
+    if total != area2(ring):
+        raise Refuted("the leaves' areas add up to %r of the cell's" % float(total / area2(ring)))
+    order = sorted(range(len(leaves)), key=lambda i: boxes[i][0])
+    for x, i in enumerate(order):
+        for j in order[x + 1:]:
+            if boxes[j][0] >= boxes[i][2]:
+                break
+            if boxes[j][1] >= boxes[i][3] or boxes[i][1] >= boxes[j][3]:
+                continue
+            if overlap_area2(leaves[i], leaves[j]) > 0:
+                raise Refuted("two leaves overlap")
+    for leaf, t in zip(cell["subcells"], leaves):
+        groups = [[P(p) for p in g] for g in leaf["guard"]]
+        check_leaf(t, groups, spokes, overlapping, hub, ring, counts)
+    counts.leaves += len(leaves)
+
+
+def covers_stretch(groups, path, legs, a0, a1, a0_zero, a1_end):
+    """Some groups cover spoke `path` between arc lengths a0 and a1 (intervals, or exact 0 / the end)."""
+    c_lo, c_hi = [F(0)], [F(0)]
+    for lo, hi in legs:
+        c_lo.append(c_lo[-1] + lo)
+        c_hi.append(c_hi[-1] + hi)
+    m = len(legs)
+    for i in range(1, m + 1):
+        if not a0_zero and a0[0] >= c_hi[i]:
+            continue  # the stretch starts beyond this leg
+        if not (a1_end and i == m) and a1[1] <= c_lo[i - 1]:
+            continue  # ... or ends before it
+        u, v = path[i - 1], path[i]
+        s_lo = F(0) if a0_zero else max(F(0), a0[0] - c_hi[i - 1])
+        e_hi = legs[i - 1][1] if a1_end and i == m else min(legs[i - 1][1], a1[1] - c_lo[i - 1])
+        ok = False
+        for g in groups:
+            if not all(on_segment(p, u, v) for p in g):
+                continue
+            x = min(g, key=lambda p: dot(sub(p, u), sub(v, u)))
+            y = max(g, key=lambda p: dot(sub(p, u), sub(v, u)))
+            start = x == u or (not (a0_zero and i == 1) and sqrt_bounds(dot(sub(x, u), sub(x, u)))[1] <= s_lo)
+            end = y == v or (not (a1_end and i == m) and sqrt_bounds(dot(sub(y, u), sub(y, u)))[0] >= e_hi)
+            if start and end:
+                ok = True
+                break
+        if not ok:
+            return False
+    return True
+
+
+def check_leaf(t, groups, spokes, overlapping, hub, ring, counts):
+    # Visibility: the hull of the triangle and each guard set lies in the cell.
+    for g in groups:
+        h = hull(list(t) + g)
+        for i in range(len(h)):
+            if not segment_in(h[i], h[(i + 1) % len(h)], ring):
+                raise Refuted("a leaf does not see all of one of its guard sets")
+        counts.hull_sides += len(h)
+    counts.guard_sets += len(groups)
+    singles = {g[0] for g in groups if len(g) == 1}
+    tri2 = abs(area2(t))
+    in_pocket = False
+    for j, s in enumerate(spokes):
+        if s["pocket"]:
+            o = overlap_area2(s["pocket"], t)
+            if o > 0 and s["end"] not in singles:
+                raise Refuted("a leaf reaching into pocket %d lacks the guard's stand b_%d" % (j, j))
+            in_pocket = in_pocket or o == tri2
+    if in_pocket:
+        return
+    lo2 = [sq_triangle_segment(t, *s["ray"]) for s in spokes]
+    hi2 = [max(sq_point_segment(p, *s["ray"]) for p in t) for s in spokes]
+    for a, b in overlapping:  # two zones that may overlap never both reach one leaf
+        if lo2[a] < spokes[a]["r"] ** 2 and lo2[b] < spokes[b]["r"] ** 2:
+            raise Refuted("zones %d and %d both reach a leaf: the map may jump there" % (a, b))
+    whole_zone = False
+    for j, s in enumerate(spokes):
+        r = s["r"]
+        if lo2[j] >= r * r:
+            continue
+        whole_zone = whole_zone or hi2[j] <= r * r
+        d_lo = sum(lo for lo, _ in s["legs"])
+        d_hi = sum(hi for _, hi in s["legs"])
+        lo_b, hi_b = sqrt_bounds(lo2[j]), sqrt_bounds(hi2[j])
+        a0_zero = hi2[j] >= r * r
+        a0 = (d_lo * (1 - min(F(1), hi_b[1] / r)), d_hi * (1 - min(F(1), hi_b[0] / r)))
+        a1_end = lo2[j] == 0
+        a1 = (d_lo * (1 - lo_b[1] / r), d_hi * (1 - lo_b[0] / r))
+        if not covers_stretch(groups, s["path"], s["legs"], a0, a1, a0_zero, a1_end):
+            raise Refuted("a leaf's guard sets miss part of spoke %d's stretch d(1 - delta/r)" % j)
+    if not whole_zone and not any(in_hull(hub, hull(g)) for g in groups):
+        raise Refuted("a leaf that may lie outside every zone lacks the hub")
+
+
+def check_handover(cells, polygon):
+    """Cells tile the polygon along diagonals that form a tree (docs/proof.md, the whole polygon)."""
+    n = len(polygon)
+    sides = {}
+    for c in cells:
+        v = c["vertices"]
+        for i in range(len(v)):
+            a, b = v[i], v[(i + 1) % len(v)]
+            sides[(a, b)] = sides.get((a, b), 0) + 1
+    for i in range(n):
+        if sides.get((i, (i + 1) % n), 0) != 1:
+            raise Refuted("polygon side %d-%d is not in exactly one cell" % (i, (i + 1) % n))
+    diagonals = set()
+    for (a, b), m in sides.items():
+        if b == (a + 1) % n:
+            continue
+        if m != 1 or sides.get((b, a), 0) != 1:
+            raise Refuted("diagonal %d-%d is not shared by exactly two cells" % (a, b))
+        diagonals.add((min(a, b), max(a, b)))
+    if len(diagonals) != len(cells) - 1:
+        raise Refuted("%d diagonals for %d cells: not a tree" % (len(diagonals), len(cells)))
+    parent = list(range(len(cells)))
+
+    def find(x):
+        while parent[x] != x:
+            parent[x] = parent[parent[x]]
+            x = parent[x]
+        return x
+
+    owner = {}
+    for i, c in enumerate(cells):
+        v = c["vertices"]
+        for k in range(len(v)):
+            owner.setdefault(frozenset((v[k], v[(k + 1) % len(v)])), []).append(i)
+    for d in diagonals:
+        a, b = owner[frozenset(d)]
+        if find(a) == find(b):
+            raise Refuted("the cells and diagonals have a cycle")
+        parent[find(a)] = find(b)
+
+
+def normalised(ring):
+    if len(ring) >= 2 and ring[0] == ring[-1]:
+        ring = ring[:-1]
+    return ring
+
+
+def main(argv):
+    args = [a for a in argv[1:] if not a.startswith("--")]
+    quiet = "--quiet" in argv
+    if len(args) != 2:
+        print(__doc__.strip().splitlines()[3].strip(), file=sys.stderr)
+        return 2
+    cert = json.load(open(args[0]))
+    say = (lambda *a: None) if quiet else print
+    problems, beyond = [], []
+    counts = Counts()
+    try:
+        if cert.get("schema") != "guardspeed-certificate/2":
+            raise Refuted("not a guardspeed-certificate/2")
+        digest, outer, holes = read_plan(args[1], cert["input"]["format"])
+        if digest != cert["input"]["sha256"]:
+            raise Refuted("the floor plan's SHA-256 is not the certificate's: another file")
+        outer, holes = normalised(outer), [normalised(h) for h in holes]
+        scale = F(2) ** cert.get("frame_exponent", 0)
+        outer = [(x * scale, y * scale) for x, y in outer]
+        holes = [[(x * scale, y * scale) for x, y in h] for h in holes]
+        if area2(outer) < 0:
+            outer = outer[::-1]
+        holes = [h if area2(h) < 0 else h[::-1] for h in holes]
+        polygon = [P(p) for p in cert["polygon"]]
+        if holes:
+            if [P(p) for p in cert["outer"]] != outer or [[P(p) for p in h] for h in cert["holes"]] != holes:
+                raise Refuted("the certificate's rings are not the floor plan's")
+            beyond.append("the hand-over round holes (loops, cuts) is not re-checked")
+        elif polygon != outer:
+            raise Refuted("the certificate's polygon is not the floor plan's")
+        else:
+            simple_ring(polygon, "the floor plan")
+        system = F(cert["speed_ratio"])
+        cells = cert["cells"]
+        if cert["options"]["plan_kind"] != "cells":
+            beyond.append("the delivered plan is a %s: its static cover is not re-checked" % cert["options"]["plan_kind"])
+        if cert["guards_total"] != len(cells) and cert["options"]["plan_kind"] == "cells":
+            raise Refuted("%d guards claimed for %d guard cells" % (cert["guards_total"], len(cells)))
+        for i, cell in enumerate(cells):
+            ring = [P(p) for p in cell["ring"]]
+            what = "cell %d (piece %d, %s)" % (i, cell["piece"], cell["kind"])
+            try:
+                if [polygon[v] for v in cell["vertices"]] != ring:
+                    raise Refuted("its ring is not the polygon's vertices it names")
+                simple_ring(ring, "its ring")
+                if cell["verdict"] != "proved":
+                    raise Refuted("its own verdict is %s" % cell["verdict"])
+                if cell["kind"] == "static":
+                    check_static(cell, ring, counts)
+                    say("%s: verified (the guard sees the whole cell)" % what)
+                else:
+                    before = counts.leaves
+                    check_mobile(cell, ring, system, counts)
+                    counts.mobile += 1
+                    say("%s: verified (%d leaves, speed %r)" % (what, counts.leaves - before, cell["speed_ratio"]))
+                counts.cells += 1
+            except Refuted as e:
+                problems.append("%s: %s" % (what, e))
+                say("%s: REFUTED: %s" % (what, e))
+        if not holes:
+            check_handover(cells, polygon)
+            say("hand-over: verified (%d cells, a tree of %d diagonals)" % (len(cells), len(cells) - 1))
+    except Refuted as e:
+        problems.append(str(e))
+    except (KeyError, IndexError, TypeError, ValueError) as e:
+        problems.append("malformed certificate or plan: %s" % e)
+    summary = ("%d cells (%d mobile), %d leaves, %d guard sets, %d hull sides, %d spokes checked"
+               % (counts.cells, counts.mobile, counts.leaves, counts.guard_sets, counts.hull_sides, counts.spokes))
+    if problems:
+        print("REFUTED: %s; %s" % (problems[0], summary))
+        return 1
+    if beyond:
+        print("INCOMPLETE: every claim checked holds, but %s; %s" % ("; ".join(beyond), summary))
+        return 2
+    print("VERIFIED: %s" % summary)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

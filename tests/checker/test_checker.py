@@ -1,0 +1,134 @@
+"""The independent checker (checker/guardspeed_check.py) against guardspeed's certificates: every
+test plan's certificate is VERIFIED (default options and --no-merge), and tampered certificates are
+REFUTED (run by ctest as checker.certificates, label slow)."""
+import copy
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+
+import pytest
+
+CLI = os.environ["GUARDSPEED_CLI"]
+DATA = os.environ["GUARDSPEED_DATA"]
+OFFICE = os.environ["GUARDSPEED_OFFICE"]
+CHECKER = os.environ["GUARDSPEED_CHECKER"]
+
+PLANS = sorted(p for p in glob.glob(os.path.join(DATA, "*", "*")) if not p.endswith((".md", "LICENSE")))
+
+
+def certificate(plan, tmp_path, *options):
+    out = tmp_path / ("%s.cert.json" % os.path.basename(plan))
+    r = subprocess.run([CLI, "verify", plan, "--certificate", str(out), "-q"] + list(options), capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stderr
+    return json.load(open(out))
+
+
+def check(cert, plan, tmp_path):
+    path = tmp_path / "checked.json"
+    path.write_text(json.dumps(cert))
+    r = subprocess.run([sys.executable, CHECKER, str(path), plan, "--quiet"], capture_output=True, text=True,
+                       timeout=900)
+    return r.returncode, r.stdout.strip() + r.stderr.strip()
+
+
+@pytest.mark.parametrize("options", [[], ["--no-merge"]], ids=["default", "no-merge"])
+@pytest.mark.parametrize("plan", PLANS, ids=[os.path.basename(p) for p in PLANS])
+def test_every_test_plan_is_verified(plan, options, tmp_path):
+    cert = certificate(plan, tmp_path, *options)
+    rc, out = check(cert, plan, tmp_path)
+    if cert.get("holes"):
+        assert rc == 2 and out.startswith("INCOMPLETE: every claim checked holds") and "round holes" in out, out
+    else:
+        assert rc == 0 and out.startswith("VERIFIED: "), out
+
+
+@pytest.fixture(scope="module")
+def mobile_certificate(tmp_path_factory):
+    plan = os.path.join(DATA, "agplib", "min-100-1.pol")  # 12 mobile cells
+    cert = certificate(plan, tmp_path_factory.mktemp("cert"))
+    cells = [i for i, c in enumerate(cert["cells"]) if c["kind"] == "mobile"]
+    assert len(cells) >= 5
+    return plan, cert, cells
+
+
+def tampered(cert, change):
+    c = copy.deepcopy(cert)
+    change(c)
+    return c
+
+
+def first_mobile(c):
+    return next(x for x in c["cells"] if x["kind"] == "mobile")
+
+
+def zone_leaf(cell):
+    return next(l for l in cell["subcells"] if l["region"].startswith("zone") and len(l["guard"]) >= 1)
+
+
+def frac(s):
+    from fractions import Fraction
+    return Fraction(s)
+
+
+def shift_leaf(leaf):
+    x, y = leaf["triangle"][0]
+    leaf["triangle"][0] = [str(frac(x) + frac("1/100")), y]
+
+
+def replace_by_hub(cell):
+    leaf = zone_leaf(cell)
+    leaf["guard"] = [[cell["hub"]]]
+
+
+def move_static(c):
+    cell = next(x for x in c["cells"] if x["kind"] == "static")
+    cell["guard"] = [str(frac(cell["guard"][0]) + 10 ** 6), cell["guard"][1]]
+
+
+def move_hub(c):
+    # The hub moves with every spoke's start, so only the geometry can refute it.
+    cell = first_mobile(c)
+    hub = [str(frac(cell["hub"][0]) + frac("1/1000")), cell["hub"][1]]
+    cell["hub"] = hub
+    for s in cell["spokes"]:
+        s["path"][0] = hub
+
+
+def scale_radius(c, factor):
+    s = first_mobile(c)["spokes"][0]
+    s["radius"] *= factor
+
+
+def speed_down(c):
+    cell = first_mobile(c)
+    cell["speed_ratio"] = math.nextafter(cell["speed_ratio"], 0)
+
+
+# Each tamper and what the refusal must name.
+MUTATIONS = {
+    "radius up": (lambda c: scale_radius(c, 1.5), "spoke"),
+    "hub moved": (move_hub, ""),
+    "leaf dropped": (lambda c: first_mobile(c)["subcells"].pop(0), "areas add up"),
+    "leaf shifted": (lambda c: shift_leaf(first_mobile(c)["subcells"][0]), ""),
+    "guard set replaced by the hub": (lambda c: replace_by_hub(first_mobile(c)), "spoke"),
+    "claimed speed down one ulp": (speed_down, "above the claimed speed ratio"),
+    "system speed below a cell's": (lambda c: c.__setitem__("speed_ratio", c["speed_ratio"] / 2), "above the system"),
+    "static guard moved out": (move_static, "guard"),
+    "another floor plan": (lambda c: c["input"].__setitem__("sha256", "0" * 64), "SHA-256"),
+    "a cell dropped": (lambda c: c["cells"].pop(), ""),
+}
+
+
+@pytest.mark.parametrize("name", sorted(MUTATIONS))
+def test_every_tamper_is_refused(name, mobile_certificate, tmp_path):
+    plan, cert, _ = mobile_certificate
+    rc, out = check(cert, plan, tmp_path)
+    assert rc == 0, out  # the untouched certificate passes
+    change, reason = MUTATIONS[name]
+    rc, out = check(tampered(cert, change), plan, tmp_path)
+    assert rc == 1 and out.startswith("REFUTED: ") and (reason in out or (name == "radius up" and "zones" in out)), (name, out)
+    print(name, "->", out.split(";")[0])
