@@ -631,11 +631,19 @@ def main(argv):
             outer = outer[::-1]
         holes = [h if area2(h) < 0 else h[::-1] for h in holes]
         polygon = [P(p) for p in cert["polygon"]]
+        if cert["input"]["format"] == "graphml":
+            # A graph's cycles have no first vertex and no order: compare rings as cycles, holes as a set.
+            def same_rings(a, b):
+                return len(a) == len(b) and all(any(same_cycle(x, y) for y in b) for x in a)
+        else:
+            def same_rings(a, b):
+                return a == b
         if holes:
-            if [P(p) for p in cert["outer"]] != outer or [[P(p) for p in h] for h in cert["holes"]] != holes:
+            if not same_rings([[P(p) for p in cert["outer"]]], [outer]) or \
+                    not same_rings([[P(p) for p in h] for h in cert["holes"]], holes):
                 raise Refuted("the certificate's rings are not the floor plan's")
             beyond.append("the hand-over round holes (loops, cuts) is not re-checked")
-        elif polygon != outer:
+        elif not same_rings([polygon], [outer]):
             raise Refuted("the certificate's polygon is not the floor plan's")
         else:
             simple_ring(polygon, "the floor plan")

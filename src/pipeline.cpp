@@ -254,7 +254,12 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
       // Cut the holes open: the stages after this one see a single (weakly simple) ring.
       say(progress, "cutting " + std::to_string(report.holes) + " holes open");
       report.cut = cut_holes(polygon, report.triangulation, options.hole_cuts.value_or(HoleCuts::kShortest));
-      polygon = report.cut->polygon;
+      {
+        Polygon cut = report.cut->polygon;
+        cut.notes = std::move(polygon.notes);  // what the input said stays the input's
+        cut.sha256 = std::move(polygon.sha256);
+        polygon = std::move(cut);
+      }
       report.triangulation = report.cut->triangulation;
     }
     report.timings.triangulate_ms = ms_since(t0);

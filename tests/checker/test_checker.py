@@ -9,12 +9,14 @@ import os
 import subprocess
 import sys
 
+import jsonschema  # Debian's python3-jsonschema
 import pytest
 
 CLI = os.environ["GUARDSPEED_CLI"]
 DATA = os.environ["GUARDSPEED_DATA"]
 OFFICE = os.environ["GUARDSPEED_OFFICE"]
 CHECKER = os.environ["GUARDSPEED_CHECKER"]
+SCHEMA = json.load(open(os.path.join(os.path.dirname(CHECKER), "..", "docs", "certificate.schema.json")))
 
 PLANS = sorted(p for p in glob.glob(os.path.join(DATA, "*", "*")) if not p.endswith((".md", "LICENSE")))
 
@@ -39,6 +41,7 @@ def check(cert, plan, tmp_path):
 @pytest.mark.parametrize("plan", PLANS, ids=[os.path.basename(p) for p in PLANS])
 def test_every_test_plan_is_verified(plan, options, tmp_path):
     cert = certificate(plan, tmp_path, *options)
+    jsonschema.validate(cert, SCHEMA)
     rc, out = check(cert, plan, tmp_path)
     if cert.get("holes"):
         assert rc == 2 and out.startswith("INCOMPLETE: every claim checked holds") and "round holes" in out, out
