@@ -271,7 +271,9 @@ int run_batch(const BatchOptions& options, const std::string& self) {
   std::ostringstream csv;
   csv << kHeader << '\n';
   std::vector<char> used_row(rows.size(), 0);
-  for (const auto& [file, row] : old_rows) {
+  for (const auto& old : old_rows) {
+    const std::string& file = old.first;
+    const std::string& row = old.second;
     const auto mine = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.first == file; });
     if (mine == rows.end()) {
       csv << row << '\n';
