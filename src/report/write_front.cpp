@@ -8,10 +8,13 @@
 namespace guardspeed {
 
 void write_front_csv(const std::vector<FrontPoint>& front, std::ostream& out) {
+  // Every number round-trips (17 digits): a cap read back reproduces the point exactly.
+  const std::streamsize precision = out.precision(17);
   out << "max_speed_ratio,guards,speed_ratio,mobile_guards,cells,proved\n";
   for (const FrontPoint& p : front)
     out << p.cap << ',' << p.guards << ',' << p.speed_ratio << ',' << p.mobile << ',' << p.cells << ','
         << (p.proved ? "true" : "false") << '\n';
+  out.precision(precision);
 }
 
 void write_front_json(const std::string& input, const std::vector<FrontPoint>& front, int partition_guards,

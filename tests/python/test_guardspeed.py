@@ -132,3 +132,19 @@ def test_path_objects_and_bad_threads():
     assert guardspeed.solve(pathlib.Path(OFFICE))["guards_total"] > 0
     with pytest.raises(ValueError, match="threads"):
         guardspeed.solve(OFFICE, threads=-1)
+
+
+def test_front_csv_caps_round_trip():
+    import csv
+    import io
+    plan = os.path.join(os.environ["GUARDSPEED_DATA"], "agplib", "randsimple-100-1.pol")
+    rows = list(csv.DictReader(io.StringIO(subprocess.run([CLI, "front", plan, "--csv", "-", "-q"],
+                                                          capture_output=True, text=True, check=True).stdout)))
+    points = json.loads(subprocess.run([CLI, "front", plan, "--json", "-", "-q"], capture_output=True, text=True,
+                                       check=True).stdout)["front"]
+    assert len(rows) == len(points) >= 2
+    for row, p in zip(rows, points):
+        assert float(row["max_speed_ratio"]) == p["max_speed_ratio"]  # not rounded to 6 digits
+        assert float(row["speed_ratio"]) == p["speed_ratio"]
+        again = guardspeed.solve(plan, max_speed_ratio=float(row["max_speed_ratio"]))
+        assert again["guards_total"] == int(row["guards"])
