@@ -1,5 +1,7 @@
 #include "fuzz_targets.h"
 
+#include <cstdlib>
+
 #include "error.h"
 #include "io/read_polygon.h"
 #include "io/validate_polygon.h"
@@ -8,7 +10,7 @@
 namespace guardspeed::fuzz {
 
 bool known_target(const std::string& t) {
-  for (const char* k : {"pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline"})
+  for (const char* k : {"pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline", "cover"})
     if (t == k) return true;
   return false;
 }
@@ -30,6 +32,29 @@ void run_target(const std::string& target, const std::uint8_t* data, std::size_t
       o.verify_options.grid_samples = 64;
       o.merge = MergeMethod::kGreedy;
       (void)solve_polygon(std::move(polygon), o);
+      return;
+    }
+    if (target == "cover") {
+      // The static cover (the art gallery problem) of a small floor, holes included: a cover it
+      // delivers must pass its own independent re-check (check_cover_proof), else abort.
+      if (text.empty()) return;
+      const InputFormat format = (text[0] & 1) ? InputFormat::kWkt : InputFormat::kPol;
+      Polygon polygon = validate_polygon(parse_polygon_text(text.substr(1), format, "<fuzz>"));
+      std::size_t vertices = polygon.vertices.size();
+      for (const auto& hole : polygon.holes) vertices += hole.size();
+      if (vertices > 30) return;
+      SolveOptions o;
+      o.plan = PlanChoice::kCover;
+      o.verify_options.proof.max_subcells = 2000;
+      o.verify_options.grid_samples = 64;
+      o.merge = MergeMethod::kGreedy;
+      o.cover.max_iterations = 20;
+      o.cover.ilp_seconds = 1;
+      o.cover.time_limit_seconds = 5;  // then the cell plan, said in the report: within libFuzzer's 20 s
+      o.threads = 1;
+      const Report r = solve_polygon(std::move(polygon), o);
+      if (r.cover_delivered && !r.cover_check.empty()) std::abort();  // a delivered cover that is not proved
+      if (r.cover_delivered && r.static_cover && r.guards_total < r.static_cover->lower_bound()) std::abort();
       return;
     }
     const std::string format = target == "graphml_xz" ? "graphml" : target;

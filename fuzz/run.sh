@@ -23,14 +23,14 @@ seed() {  # target -> files to seed it with
     csv) find "$DATA" -name '*.csv' ;;
     graphml) for f in $(find "$DATA" -name '*.graphml.xz' -size -20k); do xz -dc "$f" > "$WORK/$(basename "$f" .xz)"; echo "$WORK/$(basename "$f" .xz)"; done ;;
     graphml_xz) find "$DATA" -name '*.graphml.xz' ;;
-    pipeline) find "$DATA/agplib" -name '*-[0-9]*-1.pol' -size -4k; find "$ROOT/tests/data/holes" -name '*.wkt' ;;
+    pipeline|cover) find "$DATA/agplib" -name '*-[0-9]*-1.pol' -size -4k; find "$ROOT/tests/data/holes" -name '*.wkt' ;;
   esac
 }
-for target in ${TARGETS:-pol poly wkt geojson csv graphml graphml_xz pipeline}; do
+for target in ${TARGETS:-pol poly wkt geojson csv graphml graphml_xz pipeline cover}; do
   corpus=$WORK/corpus-$target
   mkdir -p "$corpus" "$WORK/crashes-$target"
   for f in $(seed "$target"); do
-    if [ "$target" = pipeline ]; then  # first byte: even for .pol, odd for .wkt
+    if [ "$target" = pipeline ] || [ "$target" = cover ]; then  # first byte: even for .pol, odd for .wkt
       case $f in *.wkt) byte='\001' ;; *) byte='\0' ;; esac
       { printf "$byte"; cat "$f"; } > "$corpus/$(basename "$f")"
     else cp "$f" "$corpus/"; fi
