@@ -601,6 +601,112 @@ def check_handover(cells, polygon):
         parent[find(a)] = find(b)
 
 
+def check_cut_ring(polygon, outer, holes):
+    """With holes, `polygon` is the floor cut open: the outer ring and the holes (clockwise) joined
+    by cuts, each cut a segment in the floor traversed once each way, every ring side once, the
+    cuts joining every hole to the outer ring. Returns the cuts as pairs of polygon sides."""
+    rings = [outer] + holes
+    side_of = {}
+    for k, ring in enumerate(rings):
+        for i in range(len(ring)):
+            side_of[(ring[i], ring[(i + 1) % len(ring)])] = k
+    n = len(polygon)
+    used, cut_sides = set(), {}
+    for i in range(n):
+        a, b = polygon[i], polygon[(i + 1) % n]
+        if (a, b) in side_of and (a, b) not in used:
+            used.add((a, b))
+        else:
+            cut_sides.setdefault(frozenset((a, b)), []).append(i)
+    if len(used) != len(side_of):
+        raise Refuted("the cut polygon misses sides of the floor plan's rings")
+    parent = list(range(len(rings)))
+
+    def find(x):
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    ring_of = {}
+    for k, ring in enumerate(rings):
+        for p in ring:
+            ring_of[p] = k
+    cuts = []
+    for key, sides in cut_sides.items():
+        i, j = sides if len(sides) == 2 else (None, None)
+        if i is None or polygon[i] != polygon[(j + 1) % n] or polygon[(i + 1) % n] != polygon[j]:
+            raise Refuted("a side of the cut polygon is neither a ring side nor a cut traversed both ways")
+        a, b = polygon[i], polygon[(i + 1) % n]
+        if a not in ring_of or b not in ring_of:
+            raise Refuted("a cut does not join two vertices of the rings")
+        if not segment_in(a, b, outer) or any(not segment_avoids_hole(a, b, h) for h in holes):
+            raise Refuted("a cut leaves the floor")
+        ra, rb = find(ring_of[a]), find(ring_of[b])
+        if ra == rb:
+            raise Refuted("the cuts close a cycle of rings")
+        parent[ra] = rb
+        cuts.append((i, j))
+    if len(cuts) != len(holes):
+        raise Refuted("%d cuts for %d holes" % (len(cuts), len(holes)))
+    return cuts
+
+
+def segment_avoids_hole(p, q, hole):
+    """The closed segment pq does not enter the hole's interior."""
+    ccw_hole = hole[::-1]
+    d = sub(q, p)
+    dd = dot(d, d)
+    ts = {F(0), F(1)}
+    for i in range(len(ccw_hole)):
+        a, b = ccw_hole[i], ccw_hole[(i + 1) % len(ccw_hole)]
+        if orient(p, q, a) * orient(p, q, b) < 0 and orient(a, b, p) * orient(a, b, q) < 0:
+            return False
+        for x in (a, b):
+            if on_segment(x, p, q):
+                ts.add(dot(sub(x, p), d) / dd)
+    ts = sorted(ts)
+    for t0, t1 in zip(ts, ts[1:]):
+        m = (t0 + t1) / 2
+        if locate((p[0] + m * d[0], p[1] + m * d[1]), ccw_hole) > 0:
+            return False
+    return all(locate((p[0] + t * d[0], p[1] + t * d[1]), ccw_hole) <= 0 for t in ts)
+
+
+def check_loops(cells, polygon, cuts):
+    """docs/holes.md: a cell on a loop of the cell graph (diagonals and cuts as edges) holds a
+    static guard. With the diagonals a tree, each cut closes the cycle of the tree path between the
+    cells on its two sides."""
+    n = len(polygon)
+    owner = {}
+    for c, cell in enumerate(cells):
+        v = cell["vertices"]
+        for k in range(len(v)):
+            owner[(v[k], v[(k + 1) % len(v)])] = c
+    adjacent = {c: [] for c in range(len(cells))}
+    for (a, b), c in owner.items():
+        if b != (a + 1) % n and (b, a) in owner:
+            adjacent[c].append(owner[(b, a)])
+    on_loop = set()
+    for i, j in cuts:
+        u, w = owner[(i, (i + 1) % n)], owner[(j, (j + 1) % n)]
+        # the tree path from u to w
+        prev, stack = {u: None}, [u]
+        while stack:
+            x = stack.pop()
+            for y in adjacent[x]:
+                if y not in prev:
+                    prev[y] = x
+                    stack.append(y)
+        x = w
+        while x is not None:
+            on_loop.add(x)
+            x = prev[x]
+    for c in sorted(on_loop):
+        if cells[c]["kind"] != "static":
+            raise Refuted("cell %d lies on a loop round a hole but its guard moves" % c)
+    return len(on_loop)
+
+
 def normalised(ring):
     if len(ring) >= 2 and ring[0] == ring[-1]:
         ring = ring[:-1]
@@ -642,7 +748,12 @@ def main(argv):
             if not same_rings([[P(p) for p in cert["outer"]]], [outer]) or \
                     not same_rings([[P(p) for p in h] for h in cert["holes"]], holes):
                 raise Refuted("the certificate's rings are not the floor plan's")
-            beyond.append("the hand-over round holes (loops, cuts) is not re-checked")
+            outer = [P(p) for p in cert["outer"]]  # (the same rings, in the certificate's order)
+            holes = [[P(p) for p in h] for h in cert["holes"]]
+            simple_ring(outer, "the outer ring")
+            for h in holes:
+                simple_ring(h[::-1], "a hole")
+            cuts = check_cut_ring(polygon, outer, holes)
         elif not same_rings([polygon], [outer]):
             raise Refuted("the certificate's polygon is not the floor plan's")
         else:
@@ -674,8 +785,12 @@ def main(argv):
             except Refuted as e:
                 problems.append("%s: %s" % (what, e))
                 say("%s: REFUTED: %s" % (what, e))
-        if not holes:
-            check_handover(cells, polygon)
+        check_handover(cells, polygon)
+        if holes:
+            loops = check_loops(cells, polygon, cuts)
+            say("hand-over: verified (%d cells, a tree of %d diagonals; %d cuts, %d cells on loops round holes, "
+                "all static)" % (len(cells), len(cells) - 1, len(cuts), loops))
+        else:
             say("hand-over: verified (%d cells, a tree of %d diagonals)" % (len(cells), len(cells) - 1))
     except Refuted as e:
         problems.append(str(e))

@@ -1,6 +1,7 @@
 """The independent checker (checker/guardspeed_check.py) against guardspeed's certificates: every
 test plan's certificate is VERIFIED (default options and --no-merge), and tampered certificates are
-REFUTED (run by ctest as checker.certificates, label slow)."""
+REFUTED (run by ctest as checker.certificates, label slow). Plans with holes included: the
+checker re-checks the cut polygon and the loops round holes too."""
 import copy
 import glob
 import json
@@ -43,10 +44,7 @@ def test_every_test_plan_is_verified(plan, options, tmp_path):
     cert = certificate(plan, tmp_path, *options)
     jsonschema.validate(cert, SCHEMA)
     rc, out = check(cert, plan, tmp_path)
-    if cert.get("holes"):
-        assert rc == 2 and out.startswith("INCOMPLETE: every claim checked holds") and "round holes" in out, out
-    else:
-        assert rc == 0 and out.startswith("VERIFIED: "), out
+    assert rc == 0 and out.startswith("VERIFIED: "), out
 
 
 @pytest.fixture(scope="module")
@@ -135,3 +133,20 @@ def test_every_tamper_is_refused(name, mobile_certificate, tmp_path):
     rc, out = check(tampered(cert, change), plan, tmp_path)
     assert rc == 1 and out.startswith("REFUTED: ") and (reason in out or (name == "radius up" and "zones" in out)), (name, out)
     print(name, "->", out.split(";")[0])
+
+
+def test_a_mobile_guard_on_a_loop_round_a_hole_is_refused(tmp_path):
+    plan = os.path.join(DATA, "with_holes", "gB_simple-simple_25_100v-10h_1.pol")
+    cert = certificate(plan, tmp_path)
+    rc, out = check(cert, plan, tmp_path)
+    assert rc == 0, out
+    mobile = first_mobile(cert)
+    # Give a static cell on a loop the mobile cell's kind and roadmap: its proof may still hold,
+    # but the hand-over round the hole would not.
+    for i, cell in enumerate(cert["cells"]):
+        if cell["kind"] == "static":
+            bad = copy.deepcopy(cert)
+            bad["cells"][i].update({k: mobile[k] for k in ("kind", "hub", "spokes", "subcells", "speed_ratio")})
+            rc, out = check(bad, plan, tmp_path)
+            assert rc == 1 and out.startswith("REFUTED: "), out
+            break
