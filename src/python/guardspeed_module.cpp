@@ -4,7 +4,13 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
 #include <optional>
 #include <string>
 
@@ -63,24 +69,78 @@ SolveOptions options_from(double evader_speed, const std::string& merge, std::op
   return o;
 }
 
-/// Runs `solve` (which releases the GIL) with a StopToken for the time limit whose poll answers
-/// Ctrl-C: every 50 ms the solving thread takes the GIL and runs Python's signal handlers. Errors:
-/// bad input ValueError, the time limit TimeoutError, Ctrl-C KeyboardInterrupt (from its handler).
+/// Runs `solve` (a callable that owns its data) on a worker thread with a StopToken for the time
+/// limit, while the calling thread, the GIL released, waits and runs Python's signal handlers every
+/// 50 ms: Ctrl-C cancels the run and raises KeyboardInterrupt at once. The cancelled worker stops at
+/// its next check (waited for up to 2 s, then left to finish alone: it holds no Python object).
+/// Errors: bad input ValueError, the time limit TimeoutError.
 template <class F>
-py::object guarded(const SolveOptions& options, F&& solve) {
+py::object guarded(const SolveOptions& options, F solve) {
+  struct State {
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::optional<Report> report;
+    std::exception_ptr error;
+    StopToken token;
+    explicit State(double seconds) : token(seconds) {}
+  };
+  std::shared_ptr<State> state;
   try {
-    StopToken token(options.time_limit_seconds);
-    token.set_poll([] {
-      const py::gil_scoped_acquire gil;
-      return PyErr_CheckSignals() != 0;
+    state = std::make_shared<State>(options.time_limit_seconds);
+  } catch (const Error& e) {
+    throw py::value_error(one_line(e.what()));
+  }
+  bool interrupted = false;
+  {
+    const py::gil_scoped_release release;
+    std::thread worker([state, solve = std::move(solve)]() mutable {
+      const StopScope scope(&state->token);
+      std::optional<Report> report;
+      std::exception_ptr error;
+      try {
+        report = solve();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(state->mutex);
+      state->report = std::move(report);
+      state->error = error;
+      state->done = true;
+      state->finished.notify_all();
     });
-    const StopScope scope(&token);
-    return to_python(report_to_json(solve()));
+    for (;;) {
+      std::unique_lock<std::mutex> lock(state->mutex);
+      if (state->finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return state->done; })) break;
+      lock.unlock();
+      {
+        const py::gil_scoped_acquire gil;
+        interrupted = PyErr_CheckSignals() != 0;
+      }
+      if (interrupted) {
+        state->token.cancel();
+        lock.lock();
+        state->finished.wait_for(lock, std::chrono::seconds(2), [&] { return state->done; });
+        break;
+      }
+    }
+    bool done;
+    {
+      const std::lock_guard<std::mutex> lock(state->mutex);
+      done = state->done;
+    }
+    if (done) worker.join();
+    else worker.detach();
+  }
+  if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt its handler raised
+  try {
+    if (state->error) std::rethrow_exception(state->error);
+    return to_python(report_to_json(*state->report));
   } catch (const TimeLimitError& e) {
     PyErr_SetString(PyExc_TimeoutError, one_line(e.what()).c_str());
     throw py::error_already_set();
   } catch (const Cancelled&) {
-    if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
     throw py::error_already_set();
   } catch (const Error& e) {
     throw py::value_error(one_line(e.what()));
@@ -106,10 +166,7 @@ PYBIND11_MODULE(_guardspeed, m) {
         } catch (const Error& e) {
           throw py::value_error(one_line(e.what()));
         }
-        return guarded(o, [&] {
-          py::gil_scoped_release release;
-          return solve_file(path, o);
-        });
+        return guarded(o, [path, o] { return solve_file(path, o); });
       },
       py::arg("path"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
@@ -134,24 +191,24 @@ PYBIND11_MODULE(_guardspeed, m) {
         } catch (const Error& e) {
           throw py::value_error(one_line(e.what()));
         }
-        return guarded(o, [&] {
-          RawPolygon raw;
-          raw.source = "<points>";
-          for (const auto& [x, y] : points) {
-            if (!std::isfinite(x) || !std::isfinite(y)) throw Error("<points>: a coordinate is not a finite number");
-            raw.ring.emplace_back(Rational(x), Rational(y));
+        // Copied into plain data here (the GIL held); validated and solved on the worker.
+        RawPolygon raw;
+        raw.source = "<points>";
+        bool finite = true;
+        for (const auto& [x, y] : points) {
+          finite = finite && std::isfinite(x) && std::isfinite(y);
+          if (finite) raw.ring.emplace_back(Rational(x), Rational(y));
+        }
+        if (!finite) throw py::value_error("<points>: a coordinate is not a finite number");
+        for (const auto& hole : holes) {
+          raw.holes.emplace_back();
+          for (const auto& [x, y] : hole) {
+            if (!std::isfinite(x) || !std::isfinite(y))
+              throw py::value_error("<points>: a hole coordinate is not a finite number");
+            raw.holes.back().emplace_back(Rational(x), Rational(y));
           }
-          for (const auto& hole : holes) {
-            raw.holes.emplace_back();
-            for (const auto& [x, y] : hole) {
-              if (!std::isfinite(x) || !std::isfinite(y)) throw Error("<points>: a hole coordinate is not a finite number");
-              raw.holes.back().emplace_back(Rational(x), Rational(y));
-            }
-          }
-          Polygon polygon = validate_polygon(std::move(raw));
-          py::gil_scoped_release release;
-          return solve_polygon(std::move(polygon), o);
-        });
+        }
+        return guarded(o, [raw = std::move(raw), o]() mutable { return solve_polygon(validate_polygon(std::move(raw)), o); });
       },
       py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,

@@ -250,3 +250,4 @@ def test_python_ctrl_c_stops_a_solve():
     p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
     assert "interrupted" in out, err
+    # (how fast: benchmarks/fault_table.py; the solve runs on a worker thread the caller abandons)
