@@ -78,7 +78,10 @@ def signal_rows(work):
             p = subprocess.Popen(traced(args, log, delay), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             time.sleep(start + (k + 0.5) * writes * delay / 1e6 / 10)
             for c in subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True, text=True).stdout.split():
-                os.kill(int(c), sig)
+                try:
+                    os.kill(int(c), sig)
+                except ProcessLookupError:
+                    pass  # it finished first
             p.wait()
             done = count_writes(log)
             mid += 0 < done < writes

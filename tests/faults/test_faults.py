@@ -121,7 +121,10 @@ def test_a_signal_during_the_write_leaves_the_old_file(sig, tmp_path):
         child = [int(x) for x in subprocess.run(["pgrep", "-P", str(p.pid)], capture_output=True,
                                                  text=True).stdout.split()]
         for c in child:
-            os.kill(c, sig)
+            try:
+                os.kill(c, sig)
+            except ProcessLookupError:
+                pass  # it finished first: the checks below hold all the same
         p.wait(timeout=120)
         done = report_writes(log)
         mid_write += 0 < done < writes
