@@ -1,6 +1,7 @@
 #include "fuzz_targets.h"
 
 #include <cstdlib>
+#include <optional>
 
 #include "error.h"
 #include "io/read_polygon.h"
@@ -15,44 +16,53 @@ bool known_target(const std::string& t) {
   return false;
 }
 
+namespace {
+
+/// The floor in `text` (its first byte picks WKT or AGPLIB), or nothing when it has more than
+/// `max_vertices` vertices (holes included).
+std::optional<Polygon> small_floor(const std::string& text, std::size_t max_vertices) {
+  if (text.empty()) return std::nullopt;
+  const InputFormat format = (text[0] & 1) ? InputFormat::kWkt : InputFormat::kPol;
+  Polygon polygon = validate_polygon(parse_polygon_text(text.substr(1), format, "<fuzz>"));
+  std::size_t vertices = polygon.vertices.size();
+  for (const auto& hole : polygon.holes) vertices += hole.size();
+  if (vertices > max_vertices) return std::nullopt;
+  return polygon;
+}
+
+/// Options that keep one input's proof small.
+SolveOptions small_proof_options() {
+  SolveOptions o;
+  o.verify_options.proof.max_subcells = 2000;
+  o.verify_options.grid_samples = 64;
+  o.merge = MergeMethod::kGreedy;
+  return o;
+}
+
+}  // namespace
+
 void run_target(const std::string& target, const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     if (target == "pipeline") {
       // The first byte picks the format (WKT or AGPLIB); small polygons only (holes included), proof
       // limited.
-      if (text.empty()) return;
-      const InputFormat format = (text[0] & 1) ? InputFormat::kWkt : InputFormat::kPol;
-      Polygon polygon = validate_polygon(parse_polygon_text(text.substr(1), format, "<fuzz>"));
-      std::size_t vertices = polygon.vertices.size();
-      for (const auto& hole : polygon.holes) vertices += hole.size();
-      if (vertices > 40) return;
-      SolveOptions o;
-      o.verify_options.proof.max_subcells = 2000;
-      o.verify_options.grid_samples = 64;
-      o.merge = MergeMethod::kGreedy;
-      (void)solve_polygon(std::move(polygon), o);
+      std::optional<Polygon> polygon = small_floor(text, 40);
+      if (polygon) (void)solve_polygon(std::move(*polygon), small_proof_options());
       return;
     }
     if (target == "cover") {
       // The static cover (the art gallery problem) of a small floor, holes included: a cover it
       // delivers must pass its own independent re-check (check_cover_proof), else abort.
-      if (text.empty()) return;
-      const InputFormat format = (text[0] & 1) ? InputFormat::kWkt : InputFormat::kPol;
-      Polygon polygon = validate_polygon(parse_polygon_text(text.substr(1), format, "<fuzz>"));
-      std::size_t vertices = polygon.vertices.size();
-      for (const auto& hole : polygon.holes) vertices += hole.size();
-      if (vertices > 30) return;
-      SolveOptions o;
+      std::optional<Polygon> polygon = small_floor(text, 30);
+      if (!polygon) return;
+      SolveOptions o = small_proof_options();
       o.plan = PlanChoice::kCover;
-      o.verify_options.proof.max_subcells = 2000;
-      o.verify_options.grid_samples = 64;
-      o.merge = MergeMethod::kGreedy;
       o.cover.max_iterations = 20;
       o.cover.ilp_seconds = 1;
       o.cover.time_limit_seconds = 5;  // then the cell plan, said in the report: within libFuzzer's 20 s
       o.threads = 1;
-      const Report r = solve_polygon(std::move(polygon), o);
+      const Report r = solve_polygon(std::move(*polygon), o);
       if (r.cover_delivered && !r.cover_check.empty()) std::abort();  // a delivered cover that is not proved
       if (r.cover_delivered && r.static_cover && r.guards_total < r.static_cover->lower_bound()) std::abort();
       return;

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <sstream>
-#include <thread>
 
 namespace guardspeed {
 
@@ -43,23 +42,8 @@ std::string StopToken::stage() const {
   return stage_;
 }
 
-void StopToken::set_poll(std::function<bool()> poll) {
-  poll_ = std::move(poll);
-  poll_thread_ = std::this_thread::get_id();
-}
-
 void StopToken::check() const {
   if (cancelled_) throw Cancelled();
-  if (poll_ && std::this_thread::get_id() == poll_thread_) {
-    const long long now = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch()).count();
-    if (now - last_poll_ >= 50) {
-      last_poll_ = now;
-      if (poll_()) {
-        cancelled_ = true;
-        throw Cancelled();
-      }
-    }
-  }
   if (has_deadline_ && Clock::now() >= deadline_)
     throw TimeLimitError("time limit of " + seconds_text(seconds_) + " s reached while " + stage());
 }

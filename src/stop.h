@@ -7,11 +7,9 @@
 /// the outputs are written only after the run returns.
 #include <atomic>
 #include <chrono>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 
 #include "error.h"
 
@@ -23,14 +21,13 @@ class TimeLimitError : public Error {
   using Error::Error;
 };
 
-/// The run was cancelled (Ctrl-C in Python); the caller's own error state says why.
+/// The run was cancelled (StopToken::cancel; Ctrl-C in Python).
 class Cancelled : public std::runtime_error {
  public:
   Cancelled() : std::runtime_error("cancelled") {}
 };
 
-/// What a run checks: a deadline (none by default), a cancellation flag, and an optional poll
-/// called from the thread that made the token, at most every 50 ms (Python's signal check).
+/// What a run checks: a deadline (none by default) and a cancellation flag.
 class StopToken {
  public:
   using Clock = std::chrono::steady_clock;
@@ -47,8 +44,6 @@ class StopToken {
   /// The stage the run has reached, for the message ("merging pieces into cells").
   void set_stage(const std::string& stage);
   std::string stage() const;
-  /// Installs a poll (returns true to cancel); called only on the thread that calls set_poll.
-  void set_poll(std::function<bool()> poll);
   /// Throws TimeLimitError or Cancelled when the run must stop.
   void check() const;
 
@@ -59,9 +54,6 @@ class StopToken {
   mutable std::atomic<bool> cancelled_{false};
   mutable std::mutex mutex_;
   std::string stage_ = "starting";
-  std::function<bool()> poll_;
-  std::thread::id poll_thread_{};
-  mutable std::atomic<long long> last_poll_{0};
 };
 
 /// The token of the calling thread's run (null outside a run).

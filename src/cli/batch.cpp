@@ -144,10 +144,11 @@ int run_batch(const BatchOptions& options, const std::string& self) {
       while (std::getline(in, line))
         if (!line.empty()) old_rows.emplace_back(csv_fields(line)[0], line);
   }
+  std::map<std::string, const std::string*> old_by_file;
+  for (const auto& [f, row] : old_rows) old_by_file.emplace(f, &row);
   const auto old_row = [&](const std::string& file) -> const std::string* {
-    for (const auto& [f, row] : old_rows)
-      if (f == file) return &row;
-    return nullptr;
+    const auto it = old_by_file.find(file);
+    return it == old_by_file.end() ? nullptr : it->second;
   };
   const int jobs = options.jobs > 0 ? options.jobs : usable_cpus();
   std::vector<Job> all;
@@ -270,16 +271,17 @@ int run_batch(const BatchOptions& options, const std::string& self) {
   }
   std::ostringstream csv;
   csv << kHeader << '\n';
+  // The first of this run's rows for each file (a file listed twice has two).
+  std::map<std::string, std::size_t> mine;
+  for (std::size_t i = 0; i < rows.size(); ++i) mine.emplace(rows[i].first, i);
   std::vector<char> used_row(rows.size(), 0);
-  for (const auto& old : old_rows) {
-    const std::string& file = old.first;
-    const std::string& row = old.second;
-    const auto mine = std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r.first == file; });
-    if (mine == rows.end()) {
+  for (const auto& [file, row] : old_rows) {
+    const auto it = mine.find(file);
+    if (it == mine.end()) {
       csv << row << '\n';
-    } else if (!used_row[mine - rows.begin()]) {
-      csv << mine->second << '\n';
-      used_row[mine - rows.begin()] = 1;
+    } else if (!used_row[it->second]) {
+      csv << rows[it->second].second << '\n';
+      used_row[it->second] = 1;
     }
   }
   for (std::size_t i = 0; i < rows.size(); ++i)

@@ -78,6 +78,13 @@ std::ostream& operator<<(std::ostream& out, Up u) {
   return out;
 }
 
+/// A proved speed with 6 decimals, rounded up (for the tables).
+std::string fixed_up(double value) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(6) << Up{value};
+  return out.str();
+}
+
 /// The run's outputs, opened before any work (main) and renamed over their targets at the end.
 OutputFiles* g_outputs = nullptr;
 
@@ -520,9 +527,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
                       {"first_loss_time", sw.first_loss_time}});
       const double at_one = sw.tracked_at_one;
       char line[200];
-      std::ostringstream speed;
-      speed << std::fixed << std::setprecision(6) << Up{c.speed_ratio};
-      std::snprintf(line, sizeof line, "  %5d  %9s  %12.1f%%   %s\n", c.piece, speed.str().c_str(), 100 * at_one,
+      std::snprintf(line, sizeof line, "  %5d  %9s  %12.1f%%   %s\n", c.piece, fixed_up(c.speed_ratio).c_str(), 100 * at_one,
                     breaks.c_str());
       out << line;
     }
@@ -768,10 +773,8 @@ int main(int argc, char** argv) {
       out << "  guards   V_g*/V_e   mobile   cells   reproduce with\n";
       char line[160];
       for (const FrontPoint& p : front) {
-        std::ostringstream speed;
-        speed << std::fixed << std::setprecision(6) << Up{p.speed_ratio};
         std::snprintf(line, sizeof line, "  %6d   %8s   %6d   %5s   solve --max-speed-ratio %.17g%s\n", p.guards,
-                      speed.str().c_str(), p.mobile, p.static_cover ? "-" : std::to_string(p.cells).c_str(), p.cap,
+                      fixed_up(p.speed_ratio).c_str(), p.mobile, p.static_cover ? "-" : std::to_string(p.cells).c_str(), p.cap,
                       p.static_cover ? "   (the static cover)" : "");
         out << line;
       }
