@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -29,7 +31,7 @@ int usable_cpus() {
 namespace {
 
 struct Job {
-  std::string file, name, json, err, svg, geojson;
+  std::string file, name, json, err, svg, geojson, html;
   bool resumed = false;
   pid_t pid = -1;
   int exit_code = -1;
@@ -122,6 +124,39 @@ std::vector<std::string> read_file_list(const std::string& list) {
   return out;
 }
 
+namespace {
+
+/// Seconds since `t`.
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+/// "1:05:09", "4:07" or "12 s".
+std::string duration_text(double seconds) {
+  const long s = std::lround(std::max(0.0, seconds));
+  char buf[32];
+  if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, s / 60 % 60, s % 60);
+  else if (s >= 60) std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld s", s);
+  return buf;
+}
+
+}  // namespace
+
+std::string progress_line(std::size_t ran, std::size_t total, int failed, double elapsed, bool bar) {
+  std::string line = "guardspeed batch: ";
+  if (bar) {
+    constexpr int kWidth = 24;
+    const int filled = total ? static_cast<int>(kWidth * ran / total) : kWidth;
+    line += "[" + std::string(filled, '#') + std::string(kWidth - filled, '.') + "] ";
+  }
+  line += std::to_string(ran) + " / " + std::to_string(total) + " done, " + std::to_string(failed) +
+          " not proved or failed";
+  if (ran < total && ran > 0) line += ", about " + duration_text(elapsed / ran * (total - ran)) + " left";
+  else if (ran == total) line += ", in " + duration_text(elapsed);
+  return line;
+}
+
 int run_batch(const BatchOptions& options, const std::string& self) {
   if (options.files.empty()) throw Error("batch: no floor plans given");
   if (options.out_dir.empty()) throw Error("batch needs --out DIR");
@@ -166,9 +201,11 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     j.err = (std::filesystem::path(options.out_dir) / ("." + j.name + ".err")).string();
     if (options.svg) j.svg = (std::filesystem::path(options.out_dir) / (j.name + ".svg")).string();
     if (options.geojson) j.geojson = (std::filesystem::path(options.out_dir) / (j.name + ".geojson")).string();
+    if (options.html) j.html = (std::filesystem::path(options.out_dir) / (j.name + ".html")).string();
     j.resumed = options.resume && !finished_report(j.json, f).is_null() &&
                 (j.svg.empty() || std::filesystem::exists(j.svg)) &&
-                (j.geojson.empty() || std::filesystem::exists(j.geojson));
+                (j.geojson.empty() || std::filesystem::exists(j.geojson)) &&
+                (j.html.empty() || std::filesystem::exists(j.html));
     all.push_back(std::move(j));
   }
   std::size_t resumed = 0;
@@ -182,6 +219,7 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     std::vector<std::string> words{self, "solve", j.file, "--json", j.json, "-q"};
     if (!j.svg.empty()) words.insert(words.end(), {"--svg", j.svg});
     if (!j.geojson.empty()) words.insert(words.end(), {"--geojson", j.geojson});
+    if (!j.html.empty()) words.insert(words.end(), {"--html", j.html});
     // One thread per worker process unless the solve options say otherwise (the processes
     // already fill the cores).
     if (std::find(options.solve_args.begin(), options.solve_args.end(), "--threads") == options.solve_args.end())
@@ -213,6 +251,7 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     if (j.resumed) ++done;
   const std::size_t to_run = all.size() - done;
   std::size_t ran = 0;
+  const auto batch_start = std::chrono::steady_clock::now();
   while (done < all.size()) {
     while (running < jobs && next < all.size()) {
       if (all[next].resumed) {
@@ -233,11 +272,12 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     --running;
     ++done;
     ++ran;
-    // One line that updates itself on a terminal; a line every tenth of the way in a log.
+    // A bar that updates itself on a terminal; a line every tenth of the way in a log. Time left:
+    // this run's mean time per plan so far, times the plans left.
     const bool tty = isatty(2);
     if (tty || ran == to_run || ran % std::max<std::size_t>(1, to_run / 10) == 0)
-      std::cerr << (tty ? "\r" : "") << "guardspeed batch: " << ran << " / " << to_run << " done (" << failed
-                << " not proved or failed)" << (tty && ran < to_run ? "" : "\n") << std::flush;
+      std::cerr << (tty ? "\r" : "") << progress_line(ran, to_run, failed, seconds_since(batch_start), tty)
+                << (tty && ran < to_run ? "" : "\n") << std::flush;
   }
   // This run's rows replace the old ones of the same plans; the others stay, in their order.
   std::vector<std::pair<std::string, std::string>> rows;

@@ -15,8 +15,8 @@ struct BatchOptions {
   /// Skip plans whose report is already in out_dir (a complete report: outputs are atomic), and
   /// keep their rows.
   bool resume = false;
-  /// Also write out_dir/<name>.svg and out_dir/<name>.geojson per plan.
-  bool svg = false, geojson = false;
+  /// Also write out_dir/<name>.svg, .geojson and .html (the viewer) per plan.
+  bool svg = false, geojson = false, html = false;
 };
 
 /// The floor plans listed in `list` ("-": standard input): one path per line; blank lines and
@@ -31,5 +31,9 @@ int usable_cpus();
 /// list can be run in chunks into one folder. Returns the number of plans whose solve did not
 /// exit 0 (this run's, and the resumed ones').
 int run_batch(const BatchOptions& options, const std::string& self);
+
+/// The progress line after `ran` of `total` plans (`failed` of them not proved or failed),
+/// `elapsed` seconds in: with a bar for a terminal, and the time left at this run's pace.
+std::string progress_line(std::size_t ran, std::size_t total, int failed, double elapsed, bool bar);
 
 }  // namespace guardspeed::cli

@@ -90,3 +90,41 @@ def test_batch_in_chunks_files_from_and_resume(tmp_path):
     empty.write_text("# nothing\n")
     run = subprocess.run([CLI, "batch", "--files-from", str(empty), "--out", str(out)], capture_output=True, text=True)
     assert run.returncode == 1 and "no floor plans given" in run.stderr
+
+
+def test_batch_progress_plain_line_in_a_log_and_a_bar_with_time_left_on_a_terminal(tmp_path):
+    import pty
+    import re
+    import select
+    plans = sorted(glob.glob(os.path.join(DATA, "agplib", "min-*.pol")))[:4]
+    run = subprocess.run([CLI, "batch", *plans, "--out", str(tmp_path / "log"), "-j", "1", "--units", "m",
+                          "--html"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    lines = [l for l in run.stderr.splitlines() if l.startswith("guardspeed batch:")]
+    assert re.fullmatch(r"guardspeed batch: 4 / 4 done, 0 not proved or failed, in \d+ s", lines[-1]), lines
+    assert "[" not in run.stderr  # no bar in a log
+    for p in plans:  # --html and --units reach every plan's solve
+        name = os.path.basename(p)[:-4]
+        assert json.load(open(tmp_path / "log" / (name + ".json")))["input"]["units"] == "m"
+        assert (tmp_path / "log" / (name + ".html")).read_text().startswith("<!DOCTYPE html>")
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([CLI, "batch", *plans, "--out", str(tmp_path / "tty"), "-j", "1"],
+                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=slave)
+    os.close(slave)
+    seen = b""
+    while True:
+        ready, _, _ = select.select([master], [], [], 60)
+        if not ready:
+            break
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the other end closed
+            break
+        if not chunk:
+            break
+        seen += chunk
+    assert proc.wait(60) == 0
+    text = seen.decode()
+    updates = [u for u in text.split("\r") if u.strip()]  # a terminal turns "\n" into "\r\n"
+    assert any(re.search(r"\[#{6}\.{18}\] 1 / 4 done, 0 not proved or failed, about \d+ s left", u) for u in updates), text
+    assert re.search(r"\[#{24}\] 4 / 4 done, 0 not proved or failed, in \d+ s", updates[-1]), text
