@@ -13,7 +13,8 @@ set(GUARDSPEED_PUBLIC_HEADERS
   src/strategy/verify_strategy.h src/strategy/replan.h src/merge/merge_cells.h src/merge/guard_front.h
   src/report/write_json.h src/report/write_svg.h src/partition/cut_holes.h src/cover/static_cover.h
   src/io/validate_polygon.h src/stop.h src/report/output_files.h src/report/write_geojson.h src/report/write_front.h
-  src/report/write_certificate.h roadmap/ompl_roadmap.h solvers/speed_program.h)
+  src/report/write_certificate.h src/report/write_html.h src/strategy/simulate.h roadmap/ompl_roadmap.h
+  solvers/speed_program.h)
 set(GUARDSPEED_PUBLIC_DIR ${PROJECT_BINARY_DIR}/public/guardspeed)
 function(guardspeed_public_header source relative)
   file(READ ${source} text)

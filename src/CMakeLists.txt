@@ -53,7 +53,9 @@ add_library(guardspeed_app
   report/write_geojson.cpp
   report/output_files.cpp
   report/write_json.cpp
+  report/write_html.cpp
   report/write_svg.cpp
+  ${PROJECT_BINARY_DIR}/generated/report/viewer_assets.h
   strategy/plan_mobile_guard.cpp
   strategy/prove_strategy.cpp
   strategy/replan.cpp
@@ -61,6 +63,16 @@ add_library(guardspeed_app
   strategy/strategy.cpp
   strategy/verify_strategy.cpp
 )
+# The viewer's page (report/viewer/), embedded in the program as byte arrays.
+set(viewer_files "kHtml=${CMAKE_CURRENT_SOURCE_DIR}/report/viewer/viewer.html|kCss=${CMAKE_CURRENT_SOURCE_DIR}/report/viewer/viewer.css|kJs=${CMAKE_CURRENT_SOURCE_DIR}/report/viewer/viewer.js")
+add_custom_command(
+  OUTPUT ${PROJECT_BINARY_DIR}/generated/report/viewer_assets.h
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${PROJECT_BINARY_DIR}/generated/report/viewer_assets.h
+          -DNAMESPACE=guardspeed::viewer "-DFILES=${viewer_files}" -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer/viewer.html
+          ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer/viewer.css ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer/viewer.js
+  COMMENT "Embedding the viewer's page"
+  VERBATIM)
 target_link_libraries(guardspeed_app PUBLIC guardspeed_core guardspeed_cover guardspeed_roadmap guardspeed_solvers Threads::Threads)
 
 # The installed library: every stage in one shared library, libguardspeed.so, whose interface is

@@ -219,6 +219,7 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
   Report report;
   report.path = polygon.source;
   report.evader_speed = options.evader_speed;
+  report.units = options.units;
   report.rule = options.rule;
   int n = polygon.size();
   for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());

@@ -19,7 +19,14 @@ int worker_threads(const SolveOptions& options) {
   return std::max(1, std::min(8, static_cast<int>(std::thread::hardware_concurrency())));
 }
 
+void check_units(const std::string& units) {
+  for (const char* u : {"", "m", "cm", "mm", "km", "ft", "in"})
+    if (units == u) return;
+  throw Error("unknown --units '" + units + "' (m, cm, mm, km, ft, in)");
+}
+
 void check_options(const SolveOptions& options) {
+  check_units(options.units);
   if (!std::isfinite(options.evader_speed) || options.evader_speed <= 0)
     throw Error("--evader-speed must be a positive finite number");
   // A guard's speed is V_e times a ratio of lengths; within this range it is a normal double.

@@ -83,7 +83,13 @@ struct SolveOptions {
   double time_limit_seconds = 0;
   /// Bits allowed in an exact coordinate's numerator and denominator (validate_polygon.h).
   int max_coordinate_bits = kDefaultMaxCoordinateBits;
+  /// The plan's length unit (m, cm, mm, km, ft, in; "" unstated): a label for the writers' scale
+  /// bars and the report, which never changes a number.
+  std::string units;
 };
+
+/// `units` checked: "", m, cm, mm, km, ft or in. @throws Error for any other.
+void check_units(const std::string& units);
 
 /// "auto", "cells", "cover", "fewest". @throws Error for any other name.
 PlanChoice parse_plan_choice(const std::string& name);
@@ -165,6 +171,7 @@ struct Report {
   int wrap_splits = 0;           ///< pieces split because they passed through a point twice
   int loop_static_pieces = 0;    ///< pieces on loops whose mobile plan became static guards
   double evader_speed = 1.0;
+  std::string units;             ///< the plan's length unit as stated (SolveOptions::units; "" unstated)
   PartitionRule rule = PartitionRule::kHybrid;
   std::vector<RuleTrial> rule_trials;  ///< with best_rule: every rule's plan, in the order tried
   Triangulation triangulation;

@@ -151,6 +151,9 @@ guardspeed_cli_exit(simulate_slow_guards_lose 0 "first loss by its own piece's g
 guardspeed_cli_exit(simulate_sweep 0 "tracking first breaks at factor.*\n +20 +0\\.[0-9]+ +100\\.0%"
                     simulate ${RS200} --sweep --intruder shadow-seeker --start-piece 20 --steps 400)
 guardspeed_bad_cli(bad_speed_factor "speed-factor must be a positive" simulate ${EX}/office.wkt --speed-factor 0)
+guardspeed_bad_cli(bad_units "unknown --units 'furlong' \\(m, cm, mm, km, ft, in\\)" solve ${EX}/office.wkt --units furlong)
+guardspeed_bad_cli(html_with_sweep "--html plays back one run; it does not go with --sweep"
+                   simulate ${EX}/office.wkt --sweep --html ${CMAKE_CURRENT_BINARY_DIR}/sweep.html)
 guardspeed_bad_cli(bad_intruder "unknown intruder model 'teleporter'" simulate ${EX}/office.wkt --intruder teleporter)
 guardspeed_bad_cli(path_without_file "--intruder path needs --path FILE" simulate ${EX}/office.wkt --intruder path)
 guardspeed_bad_cli(missing_path_file "cannot open path file" simulate ${EX}/office.wkt --intruder path --path ${CMAKE_CURRENT_BINARY_DIR}/no-such-path.txt)
@@ -196,6 +199,18 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
            ${CMAKE_CURRENT_SOURCE_DIR}/docs)
   set_tests_properties(docs.examples PROPERTIES
     ENVIRONMENT "GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_ROOT=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
+  # The viewer and the SVG pictures in a real browser (headless Chromium, the DevTools protocol).
+  find_program(GUARDSPEED_CHROMIUM NAMES chromium chromium-browser google-chrome)
+  if(GUARDSPEED_CHROMIUM)
+    add_test(NAME browser.viewer COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+    set_tests_properties(browser.viewer PROPERTIES
+      ENVIRONMENT "GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_ROOT=${PROJECT_SOURCE_DIR};GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR}"
+      TIMEOUT 600)
+  else()
+    message(STATUS "guardspeed: no Chromium found: the browser tests (tests/browser) are not registered "
+                   "(Debian package chromium; .ci/setup installs it)")
+  endif()
 endif()
 
 # Every input a fuzzer ever crashed on (fuzz/regression), replayed through the same targets.

@@ -30,6 +30,7 @@
 #include "report/write_front.h"
 #include "report/write_geojson.h"
 #include "report/write_json.h"
+#include "report/write_html.h"
 #include "report/write_svg.h"
 #include "strategy/plan_guards.h"
 #include "strategy/simulate.h"
@@ -221,7 +222,7 @@ void print_verification(const Report& r, std::ostream& out) {
   print_verdict_line(r, out);
 }
 
-void print_summary(const Report& r, const std::string& json_path, const std::string& svg_path,
+void print_summary(const Report& r, const std::string& json_path, const std::string& svg_path, const std::string& html_path,
                    std::ostream& out) {
   int counts[3] = {0, 0, 0}, mobile_guards = 0, leftover = 0;
   for (std::size_t k = 0; k < r.plans.size(); ++k) {
@@ -294,6 +295,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   print_cover(r, out);
   if (!json_path.empty() && json_path != "-") out << "  json: " << json_path << "\n";
   if (!svg_path.empty() && svg_path != "-") out << "  svg:  " << svg_path << "\n";
+  if (!html_path.empty() && html_path != "-") out << "  html: " << html_path << "\n";
 }
 
 }  // namespace
@@ -306,7 +308,7 @@ struct PlanArgs {
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
-  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto";
+  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto", units;
   int cover_max_vertices = 5000;
   double time_limit = 0;
   int max_coordinate_bits = kDefaultMaxCoordinateBits;
@@ -361,6 +363,9 @@ struct PlanArgs {
     cmd->add_option("--threads", threads,
                     "Worker threads for verification and merging (default 0: one per core, at most 8; the "
                     "results do not depend on it)");
+    cmd->add_option("--units", units,
+                    "The plan's length unit, for scale bars and the report: m, cm, mm, km, ft, in (a label: no "
+                    "number is converted; default unstated)");
     cmd->add_option("--hole-cuts", hole_cuts,
                     "Which diagonals cut holes open: best (default: plan both and keep the fewer guards), "
                     "shortest, longest");
@@ -428,6 +433,7 @@ struct PlanArgs {
       o.max_speed_ratio = v;
     }
     o.plan = parse_plan_choice(plan);
+    o.units = units;
     o.cover_max_vertices = cover_max_vertices;
     o.max_coordinate_bits = max_coordinate_bits;
     if (!(time_limit >= 0) || time_limit > 1e9)
@@ -438,7 +444,7 @@ struct PlanArgs {
 };
 
 struct SimulateArgs {
-  std::string model = "random-walk", path_file, animation, json;
+  std::string model = "random-walk", path_file, animation, json, html;
   double speed_factor = 1.0, step_length = 0;
   int steps = 2000, start_piece = -1;
   bool sweep = false;
@@ -454,6 +460,9 @@ struct SimulateArgs {
         ->check(CLI::Range(0, 100000000));
     cmd->add_option("--animation", animation, "Write an animated SVG of the run here");
     cmd->add_option("--json", json, "Write the run (or the sweep) as JSON here ('-' for stdout)");
+    cmd->add_option("--html", html,
+                    "Write the interactive viewer with the run played back here (a self-contained page; not with "
+                    "--sweep; '-' for stdout)");
     cmd->add_flag("--sweep", sweep,
                   "For each piece with a mobile guard, lower the speed factor from 1 in steps of 0.05 and "
                   "report where tracking first breaks (intruder started in that piece)");
@@ -595,6 +604,10 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     write_output(args.animation, [&](std::ostream& s) { write_animation(strategy, r, s); });
     if (args.animation != "-") out << "  animation: " << args.animation << "\n";
   }
+  if (!args.html.empty()) {
+    write_output(args.html, [&](std::ostream& s) { write_html(report, &r, s); });
+    if (args.html != "-") out << "  viewer: " << args.html << "\n";
+  }
   return (r.first_loss || r.first_own_loss) && o.speed_factor >= 1 ? kExitUnverified : 0;
 }
 
@@ -621,15 +634,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
   PlanArgs plan_args;
-  std::string json_path, svg_path, geojson_path;
+  std::string json_path, svg_path, geojson_path, html_path;
   bool quiet = false;
   CLI::App* solve = app.add_subcommand(
       "solve", "Partition a floor plan into pieces, plan a guard for each, verify, report JSON/SVG");
   plan_args.add_to(solve, true);
   // --json and --svg, for solve ("Write") and verify ("Also write").
-  auto add_outputs = [&json_path, &svg_path, &geojson_path](CLI::App* cmd, const std::string& verb) {
+  auto add_outputs = [&json_path, &svg_path, &geojson_path, &html_path](CLI::App* cmd, const std::string& verb) {
     cmd->add_option("--json", json_path, verb + " the JSON report here ('-' for stdout)");
     cmd->add_option("--svg", svg_path, verb + " the SVG picture here ('-' for stdout)");
+    cmd->add_option("--html", html_path,
+                    verb + " the interactive viewer here: one self-contained page (pan, zoom, a cell's guard, speed "
+                           "and proof on click; no network) ('-' for stdout)");
     cmd->add_option("--geojson", geojson_path,
                     verb + " the plan as GeoJSON here: pieces, cells, guards, hubs, spokes, pockets, zones "
                            "('-' for stdout)");
@@ -673,10 +689,12 @@ int main(int argc, char** argv) {
                       "done) and keep their rows");
   batch_cmd->add_flag("--svg", batch.svg, "Also write DIR/<name>.svg per plan");
   batch_cmd->add_flag("--geojson", batch.geojson, "Also write DIR/<name>.geojson per plan");
+  batch_cmd->add_flag("--html", batch.html, "Also write DIR/<name>.html (the interactive viewer) per plan");
   batch_cmd->add_option("--out", batch.out_dir, "Folder for the reports and summary.csv")->required();
   batch_cmd->add_option("-j,--jobs", batch.jobs, "Plans solved at once (default: the CPUs this process may use)");
   batch_cmd->add_option("--evader-speed", batch_plan.evader_speed, "Intruder's top speed V_e (> 0, default 1)");
   batch_cmd->add_option("--format", batch_plan.format, "Input format for every plan, overriding extensions");
+  batch_cmd->add_option("--units", batch_plan.units, "Every plan's length unit (as for solve)");
   batch_cmd->add_option("--partition-rule", batch_plan.rule, "Diagonal rule (as for solve)");
   batch_cmd->add_option("--merge", batch_plan.merge, "How pieces merge into cells (as for solve)");
   batch_cmd->add_option("--max-speed-ratio", batch_plan.max_speed_ratio, "Cap on any guard's proved V_g*/V_e");
@@ -717,10 +735,13 @@ int main(int argc, char** argv) {
       std::vector<InputFile> inputs{{"the floor plan", plan_args.file}};
       if (simulate_cmd->parsed()) inputs.push_back({"the --path file", sim_args.path_file});
       const std::vector<std::pair<std::string, std::string>> named{
-          {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--certificate", certificate_path},
+          {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--html", html_path},
+          {"--html", sim_args.html}, {"--certificate", certificate_path},
           {"--csv", front_csv}, {"--json", front_json}, {"--svg", front_svg}, {"--animation", sim_args.animation},
           {"--json", sim_args.json}};
       for (const auto& [option, path] : named) outputs.add(option, path, inputs);
+      if (simulate_cmd->parsed() && sim_args.sweep && !sim_args.html.empty())
+        throw Error("--html plays back one run; it does not go with --sweep");
     }
     if (batch_cmd->parsed()) {
       (void)batch_plan.options();  // every option checked before any plan is read
@@ -730,6 +751,7 @@ int main(int argc, char** argv) {
       batch.solve_args = {"--evader-speed", speed.str(), "--partition-rule", batch_plan.rule,
                           "--merge", batch_plan.no_merge ? "none" : batch_plan.merge};
       if (!batch_plan.format.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--format", batch_plan.format});
+      if (!batch_plan.units.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--units", batch_plan.units});
       if (!batch_plan.max_speed_ratio.empty())
         batch.solve_args.insert(batch.solve_args.end(), {"--max-speed-ratio", batch_plan.max_speed_ratio});
       if (batch_plan.no_replan) batch.solve_args.push_back("--no-replan");
@@ -793,12 +815,13 @@ int main(int argc, char** argv) {
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
     if (!geojson_path.empty()) write_output(geojson_path, [&](std::ostream& o) { write_geojson(report, o); });
+    if (!html_path.empty()) write_output(html_path, [&](std::ostream& o) { write_html(report, nullptr, o); });
     if (!certificate_path.empty())
       write_output(certificate_path,
                    [&](std::ostream& o) { write_certificate(report, options.verify_options.proof, o); });
     if (!simulate_cmd->parsed()) commit_outputs();
     const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || certificate_path == "-" ||
-                              sim_args.json == "-";
+                              html_path == "-" || sim_args.json == "-" || sim_args.html == "-";
     std::ostream null_stream(nullptr);
     std::ostream& out = quiet ? null_stream : stdout_taken ? std::cerr : std::cout;
     if (simulate_cmd->parsed()) {
@@ -810,7 +833,7 @@ int main(int argc, char** argv) {
     if (verify->parsed()) {
       if (!quiet) print_verification(report, out);
     } else if (!quiet) {
-      print_summary(report, json_path, svg_path, out);
+      print_summary(report, json_path, svg_path, html_path, out);
     }
     return verdict_exit(report);
   } catch (const TimeLimitError& e) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geometry/exact_geometry.h"
+#include "report/svg_layout.h"
 
 namespace guardspeed {
 
@@ -47,7 +48,19 @@ void write_animation(const PolygonStrategy& strategy, const SimulationResult& ru
   const BoxD box = bounding_box(strategy.polygon());
   const double w = box.x1 - box.x0, h = box.y1 - box.y0;
   View view{box.x0, box.y1, 800 / std::max(w, h)};
-  const double width = w * view.scale + 2 * view.margin, height = h * view.scale + 2 * view.margin + 30;
+  // The caption, two lines under the plan; the picture is wide enough for both.
+  char share[160];
+  std::snprintf(share, sizeof share, "intruder: orange seen by its piece's guard (%.1f%% of %d steps),",
+                run.steps ? 100.0 * run.steps_own_guard / run.steps : 100.0, run.steps);
+  char rest[160];
+  std::snprintf(rest, sizeof rest, "yellow only by another, red lost (%.1f%%); guards: mobile blue, static green",
+                100 * (1 - run.share_in_sight()));
+  const std::string caption[] = {share, rest};
+  constexpr double kFont = 13;
+  double text = 0;
+  for (const std::string& line : caption) text = std::max(text, text_width(line, kFont));
+  const double width = std::max(w * view.scale, text) + 2 * view.margin;
+  const double height = h * view.scale + 2 * view.margin + 2 * 18 + 8;
   const double seconds = std::max(4.0, std::min(60.0, run.frames.size() / 24.0));
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
       << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height) << "\">\n";
@@ -88,13 +101,9 @@ void write_animation(const PolygonStrategy& strategy, const SimulationResult& ru
   out << "<circle r=\"5\" stroke=\"black\" stroke-width=\"1\" cx=\"" << xs.front() << "\" cy=\"" << ys.front()
       << "\" fill=\"" << fill.front() << "\">" << animate("cx", xs, seconds) << animate("cy", ys, seconds)
       << animate("fill", fill, seconds, true) << "</circle>\n";
-  char caption[256];
-  std::snprintf(caption, sizeof caption,
-                "intruder: orange seen by its piece's guard (%.1f%% of %d steps), yellow only by another, red lost "
-                "(%.1f%%); guards: mobile blue, static green",
-                run.steps ? 100.0 * run.steps_own_guard / run.steps : 100.0, run.steps, 100 * (1 - run.share_in_sight()));
-  out << "<text x=\"" << fmt(view.margin) << "\" y=\"" << fmt(height - 10)
-      << "\" font-family=\"sans-serif\" font-size=\"13\">" << caption << "</text>\n";
+  for (int k = 0; k < 2; ++k)
+    out << "<text x=\"" << fmt(view.margin) << "\" y=\"" << fmt(height - 12 - 18 * (1 - k))
+        << "\" font-family=\"sans-serif\" font-size=\"" << kFont << "\">" << xml_escape(caption[k]) << "</text>\n";
   out << "</svg>\n";
 }
 

@@ -183,6 +183,7 @@ json report_to_json(const Report& r) {
                   {"n", r.cut ? r.cut->input_vertices() : r.polygon.size()},
                   {"holes", r.holes}};
   if (!r.polygon.notes.empty()) out["input"]["notes"] = r.polygon.notes;
+  if (!r.units.empty()) out["input"]["units"] = r.units;
   out["polygon"] = ring_json(r.cut ? r.cut->outer : r.polygon.vertices);
   out["holes"] = json::array();
   json hole_cuts = json::array();

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "geometry/exact_geometry.h"
+#include "report/svg_layout.h"
 #include "report/xml_text.h"
 #include "strategy/plan_guards.h"
 #include "strategy/strategy.h"
@@ -16,7 +18,6 @@ namespace {
 
 constexpr double kDrawing = 1000;  // drawing area, px (longest side)
 constexpr double kMargin = 20;
-constexpr double kLegend = 250;
 
 struct Frame {
   double minx, maxy, scale;
@@ -49,11 +50,34 @@ std::string piece_colour(int k) {
   return "hsl(" + fmt(hue) + ",65%,62%)";
 }
 
-std::string fmt_ratio(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
+/// A proved speed for the legend: 4 significant digits, rounded up.
+std::string fmt_ratio(double v) { return format_up("%.4g", v); }
+
+/// The scale bar: a round length of at most 160 px in the input's units (the stages' frame is
+/// the input's times 2^frame_exponent).
+void add_scale_bar(SvgLegend& legend, const Report& r, double px_per_frame_unit) {
+  const double px_per_unit = std::ldexp(px_per_frame_unit, r.frame_exponent);
+  if (!(px_per_unit > 0) || !std::isfinite(px_per_unit)) return;
+  const double length = round_length_below(160 / px_per_unit);
+  legend.scale_bar(length * px_per_unit, length, unit_label(r.units));
 }
+
+/// The picture: `body` drawn in the frame's drawing area (`dw` x `dh` px with margins), the
+/// legend to its right; the picture is as wide and tall as both need.
+void emit_svg(std::ostream& out, const std::string& title, double dw, double dh, const std::string& body,
+              const SvgLegend& legend) {
+  const double width = dw + 2 * kMargin + legend.width() + kMargin;
+  const double height = std::max(dh + 2 * kMargin, legend.height() + 2 * kMargin);
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
+      << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height) << "\" font-family=\"sans-serif\">\n";
+  out << "<title>" << xml_escape(title) << "</title>\n";
+  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  out << body;
+  legend.draw(out, dw + 2 * kMargin, kMargin);
+  out << "</svg>\n";
+}
+
+std::string file_name(const std::string& path) { return path.substr(path.find_last_of('/') + 1); }
 
 
 template <class P>
@@ -78,30 +102,18 @@ void draw_segment(std::ostream& out, const Frame& f, const Point& a, const Point
 
 }  // namespace
 
-/// Opens the legend group with the plan's file name in bold at (lx, ly), and moves ly below it.
-void legend_title(std::ostream& out, const Report& r, double lx, double& ly) {
-  out << "<g id=\"legend\" font-size=\"12\">\n";
-  out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\" font-weight=\"bold\">"
-      << xml_escape(r.path.substr(r.path.find_last_of('/') + 1)) << "</text>\n";
-  ly += 18;
-}
-
 /// The delivered static cover: each guard's share of the proof in its colour, the guards, and the
 /// lower bound's witnesses (no one point sees two of them).
-void write_cover_svg(const Report& r, std::ostream& out) {
+void write_cover_svg(const Report& r, std::ostream& picture) {
   const cover::StaticCover& c = *r.static_cover;
   const auto& v = r.cut ? r.cut->outer : r.polygon.vertices;
   const auto [minx, miny, maxx, maxy] = bounding_box(v);
   const double span = std::max(maxx - minx, maxy - miny);
   const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
-  const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;
-  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 300.0);
   const int g = static_cast<int>(c.guards.size());
   const double mark = g > 300 ? 2.0 : g > 60 ? 3.0 : 4.5;
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\"" << fmt(height)
-      << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height) << "\" font-family=\"sans-serif\">\n";
-  out << "<title>guardspeed: " << xml_escape(r.path) << " (static cover)</title>\n";
-  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<g id=\"cover-pieces\" stroke=\"none\">\n";
+  std::ostringstream out;
+  out << "<g id=\"cover-pieces\" stroke=\"none\">\n";
   for (const cover::CoverPiece& p : c.pieces)
     draw_ring(out, f, p.polygon, "fill=\"" + piece_colour(p.guard) + "\" fill-opacity=\"0.55\"");
   // A mixed plan's mobile cells: their guards hold them (the cell plan's roadmaps).
@@ -141,10 +153,9 @@ void write_cover_svg(const Report& r, std::ostream& out) {
     out << "<rect x=\"" << fmt(d.x - mark) << "\" y=\"" << fmt(d.y - mark) << "\" width=\"" << fmt(2 * mark)
         << "\" height=\"" << fmt(2 * mark) << "\" fill=\"#0d47a1\"/>\n";
   }
-  const double lx = width - kLegend + 10;
-  double ly = kMargin + 10;
   out << "</g>\n";
-  legend_title(out, r, lx, ly);
+  SvgLegend legend;
+  legend.title(file_name(r.path));
   const bool mixed = !r.cover_mobile_cells.empty();
   const std::string facts[] = {mixed ? "mixed: " + std::to_string(g) + " static + " +
                                            std::to_string(r.cover_mobile_cells.size()) + " mobile"
@@ -157,16 +168,8 @@ void write_cover_svg(const Report& r, std::ostream& out) {
                                std::string(r.proved() ? "proved" : "NOT proved") + " by " +
                                    std::to_string(c.pieces.size()) + " convex pieces",
                                mixed ? "mobile guards in the dashed cells" : "guard speed 0 (every guard static)"};
-  for (const std::string& line : facts) {
-    out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << xml_escape(line) << "</text>\n";
-    ly += 16;
-  }
-  ly += 8;
-  auto entry = [&](const std::string& swatch, const std::string& label) {
-    out << "<g transform=\"translate(" << fmt(lx) << "," << fmt(ly) << ")\">" << swatch << "<text x=\"26\" y=\"5\">"
-        << label << "</text></g>\n";
-    ly += 20;
-  };
+  for (const std::string& line : facts) legend.fact(line);
+  auto entry = [&legend](const std::string& swatch, const std::string& label) { legend.entry(swatch, label); };
   entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
   entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(1) + "\" fill-opacity=\"0.55\"/>",
         "what one guard is proved to see");
@@ -180,30 +183,25 @@ void write_cover_svg(const Report& r, std::ostream& out) {
     entry("<polygon points=\"9,-5 15,1 9,7 3,1\" fill=\"#b71c1c\"/>", "its hub");
     entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#e65100\" stroke-width=\"1.6\"/>", "its spokes");
   }
-  out << "</g>\n</svg>\n";
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"black\" stroke-width=\"1.2\"/>", "wall");
+  add_scale_bar(legend, r, f.scale);
+  emit_svg(picture, "guardspeed: " + r.path + " (static cover)", (maxx - minx) * f.scale, (maxy - miny) * f.scale,
+           out.str(), legend);
 }
 
-void write_svg(const Report& r, std::ostream& out) {
+void write_svg(const Report& r, std::ostream& picture) {
   if (r.cover_delivered && r.static_cover) {
-    write_cover_svg(r, out);
+    write_cover_svg(r, picture);
     return;
   }
   const auto& v = r.polygon.vertices;
   const auto [minx, miny, maxx, maxy] = bounding_box(v);
   const double span = std::max(maxx - minx, maxy - miny);
   const Frame f{minx, maxy, span > 0 ? kDrawing / span : 1.0};
-  const double width = (maxx - minx) * f.scale + 2 * kMargin + kLegend;
-  const double height = std::max((maxy - miny) * f.scale + 2 * kMargin, 580.0);
   const int n = r.polygon.size();
   // Marks shrink a little on very large plans so they do not cover the pieces.
   const double mark = n > 1000 ? 1.6 : n > 200 ? 2.4 : 3.5;
-
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << fmt(width) << "\" height=\""
-      << fmt(height) << "\" viewBox=\"0 0 " << fmt(width) << " " << fmt(height)
-      << "\" font-family=\"sans-serif\">\n";
-  out << "<title>guardspeed: " << xml_escape(r.path) << "</title>\n";
-  out << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-
+  std::ostringstream out;
   out << "<g id=\"pieces\">\n";
   for (std::size_t k = 0; k < r.partition.pieces.size(); ++k) {
     const std::vector<Point> ring = [&] {
@@ -356,78 +354,110 @@ void write_svg(const Report& r, std::ostream& out) {
   }
   out << "</g>\n";
 
-  // Legend, to the right of the drawing.
-  const double lx = width - kLegend + 10;
-  double ly = kMargin + 10;
-  legend_title(out, r, lx, ly);
+  // Legend, to the right of the drawing: what was drawn, and only that.
+  SvgLegend legend;
+  legend.title(file_name(r.path));
   int mobile_pieces = 0, split_pieces = 0;
-  for (const PiecePlan& p : r.plans) {
+  bool stars = false, kernels = false, reflex = false, replan_cuts = false, lost = false, lost_paper = false;
+  for (std::size_t k = 0; k < r.plans.size(); ++k) {
+    const PiecePlan& p = r.plans[k];
     mobile_pieces += p.plan == PlanKind::kMobile;
     split_pieces += p.plan == PlanKind::kSplit;
+    stars |= !p.geometry.star_regions.empty();
+    kernels |= !p.geometry.kernel.empty();
+    for (const PiecePart& part : p.parts) kernels |= !part.geometry.kernel.empty();
+    reflex |= !p.geometry.reflex.empty();
+    replan_cuts |= !p.replan_cuts.empty();
+    if (k < r.verification.size()) {
+      const PieceVerification& pv = r.verification[k];
+      lost |= pv.status == VerifyStatus::kFailed && pv.check.counterexample.has_value();
+      lost_paper |= pv.status != VerifyStatus::kFailed && !pv.replan.empty() && pv.paper_check.counterexample;
+    }
   }
-  const std::string facts[] = {
-      "n = " + std::to_string(n) + ", pieces = " + std::to_string(r.plans.size()),
-      "guards = " + std::to_string(r.guards_total) +
-          (r.cells.empty() ? std::string()
-                           : " in " + std::to_string(r.cells.size()) + " cells (partition " +
-                                 std::to_string(r.partition_guards_total) + ")") +
-          ", floor(n/3) = " + std::to_string(r.chvatal_bound),
-      r.quadrilaterals.empty() ? std::string()
-                               : std::to_string(r.quadrilaterals.size()) + " quadrilaterals, floor(n/4) = " +
-                                     std::to_string(r.orthogonal_bound),
-      "mobile " + std::to_string(mobile_pieces) + ", split " + std::to_string(split_pieces),
-      "V_g*/V_e = " + fmt_ratio(r.speed_ratio) +
-          (r.speed_ratio != r.paper_speed_ratio ? " (paper " + fmt_ratio(r.paper_speed_ratio) + ")" : ""),
-      r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())
-          ? std::string("not verified (--no-verify)")
-          : std::to_string(r.count(VerifyStatus::kProved)) + " proved (" + std::to_string(r.replanned()) +
-                " re-planned), " + std::to_string(r.count(VerifyStatus::kFailed)) + " failed, " +
-                std::to_string(r.count(VerifyStatus::kUnproved)) + " unproved"};
-  for (const std::string& line : facts) {
-    if (line.empty()) continue;
-    out << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly) << "\">" << line << "</text>\n";
-    ly += 16;
-  }
-  ly += 8;
-  auto entry = [&](const std::string& swatch, const std::string& label) {
-    out << "<g transform=\"translate(" << fmt(lx) << "," << fmt(ly) << ")\">" << swatch
-        << "<text x=\"26\" y=\"5\">" << label << "</text></g>\n";
-    ly += 20;
-  };
+  const bool any_mobile = std::any_of(cells.begin(), cells.end(), [](const GuardCell& g) { return g.kind == GuardKind::kMobile; });
+  const bool any_static = std::any_of(cells.begin(), cells.end(), [](const GuardCell& g) { return g.kind == GuardKind::kStatic; });
+  const bool merged = std::any_of(r.cells.begin(), r.cells.end(), [](const MergedCell& c) { return c.merged(); });
+  // With holes n counts every ring's vertices and the art-gallery bound is floor((n+h)/3)
+  // (Hoffmann, Kaufmann and Kriegel; Bjorling-Sachs and Souvaine); the stages' cut polygon has more.
+  legend.fact(r.cut ? "n = " + std::to_string(r.cut->input_vertices()) + " in " + std::to_string(r.holes + 1) + " rings (" +
+                          std::to_string(r.holes) + (r.holes == 1 ? " hole" : " holes") + ")"
+                    : "n = " + std::to_string(n) + " vertices");
+  legend.fact(std::to_string(r.plans.size()) + " pieces: " + std::to_string(mobile_pieces) + " mobile, " +
+              std::to_string(split_pieces) + " split");
+  legend.fact("guards = " + std::to_string(r.guards_total) +
+              (r.cells.empty() ? std::string()
+                               : " in " + std::to_string(r.cells.size()) + " cells (partition " +
+                                     std::to_string(r.partition_guards_total) + ")"));
+  legend.fact(r.cut ? "floor((n+h)/3) = " + std::to_string(r.holes_static_bound) + " static guards suffice"
+                    : "floor(n/3) = " + std::to_string(r.chvatal_bound) + " static guards suffice");
+  if (!r.quadrilaterals.empty())
+    legend.fact(std::to_string(r.quadrilaterals.size()) + " quadrilaterals, floor(n/4) = " +
+                std::to_string(r.orthogonal_bound));
+  legend.fact("V_g*/V_e = " + fmt_ratio(r.speed_ratio) +
+              (r.speed_ratio != r.paper_speed_ratio ? " (paper " + fmt_ratio(r.paper_speed_ratio) + ")" : "") +
+              " (rounded up)");
+  legend.fact(r.count(VerifyStatus::kSkipped) == static_cast<int>(r.plans.size())
+                  ? std::string("not verified (--no-verify)")
+                  : std::to_string(r.count(VerifyStatus::kProved)) + " proved (" + std::to_string(r.replanned()) +
+                        " re-planned), " + std::to_string(r.count(VerifyStatus::kFailed)) + " failed, " +
+                        std::to_string(r.count(VerifyStatus::kUnproved)) + " unproved");
+  const auto entry = [&legend](const std::string& swatch, const std::string& label) { legend.entry(swatch, label); };
   entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(1) +
             "\" fill-opacity=\"0.45\" stroke=\"#555\"/>",
         "piece (id at its centre)");
-  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(2) +
-            "\" fill-opacity=\"0.45\" stroke=\"#c00000\" stroke-width=\"1.6\" stroke-dasharray=\"5,2\"/>",
-        "needs a mobile guard");
-  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#1f3fbf\" stroke-dasharray=\"4,3\"/>",
-        "cut diagonal");
-  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#8e24aa\" stroke-width=\"1.4\" "
-        "stroke-dasharray=\"2,2\"/>",
-        "9-gon split diagonal");
-  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#ff9900\" fill-opacity=\"0.25\" "
-        "stroke=\"#ff9900\"/>",
-        "star region");
-  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#2e9e44\" fill-opacity=\"0.55\"/>",
-        "kernel");
-  entry("<circle cx=\"9\" cy=\"1\" r=\"3\" fill=\"#d01010\"/>", "reflex vertex (of its piece)");
-  entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
-  entry("<polygon points=\"9,-5 15,1 9,7 3,1\" fill=\"#b71c1c\"/>", "mobile guard's hub");
-  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#e65100\" stroke-width=\"1.6\"/>",
-        "spoke (geodesic leg)");
-  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#00acc1\" stroke-opacity=\"0.3\" stroke-width=\"10\" "
-        "stroke-linecap=\"round\"/><line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#00838f\"/>",
-        "shadow ray l_j, zone D_j (r_j)");
-  entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#7e57c2\" fill-opacity=\"0.3\"/>",
-        "beyond l_j: guard at spoke end");
-  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#ff6f00\" stroke-width=\"1.4\" "
-        "stroke-dasharray=\"2,2\"/>",
-        "cut by re-planning");
-  entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#ff6f00\" stroke-width=\"1.2\"/>",
-        "lost sight at the paper's speed");
-  entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#d00000\" stroke-width=\"2\"/>",
-        "lost sight: plan failed");
-  out << "</g>\n</svg>\n";
+  if (mobile_pieces)
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(2) +
+              "\" fill-opacity=\"0.45\" stroke=\"#c00000\" stroke-width=\"1.6\" stroke-dasharray=\"5,2\"/>",
+          "piece that needs a mobile guard");
+  if (merged)
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"none\" stroke=\"#111\" stroke-width=\"2.2\" "
+          "stroke-opacity=\"0.8\"/>",
+          "cell: pieces held by one guard");
+  entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"black\" stroke-width=\"1.2\"/>", "wall");
+  if (r.cut) {
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#9a9a9a\" stroke=\"black\"/>", "hole");
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#0050c8\" stroke-width=\"1.4\" stroke-dasharray=\"2,2\"/>",
+          "cut that opens a hole");
+  }
+  if (!r.quadrilaterals.empty())
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#7a8bbf\" stroke-width=\"0.5\"/>",
+          "quadrilateral side");
+  if (!r.partition.cuts.empty())
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#1f3fbf\" stroke-dasharray=\"4,3\"/>", "cut diagonal");
+  if (split_pieces)
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#8e24aa\" stroke-width=\"1.4\" "
+          "stroke-dasharray=\"2,2\"/>",
+          "9-gon split diagonal");
+  if (stars)
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#ff9900\" fill-opacity=\"0.25\" "
+          "stroke=\"#ff9900\"/>",
+          "star region");
+  if (kernels)
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#2e9e44\" fill-opacity=\"0.55\"/>", "kernel");
+  if (reflex) entry("<circle cx=\"9\" cy=\"1\" r=\"3\" fill=\"#d01010\"/>", "reflex vertex (of its piece)");
+  if (any_static) entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
+  if (any_mobile) {
+    entry("<polygon points=\"9,-5 15,1 9,7 3,1\" fill=\"#b71c1c\"/>", "mobile guard's hub");
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#e65100\" stroke-width=\"1.6\"/>"
+          "<circle cx=\"18\" cy=\"1\" r=\"2.5\" fill=\"#e65100\"/>",
+          "spoke (geodesic legs) and its end");
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#00acc1\" stroke-opacity=\"0.3\" stroke-width=\"10\" "
+          "stroke-linecap=\"round\"/><line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#00838f\"/>",
+          "shadow ray l_j, zone D_j (r_j)");
+    entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"#7e57c2\" fill-opacity=\"0.3\"/>",
+          "beyond l_j: guard at spoke end");
+  }
+  if (replan_cuts)
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#ff6f00\" stroke-width=\"1.4\" "
+          "stroke-dasharray=\"2,2\"/>",
+          "cut by re-planning");
+  if (lost_paper)
+    entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#ff6f00\" stroke-width=\"1.2\"/>",
+          "lost sight at the paper's speed");
+  if (lost)
+    entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#d00000\" stroke-width=\"2\"/>", "lost sight: plan failed");
+  add_scale_bar(legend, r, f.scale);
+  emit_svg(picture, "guardspeed: " + r.path, (maxx - minx) * f.scale, (maxy - miny) * f.scale, out.str(), legend);
 }
 
 }  // namespace guardspeed

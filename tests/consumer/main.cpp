@@ -6,6 +6,7 @@
 #include <guardspeed/report/write_certificate.h>
 #include <guardspeed/report/write_front.h>
 #include <guardspeed/report/write_geojson.h>
+#include <guardspeed/report/write_html.h>
 
 #include <iostream>
 #include <sstream>
@@ -23,6 +24,9 @@ int main(int argc, char** argv) {
     std::ostringstream geojson;
     guardspeed::write_geojson(r, geojson);
     if (geojson.str().find("FeatureCollection") == std::string::npos) return 3;
+    std::ostringstream page;
+    guardspeed::write_html(r, nullptr, page);
+    if (page.str().find("guardspeed-viewer/1") == std::string::npos) return 3;
     std::cout << "guardspeed " << guardspeed::version() << ": " << r.guards_total << " guards, V_g* = "
               << r.speed_ratio * r.evader_speed << ", " << (r.proved() ? "proved" : "not proved") << ", "
               << guardspeed::report_to_json(r)["cells"].size() << " cells\n";
