@@ -42,7 +42,8 @@ if(GUARDSPEED_BUILD_PYTHON)
   set(GUARDSPEED_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
       CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
   install(TARGETS guardspeed_python LIBRARY DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)
-  install(FILES ${PROJECT_SOURCE_DIR}/src/python/guardspeed/__init__.py ${PROJECT_SOURCE_DIR}/src/python/guardspeed/py.typed
+  install(FILES ${PROJECT_SOURCE_DIR}/src/python/guardspeed/__init__.py ${PROJECT_SOURCE_DIR}/src/python/guardspeed/dask.py
+              ${PROJECT_SOURCE_DIR}/src/python/guardspeed/py.typed
           DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)
 endif()
 

@@ -96,7 +96,7 @@ if(GUARDSPEED_BUILD_PYTHON)
   # PYTHONPATH=build/python imports it as installed.
   set_target_properties(guardspeed_python PROPERTIES OUTPUT_NAME _guardspeed
                                                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/guardspeed)
-  foreach(file __init__.py py.typed)
+  foreach(file __init__.py dask.py py.typed)
     configure_file(${CMAKE_CURRENT_SOURCE_DIR}/python/guardspeed/${file} ${PROJECT_BINARY_DIR}/python/guardspeed/${file}
                    COPYONLY)
   endforeach()

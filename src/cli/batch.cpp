@@ -31,9 +31,10 @@ int usable_cpus() {
 namespace {
 
 struct Job {
-  std::string file, name, json, err, svg, geojson, html;
+  std::string file, name, json, svg, geojson, html;
   bool resumed = false;
   pid_t pid = -1;
+  int err = -1;  ///< the worker's stderr: an anonymous file, so a killed batch leaves nothing behind
   int exit_code = -1;
   double ms = 0;
   std::chrono::steady_clock::time_point start;
@@ -126,6 +127,15 @@ std::vector<std::string> read_file_list(const std::string& list) {
 
 namespace {
 
+/// The first line written to the file `fd` (from its start), at most 4096 bytes.
+std::string first_line(int fd) {
+  if (fd < 0) return "";
+  std::string text(4096, '\0');
+  const ssize_t got = pread(fd, text.data(), text.size(), 0);
+  text.resize(got > 0 ? static_cast<std::size_t>(got) : 0);
+  return text.substr(0, text.find('\n'));
+}
+
 /// Seconds since `t`.
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -198,7 +208,6 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     const int k = used[stem]++;
     j.name = k ? stem + "-" + std::to_string(k + 1) : stem;
     j.json = (std::filesystem::path(options.out_dir) / (j.name + ".json")).string();
-    j.err = (std::filesystem::path(options.out_dir) / ("." + j.name + ".err")).string();
     if (options.svg) j.svg = (std::filesystem::path(options.out_dir) / (j.name + ".svg")).string();
     if (options.geojson) j.geojson = (std::filesystem::path(options.out_dir) / (j.name + ".geojson")).string();
     if (options.html) j.html = (std::filesystem::path(options.out_dir) / (j.name + ".html")).string();
@@ -226,10 +235,18 @@ int run_batch(const BatchOptions& options, const std::string& self) {
       words.insert(words.end(), {"--threads", "1"});
     words.insert(words.end(), options.solve_args.begin(), options.solve_args.end());
     j.start = std::chrono::steady_clock::now();
+    // The worker's error line goes to a file with no name (O_TMPFILE in the output folder, else an
+    // unlinked one in /tmp), read back when it ends.
+    j.err = open(options.out_dir.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, 0600);
+    if (j.err < 0) {
+      char name[] = "/tmp/guardspeed-batch-XXXXXX";
+      j.err = mkostemp(name, O_CLOEXEC);
+      if (j.err >= 0) unlink(name);
+    }
     const pid_t pid = fork();
     if (pid < 0) throw Error("batch: cannot start a worker process");
     if (pid == 0) {
-      const int err = open(j.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int err = j.err;
       const int null = open("/dev/null", O_RDWR);
       if (err >= 0) dup2(err, 2);
       if (null >= 0) {
@@ -297,12 +314,8 @@ int run_batch(const BatchOptions& options, const std::string& self) {
       rows.emplace_back(j.file, csv.str());
       continue;
     }
-    std::string error;
-    {
-      std::ifstream e(j.err);
-      std::getline(e, error);
-    }
-    std::filesystem::remove(j.err, ec);
+    std::string error = first_line(j.err);
+    if (j.err >= 0) close(j.err);
     csv << csv_field(j.file) << ',' << csv_field(j.exit_code == 1 || j.exit_code >= 3 ? "" : j.json) << ','
         << j.exit_code << ',' << csv_field(error) << ',';
     const nlohmann::json r = j.exit_code == 0 || j.exit_code == 2 ? finished_report(j.json, j.file) : nlohmann::json();

@@ -148,3 +148,36 @@ def test_front_csv_caps_round_trip():
         assert float(row["speed_ratio"]) == p["speed_ratio"]
         again = guardspeed.solve(plan, max_speed_ratio=float(row["max_speed_ratio"]))
         assert again["guards_total"] == int(row["guards"])
+
+
+def test_guardspeed_dask_gathers_rows_as_batch_does(tmp_path):
+    """guardspeed.dask.solve_many on a 2-worker LocalCluster: the same rows as `guardspeed batch`
+    (every column but the time and the report's path), failures included, and the same reports."""
+    distributed = pytest.importorskip("distributed")
+    import csv
+    import guardspeed.dask
+    plans = _plans()[:6] + [os.path.normpath(os.path.join(os.environ["GUARDSPEED_DATA"], "..", "nested_hole.wkt"))]
+    batch = subprocess.run([CLI, "batch", *plans, "--out", str(tmp_path / "batch"), "-j", "2", "-q"],
+                           capture_output=True, text=True)
+    assert batch.returncode == 2, batch.stderr  # the nested hole
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            rows = guardspeed.dask.solve_many(plans, client, out=tmp_path / "dask")
+    assert [r["file"] for r in rows] == plans
+    assert rows[-1]["exit_code"] == 1 and "lies inside hole 1" in rows[-1]["error"] and rows[-1]["report"] is None
+    mine = list(csv.DictReader(open(tmp_path / "dask" / "summary.csv")))
+    theirs = list(csv.DictReader(open(tmp_path / "batch" / "summary.csv")))
+    assert list(mine[0].keys()) == list(theirs[0].keys())
+    for a, b in zip(mine, theirs):
+        for key in a:
+            if key in ("ms", "report"):
+                continue
+            if key in ("speed_ratio", "guard_speed") and a[key]:
+                assert float(a[key]) == float(b[key]), (a["file"], key)
+            else:
+                assert a[key] == b[key], (a["file"], key, a[key], b[key])
+        if b["report"]:
+            ra, rb = json.load(open(a["report"])), json.load(open(b["report"]))
+            ra.pop("timings_ms"), rb.pop("timings_ms")
+            assert ra == rb
+    assert guardspeed.dask.plans_in(os.path.dirname(plans[0]))  # a folder lists its plans
