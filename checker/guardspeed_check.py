@@ -7,7 +7,8 @@ predicates, rational bounds for square roots. Nothing is imported from, or share
 
 One line per guard cell, then a verdict: VERIFIED (exit 0), REFUTED (exit 1: a claim is false or
 unsupported; the line says which), INCOMPLETE (exit 2: every claim checked holds, but some claim
-is beyond this checker, e.g. the hand-over round holes). README.md maps each check to docs/proof.md.
+is beyond this checker). Cell plans, static covers and mixed plans are re-checked, holes included.
+README.md maps each check to docs/proof.md and docs/static_cover.md.
 """
 import hashlib
 import json
@@ -707,6 +708,195 @@ def check_loops(cells, polygon, cuts):
     return len(on_loop)
 
 
+class FloorIndex:
+    """The floor's sides (outer ring and holes) on a grid, so that the sight tests of a static
+    cover look at the sides near a segment only: point location by a ray that meets the sides of
+    one row of the grid, and crossings with the sides of the cells a segment's box covers."""
+
+    def __init__(self, rings):
+        self.sides = [(r[i], r[(i + 1) % len(r)]) for r in rings for i in range(len(r))]
+        pts = [p for r in rings for p in r]
+        self.x0, self.y0 = min(p[0] for p in pts), min(p[1] for p in pts)
+        span = max(max(p[0] for p in pts) - self.x0, max(p[1] for p in pts) - self.y0)
+        self.size = span / max(1, math.isqrt(len(self.sides))) or F(1)
+        self.cells, self.rows = {}, {}
+        for k, (a, b) in enumerate(self.sides):
+            gx0, gx1 = self.gx(min(a[0], b[0])), self.gx(max(a[0], b[0]))
+            gy0, gy1 = self.gy(min(a[1], b[1])), self.gy(max(a[1], b[1]))
+            for gy in range(gy0, gy1 + 1):
+                self.rows.setdefault(gy, []).append(k)
+                for gx in range(gx0, gx1 + 1):
+                    self.cells.setdefault((gx, gy), []).append(k)
+
+    def gx(self, x):
+        return math.floor((x - self.x0) / self.size)
+
+    def gy(self, y):
+        return math.floor((y - self.y0) / self.size)
+
+    def near(self, p, q):
+        found = set()
+        for gx in range(self.gx(min(p[0], q[0])), self.gx(max(p[0], q[0])) + 1):
+            for gy in range(self.gy(min(p[1], q[1])), self.gy(max(p[1], q[1])) + 1):
+                found.update(self.cells.get((gx, gy), ()))
+        return [self.sides[k] for k in sorted(found)]
+
+    def locate(self, p):
+        """1 inside the floor, 0 on a side, -1 outside (or in a hole)."""
+        for a, b in self.near(p, p):
+            if on_segment(p, a, b):
+                return 0
+        inside = False
+        for k in self.rows.get(self.gy(p[1]), ()):
+            a, b = self.sides[k]
+            if (a[1] > p[1]) != (b[1] > p[1]):
+                x = a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])
+                if x > p[0]:
+                    inside = not inside
+        return 1 if inside else -1
+
+    def segment_in(self, p, q):
+        """The closed segment pq lies in the closed floor."""
+        if p == q:
+            return self.locate(p) >= 0
+        d = sub(q, p)
+        dd = dot(d, d)
+        ts = {F(0), F(1)}
+        for a, b in self.near(p, q):
+            o1, o2, o3, o4 = orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)
+            if o1 * o2 < 0 and o3 * o4 < 0:
+                return False
+            for x in (a, b):
+                if on_segment(x, p, q):
+                    ts.add(dot(sub(x, p), d) / dd)
+        ts = sorted(ts)
+        points = [(p[0] + t * d[0], p[1] + t * d[1]) for t in ts]
+        points += [(p[0] + (t0 + t1) / 2 * d[0], p[1] + (t0 + t1) / 2 * d[1]) for t0, t1 in zip(ts, ts[1:])]
+        return all(self.locate(x) >= 0 for x in points)
+
+
+def point_inside(ring):
+    """A point strictly inside the simple ring (either orientation): the centroid of an ear."""
+    r = ring if area2(ring) > 0 else ring[::-1]
+    n = len(r)
+    for i in range(n):
+        a, b, c = r[i - 1], r[i], r[(i + 1) % n]
+        if orient(a, b, c) <= 0:
+            continue
+        tri = [a, b, c]
+        if any(locate(x, tri) >= 0 for x in r if x not in tri):
+            continue
+        return ((a[0] + b[0] + c[0]) / 3, (a[1] + b[1] + c[1]) / 3)
+    raise Refuted("a ring has no ear")
+
+
+def convex_apart(a, b):
+    """The convex counter-clockwise polygons a and b have disjoint interiors: a side of one has the
+    other on its outer side (or on its line)."""
+    for p, q in ((a, b), (b, a)):
+        for i in range(len(p)):
+            if all(orient(p[i], p[(i + 1) % len(p)], v) <= 0 for v in q):
+                return True
+    return False
+
+
+def check_static_cover(cert, cells, outer, holes, system, counts, say):
+    """docs/static_cover.md: the floor's triangles tile it (their sides, as a chain, are the rings'
+    sides: each triangle counter-clockwise, each inner side once each way); in each triangle not
+    held by a mobile cell the pieces are convex, lie in it, have disjoint interiors and add up to its
+    area; the convex hull of each piece and its guard lies in the floor (its sides in the floor, no
+    hole inside it). A mixed plan's mobile cells are proved like any mobile cell and are the union
+    of their triangles. Returns the number of static guards and of mobile cells."""
+    sc = cert["static_cover"]
+    rings = [outer] + holes
+    points = [p for r in rings for p in r]
+    chain = {}
+
+    def add(a, b, w):
+        key = (a, b) if a < b else (b, a)
+        chain[key] = chain.get(key, 0) + (w if a < b else -w)
+
+    tris = []
+    for t in sc["triangles"]:
+        tri = [points[t[0]], points[t[1]], points[t[2]]]
+        if area2(tri) <= 0:
+            raise Refuted("a triangle of the floor is not counter-clockwise with positive area")
+        for i in range(3):
+            add(tri[i], tri[(i + 1) % 3], 1)
+        tris.append(tri)
+    for k, r in enumerate(rings):  # the floor's boundary: the outer ring counter-clockwise, holes clockwise
+        if (area2(r) > 0) != (k == 0):
+            r = r[::-1]
+        for i in range(len(r)):
+            add(r[i], r[(i + 1) % len(r)], -1)
+    if any(w != 0 for w in chain.values()):
+        raise Refuted("the floor's triangles do not tile it (their sides are not the rings' sides)")
+    guards = [P(g) for g in sc["guards"]]
+    held = {}
+    for m in sc.get("mobile_cells", []):
+        cell = cells[m["cell"]]
+        if cell["kind"] != "mobile":
+            raise Refuted("a mixed plan's mobile cell %d has a static guard" % m["cell"])
+        ring = [P(p) for p in cell["ring"]]
+        simple_ring(ring, "mobile cell %d" % m["cell"])
+        check_mobile(cell, ring, system, counts)
+        counts.mobile += 1
+        counts.cells += 1
+        total = F(0)
+        for t in m["triangles"]:
+            if t in held:
+                raise Refuted("triangle %d is in two mobile cells" % t)
+            held[t] = m["cell"]
+            tri = tris[t]
+            if not all(segment_in(tri[i], tri[(i + 1) % 3], ring) for i in range(3)):
+                raise Refuted("triangle %d is not in mobile cell %d" % (t, m["cell"]))
+            total += area2(tri)
+        if total != area2(ring):
+            raise Refuted("mobile cell %d is not the union of its triangles" % m["cell"])
+        say("mobile cell %d: verified (%d triangles, speed %r)" % (m["cell"], len(m["triangles"]), cell["speed_ratio"]))
+    floor = FloorIndex(rings)
+    inside_holes = [point_inside(h) for h in holes]
+    by_triangle = {}
+    for piece in sc["pieces"]:
+        poly = [P(p) for p in piece["polygon"]]
+        t, g = piece["triangle"], piece["guard"]
+        if not 0 <= g < len(guards):
+            raise Refuted("a piece names guard %d of %d" % (g, len(guards)))
+        if t in held:
+            raise Refuted("a piece lies in triangle %d, which a mobile cell holds" % t)
+        simple_ring(poly, "a piece of triangle %d" % t)
+        if any(orient(poly[i - 1], poly[i], poly[(i + 1) % len(poly)]) < 0 for i in range(len(poly))):
+            raise Refuted("a piece of triangle %d is not convex" % t)
+        tri = tris[t]
+        if any(orient(tri[i], tri[(i + 1) % 3], v) < 0 for v in poly for i in range(3)):
+            raise Refuted("a piece of triangle %d leaves it" % t)
+        h = hull(poly + [guards[g]])
+        for i in range(len(h)):
+            counts.hull_sides += 1
+            if not floor.segment_in(h[i], h[(i + 1) % len(h)]):
+                raise Refuted("guard %d does not see all of its piece in triangle %d: a side of their hull "
+                              "leaves the floor" % (g, t))
+        if len(h) >= 3 and any(all(orient(h[i], h[(i + 1) % len(h)], x) > 0 for i in range(len(h)))
+                               for x in inside_holes):
+            raise Refuted("guard %d's hull with its piece in triangle %d holds a hole" % (g, t))
+        by_triangle.setdefault(t, []).append(poly)
+    for t, tri in enumerate(tris):
+        if t in held:
+            continue
+        pieces = by_triangle.get(t, [])
+        if sum(area2(p) for p in pieces) != area2(tri):
+            raise Refuted("the pieces of triangle %d do not add up to it: part of it is seen by no guard" % t)
+        for i in range(len(pieces)):
+            for j in range(i + 1, len(pieces)):
+                if not convex_apart(pieces[i], pieces[j]):
+                    raise Refuted("two pieces of triangle %d overlap" % t)
+    counts.guard_sets += len(sc["pieces"])
+    say("static cover: verified (%d guards see %d pieces tiling %d triangles%s)" %
+        (len(guards), len(sc["pieces"]), len(tris) - len(held),
+         "; %d triangles in %d mobile cells" % (len(held), len(sc.get("mobile_cells", []))) if held else ""))
+    return len(guards), len(sc.get("mobile_cells", []))
+
+
 def normalised(ring):
     if len(ring) >= 2 and ring[0] == ring[-1]:
         ring = ring[:-1]
@@ -761,8 +951,21 @@ def main(argv):
         system = F(cert["speed_ratio"])
         cells = cert["cells"]
         if cert["options"]["plan_kind"] != "cells":
-            beyond.append("the delivered plan is a %s: its static cover is not re-checked" % cert["options"]["plan_kind"])
-        if cert["guards_total"] != len(cells) and cert["options"]["plan_kind"] == "cells":
+            # A static cover (or a mixed plan): its guards, pieces and mobile cells; the cell plan
+            # beside it is not the delivered plan.
+            if "static_cover" not in cert:
+                raise Refuted("a %s plan without its static cover" % cert["options"]["plan_kind"])
+            rings_outer = [P(p) for p in cert["outer"]] if holes else polygon
+            static, mobile = check_static_cover(cert, cells, rings_outer, holes, system, counts, say)
+            if cert["guards_total"] != static + mobile:
+                raise Refuted("%d guards claimed for %d static guards and %d mobile cells" %
+                              (cert["guards_total"], static, mobile))
+            if mobile == 0 and system != 0:
+                raise Refuted("a static cover with a speed ratio above 0")
+            say("lower bound and private witnesses: not re-checked (claims about optimality, not about "
+                "the plan)")
+            cells = []
+        elif cert["guards_total"] != len(cells):
             raise Refuted("%d guards claimed for %d guard cells" % (cert["guards_total"], len(cells)))
         for i, cell in enumerate(cells):
             ring = [P(p) for p in cell["ring"]]
@@ -785,12 +988,13 @@ def main(argv):
             except Refuted as e:
                 problems.append("%s: %s" % (what, e))
                 say("%s: REFUTED: %s" % (what, e))
-        check_handover(cells, polygon)
-        if holes:
+        if cells:
+            check_handover(cells, polygon)
+        if holes and cells:
             loops = check_loops(cells, polygon, cuts)
             say("hand-over: verified (%d cells, a tree of %d diagonals; %d cuts, %d cells on loops round holes, "
                 "all static)" % (len(cells), len(cells) - 1, len(cuts), loops))
-        else:
+        elif cells:
             say("hand-over: verified (%d cells, a tree of %d diagonals)" % (len(cells), len(cells) - 1))
     except Refuted as e:
         problems.append(str(e))

@@ -119,6 +119,16 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
         {"private_witnesses", exact_ring(c.private_witness)},
         {"lower_bound_witnesses", exact_ring(c.lower_bound_witnesses)},
         {"check", report.cover_check.empty() ? json("passed") : json(report.cover_check)}};
+    // A mixed plan's mobile cells: each an entry of `cells` (guard cells in order) and the
+    // triangles it consists of; the static guards' pieces cover every other triangle.
+    json mobile = json::array();
+    for (std::size_t k = 0; k < c.mobile_cells.size() && report.cover_delivered; ++k) {
+      const int id = report.cover_mobile_cells.at(k);
+      int first = 0;
+      for (int i = 0; i < id; ++i) first += static_cast<int>(report.cells.at(i).guards.size());
+      mobile.push_back({{"cell", first}, {"triangles", c.mobile_cell_triangles.at(k)}});
+    }
+    out["static_cover"]["mobile_cells"] = mobile;
     if (!report.cut) out["holes"] = json::array();
   }
   // Exact coordinates of the stages' frame: the input's times 2^frame_exponent (a similar plan).

@@ -150,3 +150,77 @@ def test_a_mobile_guard_on_a_loop_round_a_hole_is_refused(tmp_path):
             rc, out = check(bad, plan, tmp_path)
             assert rc == 1 and out.startswith("REFUTED: "), out
             break
+
+
+# ---------------------------------------------------------------- static covers and mixed plans
+
+COVERS = [(OFFICE, ["--max-speed-ratio", "0"], "static-cover"),
+          (os.path.join(DATA, "agplib", "randsimple-200-1.pol"), ["--max-speed-ratio", "0"], "static-cover"),
+          (os.path.join(DATA, "agplib", "randsimple-500-1.pol"), ["--plan", "fewest"], "mixed"),
+          (os.path.join(DATA, "with_holes", "gB_simple-simple_25_100v-10h_1.pol"), ["--max-speed-ratio", "0"],
+           "static-cover"),
+          (os.path.join(DATA, "with_holes", "general_400_1.graphml.xz"), ["--plan", "cover"], "static-cover")]
+
+
+@pytest.mark.parametrize("plan,options,kind", COVERS, ids=[os.path.basename(p) + ":" + k for p, _, k in COVERS])
+def test_static_covers_and_mixed_plans_are_verified(plan, options, kind, tmp_path):
+    cert = certificate(plan, tmp_path, *options)
+    assert cert["options"]["plan_kind"] == kind
+    jsonschema.validate(cert, SCHEMA)
+    rc, out = check(cert, plan, tmp_path)
+    assert rc == 0 and out.startswith("VERIFIED: "), out
+    if kind == "mixed":
+        assert cert["static_cover"]["mobile_cells"] and "0 cells" not in out
+
+
+@pytest.fixture(scope="module")
+def cover_certificates(tmp_path_factory):
+    d = tmp_path_factory.mktemp("covers")
+    static = certificate(OFFICE, d, "--max-speed-ratio", "0")
+    mixed_plan = os.path.join(DATA, "agplib", "randsimple-500-1.pol")
+    mixed = certificate(mixed_plan, d, "--plan", "fewest")
+    return {"static": (OFFICE, static), "mixed": (mixed_plan, mixed)}
+
+
+def _far_guard(c):
+    """The first guard moved to another guard's place (both points of the floor): it no longer sees its pieces."""
+    g = c["static_cover"]["guards"]
+    g[0] = g[len(g) // 2]
+
+
+def _shift_piece(c):
+    p = c["static_cover"]["pieces"][0]["polygon"]
+    x, y = p[0]
+    p[0] = [str(frac(x) + frac("1/1000")), str(frac(y) + frac("1/1000"))]
+
+
+def _swap_piece_triangle(c):
+    pieces = c["static_cover"]["pieces"]
+    other = next(p for p in pieces if p["triangle"] != pieces[0]["triangle"])
+    pieces[0]["triangle"] = other["triangle"]
+
+
+COVER_TAMPERS = {
+    "guard moved": ("static", _far_guard, "does not see"),
+    "piece dropped": ("static", lambda c: c["static_cover"]["pieces"].pop(), "do not add up"),
+    "piece duplicated": ("static", lambda c: c["static_cover"]["pieces"].append(c["static_cover"]["pieces"][0]),
+                         "do not add up"),
+    "piece corner moved": ("static", _shift_piece, "triangle"),
+    "piece in another triangle": ("static", _swap_piece_triangle, "leaves it"),
+    "triangle dropped": ("static", lambda c: c["static_cover"]["triangles"].pop(0), "tile"),
+    "guard count lowered": ("static", lambda c: c.update(guards_total=c["guards_total"] - 1), "guards claimed"),
+    "guard dropped": ("static", lambda c: c["static_cover"]["guards"].pop(), "names guard"),
+    "static cover claims a speed": ("static", lambda c: c.update(speed_ratio=0.5), "speed ratio above 0"),
+    "mobile cell dropped": ("mixed", lambda c: c["static_cover"]["mobile_cells"].pop(), "seen by no guard"),
+    "mobile cell's triangles dropped": ("mixed", lambda c: c["static_cover"]["mobile_cells"][0]["triangles"].pop(),
+                                        "not the union"),
+    "mixed speed halved": ("mixed", lambda c: c.update(speed_ratio=c["speed_ratio"] / 2), "above the system"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(COVER_TAMPERS))
+def test_every_cover_tamper_is_refused(name, cover_certificates, tmp_path):
+    which, change, words = COVER_TAMPERS[name]
+    plan, cert = cover_certificates[which]
+    rc, out = check(tampered(cert, change), plan, tmp_path)
+    assert rc == 1 and out.startswith("REFUTED: ") and words in out, out
