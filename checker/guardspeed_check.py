@@ -312,6 +312,9 @@ def sqrt_bounds(q):
     """Rationals lo <= sqrt(q) <= hi, hi - lo <= 2^-100 hi (q >= 0)."""
     if q == 0:
         return F(0), F(0)
+    n, d = math.isqrt(q.numerator), math.isqrt(q.denominator)
+    if n * n == q.numerator and d * d == q.denominator:
+        return F(n, d), F(n, d)  # a rational root: exact
     k = 0
     while q * 4 ** k < PREC * PREC:
         k += 1
@@ -454,8 +457,18 @@ def check_mobile(cell, ring, system_speed, counts):
                            for i in range(len(pa)) for m in range(len(pb)))
                 if meet or locate(pa[0], pb) >= 0 or locate(pb[0], pa) >= 0:
                     raise Refuted("pockets %d and %d meet: the map would jump" % (a, b))
-    overlapping = [(a, b) for a in range(k) for b in range(a + 1, k)
-                   if sq_segments(*spokes[a]["ray"], *spokes[b]["ray"]) < (spokes[a]["r"] + spokes[b]["r"]) ** 2]
+    apart2 = {(a, b): sq_segments(*spokes[a]["ray"], *spokes[b]["ray"]) for a in range(k) for b in range(a + 1, k)}
+    overlapping = [(a, b) for (a, b), d2 in sorted(apart2.items()) if d2 < (spokes[a]["r"] + spokes[b]["r"]) ** 2]
+    # The certificate's record of every zone pair: its exact squared distance and how it is settled.
+    recorded = {tuple(z["zones"]): z for z in cell.get("zone_pairs", [])}
+    if "zone_pairs" in cell and sorted(recorded) != sorted(apart2):
+        raise Refuted("the zone pairs recorded are not every pair of the cell's zones")
+    for (a, b), z in recorded.items():
+        if F(z["squared_distance"]) != apart2[(a, b)]:
+            raise Refuted("zones %d and %d: the recorded squared distance of their rays is not the exact one" % (a, b))
+        if (z["settled"] == "leaf by leaf") != ((a, b) in overlapping):
+            raise Refuted("zones %d and %d: recorded as %s, but the rays are %s r_a + r_b apart" %
+                          (a, b, z["settled"], "less than" if (a, b) in overlapping else "at least"))
     leaves = [[P(p) for p in leaf["triangle"]] for leaf in cell["subcells"]]
     # The leaves cover the cell: each inside it, interiors pairwise disjoint, areas adding up.
     total = F(0)
@@ -482,7 +495,7 @@ def check_mobile(cell, ring, system_speed, counts):
                 raise Refuted("two leaves overlap")
     for leaf, t in zip(cell["subcells"], leaves):
         groups = [[P(p) for p in g] for g in leaf["guard"]]
-        check_leaf(t, groups, spokes, overlapping, hub, ring, counts)
+        check_leaf(t, groups, spokes, overlapping, hub, ring, counts, leaf)
     counts.leaves += len(leaves)
 
 
@@ -517,7 +530,27 @@ def covers_stretch(groups, path, legs, a0, a1, a0_zero, a1_end):
     return True
 
 
-def check_leaf(t, groups, spokes, overlapping, hub, ring, counts):
+def check_tags(tags, groups, spokes, hub):
+    """Each guard set is what its tag says: the hub, spoke j's end, or points of leg i of spoke j."""
+    if len(tags) != len(groups):
+        raise Refuted("a leaf has %d guard sets but %d tags" % (len(groups), len(tags)))
+    for tag, g in zip(tags, groups):
+        if tag["kind"] == "hub":
+            ok = g == [hub]
+        elif tag["kind"] == "spoke end":
+            ok = g == [spokes[tag["spoke"]]["end"]]
+        else:
+            path = spokes[tag["spoke"]]["path"]
+            i = tag["leg"]
+            ok = (0 <= i < len(path) - 1 and all(on_segment(p, path[i], path[i + 1]) for p in g)) or \
+                (len(path) == 1 and g == path)
+        if not ok:
+            raise Refuted("a guard set is not the %s its tag names" % tag["kind"])
+
+
+def check_leaf(t, groups, spokes, overlapping, hub, ring, counts, record=None):
+    if record is not None and "tags" in record:
+        check_tags(record["tags"], groups, spokes, hub)
     # Visibility: the hull of the triangle and each guard set lies in the cell.
     for g in groups:
         h = hull(list(t) + g)
@@ -542,6 +575,11 @@ def check_leaf(t, groups, spokes, overlapping, hub, ring, counts):
     for a, b in overlapping:  # two zones that may overlap never both reach one leaf
         if lo2[a] < spokes[a]["r"] ** 2 and lo2[b] < spokes[b]["r"] ** 2:
             raise Refuted("zones %d and %d both reach a leaf: the map may jump there" % (a, b))
+    zones = {z["spoke"]: z for z in record.get("zones", [])} if record is not None else {}
+    for j, z in zones.items():  # the recorded distance bounds bound the exact distances
+        lo, hi = F(z["delta"][0]), F(z["delta"][1])
+        if lo < 0 or lo * lo > lo2[j] or hi * hi < hi2[j]:
+            raise Refuted("a leaf's recorded distances from ray %d do not bound the exact ones" % j)
     whole_zone = False
     for j, s in enumerate(spokes):
         r = s["r"]
@@ -557,6 +595,13 @@ def check_leaf(t, groups, spokes, overlapping, hub, ring, counts):
         a1 = (d_lo * (1 - lo_b[1] / r), d_hi * (1 - lo_b[0] / r))
         if not covers_stretch(groups, s["path"], s["legs"], a0, a1, a0_zero, a1_end):
             raise Refuted("a leaf's guard sets miss part of spoke %d's stretch d(1 - delta/r)" % j)
+        if record is not None and "zones" in record:
+            # The recorded arc-length range holds the exact one (rounded outward).
+            if j not in zones:
+                raise Refuted("zone %d reaches a leaf that does not record it" % j)
+            along = (F(zones[j]["along"][0]), F(zones[j]["along"][1]))
+            if along[0] > (0 if a0_zero else a0[0]) or along[1] < (d_hi if a1_end else a1[1]):
+                raise Refuted("a leaf's recorded arc lengths on spoke %d do not hold the exact range" % j)
     if not whole_zone and not any(in_hull(hub, hull(g)) for g in groups):
         raise Refuted("a leaf that may lie outside every zone lacks the hub")
 
@@ -705,6 +750,10 @@ def check_loops(cells, polygon, cuts):
     for c in sorted(on_loop):
         if cells[c]["kind"] != "static":
             raise Refuted("cell %d lies on a loop round a hole but its guard moves" % c)
+    for c, cell in enumerate(cells):
+        if "on_hole_loop" in cell and cell["on_hole_loop"] != (c in on_loop):
+            raise Refuted("cell %d's loop flag says %s, but it %s on a loop round a hole" %
+                          (c, cell["on_hole_loop"], "lies" if c in on_loop else "does not lie"))
     return len(on_loop)
 
 

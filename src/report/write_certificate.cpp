@@ -43,6 +43,7 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
     }
     json cell = {{"piece", c.piece},
                  {"part", c.part},
+                 {"pieces", c.pieces.empty() ? std::vector<int>{c.piece} : c.pieces},
                  {"vertices", c.vertices},
                  {"diagonals", diagonals},
                  {"ring", exact_ring(c.ring)},
@@ -50,6 +51,12 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
                  {"speed_ratio", c.speed_ratio},
                  {"verdict", proof_verdict_name(proof.verdict)},
                  {"reason", proof.reason.empty() ? json(nullptr) : json(proof.reason)}};
+    if (report.cut) {  // with holes: does the cell lie on a loop round a hole (its guard must not move)?
+      bool loop = false;
+      for (int p : c.pieces.empty() ? std::vector<int>{c.piece} : c.pieces)
+        loop |= p < static_cast<int>(report.loop_pieces.size()) && report.loop_pieces[p];
+      cell["on_hole_loop"] = loop;
+    }
     if (c.kind == GuardKind::kStatic) {
       cell["guard"] = exact_json(c.position);
       cell["test"] = "kernel: the guard is on the inner side of (or on) every edge's line";
@@ -67,17 +74,37 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
                           {"pocket", exact_ring(sh.pocket)}});
       }
       cell["spokes"] = spokes;
+      std::vector<double> upper;
+      for (const Spoke& sp : c.roadmap.spokes) upper.push_back(path_length_up(sp.path.points));
       cell["lipschitz"] = proof.lipschitz;
       cell["test"] = "each sub-cell: the convex hull of its triangle and each of its guard sets lies in the cell";
+      // How each pair of zones is settled: rays at least r_a + r_b apart, or leaf by leaf.
+      json pairs = json::array();
+      for (const ZonePair& z : proof.zone_pairs)
+        pairs.push_back({{"zones", {z.a, z.b}},
+                         {"squared_distance", z.squared_distance.get_str()},
+                         {"settled", z.overlapping ? "leaf by leaf" : "apart"}});
+      cell["zone_pairs"] = pairs;
       json leaves = json::array();
       for (const ProofSubcell& leaf : proof.certificate) {
-        json groups = json::array();
+        json groups = json::array(), tags = json::array(), zones = json::array();
         for (const std::vector<Point>& g : leaf.guard) groups.push_back(exact_ring(g));
-        json l = {{"triangle", exact_ring({leaf.triangle.begin(), leaf.triangle.end()})},
-                  {"guard", groups},
-                  {"region", leaf.region}};
-        if (leaf.spoke >= 0) l["along"] = {leaf.spoke, leaf.along0, leaf.along1};
-        leaves.push_back(l);
+        for (const GuardSetTag& t : leaf.tags) {
+          if (t.kind == GuardSetTag::kHub) tags.push_back({{"kind", "hub"}});
+          else if (t.kind == GuardSetTag::kSpokeEnd) tags.push_back({{"kind", "spoke end"}, {"spoke", t.spoke}});
+          else tags.push_back({{"kind", "stretch"}, {"spoke", t.spoke}, {"leg", t.leg}});
+        }
+        for (const LeafZone& z : leaf.zones) {
+          // A stretch to the spoke's end is recorded to an upper bound of its exact length (the
+          // prover's arc lengths are doubles, whose total may fall an ulp short of it).
+          const double to = z.along1 >= s.spoke_length(z.spoke) ? upper.at(z.spoke) : z.along1;
+          zones.push_back({{"spoke", z.spoke}, {"delta", {z.delta_lo, z.delta_hi}}, {"along", {z.along0, to}}});
+        }
+        leaves.push_back({{"triangle", exact_ring({leaf.triangle.begin(), leaf.triangle.end()})},
+                          {"guard", groups},
+                          {"tags", tags},
+                          {"region", leaf.region},
+                          {"zones", zones}});
       }
       cell["subcells"] = leaves;
     }

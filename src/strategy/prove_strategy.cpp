@@ -376,7 +376,9 @@ class Prover {
                          squared_distance_to_segment(sa.corner, sa.end, sb.end)});
         }
         const Rational reach = Rational(spokes_[a].r) + Rational(spokes_[b].r);
-        if (d2 < reach * reach) overlapping_.emplace_back(a, b);
+        const bool overlapping = d2 < reach * reach;
+        if (overlapping) overlapping_.emplace_back(a, b);
+        if (o_.keep_certificate) out_.zone_pairs.push_back({a, b, d2, overlapping});
       }
     return true;
   }
@@ -460,11 +462,13 @@ class Prover {
 
   /// Spoke j between arc lengths a0 <= a1, as one straight piece per leg of its path (a piece
   /// that bent round a corner would have a hull cutting that corner).
-  void spoke_stretch(int j, double a0, double a1, std::vector<std::vector<Point>>& out) const {
+  void spoke_stretch(int j, double a0, double a1, std::vector<std::vector<Point>>& out,
+                     std::vector<GuardSetTag>& tags) const {
     const std::vector<double>& cum = s_.spoke_arc_lengths(j);
     const std::vector<Point>& pts = cell_.roadmap.spokes[j].path.points;
     if (cum.size() < 2) {
       out.push_back({s_.point_at({j, a0})});
+      tags.push_back({GuardSetTag::kStretch, j, 0});
       return;
     }
     for (std::size_t i = 1; i < cum.size(); ++i) {
@@ -473,6 +477,7 @@ class Prover {
       const bool last = cum[i] >= a1 || i + 1 == cum.size();
       const Point to = last ? s_.point_at({j, a1}) : pts[i];
       out.push_back({from, to});
+      tags.push_back({GuardSetTag::kStretch, j, static_cast<int>(i) - 1});
       if (last) break;
     }
   }
@@ -561,6 +566,8 @@ class Prover {
     const int k = static_cast<int>(spokes_.size());
     std::vector<std::vector<Point>> guard;  // groups: straight stretches of spokes, single points
     std::vector<int> kinds;
+    std::vector<GuardSetTag> tags;    // per group, for the certificate
+    std::vector<LeafZone> zones;      // per zone that may reach the leaf, for the certificate
     std::vector<std::pair<double, double>> range(k);
     while (!queue.empty()) {
       check_stop();
@@ -574,13 +581,14 @@ class Prover {
       out_.depth = std::max(out_.depth, t.depth);
       guard.clear();
       kinds.clear();  // per group: -1 the hub, j >= 0 spoke j's end, -2 a stretch of a spoke
+      tags.clear();
+      zones.clear();
       std::string region;  // what decided the guard set (for the certificate only)
-      int zone_spoke = -1;
-      double zone_a0 = 0, zone_a1 = 0;
       int inside_pocket = t.pocket >= 0 ? t.pocket : -1;
       if (inside_pocket >= 0) {
         guard.assign(1, {spokes_[inside_pocket].end});
         kinds.assign(1, inside_pocket);
+        tags.assign(1, {GuardSetTag::kSpokeEnd, inside_pocket, -1});
         if (o_.keep_certificate) region = "pocket " + std::to_string(inside_pocket);
       }
       for (int j = 0; j < k && inside_pocket < 0 && t.pocket == -2; ++j) {
@@ -590,10 +598,12 @@ class Prover {
           inside_pocket = j;
           guard.assign(1, {spokes_[j].end});
           kinds.assign(1, j);
+          tags.assign(1, {GuardSetTag::kSpokeEnd, j, -1});
           if (o_.keep_certificate) region = "pocket " + std::to_string(j);
         } else if (meets) {
           guard.push_back({spokes_[j].end});
           kinds.push_back(j);
+          tags.push_back({GuardSetTag::kSpokeEnd, j, -1});
           if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("pocket ") + std::to_string(j);
         }
       }
@@ -614,18 +624,22 @@ class Prover {
           // Arc lengths d_j (1 - delta / r_j) over the range, widened for the map's rounding.
           const double t0 = range[j].first / d.r, t1 = std::min(1.0, range[j].second / d.r);
           const double a0 = std::max(0.0, d.L * (1 - t1) - 1e-9 * d.L), a1 = std::min(d.L, d.L * (1 - t0) + 1e-9 * d.L);
-          spoke_stretch(j, a0, a1, guard);
+          spoke_stretch(j, a0, a1, guard, tags);
           kinds.resize(guard.size(), -2);
-          if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("zone ") + std::to_string(j);
-          zone_spoke = j, zone_a0 = a0, zone_a1 = a1;
+          if (o_.keep_certificate) {
+            region += (region.empty() ? "" : " + ") + std::string("zone ") + std::to_string(j);
+            zones.push_back({j, range[j].first, range[j].second, a0, a1});
+          }
         }
         if (!in_some_zone) {
           guard.push_back({cell_.roadmap.hub});
           kinds.push_back(-1);
+          tags.push_back({GuardSetTag::kHub, -1, -1});
           if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("hub");
         } else if (!within_one_zone) {
           guard.push_back({cell_.roadmap.hub});
           kinds.push_back(-1);
+          tags.push_back({GuardSetTag::kHub, -1, -1});
         }
         for (const auto& [a, b] : overlapping_)
           if (active[a] && active[b]) ambiguous = true;
@@ -661,9 +675,9 @@ class Prover {
           ProofSubcell leaf;
           leaf.triangle = t.p;
           leaf.guard = guard;
+          leaf.tags = tags;
           leaf.region = region;
-          if (region.rfind("zone ", 0) == 0 && region.find('+') == std::string::npos)
-            leaf.spoke = zone_spoke, leaf.along0 = zone_a0, leaf.along1 = zone_a1;
+          leaf.zones = zones;
           out_.certificate.push_back(std::move(leaf));
         }
         continue;

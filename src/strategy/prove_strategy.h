@@ -35,14 +35,39 @@ enum class ProofVerdict {
 std::string proof_verdict_name(ProofVerdict v);
 
 /// One leaf of a proof: a triangle of the cell and the guard positions of its points.
+/// One zone that may reach a leaf: the leaf's distance range from shadow ray `spoke` (doubles,
+/// widened by the prover's margin so that they bound the exact distances) and the arc-length
+/// stretch of the spoke its guard sets cover (widened likewise: it holds the exact range
+/// d_j (1 - min(1, delta_max / r_j)) .. d_j (1 - delta_min / r_j)).
+struct LeafZone {
+  int spoke = -1;
+  double delta_lo = 0, delta_hi = 0;
+  double along0 = 0, along1 = 0;
+};
+
+/// What one group of a leaf's guard set is: the hub, spoke `spoke`'s end (its pocket's guard), or
+/// a straight stretch of leg `leg` (0-based) of spoke `spoke`.
+struct GuardSetTag {
+  enum Kind { kHub, kSpokeEnd, kStretch } kind = kHub;
+  int spoke = -1, leg = -1;
+};
+
+/// Two zones of a cell and how their pair is settled: rays at least r_a + r_b apart (exact squared
+/// distance) never meet; nearer ones are settled leaf by leaf (no leaf reached by both).
+struct ZonePair {
+  int a = 0, b = 0;
+  Rational squared_distance;
+  bool overlapping = false;
+};
+
 struct ProofSubcell {
   std::array<Point, 3> triangle;  ///< counter-clockwise
   /// Sets whose union holds g(x) for every x of the triangle; the hull of the triangle and each
   /// set lies in the cell (single points, or straight stretches of a spoke).
   std::vector<std::vector<Point>> guard;
+  std::vector<GuardSetTag> tags;  ///< one per guard set
   std::string region;             ///< "pocket j", "hub", "zone j", or a combination
-  int spoke = -1;                 ///< the spoke of a zone leaf (-1 otherwise)
-  double along0 = 0, along1 = 0;  ///< its guard's arc-length range on that spoke
+  std::vector<LeafZone> zones;    ///< every zone that may reach it
 };
 
 /// The outcome of prove_cell.
@@ -56,6 +81,7 @@ struct CellProof {
   std::optional<Point> counterexample;        ///< an intruder position that breaks the claim
   std::optional<Point> counterexample_guard;  ///< where the guard is then (or a second position)
   std::vector<ProofSubcell> certificate;      ///< with keep_certificate
+  std::vector<ZonePair> zone_pairs;           ///< with keep_certificate: every pair of zones
 };
 
 /// Proves (or refutes) the strategy of one guard cell against the speed ratio it claims.

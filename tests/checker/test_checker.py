@@ -109,8 +109,53 @@ def speed_down(c):
     cell["speed_ratio"] = math.nextafter(cell["speed_ratio"], 0)
 
 
+def first_pair(c):
+    return next(x for x in c["cells"] if x["kind"] == "mobile" and x["zone_pairs"])["zone_pairs"][0]
+
+
+def stretch_leaf(c):
+    """A leaf of the first mobile cell with a guard set on a spoke's leg, and that set's index."""
+    for cell in c["cells"]:
+        for leaf in cell.get("subcells", []):
+            for i, tag in enumerate(leaf["tags"]):
+                if tag["kind"] == "stretch" and leaf["zones"]:
+                    return leaf, i
+    raise AssertionError("no stretch")
+
+
+def retag(c):
+    leaf, i = stretch_leaf(c)
+    leaf["tags"][i] = {"kind": "hub"}
+
+
+def lower_delta(c):
+    leaf, _ = stretch_leaf(c)
+    leaf["zones"][0]["delta"][1] /= 2
+
+
+def narrow_along(c):
+    leaf, _ = stretch_leaf(c)
+    z = leaf["zones"][0]
+    z["along"][1] = (z["along"][0] + z["along"][1]) / 2
+
+
+def drop_zone(c):
+    leaf, _ = stretch_leaf(c)
+    leaf["zones"].pop(0)
+
+
 # Each tamper and what the refusal must name.
 MUTATIONS = {
+    "zone pair's distance altered": (lambda c: first_pair(c).__setitem__(
+        "squared_distance", str(frac(first_pair(c)["squared_distance"]) + 1)), "squared distance"),
+    "zone pair's settling flipped": (lambda c: first_pair(c).__setitem__(
+        "settled", "leaf by leaf" if first_pair(c)["settled"] == "apart" else "apart"), "recorded as"),
+    "zone pair dropped": (lambda c: next(x for x in c["cells"] if x.get("zone_pairs"))["zone_pairs"].pop(),
+                          "every pair"),
+    "guard set mis-tagged": (retag, "its tag names"),
+    "leaf's distance bound lowered": (lower_delta, "do not bound"),
+    "leaf's arc-length range narrowed": (narrow_along, "do not hold the exact range"),
+    "leaf's zone record dropped": (drop_zone, "does not record it"),
     "radius up": (lambda c: scale_radius(c, 1.5), "spoke"),
     "hub moved": (move_hub, ""),
     "leaf dropped": (lambda c: first_mobile(c)["subcells"].pop(0), "areas add up"),
@@ -133,6 +178,16 @@ def test_every_tamper_is_refused(name, mobile_certificate, tmp_path):
     rc, out = check(tampered(cert, change), plan, tmp_path)
     assert rc == 1 and out.startswith("REFUTED: ") and (reason in out or (name == "radius up" and "zones" in out)), (name, out)
     print(name, "->", out.split(";")[0])
+
+
+def test_a_wrong_loop_flag_is_refused(tmp_path):
+    plan = os.path.join(DATA, "with_holes", "gB_simple-simple_25_100v-10h_1.pol")
+    cert = certificate(plan, tmp_path)
+    flags = [c["on_hole_loop"] for c in cert["cells"]]
+    assert any(flags) and not all(flags)
+    i = flags.index(False)
+    rc, out = check(tampered(cert, lambda c: c["cells"][i].__setitem__("on_hole_loop", True)), plan, tmp_path)
+    assert rc == 1 and "loop flag" in out, out
 
 
 def test_a_mobile_guard_on_a_loop_round_a_hole_is_refused(tmp_path):
