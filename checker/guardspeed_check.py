@@ -445,6 +445,14 @@ def check_mobile(cell, ring, system_speed, counts):
                 raise Refuted("spoke %d: the pocket is not the part of the cell the ray cuts off" % j)
         elif pocket and abs(area2(pocket)) > 0:
             raise Refuted("spoke %d: a zero-length ray with a pocket" % j)
+        if "degenerate_ray" in s and s["degenerate_ray"] != (end == corner):
+            raise Refuted("spoke %d: the ray's degenerate flag is wrong" % j)
+        m = len(pocket)
+        folds = m >= 3 and any(cross(sub(pocket[i], pocket[i - 1]), sub(pocket[(i + 1) % m], pocket[i])) == 0 and
+                               dot(sub(pocket[i], pocket[i - 1]), sub(pocket[(i + 1) % m], pocket[i])) < 0
+                               for i in range(m))
+        if "pocket_folds" in s and s["pocket_folds"] != folds:
+            raise Refuted("spoke %d: the pocket's fold flag is wrong" % j)
         spokes.append({"path": path, "legs": legs, "r": r, "ray": (corner, end),
                        "pocket": pocket if pocket and abs(area2(pocket)) > 0 else None, "end": path[-1]})
         counts.spokes += 1
@@ -993,6 +1001,9 @@ def main(argv):
             for h in holes:
                 simple_ring(h[::-1], "a hole")
             cuts = check_cut_ring(polygon, outer, holes)
+            if "hole_cuts" in cert and sorted(tuple(sorted(c)) for c in cert["hole_cuts"]) != \
+                    sorted(tuple(sorted(c)) for c in cuts):
+                raise Refuted("the recorded hole cuts are not the cut polygon's")
         elif not same_rings([polygon], [outer]):
             raise Refuted("the certificate's polygon is not the floor plan's")
         else:

@@ -220,6 +220,7 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
   report.path = polygon.source;
   report.evader_speed = options.evader_speed;
   report.units = options.units;
+  report.crs = options.crs;
   report.rule = options.rule;
   int n = polygon.size();
   for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());

@@ -27,6 +27,12 @@ void check_units(const std::string& units) {
 
 void check_options(const SolveOptions& options) {
   check_units(options.units);
+  if (!options.crs.empty()) {
+    const std::string& c = options.crs;
+    const bool digits = c.size() > 5 && c.size() <= 11 && c.compare(0, 5, "EPSG:") == 0 &&
+                        c.find_first_not_of("0123456789", 5) == std::string::npos && c[5] != '0';
+    if (!digits) throw Error("--crs must be EPSG:<code>, e.g. EPSG:25832 (got '" + c + "')");
+  }
   if (!std::isfinite(options.evader_speed) || options.evader_speed <= 0)
     throw Error("--evader-speed must be a positive finite number");
   // A guard's speed is V_e times a ratio of lengths; within this range it is a normal double.

@@ -86,6 +86,9 @@ struct SolveOptions {
   /// The plan's length unit (m, cm, mm, km, ft, in; "" unstated): a label for the writers' scale
   /// bars and the report, which never changes a number.
   std::string units;
+  /// The plan's coordinate reference system as "EPSG:<code>" ("" unstated): written into the
+  /// GeoJSON output and the report; a label, the plan is planned in its own coordinates.
+  std::string crs;
 };
 
 /// `units` checked: "", m, cm, mm, km, ft or in. @throws Error for any other.
@@ -172,6 +175,7 @@ struct Report {
   int loop_static_pieces = 0;    ///< pieces on loops whose mobile plan became static guards
   double evader_speed = 1.0;
   std::string units;             ///< the plan's length unit as stated (SolveOptions::units; "" unstated)
+  std::string crs;               ///< "EPSG:<code>" as stated (SolveOptions::crs; "" unstated)
   PartitionRule rule = PartitionRule::kHybrid;
   std::vector<RuleTrial> rule_trials;  ///< with best_rule: every rule's plan, in the order tried
   Triangulation triangulation;

@@ -152,6 +152,7 @@ guardspeed_cli_exit(simulate_sweep 0 "tracking first breaks at factor.*\n +20 +0
                     simulate ${RS200} --sweep --intruder shadow-seeker --start-piece 20 --steps 400)
 guardspeed_bad_cli(bad_speed_factor "speed-factor must be a positive" simulate ${EX}/office.wkt --speed-factor 0)
 guardspeed_bad_cli(bad_units "unknown --units 'furlong' \\(m, cm, mm, km, ft, in\\)" solve ${EX}/office.wkt --units furlong)
+guardspeed_bad_cli(bad_crs "--crs must be EPSG:<code>, e.g. EPSG:25832 \\(got 'WGS84'\\)" solve ${EX}/office.wkt --crs WGS84)
 guardspeed_bad_cli(html_with_sweep "--html plays back one run; it does not go with --sweep"
                    simulate ${EX}/office.wkt --sweep --html ${CMAKE_CURRENT_BINARY_DIR}/sweep.html)
 guardspeed_bad_cli(bad_intruder "unknown intruder model 'teleporter'" simulate ${EX}/office.wkt --intruder teleporter)

@@ -308,7 +308,7 @@ struct PlanArgs {
   unsigned seed = 1;
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
-  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto", units;
+  std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto", units, crs;
   int cover_max_vertices = 5000;
   double time_limit = 0;
   int max_coordinate_bits = kDefaultMaxCoordinateBits;
@@ -366,6 +366,9 @@ struct PlanArgs {
     cmd->add_option("--units", units,
                     "The plan's length unit, for scale bars and the report: m, cm, mm, km, ft, in (a label: no "
                     "number is converted; default unstated)");
+    cmd->add_option("--crs", crs,
+                    "The plan's coordinate reference system, EPSG:<code> (e.g. EPSG:25832), written into the GeoJSON "
+                    "(so GIS tools do not take the plan for degrees) and the report; a label, nothing is reprojected");
     cmd->add_option("--hole-cuts", hole_cuts,
                     "Which diagonals cut holes open: best (default: plan both and keep the fewer guards), "
                     "shortest, longest");
@@ -434,6 +437,7 @@ struct PlanArgs {
     }
     o.plan = parse_plan_choice(plan);
     o.units = units;
+    o.crs = crs;
     o.cover_max_vertices = cover_max_vertices;
     o.max_coordinate_bits = max_coordinate_bits;
     if (!(time_limit >= 0) || time_limit > 1e9)
@@ -695,6 +699,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--evader-speed", batch_plan.evader_speed, "Intruder's top speed V_e (> 0, default 1)");
   batch_cmd->add_option("--format", batch_plan.format, "Input format for every plan, overriding extensions");
   batch_cmd->add_option("--units", batch_plan.units, "Every plan's length unit (as for solve)");
+  batch_cmd->add_option("--crs", batch_plan.crs, "Every plan's coordinate reference system (as for solve)");
   batch_cmd->add_option("--partition-rule", batch_plan.rule, "Diagonal rule (as for solve)");
   batch_cmd->add_option("--merge", batch_plan.merge, "How pieces merge into cells (as for solve)");
   batch_cmd->add_option("--max-speed-ratio", batch_plan.max_speed_ratio, "Cap on any guard's proved V_g*/V_e");
@@ -752,6 +757,7 @@ int main(int argc, char** argv) {
                           "--merge", batch_plan.no_merge ? "none" : batch_plan.merge};
       if (!batch_plan.format.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--format", batch_plan.format});
       if (!batch_plan.units.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--units", batch_plan.units});
+      if (!batch_plan.crs.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--crs", batch_plan.crs});
       if (!batch_plan.max_speed_ratio.empty())
         batch.solve_args.insert(batch.solve_args.end(), {"--max-speed-ratio", batch_plan.max_speed_ratio});
       if (batch_plan.no_replan) batch.solve_args.push_back("--no-replan");

@@ -25,6 +25,18 @@ json exact_ring(const std::vector<Point>& ring) {
   return out;
 }
 
+/// The ring turns straight back somewhere (a side folding back along the one before it, as a
+/// pocket does where it runs along a wall and back).
+bool folds(const std::vector<Point>& ring) {
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n && n >= 3; ++i) {
+    const Point &a = ring[(i + n - 1) % n], &b = ring[i], &c = ring[(i + 1) % n];
+    const Rational ux = b.x - a.x, uy = b.y - a.y, vx = c.x - b.x, vy = c.y - b.y;
+    if (ux * vy - uy * vx == 0 && ux * vx + uy * vy < 0) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 json certificate_to_json(const Report& report, const ProofOptions& options_in) {
@@ -71,7 +83,9 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
                           {"length_upper", path_length_up(c.roadmap.spokes[j].path.points)},
                           {"radius", c.radii[j]},
                           {"ray", exact_ring({sh.corner, sh.end})},
-                          {"pocket", exact_ring(sh.pocket)}});
+                          {"degenerate_ray", sh.corner == sh.end},
+                          {"pocket", exact_ring(sh.pocket)},
+                          {"pocket_folds", folds(sh.pocket)}});
       }
       cell["spokes"] = spokes;
       std::vector<double> upper;
@@ -166,6 +180,10 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
     for (const auto& hole : report.cut->holes) holes.push_back(exact_ring(hole));
     out["holes"] = holes;
     out["origin"] = report.cut->origin;
+    // Each cut: the two sides of the cut polygon that run along it, one each way.
+    json cuts = json::array();
+    for (const auto& sides : report.cut->cut_sides) cuts.push_back({sides[0], sides[1]});
+    out["hole_cuts"] = cuts;
   }
   return out;
 }

@@ -27,6 +27,13 @@ json ring(const std::vector<Point>& pts) {
   return out;
 }
 
+/// A list of ids as one text, "3,5,7": Shapefile, FlatGeobuf and GeoPandas keep no lists.
+std::string list_text(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
+  return s;
+}
+
 json feature(json geometry, json properties) {
   return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
 }
@@ -73,7 +80,7 @@ json report_to_geojson(const Report& r) {
     features.push_back(feature(
         polygon(cycle_points(v, r.partition.pieces[k].vertices)),
         {{"kind", "piece"},
-         {"id", k},
+         {"piece", k},
          {"plan", plan_kind_name(r.plans[k].plan)},
          {"guards", guard_count(r.plans[k])},
          {"speed_ratio", piece_speed_ratio(r.mobile[k])},
@@ -84,8 +91,8 @@ json report_to_geojson(const Report& r) {
     const MergedCell& c = r.cells[i];
     features.push_back(feature(polygon(cycle_points(v, c.vertices)),
                                {{"kind", "cell"},
-                                {"id", i},
-                                {"pieces", c.pieces},
+                                {"cell", i},
+                                {"pieces", list_text(c.pieces)},
                                 {"guards", c.guards.size()},
                                 {"speed_ratio", c.speed_ratio},
                                 {"verification", verify_status_name(verify_status_of(c.check.proof))}}));
@@ -129,7 +136,20 @@ json report_to_geojson(const Report& r) {
       for (const char* key : {"length", "radius"})
         if (f["properties"].contains(key)) scale_numbers(f["properties"][key], -r.frame_exponent);
     }
-  return {{"type", "FeatureCollection"}, {"features", features}};
+  // Every feature gets a top-level id unique in the file (GDAL takes it as the feature id), and
+  // the collection the plan's CRS when one was stated (the legacy "crs" member, which GDAL and
+  // QGIS read; RFC 7946 readers ignore it).
+  for (std::size_t i = 0; i < features.size(); ++i) {
+    json f = {{"type", "Feature"}, {"id", i}};
+    for (auto it = features[i].begin(); it != features[i].end(); ++it)
+      if (it.key() != "type") f[it.key()] = std::move(it.value());
+    features[i] = std::move(f);
+  }
+  json out = {{"type", "FeatureCollection"}};
+  if (!r.crs.empty())
+    out["crs"] = {{"type", "name"}, {"properties", {{"name", "urn:ogc:def:crs:EPSG::" + r.crs.substr(5)}}}};
+  out["features"] = std::move(features);
+  return out;
 }
 
 void write_geojson(const Report& report, std::ostream& out) { out << report_to_geojson(report).dump(1) << '\n'; }

@@ -184,6 +184,7 @@ json report_to_json(const Report& r) {
                   {"holes", r.holes}};
   if (!r.polygon.notes.empty()) out["input"]["notes"] = r.polygon.notes;
   if (!r.units.empty()) out["input"]["units"] = r.units;
+  if (!r.crs.empty()) out["input"]["crs"] = r.crs;
   out["polygon"] = ring_json(r.cut ? r.cut->outer : r.polygon.vertices);
   out["holes"] = json::array();
   json hole_cuts = json::array();
