@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "error.h"
@@ -69,6 +70,43 @@ TEST(ScaleFree, ScaledCopiesGetTheSamePlan) {
       for (std::size_t i = 0; i < r.cells.size() && i < base.cells.size(); ++i)
         same_cells += r.cells[i].pieces == base.cells[i].pieces;
       EXPECT_GE(same_cells, static_cast<int>(base.cells.size()) - 8) << at;
+    }
+  }
+}
+
+// The streamed report (issue 24) is report_to_json's text byte for byte: a plain plan, one with
+// holes (renumbered indices), a scaled one (coordinates mapped back), a static cover; and the
+// summary and cells reports hold the same head with their lists left out.
+TEST(ScaleFree, StreamedReportsAreTheTreeReportsByteForByte) {
+  struct Case {
+    std::string file;
+    int scale;
+    bool cover;
+  };
+  for (const Case& c : {Case{"agplib/randsimple-200-1.pol", 0, false}, Case{"agplib/min-50-1.pol", -200, false},
+                        Case{"with_holes/gB_simple-simple_25_100v-10h_1.pol", 0, false},
+                        Case{"agplib/randsimple-100-1.pol", 0, true}}) {
+    const RawPolygon raw = read_polygon(test::data_path(c.file));
+    const Polygon p = c.scale ? validate_polygon(scaled(raw, power_of_ten(c.scale)), 4096) : validate_polygon(raw);
+    SolveOptions o;
+    if (c.cover) o.plan = PlanChoice::kCover;
+    const Report r = solve_polygon(p, o);
+    std::ostringstream streamed;
+    write_json(r, streamed);
+    EXPECT_EQ(streamed.str(), report_to_json(r).dump(1) + "\n") << c.file;
+    const nlohmann::json full = nlohmann::json::parse(streamed.str());
+    for (const ReportDetail d : {ReportDetail::kCells, ReportDetail::kSummary}) {
+      std::ostringstream less;
+      write_json(r, less, d);
+      nlohmann::json j = nlohmann::json::parse(less.str());
+      EXPECT_EQ(j["detail"], d == ReportDetail::kCells ? "cells" : "summary") << c.file;
+      EXPECT_EQ(j["counts"]["pieces"], full["pieces"].size()) << c.file;
+      EXPECT_FALSE(j.contains("pieces")) << c.file;
+      EXPECT_EQ(j.contains("cells"), d == ReportDetail::kCells && full.contains("cells")) << c.file;
+      EXPECT_EQ(j.contains("polygon"), d == ReportDetail::kCells) << c.file;
+      for (const char* key : {"guards_total", "speed_ratio", "guard_speed", "verification", "bounds", "input"})
+        EXPECT_EQ(j[key], full[key]) << c.file << " " << key;
+      EXPECT_LT(less.str().size(), streamed.str().size()) << c.file;
     }
   }
 }

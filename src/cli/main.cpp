@@ -638,14 +638,18 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
   PlanArgs plan_args;
-  std::string json_path, svg_path, geojson_path, html_path;
+  std::string json_path, svg_path, geojson_path, html_path, report_detail = "full";
   bool quiet = false;
   CLI::App* solve = app.add_subcommand(
       "solve", "Partition a floor plan into pieces, plan a guard for each, verify, report JSON/SVG");
   plan_args.add_to(solve, true);
   // --json and --svg, for solve ("Write") and verify ("Also write").
-  auto add_outputs = [&json_path, &svg_path, &geojson_path, &html_path](CLI::App* cmd, const std::string& verb) {
+  auto add_outputs = [&json_path, &svg_path, &geojson_path, &html_path, &report_detail](CLI::App* cmd,
+                                                                                       const std::string& verb) {
     cmd->add_option("--json", json_path, verb + " the JSON report here ('-' for stdout)");
+    cmd->add_option("--report", report_detail,
+                    "How much --json holds: full (default), cells (no pieces), summary (counts, guards, speeds and "
+                    "verdicts; no per-piece or per-cell list: small for any plan)");
     cmd->add_option("--svg", svg_path, verb + " the SVG picture here ('-' for stdout)");
     cmd->add_option("--html", html_path,
                     verb + " the interactive viewer here: one self-contained page (pan, zoom, a cell's guard, speed "
@@ -782,6 +786,7 @@ int main(int argc, char** argv) {
       return failed ? kExitUnverified : 0;
     }
     const SolveOptions options = plan_args.options();
+    const ReportDetail detail = parse_report_detail(report_detail);
     start_time_limit(plan_args.time_limit);
     ProgressFn report_progress = [](const std::string& message) { std::cerr << "guardspeed: " << message << "\n"; };
     if (front_cmd->parsed()) {
@@ -818,7 +823,7 @@ int main(int argc, char** argv) {
       return all && r.handover.empty() ? 0 : kExitUnverified;
     }
     Report report = solve_input(plan_args.file, options, report_progress);
-    if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o); });
+    if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o, detail); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
     if (!geojson_path.empty()) write_output(geojson_path, [&](std::ostream& o) { write_geojson(report, o); });
     if (!html_path.empty()) write_output(html_path, [&](std::ostream& o) { write_html(report, nullptr, o); });

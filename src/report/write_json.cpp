@@ -9,6 +9,7 @@
 #include "merge/merge_cells.h"
 #include "partition/partition.h"
 #include "strategy/plan_guards.h"
+#include "stop.h"
 
 namespace guardspeed {
 
@@ -175,7 +176,121 @@ static json static_cover_json(const Report& r) {
   return c;
 }
 
-json report_to_json(const Report& r) {
+/// Piece k of the report, in the input's numbering and frame.
+json piece_json(const Report& r, std::size_t k) {
+  const Piece& piece = r.partition.pieces[k];
+  const PiecePlan& plan = r.plans[k];
+  json p;
+  p["id"] = static_cast<int>(k);
+  p["vertices"] = piece.vertices;
+  p["edges"] = static_cast<int>(piece.vertices.size());
+  p["leftover"] = piece.leftover;
+  if (!r.loop_pieces.empty()) p["on_hole_loop"] = r.loop_pieces[k] != 0;
+  geometry_fields(plan.geometry, p);
+  p["plan"] = plan_kind_name(plan.plan);
+  if (plan.split) {
+    p["split_diagonal"] = {plan.split->a, plan.split->b};
+    json parts = json::array();
+    for (const PiecePart& part : plan.parts) {
+      json q;
+      q["vertices"] = part.vertices;
+      geometry_fields(part.geometry, q);
+      q["plan"] = plan_kind_name(part.plan);
+      parts.push_back(q);
+    }
+    p["parts"] = parts;
+  }
+  json guards = json::array();
+  const std::vector<MobilePlan>& mobile = r.mobile[k];
+  for (const Guard& g : plan.guards) guards.push_back(guard_json(g, plan.split.has_value(), mobile));
+  p["guards"] = guards;
+  p["speed_ratio"] = piece_speed_ratio(mobile);
+  if (!mobile.empty()) {
+    const MobilePlan& m = *std::max_element(mobile.begin(), mobile.end(), [](const MobilePlan& a, const MobilePlan& b) {
+      return a.speed.ratio < b.speed.ratio;
+    });
+    p["binding"] = m.speed.binding;
+    p["solver"] = m.speed.solver;
+    p["solver_status"] = solvers::status_name(m.speed.status);
+    if (!m.speed.message.empty()) p["solver_message"] = m.speed.message;
+    p["closed_form_ratio"] = m.closed_form_ratio;
+    p["roadmap"] = m.roadmap.builder;
+    if (m.joint) {
+      p["joint"] = {{"fixed_ratio", m.joint->fixed_ratio},
+                    {"ipopt_ratio", m.joint->ipopt_ratio},
+                    {"nlopt_ratio", m.joint->nlopt_ratio},
+                    {"ipopt_status", m.joint->ipopt_status},
+                    {"nlopt_status", m.joint->nlopt_status},
+                    {"improvement", m.joint->fixed_ratio > 0 ? 1 - m.speed.ratio / m.joint->fixed_ratio : 0.0}};
+    }
+    if (m.roadmap.builder != "exact" && !m.joint) {
+      p["exact_roadmap_ratio"] = m.exact_roadmap_ratio;
+      p["roadmap_fallback_legs"] = m.ompl_fallbacks;
+    }
+  }
+  if (k < r.verification.size()) {
+    const PieceVerification& v = r.verification[k];
+    p["verification"] = verification_json(v.status, v.check, v.replan);
+    if (!v.replan.empty()) {
+      p["paper_speed_ratio"] = v.paper_speed_ratio;
+      p["paper_guards"] = v.paper_guards;
+      p["replan"] = v.replan;
+      p["radius_scale"] = v.radius_scale;
+      p["paper_verification"] = verification_json(verify_status_of(v.paper_check.proof), v.paper_check, "");
+    }
+    if (!plan.replan_cuts.empty()) {
+      json cuts = json::array();
+      for (const Diagonal& d : plan.replan_cuts) cuts.push_back({d.a, d.b});
+      p["replan_diagonals"] = cuts;
+    }
+  }
+  if (r.cut) renumber(p, r.cut->origin);
+  if (r.frame_exponent != 0) unframe(p, r.frame_exponent);
+  return p;
+}
+
+/// Cell i of the report, in the input's numbering and frame.
+json cell_json(const Report& r, std::size_t i) {
+  const MergedCell& c = r.cells[i];
+  json guards = json::array();
+  for (const GuardCell& g : c.guards) guards.push_back(guard_cell_json(g));
+  const VerifyStatus status = verify_status_of(c.check.proof);
+  json c_json = {{"id", i},
+                   {"pieces", c.pieces},
+                   {"vertices", c.vertices},
+                   {"plan", c.guards.size() > 1 ? "split"
+                            : c.guards.at(0).kind == GuardKind::kStatic ? "static"
+                                                                        : "mobile"},
+                   {"guards", guards},
+                   {"speed_ratio", c.speed_ratio},
+                   {"verification", {{"status", verify_status_name(status)},
+                                     {"certificate", {{"subcells", c.check.subcells}}}}}};
+  if (r.cut) renumber(c_json, r.cut->origin);
+  if (r.frame_exponent != 0) unframe(c_json, r.frame_exponent);
+  return c_json;
+}
+
+/// Vertex i of the outer ring, in the input's frame.
+json polygon_point(const Report& r, std::size_t i) {
+  json p = point_json((r.cut ? r.cut->outer : r.polygon.vertices)[i]);
+  if (r.frame_exponent != 0) scale_numbers(p, -r.frame_exponent);
+  return p;
+}
+
+std::size_t polygon_size(const Report& r) { return (r.cut ? r.cut->outer : r.polygon.vertices).size(); }
+
+/// Cut diagonal k of the partition, in the input's numbering.
+json cut_diagonal(const Report& r, std::size_t k) {
+  const Diagonal& d = r.partition.cuts[k];
+  json j = {d.a, d.b};
+  if (r.cut) map_indices(j, r.cut->origin);
+  return j;
+}
+
+/// Everything but the lists that grow with the plan: the outer ring, the cut diagonals, the pieces
+/// and the cells are null placeholders (`lean`, for a summary that drops them: empty, and no
+/// holes either).
+json report_head(const Report& r, bool lean = false) {
   json out;
   out["schema"] = "guardspeed-report/1";
   out["input"] = {{"path", r.path},
@@ -185,11 +300,13 @@ json report_to_json(const Report& r) {
   if (!r.polygon.notes.empty()) out["input"]["notes"] = r.polygon.notes;
   if (!r.units.empty()) out["input"]["units"] = r.units;
   if (!r.crs.empty()) out["input"]["crs"] = r.crs;
-  out["polygon"] = ring_json(r.cut ? r.cut->outer : r.polygon.vertices);
+  // Streamed by write_json (polygon_point), filled by report_to_json; empty for a summary.
+  out["polygon"] = lean ? json::array() : json(nullptr);
   out["holes"] = json::array();
   json hole_cuts = json::array();
   if (r.cut) {
-    for (const auto& hole : r.cut->holes) out["holes"].push_back(ring_json(hole));
+    for (const auto& hole : r.cut->holes)
+      if (!lean) out["holes"].push_back(ring_json(hole));
     for (const Diagonal& d : r.cut->cuts) hole_cuts.push_back({d.a, d.b});
   }
   out["hole_cuts"] = hole_cuts;
@@ -208,82 +325,10 @@ json report_to_json(const Report& r) {
                         {"proved", t.proved}});
     out["partition_rule_trials"] = trials;
   }
-  json pieces = json::array();
   int counts[3] = {0, 0, 0};
-  for (std::size_t k = 0; k < r.plans.size(); ++k) {
-    const Piece& piece = r.partition.pieces[k];
-    const PiecePlan& plan = r.plans[k];
-    ++counts[static_cast<int>(plan.plan)];
-    json p;
-    p["id"] = static_cast<int>(k);
-    p["vertices"] = piece.vertices;
-    p["edges"] = static_cast<int>(piece.vertices.size());
-    p["leftover"] = piece.leftover;
-    if (!r.loop_pieces.empty()) p["on_hole_loop"] = r.loop_pieces[k] != 0;
-    geometry_fields(plan.geometry, p);
-    p["plan"] = plan_kind_name(plan.plan);
-    if (plan.split) {
-      p["split_diagonal"] = {plan.split->a, plan.split->b};
-      json parts = json::array();
-      for (const PiecePart& part : plan.parts) {
-        json q;
-        q["vertices"] = part.vertices;
-        geometry_fields(part.geometry, q);
-        q["plan"] = plan_kind_name(part.plan);
-        parts.push_back(q);
-      }
-      p["parts"] = parts;
-    }
-    json guards = json::array();
-    const std::vector<MobilePlan>& mobile = r.mobile[k];
-    for (const Guard& g : plan.guards) guards.push_back(guard_json(g, plan.split.has_value(), mobile));
-    p["guards"] = guards;
-    p["speed_ratio"] = piece_speed_ratio(mobile);
-    if (!mobile.empty()) {
-      const MobilePlan& m = *std::max_element(mobile.begin(), mobile.end(), [](const MobilePlan& a, const MobilePlan& b) {
-        return a.speed.ratio < b.speed.ratio;
-      });
-      p["binding"] = m.speed.binding;
-      p["solver"] = m.speed.solver;
-      p["solver_status"] = solvers::status_name(m.speed.status);
-      if (!m.speed.message.empty()) p["solver_message"] = m.speed.message;
-      p["closed_form_ratio"] = m.closed_form_ratio;
-      p["roadmap"] = m.roadmap.builder;
-      if (m.joint) {
-        p["joint"] = {{"fixed_ratio", m.joint->fixed_ratio},
-                      {"ipopt_ratio", m.joint->ipopt_ratio},
-                      {"nlopt_ratio", m.joint->nlopt_ratio},
-                      {"ipopt_status", m.joint->ipopt_status},
-                      {"nlopt_status", m.joint->nlopt_status},
-                      {"improvement", m.joint->fixed_ratio > 0 ? 1 - m.speed.ratio / m.joint->fixed_ratio : 0.0}};
-      }
-      if (m.roadmap.builder != "exact" && !m.joint) {
-        p["exact_roadmap_ratio"] = m.exact_roadmap_ratio;
-        p["roadmap_fallback_legs"] = m.ompl_fallbacks;
-      }
-    }
-    if (k < r.verification.size()) {
-      const PieceVerification& v = r.verification[k];
-      p["verification"] = verification_json(v.status, v.check, v.replan);
-      if (!v.replan.empty()) {
-        p["paper_speed_ratio"] = v.paper_speed_ratio;
-        p["paper_guards"] = v.paper_guards;
-        p["replan"] = v.replan;
-        p["radius_scale"] = v.radius_scale;
-        p["paper_verification"] = verification_json(verify_status_of(v.paper_check.proof), v.paper_check, "");
-      }
-      if (!plan.replan_cuts.empty()) {
-        json cuts = json::array();
-        for (const Diagonal& d : plan.replan_cuts) cuts.push_back({d.a, d.b});
-        p["replan_diagonals"] = cuts;
-      }
-    }
-    pieces.push_back(p);
-  }
-  out["pieces"] = pieces;
-  json cuts = json::array();
-  for (const Diagonal& d : r.partition.cuts) cuts.push_back({d.a, d.b});
-  out["cut_diagonals"] = cuts;
+  for (const PiecePlan& plan : r.plans) ++counts[static_cast<int>(plan.plan)];
+  out["pieces"] = nullptr;  // streamed by write_json, filled by report_to_json (piece_json)
+  out["cut_diagonals"] = lean ? json::array() : json(nullptr);  // streamed likewise (cut_diagonal)
   out["plans"] = {{"static", counts[0]}, {"mobile", counts[1]}, {"split", counts[2]}};
   out["solver"] = solvers::solver_name(r.solver);
   out["speed_ratio"] = r.speed_ratio;
@@ -294,24 +339,7 @@ json report_to_json(const Report& r) {
   if (r.static_cover || !r.cover_note.empty()) out["static_cover"] = static_cover_json(r);
   out["partition_guards_total"] = r.cells.empty() ? r.guards_total : r.partition_guards_total;
   if (!r.cells.empty()) {
-    json cells = json::array();
-    for (std::size_t i = 0; i < r.cells.size(); ++i) {
-      const MergedCell& c = r.cells[i];
-      json guards = json::array();
-      for (const GuardCell& g : c.guards) guards.push_back(guard_cell_json(g));
-      const VerifyStatus status = verify_status_of(c.check.proof);
-      cells.push_back({{"id", i},
-                       {"pieces", c.pieces},
-                       {"vertices", c.vertices},
-                       {"plan", c.guards.size() > 1 ? "split"
-                                : c.guards.at(0).kind == GuardKind::kStatic ? "static"
-                                                                            : "mobile"},
-                       {"guards", guards},
-                       {"speed_ratio", c.speed_ratio},
-                       {"verification", {{"status", verify_status_name(status)},
-                                         {"certificate", {{"subcells", c.check.subcells}}}}}});
-    }
-    out["cells"] = cells;
+    out["cells"] = nullptr;  // streamed by write_json, filled by report_to_json (cell_json)
     out["merge"] = {{"method", merge_method_name(r.merge)},
                     {"speed_cap", r.speed_cap},
                     {"partition_speed_ratio", r.partition_speed_ratio},
@@ -337,7 +365,6 @@ json report_to_json(const Report& r) {
   if (r.cut) {
     for (const char* key : {"pieces", "cells"})
       if (out.contains(key)) renumber(out[key], r.cut->origin);
-    map_indices(out["cut_diagonals"], r.cut->origin);
   }
   if (r.rule == PartitionRule::kOrthogonal) {
     out["bounds"]["orthogonal"] = r.orthogonal_bound;  // floor(n/4)
@@ -363,6 +390,92 @@ json report_to_json(const Report& r) {
   return out;
 }
 
-void write_json(const Report& report, std::ostream& out) { out << report_to_json(report).dump(1) << '\n'; }
+json report_to_json(const Report& r) {
+  json out = report_head(r);
+  json polygon = json::array(), cuts = json::array();
+  for (std::size_t i = 0; i < polygon_size(r); ++i) polygon.push_back(polygon_point(r, i));
+  for (std::size_t k = 0; k < r.partition.cuts.size(); ++k) cuts.push_back(cut_diagonal(r, k));
+  out["polygon"] = std::move(polygon);
+  out["cut_diagonals"] = std::move(cuts);
+  json pieces = json::array();
+  for (std::size_t k = 0; k < r.plans.size(); ++k) pieces.push_back(piece_json(r, k));
+  out["pieces"] = std::move(pieces);
+  if (out.contains("cells")) {
+    json cells = json::array();
+    for (std::size_t i = 0; i < r.cells.size(); ++i) cells.push_back(cell_json(r, i));
+    out["cells"] = std::move(cells);
+  }
+  return out;
+}
+
+namespace {
+
+/// `text` (a value dumped with indent 1) as it reads `depth` levels down.
+std::string indented(const std::string& text, int depth) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8);
+  for (const char c : text) {
+    out += c;
+    if (c == '\n') out.append(static_cast<std::size_t>(depth), ' ');
+  }
+  return out;
+}
+
+/// A streamed array at depth 1: element by element, each made and dumped on its own.
+template <class Make>
+void stream_array(std::ostream& out, std::size_t count, Make&& make) {
+  if (count == 0) {
+    out << "[]";
+    return;
+  }
+  out << "[\n";
+  for (std::size_t i = 0; i < count; ++i) {
+    check_stop();
+    out << "  " << indented(make(i).dump(1), 2) << (i + 1 < count ? ",\n" : "\n");
+  }
+  out << " ]";
+}
+
+}  // namespace
+
+ReportDetail parse_report_detail(const std::string& name) {
+  if (name == "full") return ReportDetail::kFull;
+  if (name == "cells") return ReportDetail::kCells;
+  if (name == "summary") return ReportDetail::kSummary;
+  throw Error("unknown --report '" + name + "' (full, cells, summary)");
+}
+
+void write_json(const Report& r, std::ostream& out, ReportDetail detail) {
+  // The same bytes as report_to_json(r).dump(1), but the pieces and cells, which grow with the
+  // plan, are made and written one at a time: memory stays that of the largest one.
+  json head = report_head(r, detail == ReportDetail::kSummary);
+  if (detail != ReportDetail::kFull) {
+    head["detail"] = detail == ReportDetail::kCells ? "cells" : "summary";
+    head["counts"] = {{"pieces", r.plans.size()}, {"cells", r.cells.size()}, {"cut_diagonals", r.partition.cuts.size()}};
+    for (const char* key : {"pieces", "cut_diagonals", "quadrilaterals"}) head.erase(key);
+    if (detail == ReportDetail::kSummary) {
+      for (const char* key : {"polygon", "holes", "hole_cuts", "cells"}) head.erase(key);
+      if (head.contains("static_cover"))
+        for (const char* key : {"guards", "lower_bound_witnesses"}) head["static_cover"].erase(key);
+    }
+  }
+  out << "{";
+  bool first = true;
+  for (auto it = head.begin(); it != head.end(); ++it) {
+    out << (first ? "\n " : ",\n ") << json(it.key()).dump() << ": ";
+    first = false;
+    if (it.key() == "polygon" && it.value().is_null())
+      stream_array(out, polygon_size(r), [&](std::size_t i) { return polygon_point(r, i); });
+    else if (it.key() == "cut_diagonals" && it.value().is_null())
+      stream_array(out, r.partition.cuts.size(), [&](std::size_t k) { return cut_diagonal(r, k); });
+    else if (it.key() == "pieces" && it.value().is_null())
+      stream_array(out, r.plans.size(), [&](std::size_t k) { return piece_json(r, k); });
+    else if (it.key() == "cells" && it.value().is_null())
+      stream_array(out, r.cells.size(), [&](std::size_t i) { return cell_json(r, i); });
+    else
+      out << indented(it.value().dump(1), 1);
+  }
+  out << "\n}\n";
+}
 
 }  // namespace guardspeed

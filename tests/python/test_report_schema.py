@@ -18,7 +18,9 @@ PLANS = [OFFICE] + [os.path.join(DATA, f) for f in (
     "sbd_cgal_poly/srpg_iso0000143.poly", "office_like/simple_200_1.graphml.xz",
     "with_holes/gB_simple-simple_25_100v-10h_1.pol")]
 VARIANTS = [[], ["--no-merge"], ["--no-verify"], ["--no-replan"], ["--max-speed-ratio", "0"],
-            ["--merge", "greedy"], ["--plan", "cover"], ["--plan", "cover", "--cover-max-vertices", "10"]]
+            ["--merge", "greedy"], ["--plan", "cover"], ["--plan", "cover", "--cover-max-vertices", "10"],
+            ["--report", "cells"], ["--report", "summary"], ["--report", "summary", "--plan", "cover"],
+            ["--units", "ft", "--crs", "EPSG:2263"]]
 
 
 def report(path, extra):
