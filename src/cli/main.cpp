@@ -30,6 +30,7 @@
 #include "report/write_front.h"
 #include "report/write_geojson.h"
 #include "report/write_json.h"
+#include "geometry/generate_polygon.h"
 #include "report/write_html.h"
 #include "report/write_svg.h"
 #include "strategy/plan_guards.h"
@@ -721,6 +722,22 @@ int main(int argc, char** argv) {
   sim_args.add_to(simulate_cmd);
   simulate_cmd->add_flag("--quiet,-q", quiet, "Print nothing on stdout (the exit code and the written files say it all)");
 
+  CLI::App* generate_cmd = app.add_subcommand(
+      "generate", "Write a random floor plan as WKT, simple by construction at any size: star (star-shaped, "
+                  "--vertices up to 1000000), comb (orthogonal), pillars and corridor (with holes)");
+  std::string gen_kind, gen_out = "-";
+  int gen_vertices = 1000, gen_teeth = 10, gen_pillars = 6, gen_alcoves = 4;
+  unsigned long long gen_seed = 1;
+  double gen_radius = 1e7;
+  generate_cmd->add_option("KIND", gen_kind, "star, comb, pillars or corridor")->required();
+  generate_cmd->add_option("--vertices", gen_vertices, "star: vertices (3 to 1000000; default 1000)");
+  generate_cmd->add_option("--radius", gen_radius, "star: the largest radius (1 to 1e15; default 1e7)");
+  generate_cmd->add_option("--teeth", gen_teeth, "comb: teeth (1 to 250000; default 10)");
+  generate_cmd->add_option("--pillars", gen_pillars, "pillars, corridor: pillars (holes; default 6)");
+  generate_cmd->add_option("--alcoves", gen_alcoves, "pillars, corridor: alcoves off the walls (default 4)");
+  generate_cmd->add_option("--seed", gen_seed, "Random seed (default 1); the same seed gives the same plan");
+  generate_cmd->add_option("--out,-o", gen_out, "Write the plan here (default '-': stdout)");
+
   OutputFiles outputs;
   g_outputs = &outputs;
   install_output_signal_handlers();
@@ -751,6 +768,27 @@ int main(int argc, char** argv) {
       for (const auto& [option, path] : named) outputs.add(option, path, inputs);
       if (simulate_cmd->parsed() && sim_args.sweep && !sim_args.html.empty())
         throw Error("--html plays back one run; it does not go with --sweep");
+    }
+    if (generate_cmd->parsed()) {
+      outputs.add("--out", gen_out, {});
+      Polygon p;
+      if (gen_kind == "star") {
+        if (gen_vertices < 3 || gen_vertices > 1000000) throw Error("--vertices must be between 3 and 1000000");
+        p = star_polygon(gen_vertices, gen_seed, gen_radius);
+      } else if (gen_kind == "comb") {
+        if (gen_teeth < 1 || gen_teeth > 250000) throw Error("--teeth must be between 1 and 250000");
+        p = random_comb_polygon(gen_teeth, gen_seed);
+      } else if (gen_kind == "pillars" || gen_kind == "corridor") {
+        if (gen_pillars < 0 || gen_pillars > 10000 || gen_alcoves < 0 || gen_alcoves > 10000)
+          throw Error("--pillars and --alcoves must be between 0 and 10000");
+        p = gen_kind == "pillars" ? random_pillared_room(gen_pillars, gen_alcoves, gen_seed)
+                                  : random_corridor_loop(gen_alcoves, gen_pillars, gen_seed);
+      } else {
+        throw Error("unknown plan kind '" + gen_kind + "' (star, comb, pillars, corridor)");
+      }
+      write_output(gen_out, [&](std::ostream& o) { o << polygon_wkt(p); });
+      commit_outputs();
+      return 0;
     }
     if (batch_cmd->parsed()) {
       (void)batch_plan.options();  // every option checked before any plan is read

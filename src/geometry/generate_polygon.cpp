@@ -36,6 +36,124 @@ Polygon random_star_polygon(int n, std::uint64_t seed, double radius) {
   throw Error("random_star_polygon: no simple polygon in 100 draws (n too large for the radius?)");
 }
 
+namespace {
+
+/// Exact angular order round the origin of integer points (neither the origin; |coordinates| <
+/// 2^30, so cross products are exact in 64 bits): by half-plane (upper: y > 0, or y == 0 and
+/// x > 0), then by the sign of the cross product.
+bool angle_less(const std::array<long long, 2>& a, const std::array<long long, 2>& b) {
+  const auto upper = [](const std::array<long long, 2>& p) { return p[1] > 0 || (p[1] == 0 && p[0] > 0); };
+  if (upper(a) != upper(b)) return upper(a);
+  return (a[0]) * b[1] - (a[1]) * b[0] > 0;
+}
+
+bool same_direction(const std::array<long long, 2>& a, const std::array<long long, 2>& b) {
+  return (a[0]) * b[1] == (a[1]) * b[0] &&
+         (a[0] > 0) == (b[0] > 0) && (a[1] > 0) == (b[1] > 0);
+}
+
+}  // namespace
+
+Polygon star_polygon(int n, std::uint64_t seed, double radius) {
+  if (n < 3) throw Error("star_polygon: n must be at least 3");
+  if (!(radius >= 1) || radius > 1e15) throw Error("star_polygon: the radius must be between 1 and 1e15");
+  // Integer points are drawn at radii up to big = radius * 2^k in [2^29, 2^30) (cross products of
+  // two stay below 2^61, exact in 64 bits; ~10^17 directions, plenty for any n), then scaled by
+  // 2^-k: exact, and exact as doubles.
+  int k = 0;
+  while (radius * std::ldexp(1.0, k) < std::ldexp(1.0, 29)) ++k;
+  while (radius * std::ldexp(1.0, k) >= std::ldexp(1.0, 30)) --k;
+  const double big = radius * std::ldexp(1.0, k);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI), r(big / 20, big);
+  std::vector<std::array<long long, 2>> pts;
+  pts.reserve(static_cast<std::size_t>(n) + n / 8 + 16);
+  for (int round = 0; round < 64; ++round) {
+    while (static_cast<int>(pts.size()) < n + n / 16 + 8) {
+      const double a = angle(rng), rr = r(rng);
+      const std::array<long long, 2> p{std::llround(rr * std::cos(a)), std::llround(rr * std::sin(a))};
+      if (p[0] != 0 || p[1] != 0) pts.push_back(p);
+    }
+    std::sort(pts.begin(), pts.end(), angle_less);
+    // one point per direction (the farthest would do as well: keep the first drawn order's first)
+    std::vector<std::array<long long, 2>> kept;
+    for (const auto& p : pts)
+      if (kept.empty() || !same_direction(kept.back(), p)) kept.push_back(p);
+    if (static_cast<int>(kept.size()) >= n) {
+      // n of them, evenly spread over the sorted order, so the angular gaps stay small
+      std::vector<std::array<long long, 2>> chosen;
+      chosen.reserve(n);
+      for (int i = 0; i < n; ++i) chosen.push_back(kept[static_cast<std::size_t>(i) * kept.size() / n]);
+      // every turn round the origin strictly counter-clockwise and below pi: star-shaped, simple
+      bool ok = true;
+      for (int i = 0; i < n && ok; ++i) {
+        const auto &a = chosen[i], &b = chosen[(i + 1) % n];
+        ok = (a[0]) * b[1] - (a[1]) * b[0] > 0;
+      }
+      if (ok) {
+        RawPolygon raw;
+        raw.source = "star-" + std::to_string(n) + "-" + std::to_string(seed);
+        mpz_class two(1);
+        two <<= std::abs(k);
+        const Rational unit = k > 0 ? Rational(mpz_class(1), two) : Rational(two);
+        for (const auto& p : chosen)
+          raw.ring.push_back({Rational(mpz_class(std::to_string(p[0]))) * unit, Rational(mpz_class(std::to_string(p[1]))) * unit});
+        return validate_polygon(raw);
+      }
+    }
+    pts = std::move(kept);  // too few directions (or a gap of pi or more): draw more
+  }
+  throw Error("star_polygon: could not draw " + std::to_string(n) + " directions");
+}
+
+namespace {
+
+std::string decimal(const Rational& q) {
+  mpz_class den = q.get_den();
+  int a = 0, b = 0;
+  while (mpz_divisible_ui_p(den.get_mpz_t(), 2)) den /= 2, ++a;
+  while (mpz_divisible_ui_p(den.get_mpz_t(), 5)) den /= 5, ++b;
+  if (den != 1) throw Error("polygon_wkt: " + q.get_str() + " has no finite decimal");
+  const int digits = std::max(a, b);
+  mpz_class scale;
+  mpz_ui_pow_ui(scale.get_mpz_t(), 10, static_cast<unsigned long>(digits));
+  const mpz_class scaled = q.get_num() * (scale / q.get_den());
+  std::string s = mpz_class(abs(scaled)).get_str();
+  if (digits > 0) {
+    if (static_cast<int>(s.size()) <= digits) s.insert(0, digits + 1 - s.size(), '0');
+    s.insert(s.size() - digits, ".");
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return (scaled < 0 ? "-" : "") + s;
+}
+
+void ring_text(std::string& out, const std::vector<Point>& ring, const Rational& scale) {
+  out += "(";
+  for (std::size_t i = 0; i <= ring.size(); ++i) {
+    const Point& p = ring[i % ring.size()];
+    out += (i ? ", " : "") + decimal(p.x * scale) + " " + decimal(p.y * scale);
+  }
+  out += ")";
+}
+
+}  // namespace
+
+std::string polygon_wkt(const Polygon& polygon) {
+  // A validated polygon holds the input's coordinates times 2^frame_exponent: undo it, exactly.
+  mpz_class two(1);
+  const int e = std::abs(polygon.frame_exponent);
+  two <<= e;
+  const Rational scale = polygon.frame_exponent > 0 ? Rational(mpz_class(1), two) : Rational(two);
+  std::string out = "POLYGON(";
+  ring_text(out, polygon.vertices, scale);
+  for (const auto& hole : polygon.holes) {
+    out += ", ";
+    ring_text(out, hole, scale);
+  }
+  return out + ")\n";
+}
+
 Polygon random_comb_polygon(int teeth, std::uint64_t seed) {
   if (teeth < 1) throw Error("random_comb_polygon: at least one tooth");
   std::mt19937_64 rng(seed);

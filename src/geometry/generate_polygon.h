@@ -2,6 +2,7 @@
 /// @file generate_polygon.h
 /// Seeded random simple polygons with integer coordinates, for tests and benchmarks.
 #include <cstdint>
+#include <string>
 
 #include "types.h"
 
@@ -10,6 +11,17 @@ namespace guardspeed {
 /// A random star-shaped polygon around the origin: n sorted random angles, random radii in
 /// [radius/20, radius]. Redraws until the rounded polygon is simple (proved by triangulating it).
 Polygon random_star_polygon(int n, std::uint64_t seed, double radius = 1e7);
+
+/// A random star-shaped polygon around the origin with exactly n vertices, simple by
+/// construction at any size and radius (1 to 1e15): random points at radii in
+/// [radius/20, radius] on a grid of 2^30 steps over the radius (dyadic coordinates, exact as
+/// doubles), sorted by their exact angle round the origin, one per direction, every turn round the
+/// origin counter-clockwise and below pi. O(n log n).
+Polygon star_polygon(int n, std::uint64_t seed, double radius = 1e7);
+
+/// The polygon as WKT, `POLYGON((x y, ...), (hole), ...)`, every coordinate exact (integers, or
+/// decimals of dyadic rationals). @throws Error for a coordinate without a finite decimal.
+std::string polygon_wkt(const Polygon& polygon);
 
 /// A random orthogonal comb: a bar 0 <= y <= 1 carrying `teeth` teeth of random widths, gaps and
 /// heights; 4 * teeth vertices. Simple by construction.

@@ -134,8 +134,13 @@ RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const
     case InputFormat::kCsv: raw.ring = parse_csv(t, where, &raw.holes); break;
     case InputFormat::kGraphml: raw.ring = parse_graphml(t, where, &raw.holes); break;
   }
-  std::size_t vertices = raw.ring.size();
-  for (const auto& hole : raw.holes) vertices += hole.size();
+  // Vertices as planned: a ring's closing vertex (a repeat of its first, as WKT, GeoJSON and CSV
+  // write it) does not count.
+  const auto count = [](const std::vector<Point>& ring) {
+    return ring.size() - (ring.size() > 1 && ring.front() == ring.back() ? 1 : 0);
+  };
+  std::size_t vertices = count(raw.ring);
+  for (const auto& hole : raw.holes) vertices += count(hole);
   if (vertices > kMaxInputVertices)
     throw Error(where + ": " + std::to_string(vertices) + " vertices; at most " +
                 std::to_string(kMaxInputVertices) + " are planned");
