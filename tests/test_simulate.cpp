@@ -1,6 +1,8 @@
 // Simulated intruders against the whole-polygon strategy (model §6).
 #include <gtest/gtest.h>
 
+#include <iostream>
+
 #include <regex>
 #include <set>
 #include <sstream>
@@ -152,6 +154,45 @@ TEST(Simulate, NoSharedPolygonLosesSightAtFactorOne) {
     }
   }
   EXPECT_GT(runs, 200);
+}
+
+// Static covers and mixed plans (issue 21): the intruder models never lose sight at factor 1,
+// across the mobile cells (their own guards) and the rest (some static guard of the cover), on
+// every shared polygon of at most 250 vertices with the plan fewest.
+TEST(Simulate, StaticCoversAndMixedPlansNeverLoseSightAtFactorOne) {
+  int mixed = 0, covers = 0, runs = 0;
+  for (const std::string& file : test::shared_simple_polygons()) {
+    const Polygon p = test::load(test::data_path(file));
+    if (p.size() > 250) continue;
+    SolveOptions o;
+    o.plan = PlanChoice::kFewest;
+    const Report r = solve_polygon(p, o);
+    if (!r.cover_delivered) continue;
+    ASSERT_TRUE(r.proved()) << file;
+    const PolygonStrategy s = strategy_of(r);
+    ASSERT_TRUE(s.has_cover()) << file;
+    int mobile = 0;
+    for (int i = 0; i < s.size(); ++i) mobile += !s.held(i);
+    EXPECT_EQ(mobile, static_cast<int>(r.cover_mobile_cells.size())) << file;
+    (mobile ? mixed : covers) += 1;
+    for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kWallHugger, IntruderModel::kShadowSeeker}) {
+      const SimulationResult run = simulate(s, 1.0, seeded(m, 300, 2));
+      ++runs;
+      EXPECT_FALSE(run.first_loss) << file << " " << intruder_model_name(m);
+      EXPECT_FALSE(run.first_own_loss) << file << " " << intruder_model_name(m);
+    }
+    for (int i = 0; i < s.size(); ++i) {  // from inside each mobile cell, heading for its shadows
+      if (s.held(i)) continue;
+      SimulationOptions so = seeded(IntruderModel::kShadowSeeker, 300, 1);
+      so.start_cell = i;
+      const SimulationResult run = simulate(s, 1.0, so);
+      ++runs;
+      EXPECT_FALSE(run.first_own_loss) << file << " shadow-seeker from mobile cell " << i;
+    }
+  }
+  EXPECT_GE(mixed, 2);
+  EXPECT_GE(covers, 5);
+  std::cout << "static covers " << covers << ", mixed plans " << mixed << ", " << runs << " runs\n";
 }
 
 TEST(Simulate, AnimationHasOneMovingMarkPerGuardAndTheIntruder) {

@@ -505,8 +505,9 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
     for (PointD& p : o.path) p = {std::ldexp(p.x, k), std::ldexp(p.y, k)};
   }
   if (args.start_piece >= 0) o.start_cell = first_cell_of(strategy, args.start_piece);
-  out << "guardspeed simulate: " << report.path << " (" << size_text(report) << ", " << strategy.size()
-      << " guards, system V_g*/V_e = " << Up{report.speed_ratio} << ")\n";
+  out << "guardspeed simulate: " << report.path << " (" << size_text(report) << ", " << report.guards_total
+      << " guards" << (strategy.has_cover() ? report.cover_mobile_cells.empty() ? ", the static cover" : ", a mixed plan" : "")
+      << ", system V_g*/V_e = " << Up{report.speed_ratio} << ")\n";
   if (args.sweep) {
     out << "  sweep, intruder " << args.model << ", " << o.steps << " steps per run\n";
     out << "  (tracking breaks when the guard of the intruder's piece loses sight of it)\n";

@@ -69,6 +69,7 @@ void write_animation(const PolygonStrategy& strategy, const SimulationResult& ru
   for (const auto& hole : strategy.holes())
     out << "<polygon points=\"" << points_attr(view, hole) << "\" fill=\"#9a9a9a\" stroke=\"#222\" stroke-width=\"1.5\"/>\n";
   for (int i = 0; i < strategy.size(); ++i) {
+    if (strategy.held(i)) continue;  // a static cover's part: its guards are drawn below
     const GuardCell& c = strategy.cell(i).cell();
     out << "<polygon points=\"" << points_attr(view, c.ring) << "\" fill=\"none\" stroke=\"#999\" stroke-width=\"0.5\"/>\n";
     if (c.kind != GuardKind::kMobile) continue;
@@ -76,8 +77,13 @@ void write_animation(const PolygonStrategy& strategy, const SimulationResult& ru
       out << "<polyline points=\"" << points_attr(view, s.path.points)
           << "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-width=\"1.5\" stroke-dasharray=\"4 2\"/>\n";
   }
-  // Guards.
+  // Guards: a static cover's, then each cell's (but those the cover holds).
+  for (const Point& c : strategy.cover_guards()) {
+    const PointD p = view.map(to_double(c));
+    out << "<circle r=\"3.5\" fill=\"#2a8a2a\" cx=\"" << fmt(p.x) << "\" cy=\"" << fmt(p.y) << "\"/>\n";
+  }
   for (int i = 0; i < strategy.size(); ++i) {
+    if (strategy.held(i)) continue;
     std::vector<std::string> xs, ys;
     for (const Frame& f : run.frames) {
       const PointD p = view.map(f.guards[i]);

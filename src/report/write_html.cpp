@@ -156,9 +156,14 @@ json viewer_data(const Report& r, const SimulationResult* run) {
 
   if (run && !run->frames.empty()) {
     // Only guards that move are stored per frame; at most 1500 frames, evenly kept.
+    // (In a static cover or mixed plan only the plan's mobile cells' guards move.)
     std::vector<int> moving;
+    const auto in_plan = [&](int cell) {
+      return !r.cover_delivered || std::find(r.cover_mobile_cells.begin(), r.cover_mobile_cells.end(), cell) !=
+                                       r.cover_mobile_cells.end();
+    };
     for (std::size_t i = 0; i < guards.size(); ++i)
-      if (guards[i]["kind"] == "mobile") moving.push_back(static_cast<int>(i));
+      if (guards[i]["kind"] == "mobile" && in_plan(guards[i]["cell"].get<int>())) moving.push_back(static_cast<int>(i));
     const std::size_t total = run->frames.size(), keep = std::min<std::size_t>(total, 1500);
     json times = json::array(), intruder = json::array(), state = json::array(), positions = json::array();
     for (std::size_t f = 0; f < keep; ++f) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -305,16 +306,36 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
       const double speed = o.speed_factor * strategy.cell(i).cell().speed_ratio * evader_speed * (1 + 1e-9);
       guards[i] = strategy.cell(i).advance(guards[i], targets[i], speed * dt);
     }
-    // 3. In sight?
+    // 3. In sight? In a cell the static cover holds, the plan's promise is that some cover guard
+    // sees the intruder (that guard is "its own"); elsewhere the cell's guard does.
     const CellStrategy& own = strategy.cell(cell);
     const PointD xd = to_double(x);
-    const Point g = own.point_at(guards[cell]);
-    const bool own_sees = own.ring().contains_segment(x, xd, g, to_double(g));
+    Point g = own.point_at(guards[cell]);
+    bool own_sees = false;
+    if (strategy.held(cell)) {
+      const std::vector<Point>& cover = strategy.cover_guards();
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Point& c : cover) {
+        const PointD cd = to_double(c);
+        if (world.sees(x, xd, c, cd)) {
+          own_sees = true;
+          g = c;
+          break;
+        }
+        const double d = std::hypot(cd.x - xd.x, cd.y - xd.y);
+        if (d < nearest) nearest = d, g = c;  // reported as its guard when none sees it
+      }
+    } else {
+      own_sees = own.ring().contains_segment(x, xd, g, to_double(g));
+    }
     bool seen = own_sees;
     for (int i = 0; i < strategy.size() && !seen; ++i) {
+      if (strategy.held(i)) continue;  // not a guard of this plan
       const Point gi = strategy.cell(i).point_at(guards[i]);
       seen = world.sees(x, xd, gi, to_double(gi));
     }
+    for (std::size_t i = 0; i < strategy.cover_guards().size() && !seen; ++i)
+      seen = world.sees(x, xd, strategy.cover_guards()[i], to_double(strategy.cover_guards()[i]));
     ++result.steps;
     result.steps_in_sight += seen;
     result.steps_own_guard += own_sees;

@@ -267,8 +267,31 @@ std::vector<GuardCell> guard_cells(const Report& report) {
 }
 
 PolygonStrategy report_strategy(const Report& report) {
-  PolygonStrategy s(report.polygon.vertices, guard_cells(report));
+  std::vector<GuardCell> cells = guard_cells(report);
+  std::vector<char> held;
+  if (report.cover_delivered && report.static_cover) {
+    // The plan's mobile cells (ids of report.cells) among the guard cells, which list each
+    // merged cell's guards in turn.
+    std::vector<char> mobile(cells.size(), 0);
+    for (int id : report.cover_mobile_cells) {
+      int first = 0;
+      for (int i = 0; i < id; ++i) first += static_cast<int>(report.cells.at(i).guards.size());
+      mobile.at(first) = 1;
+    }
+    held.assign(cells.size(), 1);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (mobile[i]) {
+        held[i] = 0;
+        continue;
+      }
+      cells[i].kind = GuardKind::kStatic;  // not a guard of this plan: it stays put and sees nothing
+      cells[i].position = cells[i].ring.front();
+      cells[i].speed_ratio = 0;
+    }
+  }
+  PolygonStrategy s(report.polygon.vertices, std::move(cells));
   if (report.cut) s.set_holes(report.cut->outer, report.cut->holes);
+  if (!held.empty()) s.set_static_cover(report.static_cover->guards, std::move(held));
   return s;
 }
 

@@ -162,6 +162,17 @@ class PolygonStrategy {
   const std::vector<Point>& outer() const { return outer_.empty() ? polygon_ : outer_; }
   const std::vector<std::vector<Point>>& holes() const { return holes_; }
 
+  /// A static cover or mixed plan (docs/static_cover.md): the cover's static guards, and per cell
+  /// whether the cover holds it (its own guard is not part of the plan and stays put; some cover
+  /// guard sees every point of it). The other cells are the plan's mobile cells.
+  void set_static_cover(std::vector<Point> guards, std::vector<char> held) {
+    cover_guards_ = std::move(guards);
+    held_ = std::move(held);
+  }
+  const std::vector<Point>& cover_guards() const { return cover_guards_; }
+  bool held(int i) const { return !held_.empty() && held_[i]; }
+  bool has_cover() const { return !held_.empty(); }
+
   /// A cell holding x (closed), trying `hint` and its neighbours first; -1 if x is outside P.
   int locate(const Point& x, int hint = -1) const;
   /// The target position of every guard for an intruder at x in cell `at`.
@@ -179,9 +190,13 @@ class PolygonStrategy {
   std::vector<std::vector<Point>> holes_;
   std::vector<CellStrategy> cells_;
   std::vector<std::vector<Neighbour>> adjacency_;
+  std::vector<Point> cover_guards_;
+  std::vector<char> held_;
 };
 
-/// The whole-polygon strategy of a report's delivered cells (with its holes, if any).
+/// The whole-polygon strategy of a report's delivered plan (with its holes, if any): its cells;
+/// for a delivered static cover or mixed plan, the cell plan's cells with the cover's guards, the
+/// cells outside the plan's mobile cells held by the cover (their guards made static).
 PolygonStrategy report_strategy(const Report& report);
 
 }  // namespace guardspeed
