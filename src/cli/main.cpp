@@ -837,7 +837,7 @@ int main(int argc, char** argv) {
       partition.merge = MergeMethod::kNone;
       const Report r = solve_input(plan_args.file, partition, report_progress);
       const std::vector<FrontPoint> front =
-          guard_speed_front(r, options, 8, plan_args.progress ? report_progress : ProgressFn{});
+          guard_speed_front(r, options, 8, 4, plan_args.progress ? report_progress : ProgressFn{});
       std::ostream null_stream(nullptr);
       std::ostream& out = quiet ? null_stream : dashes ? std::cerr : std::cout;
       out << "guardspeed front: " << r.path << " (" << size_text(r) << "; the paper's partition: "
@@ -846,8 +846,9 @@ int main(int argc, char** argv) {
       char line[160];
       for (const FrontPoint& p : front) {
         std::snprintf(line, sizeof line, "  %6d   %8s   %6d   %5s   solve --max-speed-ratio %.17g%s\n", p.guards,
-                      fixed_up(p.speed_ratio).c_str(), p.mobile, p.static_cover ? "-" : std::to_string(p.cells).c_str(), p.cap,
-                      p.static_cover ? "   (the static cover)" : "");
+                      fixed_up(p.speed_ratio).c_str(), p.mobile,
+                      p.static_cover || p.mixed ? "-" : std::to_string(p.cells).c_str(), p.cap,
+                      p.static_cover ? "   (the static cover)" : p.mixed ? " --plan fewest   (a mixed plan)" : "");
         out << line;
       }
       if (!front_csv.empty()) write_output(front_csv, [&](std::ostream& o) { write_front_csv(front, o); });

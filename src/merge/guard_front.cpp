@@ -9,7 +9,7 @@
 namespace guardspeed {
 
 std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOptions& options, int max_caps,
-                                          const ProgressFn& progress) {
+                                          int max_mixed, const ProgressFn& progress) {
   std::vector<double> speeds;
   for (const auto& mobile : partition.mobile)
     if (!mobile.empty()) speeds.push_back(piece_speed_ratio(mobile));
@@ -24,12 +24,52 @@ std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOp
   std::sort(caps.begin(), caps.end());
   caps.erase(std::unique(caps.begin(), caps.end()), caps.end());
   std::vector<FrontPoint> all;
+  // The caps at which a mixed plan is tried: up to max_mixed of those above 0, spread.
+  std::vector<double> mixed_caps;
+  const std::vector<double> positive(caps.begin() + 1, caps.end());
+  const int tries = options.verify && !partition.cut ? std::min<int>(max_mixed, static_cast<int>(positive.size())) : 0;
+  for (int i = 0; i < tries; ++i)
+    mixed_caps.push_back(positive[tries == 1 ? positive.size() - 1 : (positive.size() - 1) * i / (tries - 1)]);
+  int n = partition.polygon.size();
+  for (const auto& hole : partition.polygon.holes) n += static_cast<int>(hole.size());
+  if (n > options.cover_max_vertices) mixed_caps.clear();
   for (const double cap : caps) {
     if (progress) progress("front: cap " + std::to_string(cap));
     Report q = partition;
     SolveOptions o = options;
     o.max_speed_ratio = cap;
     merge_report(q, o);
+    if (std::find(mixed_caps.begin(), mixed_caps.end(), cap) != mixed_caps.end() && q.proved()) {
+      // As solve --plan fewest at this cap: the merged plan's proved mobile cells offered to the cover.
+      std::vector<cover::MobileCellOffer> offers;
+      std::vector<double> speed;
+      for (const MergedCell& c : q.cells) {
+        if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
+        cover::MobileCellOffer offer;
+        for (int piece : c.pieces)
+          for (int t : q.partition.pieces[piece].triangles) offer.triangles.push_back(t);
+        offer.speed_ratio = c.speed_ratio;
+        offers.push_back(std::move(offer));
+        speed.push_back(c.speed_ratio);
+      }
+      if (!offers.empty()) {
+        if (progress) progress("front: mixed plan at cap " + std::to_string(cap));
+        const CoverOutcome m = compute_static_cover(report_floor(q), o, progress, std::move(offers), &q.triangulation);
+        if (m.ok() && !m.cover->mobile_cells.empty()) {
+          FrontPoint p;
+          p.cap = cap;
+          p.mixed = true;
+          p.proved = true;
+          p.mobile = static_cast<int>(m.cover->mobile_cells.size());
+          p.guards = static_cast<int>(m.cover->guards.size()) + p.mobile;
+          for (int k : m.cover->mobile_cells) p.speed_ratio = std::max(p.speed_ratio, speed.at(k));
+          // Only where solve --plan fewest delivers it: fewer guards than the cells, or as few
+          // at a lower speed.
+          if (p.guards < q.guards_total || (p.guards == q.guards_total && p.speed_ratio < q.speed_ratio))
+            all.push_back(p);
+        }
+      }
+    }
     FrontPoint p;
     p.cap = cap;
     p.guards = q.guards_total;

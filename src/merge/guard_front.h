@@ -17,6 +17,7 @@ struct FrontPoint {
   int cells = 0;
   bool proved = false;     ///< every cell proved (always, by construction; checked)
   bool static_cover = false;  ///< the static cover (static guards that share what they see)
+  bool mixed = false;         ///< a mixed plan: static guards and mobile cells (solve --plan fewest)
 };
 
 /// The Pareto front of (guards, proved V_g*/V_e) for the plan `partition` (verified, not merged):
@@ -24,8 +25,14 @@ struct FrontPoint {
 /// `max_caps` of them, spread over their range), the partition's own ratio, and no cap (1e12).
 /// At cap 0 the static cover competes too (computed as `solve --plan fewest` does, within
 /// `options.cover_max_vertices`): `solve --max-speed-ratio 0` delivers the better of the two.
+/// Mixed plans (the cover with the merged plan's mobile cells offered, as `solve --plan fewest
+/// --max-speed-ratio cap` computes and delivers them) compete at up to `max_mixed` of the caps
+/// above 0, spread over them (plans without holes, within `options.cover_max_vertices`).
+/// Mixed plans (the cover with the merged plan's mobile cells offered, as `solve --plan fewest
+/// --max-speed-ratio cap` computes them) compete at up to `max_mixed` of the caps, spread over
+/// them (plans without holes).
 /// Only the non-dominated points are kept, fewest guards last.
 std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOptions& options, int max_caps = 8,
-                                          const ProgressFn& progress = {});
+                                          int max_mixed = 4, const ProgressFn& progress = {});
 
 }  // namespace guardspeed

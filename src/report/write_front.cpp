@@ -9,13 +9,19 @@
 
 namespace guardspeed {
 
+/// The plan a point is, and the --plan that reproduces it with its cap: cells (the default),
+/// static-cover (at cap 0, as solve delivers it), mixed (--plan fewest).
+static std::string front_plan_name(const FrontPoint& p) {
+  return p.mixed ? "mixed" : p.static_cover ? "static-cover" : "cells";
+}
+
 void write_front_csv(const std::vector<FrontPoint>& front, std::ostream& out) {
   // Every number round-trips (17 digits): a cap read back reproduces the point exactly.
   const std::streamsize precision = out.precision(17);
-  out << "max_speed_ratio,guards,speed_ratio,mobile_guards,cells,proved\n";
+  out << "max_speed_ratio,guards,speed_ratio,mobile_guards,cells,proved,plan\n";
   for (const FrontPoint& p : front)
     out << p.cap << ',' << p.guards << ',' << p.speed_ratio << ',' << p.mobile << ',' << p.cells << ','
-        << (p.proved ? "true" : "false") << '\n';
+        << (p.proved ? "true" : "false") << ',' << front_plan_name(p) << '\n';
   out.precision(precision);
 }
 
@@ -28,7 +34,8 @@ void write_front_json(const std::string& input, const std::vector<FrontPoint>& f
                       {"speed_ratio", p.speed_ratio},
                       {"mobile_guards", p.mobile},
                       {"cells", p.cells},
-                      {"proved", p.proved}});
+                      {"proved", p.proved},
+                      {"plan", front_plan_name(p)}});
   const nlohmann::ordered_json j = {{"schema", "guardspeed-front/1"},
                                     {"input", input},
                                     {"partition", {{"guards", partition_guards}, {"speed_ratio", partition_ratio}}},

@@ -134,20 +134,29 @@ def test_path_objects_and_bad_threads():
         guardspeed.solve(OFFICE, threads=-1)
 
 
-def test_front_csv_caps_round_trip():
+@pytest.mark.parametrize("name", ["randsimple-100-1.pol", "randsimple-500-1.pol"])
+def test_front_csv_caps_round_trip(name):
+    """Every point of the front, read from its CSV text, is the plan solve gives at that cap (with
+    --plan fewest for a mixed plan): the same guards, kind and proved speed."""
     import csv
     import io
-    plan = os.path.join(os.environ["GUARDSPEED_DATA"], "agplib", "randsimple-100-1.pol")
+    plan = os.path.join(os.environ["GUARDSPEED_DATA"], "agplib", name)
     rows = list(csv.DictReader(io.StringIO(subprocess.run([CLI, "front", plan, "--csv", "-", "-q"],
                                                           capture_output=True, text=True, check=True).stdout)))
     points = json.loads(subprocess.run([CLI, "front", plan, "--json", "-", "-q"], capture_output=True, text=True,
                                        check=True).stdout)["front"]
     assert len(rows) == len(points) >= 2
+    if name.startswith("randsimple-500"):
+        assert sum(r["plan"] == "mixed" for r in rows) >= 2  # the front goes through mixed plans
+        assert rows[0]["plan"] == "static-cover"
     for row, p in zip(rows, points):
         assert float(row["max_speed_ratio"]) == p["max_speed_ratio"]  # not rounded to 6 digits
-        assert float(row["speed_ratio"]) == p["speed_ratio"]
-        again = guardspeed.solve(plan, max_speed_ratio=float(row["max_speed_ratio"]))
+        assert float(row["speed_ratio"]) == p["speed_ratio"] and row["plan"] == p["plan"]
+        again = guardspeed.solve(plan, max_speed_ratio=float(row["max_speed_ratio"]),
+                                 plan="fewest" if row["plan"] == "mixed" else "auto")
         assert again["guards_total"] == int(row["guards"])
+        assert again["plan_kind"] == row["plan"]
+        assert again["speed_ratio"] == float(row["speed_ratio"])
 
 
 def test_guardspeed_dask_gathers_rows_as_batch_does(tmp_path):
