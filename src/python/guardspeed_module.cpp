@@ -156,12 +156,14 @@ PYBIND11_MODULE(_guardspeed, m) {
       "solve",
       [](const std::string& path, double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
          const std::string& partition_rule, bool verify, std::optional<std::string> format, const std::string& plan,
-         std::optional<double> time_limit, std::optional<int> threads) {
+         std::optional<double> time_limit, std::optional<int> threads, const std::string& units, const std::string& crs) {
         SolveOptions o;
         try {
           o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan, time_limit);
           if (format) o.format = parse_format_name(*format);
           if (threads) o.threads = *threads;
+          o.units = units;
+          o.crs = crs;
           check_options(o);
         } catch (const Error& e) {
           throw py::value_error(one_line(e.what()));
@@ -171,7 +173,7 @@ PYBIND11_MODULE(_guardspeed, m) {
       py::arg("path"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
       py::arg("format") = py::none(), py::arg("plan") = "auto", py::arg("time_limit") = py::none(),
-      py::arg("threads") = py::none(),
+      py::arg("threads") = py::none(), py::arg("units") = "", py::arg("crs") = "",
       "Plans and proves the floor plan in `path` (pol, poly, wkt, geojson, csv, graphml[.xz]); returns the "
       "report as a dict (the JSON report's fields). `plan`: auto, cells, cover (the static cover, the art "
       "gallery problem) or fewest, as for `guardspeed solve --plan`. `time_limit`: seconds, then TimeoutError; "
@@ -182,11 +184,13 @@ PYBIND11_MODULE(_guardspeed, m) {
       [](const std::vector<std::pair<double, double>>& points, double evader_speed, const std::string& merge,
          std::optional<double> max_speed_ratio, const std::string& partition_rule, bool verify,
          const std::vector<std::vector<std::pair<double, double>>>& holes, const std::string& plan,
-         std::optional<double> time_limit, std::optional<int> threads) {
+         std::optional<double> time_limit, std::optional<int> threads, const std::string& units, const std::string& crs) {
         SolveOptions o;
         try {
           o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan, time_limit);
           if (threads) o.threads = *threads;
+          o.units = units;
+          o.crs = crs;
           check_options(o);
         } catch (const Error& e) {
           throw py::value_error(one_line(e.what()));
@@ -213,7 +217,7 @@ PYBIND11_MODULE(_guardspeed, m) {
       py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
       py::arg("holes") = std::vector<std::vector<std::pair<double, double>>>{}, py::arg("plan") = "auto",
-      py::arg("time_limit") = py::none(), py::arg("threads") = py::none(),
+      py::arg("time_limit") = py::none(), py::arg("threads") = py::none(), py::arg("units") = "", py::arg("crs") = "",
       "Plans and proves the polygon with vertices `points` ([(x, y), ...], either orientation, each double "
       "taken exactly) and holes `holes` ([[(x, y), ...], ...]); returns the report as a dict. `time_limit`, "
       "`threads`: as for solve.");

@@ -190,3 +190,15 @@ def test_guardspeed_dask_gathers_rows_as_batch_does(tmp_path):
             ra.pop("timings_ms"), rb.pop("timings_ms")
             assert ra == rb
     assert guardspeed.dask.plans_in(os.path.dirname(plans[0]))  # a folder lists its plans
+
+
+def test_units_and_crs_are_labels_in_the_report():
+    r = guardspeed.solve(OFFICE, units="m", crs="EPSG:25832", threads=1)
+    assert r["input"]["units"] == "m" and r["input"]["crs"] == "EPSG:25832"
+    plain = guardspeed.solve(OFFICE, threads=1)
+    assert "units" not in plain["input"] and plain["guards_total"] == r["guards_total"]
+    assert guardspeed.solve_polygon([(0, 0), (4, 0), (4, 3), (0, 3)], units="ft")["input"]["units"] == "ft"
+    with pytest.raises(ValueError, match="--units"):
+        guardspeed.solve(OFFICE, units="furlong")
+    with pytest.raises(ValueError, match="--crs must be EPSG"):
+        guardspeed.solve(OFFICE, crs="WGS84")

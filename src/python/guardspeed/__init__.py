@@ -27,7 +27,7 @@ Point = Tuple[float, float]
 def solve(path: Union[str, "os.PathLike[str]"], evader_speed: float = 1.0, merge: str = "optimal",
           max_speed_ratio: Optional[float] = None, partition_rule: str = "hybrid", verify: bool = True,
           format: Optional[str] = None, plan: str = "auto", time_limit: Optional[float] = None,
-          threads: Optional[int] = None) -> Dict[str, Any]:
+          threads: Optional[int] = None, units: str = "", crs: str = "") -> Dict[str, Any]:
     """Plans and proves the floor plan in ``path`` and returns its report as a dict.
 
     path: a .pol, .poly, .wkt, .geojson/.json, .csv or .graphml[.xz] file (``format`` overrides the
@@ -40,19 +40,21 @@ def solve(path: Union[str, "os.PathLike[str]"], evader_speed: float = 1.0, merge
     plan: auto, cells, cover (the static cover, the art gallery problem) or fewest.
     time_limit: seconds; the run then raises TimeoutError (default: no limit).
     threads: worker threads (default: one per core, at most 8); give 1 in a pool of processes.
+    units: the plan's length unit (m, cm, mm, km, ft, in), a label in the report (``input.units``).
+    crs: the plan's coordinate reference system, "EPSG:<code>" (``input.crs``); nothing is reprojected.
     """
     return _guardspeed.solve(os.fspath(path), evader_speed, merge, max_speed_ratio, partition_rule, verify, format,
-                             plan, time_limit, threads)
+                             plan, time_limit, threads, units, crs)
 
 
 def solve_polygon(points: Sequence[Point], evader_speed: float = 1.0, merge: str = "optimal",
                   max_speed_ratio: Optional[float] = None, partition_rule: str = "hybrid", verify: bool = True,
                   holes: Sequence[Sequence[Point]] = (), plan: str = "auto", time_limit: Optional[float] = None,
-                  threads: Optional[int] = None) -> Dict[str, Any]:
+                  threads: Optional[int] = None, units: str = "", crs: str = "") -> Dict[str, Any]:
     """Plans and proves the polygon with vertices ``points`` ([(x, y), ...], either orientation, each
     double taken exactly) and holes ``holes`` ([[(x, y), ...], ...]); returns the report as a dict.
     The other arguments are those of :func:`solve`.
     """
     return _guardspeed.solve_polygon([tuple(p) for p in points], evader_speed, merge, max_speed_ratio,
                                      partition_rule, verify, [[tuple(p) for p in h] for h in holes], plan,
-                                     time_limit, threads)
+                                     time_limit, threads, units, crs)
