@@ -10,13 +10,11 @@ Usage: benchmarks/report_table.py build/guardspeed [N ...] [--runs R] [--options
 import math
 import os
 import random
-import resource
 import shlex
 import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
 
 def star(n, seed=24):
@@ -31,18 +29,6 @@ def star(n, seed=24):
         r = rng.uniform(1e6, 3e6)
         out.append("%d %d" % (round(r * math.cos(a)), round(r * math.sin(a))))
     return "POLYGON((" + ", ".join(out + out[:1]) + "))\n"
-
-
-def run(args):
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    t = time.monotonic()
-    p = subprocess.run(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    wall = time.monotonic() - t
-    peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    if p.returncode not in (0, 2):
-        raise SystemExit("%s: %s" % (" ".join(args), p.stderr))
-    # ru_maxrss of the children is the largest of any child so far: run each in a fresh process
-    return wall, peak, before
 
 
 def measure(cli, plan, extra, out):

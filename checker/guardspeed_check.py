@@ -198,16 +198,16 @@ def locate(p, ring):
     return 1 if inside else -1
 
 
-def segment_in(p, q, ring):
-    """The closed segment pq lies in the closed polygon `ring`."""
+def segment_in_sides(p, q, sides, where):
+    """The closed segment pq lies in the closed region bounded by `sides` (pairs of points; the
+    sides near pq are enough), `where` locating a point in it (1 in, 0 on, -1 out): no proper
+    crossing, and every ring vertex on pq and every midpoint between them located inside or on."""
     if p == q:
-        return locate(p, ring) >= 0
+        return where(p) >= 0
     d = sub(q, p)
     dd = dot(d, d)
     ts = {F(0), F(1)}
-    n = len(ring)
-    for i in range(n):
-        a, b = ring[i], ring[(i + 1) % n]
+    for a, b in sides:
         o1, o2, o3, o4 = orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)
         if o1 * o2 < 0 and o3 * o4 < 0:
             return False  # a proper crossing
@@ -215,14 +215,15 @@ def segment_in(p, q, ring):
             if on_segment(x, p, q):
                 ts.add(dot(sub(x, p), d) / dd)
     ts = sorted(ts)
-    for t in ts:
-        if locate((p[0] + t * d[0], p[1] + t * d[1]), ring) < 0:
-            return False
-    for t0, t1 in zip(ts, ts[1:]):
-        m = (t0 + t1) / 2
-        if locate((p[0] + m * d[0], p[1] + m * d[1]), ring) < 0:
-            return False
-    return True
+    points = [(p[0] + t * d[0], p[1] + t * d[1]) for t in ts]
+    points += [(p[0] + (t0 + t1) / 2 * d[0], p[1] + (t0 + t1) / 2 * d[1]) for t0, t1 in zip(ts, ts[1:])]
+    return all(where(x) >= 0 for x in points)
+
+
+def segment_in(p, q, ring):
+    """The closed segment pq lies in the closed polygon `ring`."""
+    n = len(ring)
+    return segment_in_sides(p, q, [(ring[i], ring[(i + 1) % n]) for i in range(n)], lambda x: locate(x, ring))
 
 
 def hull(points):
@@ -814,22 +815,7 @@ class FloorIndex:
 
     def segment_in(self, p, q):
         """The closed segment pq lies in the closed floor."""
-        if p == q:
-            return self.locate(p) >= 0
-        d = sub(q, p)
-        dd = dot(d, d)
-        ts = {F(0), F(1)}
-        for a, b in self.near(p, q):
-            o1, o2, o3, o4 = orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)
-            if o1 * o2 < 0 and o3 * o4 < 0:
-                return False
-            for x in (a, b):
-                if on_segment(x, p, q):
-                    ts.add(dot(sub(x, p), d) / dd)
-        ts = sorted(ts)
-        points = [(p[0] + t * d[0], p[1] + t * d[1]) for t in ts]
-        points += [(p[0] + (t0 + t1) / 2 * d[0], p[1] + (t0 + t1) / 2 * d[1]) for t0, t1 in zip(ts, ts[1:])]
-        return all(self.locate(x) >= 0 for x in points)
+        return segment_in_sides(p, q, self.near(p, q), self.locate)
 
 
 def point_inside(ring):

@@ -107,6 +107,21 @@ CoverOutcome compute_static_cover(const Polygon& polygon, const SolveOptions& op
   return out;
 }
 
+std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& r, std::vector<int>* cells) {
+  std::vector<cover::MobileCellOffer> offers;
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    const MergedCell& c = r.cells[i];
+    if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
+    cover::MobileCellOffer o;
+    for (int p : c.pieces)
+      for (int t : r.partition.pieces[p].triangles) o.triangles.push_back(t);
+    o.speed_ratio = c.speed_ratio;
+    offers.push_back(std::move(o));
+    if (cells) cells->push_back(static_cast<int>(i));
+  }
+  return offers;
+}
+
 Polygon report_floor(const Report& r) {
   if (!r.cut) return r.polygon;
   Polygon floor = r.polygon;
@@ -135,18 +150,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   r.cell_guards_total = r.guards_total, r.cell_speed_ratio = r.speed_ratio;
   std::vector<cover::MobileCellOffer> offers;
   std::vector<int> offer_cell;
-  if (plan == PlanChoice::kFewest && !r.cut && r.proved()) {
-    for (std::size_t i = 0; i < r.cells.size(); ++i) {
-      const MergedCell& c = r.cells[i];
-      if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
-      cover::MobileCellOffer o;
-      for (int p : c.pieces)
-        for (int t : r.partition.pieces[p].triangles) o.triangles.push_back(t);
-      o.speed_ratio = c.speed_ratio;
-      offers.push_back(std::move(o));
-      offer_cell.push_back(static_cast<int>(i));
-    }
-  }
+  if (plan == PlanChoice::kFewest && !r.cut && r.proved()) offers = mobile_cell_offers(r, &offer_cell);
   CoverOutcome outcome = compute_static_cover(floor, options, progress_in, std::move(offers), &r.triangulation);
   r.timings.cover_ms = outcome.ms;
   r.cover_check = outcome.check;

@@ -26,6 +26,10 @@ CoverOutcome compute_static_cover(const Polygon& floor, const SolveOptions& opti
                                   std::vector<cover::MobileCellOffer> mobile = {},
                                   const Triangulation* mobile_triangulation = nullptr);
 
+/// A merged cell plan's proved single-guard mobile cells, as offers to the static cover (their
+/// pieces' triangles, their speed), and the ids of `report.cells` they come from, in order.
+std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& report, std::vector<int>* cells = nullptr);
+
 /// The floor a report's plan stands on: the input's rings (with holes, before they were cut).
 Polygon report_floor(const Report& report);
 

@@ -41,17 +41,9 @@ std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOp
     merge_report(q, o);
     if (std::find(mixed_caps.begin(), mixed_caps.end(), cap) != mixed_caps.end() && q.proved()) {
       // As solve --plan fewest at this cap: the merged plan's proved mobile cells offered to the cover.
-      std::vector<cover::MobileCellOffer> offers;
+      std::vector<cover::MobileCellOffer> offers = mobile_cell_offers(q);
       std::vector<double> speed;
-      for (const MergedCell& c : q.cells) {
-        if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
-        cover::MobileCellOffer offer;
-        for (int piece : c.pieces)
-          for (int t : q.partition.pieces[piece].triangles) offer.triangles.push_back(t);
-        offer.speed_ratio = c.speed_ratio;
-        offers.push_back(std::move(offer));
-        speed.push_back(c.speed_ratio);
-      }
+      for (const cover::MobileCellOffer& offer : offers) speed.push_back(offer.speed_ratio);
       if (!offers.empty()) {
         if (progress) progress("front: mixed plan at cap " + std::to_string(cap));
         const CoverOutcome m = compute_static_cover(report_floor(q), o, progress, std::move(offers), &q.triangulation);
