@@ -25,12 +25,15 @@ class CMakeBuild(build_ext):
                        + os.environ.get("GUARDSPEED_CMAKE_ARGS", "").split(), check=True)
         jobs = os.environ.get("CMAKE_BUILD_PARALLEL_LEVEL", str(os.cpu_count() or 1))
         subprocess.run(["cmake", "--build", str(build), "--target", "guardspeed_python", "-j", jobs], check=True)
+        # The GDAL plugin (GIS formats), copied beside the module by the build where GDAL was found.
         built = sorted((build / "python" / "guardspeed").glob("_guardspeed*.so"))
         if not built:
             raise RuntimeError("the CMake build made no _guardspeed module")
         target = pathlib.Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(built[0], target)
+        for plugin in (build / "python" / "guardspeed").glob("libguardspeed_gdal.so"):
+            shutil.copyfile(plugin, target.parent / plugin.name)
 
 
 setup(

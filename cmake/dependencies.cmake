@@ -68,6 +68,25 @@ if(NOT TARGET guardspeed_ompl)
   target_link_libraries(guardspeed_ompl INTERFACE ${OMPL_LIBRARIES})
 endif()
 
+# expat parses GraphML (a real XML parser: CDATA, references, namespaces).
+find_package(EXPAT QUIET)
+guardspeed_require(EXPAT_FOUND libexpat1-dev "expat")
+
 # GMP's C++ interface (gmpxx) holds the exact coordinates in plain stage data.
 find_library(GMPXX_LIBRARY gmpxx)
 guardspeed_require(GMPXX_LIBRARY libgmp-dev "gmpxx")
+
+# GDAL/OGR (optional, libgdal-dev): GeoPackage, Shapefile, FlatGeobuf, KML, GML and DXF floor plans
+# in, --gpkg out. Found and used by default; without it those formats are refused in one line.
+option(GUARDSPEED_WITH_GDAL "Read and write GIS formats through GDAL (libgdal-dev)" ON)
+set(GUARDSPEED_HAVE_GDAL OFF)
+if(GUARDSPEED_WITH_GDAL)
+  find_package(GDAL CONFIG QUIET)
+  if(GDAL_FOUND)
+    set(GUARDSPEED_HAVE_GDAL ON)
+    message(STATUS "guardspeed: GDAL ${GDAL_VERSION} found: GIS formats in, --gpkg out")
+  else()
+    message(STATUS "guardspeed: GDAL not found (Debian: libgdal-dev): GeoPackage, Shapefile, FlatGeobuf, KML, "
+                   "GML and DXF input and --gpkg output are off")
+  endif()
+endif()

@@ -12,6 +12,7 @@ set(GUARDSPEED_PUBLIC_HEADERS
   src/geometry/exact_geometry.h src/strategy/strategy.h src/strategy/prove_strategy.h
   src/strategy/verify_strategy.h src/strategy/replan.h src/merge/merge_cells.h src/merge/guard_front.h
   src/report/write_json.h src/report/write_svg.h src/partition/cut_holes.h src/cover/static_cover.h
+  src/io/read_polygon.h src/io/read_gdal.h src/io/nest_outlines.h src/report/write_plans.h src/report/write_gpkg.h
   src/io/validate_polygon.h src/stop.h src/report/output_files.h src/report/write_geojson.h src/report/write_front.h
   src/report/write_certificate.h src/report/write_html.h src/strategy/simulate.h roadmap/ompl_roadmap.h
   solvers/speed_program.h)
@@ -33,6 +34,9 @@ endforeach()
 install(FILES ${PROJECT_BINARY_DIR}/generated/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/guardspeed)
 
 install(TARGETS guardspeed RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(GUARDSPEED_HAVE_GDAL)
+  install(TARGETS guardspeed_gdal LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/guardspeed)
+endif()
 install(TARGETS guardspeed_library EXPORT guardspeedTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -42,6 +46,9 @@ if(GUARDSPEED_BUILD_PYTHON)
   set(GUARDSPEED_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages"
       CACHE STRING "Where cmake --install puts the Python module (relative to the prefix)")
   install(TARGETS guardspeed_python LIBRARY DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)
+  if(GUARDSPEED_HAVE_GDAL)
+    install(TARGETS guardspeed_gdal LIBRARY DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)
+  endif()
   install(FILES ${PROJECT_SOURCE_DIR}/src/python/guardspeed/__init__.py ${PROJECT_SOURCE_DIR}/src/python/guardspeed/dask.py
               ${PROJECT_SOURCE_DIR}/src/python/guardspeed/py.typed
           DESTINATION ${GUARDSPEED_PYTHON_DIR}/guardspeed)

@@ -7,6 +7,7 @@ add_library(guardspeed_core
   geometry/generate_polygon.cpp
   geometry/star_region.cpp
   geometry/triangulate.cpp
+  io/nest_outlines.cpp
   io/parse_number.cpp
   io/read_csv.cpp
   io/read_geojson.cpp
@@ -24,11 +25,25 @@ add_library(guardspeed_core
   stop.cpp
 )
 add_library(guardspeed::core ALIAS guardspeed_core)
+# GIS formats go through the GDAL plugin (gdal/, a module loaded on first use: linking GDAL into
+# the program would cost every run ~70 ms of start-up); the core only finds and loads it.
+include(GNUInstallDirs)
+target_sources(guardspeed_core PRIVATE io/gdal_loader.cpp io/read_gdal.cpp)
+target_compile_definitions(guardspeed_core PRIVATE "GUARDSPEED_PLUGIN_DIR=\"${CMAKE_INSTALL_FULL_LIBDIR}/guardspeed\"")
+target_link_libraries(guardspeed_core PRIVATE ${CMAKE_DL_LIBS})
+if(GUARDSPEED_HAVE_GDAL)
+  target_compile_definitions(guardspeed_core PRIVATE GUARDSPEED_HAVE_GDAL)
+  add_library(guardspeed_gdal MODULE gdal/plugin.cpp gdal/read_layer.cpp gdal/write_gpkg.cpp)
+  target_include_directories(guardspeed_gdal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(guardspeed_gdal PRIVATE GDAL::GDAL ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json)
+  set_target_properties(guardspeed_gdal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                                                   CXX_VISIBILITY_PRESET hidden)
+endif()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/version.h @ONLY)
 target_include_directories(guardspeed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(guardspeed_core
   PUBLIC ${GMPXX_LIBRARY} gmp nlohmann_json::nlohmann_json
-  PRIVATE CGAL::CGAL LibLZMA::LibLZMA)
+  PRIVATE CGAL::CGAL LibLZMA::LibLZMA EXPAT::EXPAT)
 
 # The static cover (the art gallery problem): visibility polygons (CGAL), exact sight tests and
 # the integer program (COIN-OR CBC).
@@ -54,6 +69,8 @@ add_library(guardspeed_app
   report/output_files.cpp
   report/write_json.cpp
   report/write_html.cpp
+  report/write_gpkg.cpp
+  report/write_plans.cpp
   report/write_svg.cpp
   ${PROJECT_BINARY_DIR}/generated/report/viewer_assets.h
   strategy/plan_mobile_guard.cpp
@@ -96,6 +113,12 @@ if(GUARDSPEED_BUILD_PYTHON)
   # PYTHONPATH=build/python imports it as installed.
   set_target_properties(guardspeed_python PROPERTIES OUTPUT_NAME _guardspeed
                                                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/guardspeed)
+  if(GUARDSPEED_HAVE_GDAL)  # the plugin beside the module, as the package installs it
+    add_dependencies(guardspeed_python guardspeed_gdal)
+    add_custom_command(TARGET guardspeed_python POST_BUILD
+                       COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:guardspeed_gdal>
+                               ${PROJECT_BINARY_DIR}/python/guardspeed/)
+  endif()
   foreach(file __init__.py dask.py py.typed)
     configure_file(${CMAKE_CURRENT_SOURCE_DIR}/python/guardspeed/${file} ${PROJECT_BINARY_DIR}/python/guardspeed/${file}
                    COPYONLY)
@@ -104,4 +127,8 @@ endif()
 
 add_executable(guardspeed cli/main.cpp cli/batch.cpp)
 target_link_libraries(guardspeed PRIVATE guardspeed_app CLI11::CLI11)
+if(GUARDSPEED_HAVE_GDAL)
+  add_dependencies(guardspeed guardspeed_gdal)
+  add_dependencies(guardspeed_library guardspeed_gdal)
+endif()
 set_target_properties(guardspeed PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -223,8 +223,10 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
   Report report;
   report.path = polygon.source;
   report.evader_speed = options.evader_speed;
-  report.units = options.units;
-  report.crs = options.crs;
+  // Stated units and CRS win over the input's own (a GeoPackage layer's CRS, a GeoJSON "crs").
+  report.units = options.units.empty() ? polygon.units : options.units;
+  report.crs = options.crs.empty() ? polygon.crs : options.crs;
+  report.plan_name = polygon.name;
   report.rule = options.rule;
   int n = polygon.size();
   for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());
@@ -342,13 +344,53 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
 
 }  // namespace
 
+std::vector<Report> solve_file_plans(const std::string& path, const SolveOptions& options,
+                                     const ProgressFn& progress) {
+  check_options(options);
+  const OwnStop stop(options);
+  set_stop_stage("reading " + path);
+  if (options.progress_min_vertices == 0) say(progress, "reading " + path);
+  const auto t0 = Clock::now();
+  std::vector<RawPolygon> raws = read_plans(path, options.format, options.input);
+  std::vector<Polygon> polygons;
+  for (RawPolygon& raw : raws) {
+    const std::string name = raw.name;
+    try {
+      polygons.push_back(validate_polygon(std::move(raw), options.max_coordinate_bits));
+    } catch (const TimeLimitError&) {
+      throw;
+    } catch (const Error& e) {
+      // Name the plan: "office.gpkg: plan 7: ..." (the message starts with the file's name).
+      const std::string m = e.what();
+      if (raws.size() > 1 && m.rfind(path + ": ", 0) == 0)
+        throw Error(path + ": plan " + name + ": " + m.substr(path.size() + 2));
+      throw;
+    }
+  }
+  const double read_ms = ms_since(t0) / std::max<std::size_t>(1, polygons.size());
+  std::vector<Report> reports;
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    if (polygons.size() > 1 && options.progress_min_vertices == 0)
+      say(progress, "plan " + polygons[i].name + " (" + std::to_string(i + 1) + " of " + std::to_string(polygons.size()) + ")");
+    const InputFormat format = raws[i].format;
+    Report report = solve_polygon(std::move(polygons[i]), options, progress);
+    report.path = path;
+    report.format = format;
+    report.timings.read_ms = read_ms;
+    reports.push_back(std::move(report));
+  }
+  return reports;
+}
+
 Report solve_file(const std::string& path, const SolveOptions& options, const ProgressFn& progress) {
   check_options(options);
   const OwnStop stop(options);
   set_stop_stage("reading " + path);
   if (options.progress_min_vertices == 0) say(progress, "reading " + path);
   const auto t0 = Clock::now();
-  RawPolygon raw = read_polygon(path, options.format);
+  std::vector<RawPolygon> raws = read_plans(path, options.format, options.input);
+  if (raws.size() != 1) throw Error(many_plans_message(path, raws));
+  RawPolygon raw = std::move(raws[0]);
   const InputFormat format = raw.format;
   Polygon polygon = validate_polygon(std::move(raw), options.max_coordinate_bits);
   const double read_ms = ms_since(t0);

@@ -33,12 +33,16 @@ std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& report, std
 /// The floor a report's plan stands on: the input's rings (with holes, before they were cut).
 Polygon report_floor(const Report& report);
 
-
-
-
-/// Runs every stage on a file.
-/// @throws Error for unreadable or invalid input and bad options.
+/// Runs every stage on the one plan of a file (options.input may pick it from many).
+/// @throws Error for unreadable or invalid input, a file of many plans, and bad options.
 Report solve_file(const std::string& path, const SolveOptions& options, const ProgressFn& progress = {});
+
+/// Runs every stage on each plan of a file (a layer, a FeatureCollection, a MULTIPOLYGON's parts,
+/// a drawing's outlines: one report each, in the file's order; a file of one plan: one report).
+/// Every plan is read and validated before the first is planned.
+/// @throws Error for unreadable or invalid input (naming the plan) and bad options.
+std::vector<Report> solve_file_plans(const std::string& path, const SolveOptions& options,
+                                     const ProgressFn& progress = {});
 
 /// Runs the stages after reading on an already validated polygon.
 Report solve_polygon(Polygon polygon, const SolveOptions& options, const ProgressFn& progress = {});

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cover/static_cover.h"
+#include "io/read_polygon.h"
 #include "io/validate_polygon.h"
 #include "ompl_roadmap.h"
 #include "partition/cut_holes.h"
@@ -89,6 +90,9 @@ struct SolveOptions {
   /// The plan's coordinate reference system as "EPSG:<code>" ("" unstated): written into the
   /// GeoJSON output and the report; a label, the plan is planned in its own coordinates.
   std::string crs;
+  /// Which plans of a file of many are read (io/read_polygon.h's InputSelection): the GIS layer
+  /// (or DXF layer), one plan by name, the property that names plans.
+  InputSelection input;
 };
 
 /// `units` checked: "", m, cm, mm, km, ft or in. @throws Error for any other.
@@ -156,6 +160,7 @@ struct MergedCell {
 /// Everything one run computed, handed to the writers.
 struct Report {
   std::string path;
+  std::string plan_name;  ///< the plan's name in a file of many (Polygon::name); "" for a file of one
   InputFormat format = InputFormat::kPol;
   /// The polygon the stages worked on: the input ring, or with holes the cut polygon (every
   /// piece, cell and guard indexes its vertices; `cut->origin` maps them to the input's).

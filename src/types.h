@@ -48,7 +48,7 @@ struct PointD {
 inline PointD to_double(const Point& p) { return {p.x.get_d(), p.y.get_d()}; }
 
 /// The floor-plan formats guardspeed reads.
-enum class InputFormat { kPol, kPoly, kWkt, kGeoJson, kCsv, kGraphml };
+enum class InputFormat { kPol, kPoly, kWkt, kGeoJson, kCsv, kGraphml, kGdal };
 
 /// A ring exactly as read from a file: any orientation, possibly invalid.
 struct RawPolygon {
@@ -59,6 +59,12 @@ struct RawPolygon {
   /// What the reader dropped or assumed, one line each (a WKT POLYGON Z's heights).
   std::vector<std::string> notes;
   std::string sha256;  ///< of the bytes read (before any xz decompression)
+  /// The plan's name in a file of many (a feature's id or --name-field value, a part's number);
+  /// empty for a file of one plan.
+  std::string name;
+  /// The input's coordinate reference system ("EPSG:n") and length unit ("m", "ft"), where it
+  /// states them; empty otherwise.
+  std::string crs, units;
 };
 
 /// A validated simple polygon: >= 3 vertices, no duplicates, non-zero area, counter-clockwise.
@@ -68,6 +74,7 @@ struct Polygon {
   std::string source;           ///< file name, for messages
   std::vector<std::string> notes;  ///< the reader's notes (RawPolygon::notes)
   std::string sha256;              ///< RawPolygon::sha256
+  std::string name, crs, units;    ///< RawPolygon::name, crs, units
   bool reversed = false;        ///< true when the input ring was clockwise
   /// Holes (obstacles strictly inside, pairwise disjoint), each clockwise, closing vertex not
   /// repeated; empty for a simple polygon. The stages after validation see the cut polygon

@@ -33,7 +33,15 @@ if(GUARDSPEED_SANITIZE)
 else()
   set(GUARDSPEED_TEST_TIMEOUT 900)
 endif()
-gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${GUARDSPEED_TEST_TIMEOUT})
+# With GDAL the tests load the build's plugin (they live a folder below it) and must find it.
+set(GUARDSPEED_TEST_ENVIRONMENT "")
+if(GUARDSPEED_HAVE_GDAL)
+  target_compile_definitions(guardspeed_tests PRIVATE GUARDSPEED_HAVE_GDAL)
+  add_dependencies(guardspeed_tests guardspeed_gdal)
+  set(GUARDSPEED_TEST_ENVIRONMENT "GUARDSPEED_GDAL_PLUGIN=$<TARGET_FILE:guardspeed_gdal>")
+endif()
+gtest_discover_tests(guardspeed_tests DISCOVERY_TIMEOUT 120
+                     PROPERTIES TIMEOUT ${GUARDSPEED_TEST_TIMEOUT} ENVIRONMENT "${GUARDSPEED_TEST_ENVIRONMENT}")
 
 # Command-line smoke tests: exit codes and one-line errors.
 set(GS $<TARGET_FILE:guardspeed>)

@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "geometry/triangulate.h"
+#include "geometry/exact_geometry.h"
 #include "io/read_polygon.h"
 #include "io/validate_polygon.h"
 #include "pipeline.h"
@@ -68,7 +69,7 @@ TEST_F(BadFile, Directory) {
   EXPECT_NE(file_error((dir_ / "d.pol").string()).find("is a directory"), std::string::npos);
 }
 TEST_F(BadFile, UnknownFormat) {
-  EXPECT_NE(file_error(write("plan.shp", "x")).find("unknown format"), std::string::npos);
+  EXPECT_NE(file_error(write("plan.dwg", "x")).find("unknown format"), std::string::npos);
 }
 TEST_F(BadFile, BinaryData) {
   EXPECT_NE(file_error(write("b.pol", std::string("4 \0\1\2", 5))).find("binary"), std::string::npos);
@@ -261,10 +262,43 @@ TEST(BadInput, WktDimensionsAndEmptyGeometriesSayWhatTheyAre) {
   }
 }
 
+TEST(BadInput, GraphmlIsReadByARealXmlParser) {
+  // Valid GraphML the hand-written scanner refused: CDATA, character references, a namespace
+  // prefix, key defaults, comments and a DOCTYPE without entities.
+  const std::string head = R"(<?xml version="1.0" encoding="UTF-8"?>
+<!DOCTYPE graphml>
+<g:graphml xmlns:g="http://graphml.graphdrawing.org/xmlns">
+<g:key id="x" for="node" attr.name="vertex-coordinate-x"><g:default>0</g:default></g:key>
+<g:key id="y" for="node" attr.name="vertex-coordinate-y"/>
+<g:graph edgedefault="undirected"><!-- walls -->
+)";
+  const std::string nodes = R"(<g:node id="a"><g:data key="y">0</g:data></g:node>
+<g:node id="b&amp;c"><g:data key="x"><![CDATA[4]]></g:data><g:data key="y">&#48;</g:data></g:node>
+<g:node id="d"><g:data key="y">3</g:data></g:node>
+<g:edge source="a" target="b&amp;c"/><g:edge source="b&amp;c" target="d"/><g:edge source="d" target="a"/>
+)";
+  const std::string tail = "</g:graph></g:graphml>";
+  Polygon p = validate_polygon(parse_polygon_text(head + nodes + tail, InputFormat::kGraphml, "plan.txt"));
+  EXPECT_EQ(p.size(), 3);  // a = (0,0) by the key's default, (4,0), d = (0,3)
+  EXPECT_EQ(twice_signed_area(p.vertices), 12);
+  // Bombs and malformed XML: one line each, naming the file.
+  EXPECT_ERROR(R"(<?xml version="1.0"?><!DOCTYPE g [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;">]><graphml>&b;</graphml>)",
+               InputFormat::kGraphml, "entity declarations are refused");
+  std::string deep = "<graphml>";
+  for (int i = 0; i < 100; ++i) deep += "<a>";
+  EXPECT_ERROR(deep, InputFormat::kGraphml, "nested deeper than 64");
+  EXPECT_ERROR(head + nodes + "</g:graph>", InputFormat::kGraphml, "malformed GraphML (line");
+  EXPECT_ERROR("<graphml><node id='a'></graphml>", InputFormat::kGraphml, "mismatched tag");
+  EXPECT_ERROR(head + nodes + R"(<g:node id="a"/>)" + tail, InputFormat::kGraphml, "node 'a' is defined twice");
+}
+
 TEST(BadInput, ByteOrderMarksAndCsvLayouts) {
   EXPECT_EQ(error_of("\xEF\xBB\xBF" "0,0,4,0,0,4", InputFormat::kCsv), "");
   EXPECT_EQ(error_of("\xEF\xBB\xBF" "3 0 0 4 0 0 4", InputFormat::kPoly), "");
-  EXPECT_ERROR("x,y\n0,0\n4,0\n0,4\n", InputFormat::kCsv, "one x,y pair per row is not the CSV layout");
+  // One vertex per row (y up), with or without a header; blank rows between rings.
+  EXPECT_EQ(error_of("x,y\n0,0\n4,0\n0,4\n", InputFormat::kCsv), "");
+  EXPECT_EQ(error_of("0,0\r\n9,0\r\n9,9\r\n0,9\r\n\r\n1,1\r\n1,2\r\n2,2\r\n", InputFormat::kCsv), "");
+  EXPECT_ERROR("x,y\n0,0\n4,0\nfour,4\n", InputFormat::kCsv, "row 4");
   EXPECT_ERROR("3 0/1 0/1 1/1 0/1 0/1 1/1 99999999999", InputFormat::kPol, "hole count '99999999999' is too large");
 }
 

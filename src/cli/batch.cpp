@@ -88,6 +88,19 @@ std::string report_fields(const nlohmann::json& r) {
   return csv.str();
 }
 
+/// The plans of a report with their summary keys: the report itself under `file`, or for a file
+/// of many plans each plan under "FILE#PLAN".
+std::vector<std::pair<std::string, nlohmann::json>> plan_reports(const nlohmann::json& r, const std::string& file) {
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  if (r.value("schema", "") != "guardspeed-plans/1") {
+    out.emplace_back(file, r);
+    return out;
+  }
+  for (const nlohmann::json& one : r["plans"])
+    out.emplace_back(file + "#" + one["input"].value("plan", std::string()), one);
+  return out;
+}
+
 /// The report at `path` when it is a complete guardspeed report of `file`, else null.
 nlohmann::json finished_report(const std::string& path, const std::string& file) {
   std::ifstream in(path);
@@ -95,7 +108,8 @@ nlohmann::json finished_report(const std::string& path, const std::string& file)
   try {
     nlohmann::json r;
     in >> r;
-    if (r.value("schema", "") != "guardspeed-report/1") return nullptr;
+    const std::string schema = r.value("schema", "");
+    if (schema != "guardspeed-report/1" && schema != "guardspeed-plans/1") return nullptr;
     std::error_code ec;
     const std::string was = r["input"]["path"].get<std::string>();
     if (was != file && !std::filesystem::equivalent(was, file, ec)) return nullptr;
@@ -307,11 +321,14 @@ int run_batch(const BatchOptions& options, const std::string& self) {
         continue;
       }
       const nlohmann::json r = finished_report(j.json, j.file);
-      const bool proved = r["verification"]["failed"] == 0 && r["verification"]["unproved"] == 0 &&
-                          r["verification"]["skipped"] == 0 && r["verification"]["handover"] == "proved";
-      failed += !proved;
-      csv << csv_field(j.file) << ',' << csv_field(j.json) << ',' << (proved ? 0 : 2) << ",\"\"," << report_fields(r);
-      rows.emplace_back(j.file, csv.str());
+      for (const auto& [key, one] : plan_reports(r, j.file)) {
+        const bool proved = one["verification"]["failed"] == 0 && one["verification"]["unproved"] == 0 &&
+                            one["verification"]["skipped"] == 0 && one["verification"]["handover"] == "proved";
+        failed += !proved;
+        std::ostringstream row;
+        row << csv_field(key) << ',' << csv_field(j.json) << ',' << (proved ? 0 : 2) << ",\"\"," << report_fields(one);
+        rows.emplace_back(key, row.str());
+      }
       continue;
     }
     std::string error = first_line(j.err);
@@ -319,6 +336,19 @@ int run_batch(const BatchOptions& options, const std::string& self) {
     csv << csv_field(j.file) << ',' << csv_field(j.exit_code == 1 || j.exit_code >= 3 ? "" : j.json) << ','
         << j.exit_code << ',' << csv_field(error) << ',';
     const nlohmann::json r = j.exit_code == 0 || j.exit_code == 2 ? finished_report(j.json, j.file) : nlohmann::json();
+    if (!r.is_null() && r.value("schema", "") == "guardspeed-plans/1") {
+      // A file of many plans: a row each, "FILE#PLAN", its own verdict, the file's time shared.
+      const auto plans = plan_reports(r, j.file);
+      for (const auto& [key, one] : plans) {
+        const bool proved = one["verification"]["failed"] == 0 && one["verification"]["unproved"] == 0 &&
+                            one["verification"]["skipped"] == 0 && one["verification"]["handover"] == "proved";
+        std::ostringstream row;
+        row << csv_field(key) << ',' << csv_field(j.json) << ',' << (proved ? 0 : 2) << ",\"\"," << report_fields(one)
+            << j.ms / static_cast<double>(plans.size());
+        rows.emplace_back(key, row.str());
+      }
+      continue;
+    }
     csv << (r.is_null() ? std::string(",,,,,,,,,,,") : report_fields(r)) << j.ms;
     rows.emplace_back(j.file, csv.str());
   }

@@ -29,7 +29,9 @@
 #include "report/write_certificate.h"
 #include "report/write_front.h"
 #include "report/write_geojson.h"
+#include "report/write_gpkg.h"
 #include "report/write_json.h"
+#include "report/write_plans.h"
 #include "geometry/generate_polygon.h"
 #include "report/write_html.h"
 #include "report/write_svg.h"
@@ -58,13 +60,41 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
     text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
     if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
   }
-  RawPolygon raw = parse_polygon_text(text, *options.format, "<stdin>");
+  std::vector<RawPolygon> raws = parse_plans_text(text, *options.format, "<stdin>", options.input);
+  if (raws.size() != 1) throw Error(many_plans_message("<stdin>", raws));
+  RawPolygon raw = std::move(raws[0]);
   raw.sha256 = sha256_hex(text);
   Polygon polygon = validate_polygon(std::move(raw), options.max_coordinate_bits);
   Report r = solve_polygon(std::move(polygon), options, progress);
   r.path = "<stdin>";
   r.format = *options.format;
   return r;
+}
+
+/// Every plan of FILE (or standard input): one report each.
+std::vector<Report> solve_input_plans(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
+  if (file != "-") return solve_file_plans(file, options, progress);
+  if (!options.format) throw Error("<stdin>: reading the floor plan from standard input needs --format");
+  std::string text;
+  char buffer[1 << 16];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+    if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
+  }
+  std::vector<RawPolygon> raws = parse_plans_text(text, *options.format, "<stdin>", options.input);
+  const std::string digest = sha256_hex(text);
+  std::vector<Polygon> polygons;
+  for (RawPolygon& raw : raws) {
+    raw.sha256 = digest;
+    polygons.push_back(validate_polygon(std::move(raw), options.max_coordinate_bits));
+  }
+  std::vector<Report> reports;
+  for (Polygon& polygon : polygons) {
+    reports.push_back(solve_polygon(std::move(polygon), options, progress));
+    reports.back().path = "<stdin>";
+    reports.back().format = *options.format;
+  }
+  return reports;
 }
 
 /// A proved speed, printed rounded up at the stream's precision: the printed number is never
@@ -223,6 +253,41 @@ void print_verification(const Report& r, std::ostream& out) {
   print_verdict_line(r, out);
 }
 
+/// A file of many plans: one row each, then the total.
+void print_plans_summary(const std::vector<Report>& reports, const std::string& json_path, std::ostream& out) {
+  const Report& first = reports.front();
+  out << "guardspeed solve: " << first.path << " (" << format_name(first.format) << ", " << reports.size() << " plans"
+      << (first.crs.empty() ? "" : ", " + first.crs) << (first.units.empty() ? "" : ", units " + first.units) << ")\n";
+  std::vector<std::string> notes;
+  for (const Report& r : reports)
+    for (const std::string& note : r.polygon.notes)
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
+  for (const std::string& note : notes) out << "  note: " << note << "\n";
+  std::size_t width = 4;
+  for (const Report& r : reports) width = std::max(width, std::min<std::size_t>(r.plan_name.size(), 24));
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-*s  %8s  %6s  %6s  %6s  %9s  %s\n", static_cast<int>(width), "plan", "vertices",
+                "guards", "static", "mobile", "V_g*/V_e", "verdict");
+  out << line;
+  const nlohmann::ordered_json total = plans_total(reports);
+  long long vertices = 0;
+  for (const Report& r : reports) {
+    const nlohmann::ordered_json one = plans_total({r});
+    vertices += r.input_vertices;
+    std::snprintf(line, sizeof line, "  %-*s  %8d  %6d  %6d  %6d  %9s  %s\n", static_cast<int>(width),
+                  r.plan_name.substr(0, 24).c_str(), r.input_vertices, r.guards_total,
+                  one["static_guards"].get<int>(), one["mobile_guards"].get<int>(), fixed_up(r.speed_ratio).c_str(),
+                  r.proved() ? "proved" : "NOT PROVED");
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "  %-*s  %8lld  %6d  %6d  %6d  %9s  %d of %zu proved\n", static_cast<int>(width), "total",
+                vertices, total["guards_total"].get<int>(), total["static_guards"].get<int>(),
+                total["mobile_guards"].get<int>(), fixed_up(total["speed_ratio"].get<double>()).c_str(),
+                total["proved"].get<int>(), reports.size());
+  out << line;
+  if (!json_path.empty() && json_path != "-") out << "  json: " << json_path << "\n";
+}
+
 void print_summary(const Report& r, const std::string& json_path, const std::string& svg_path, const std::string& html_path,
                    std::ostream& out) {
   int counts[3] = {0, 0, 0}, mobile_guards = 0, leftover = 0;
@@ -265,12 +330,14 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
            "floor(n/4) = "
         << r.polygon.size() / 4 << ")\n";
   if (r.cover_delivered && !r.cover_mobile_cells.empty()) {
-    out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << "  (V_g*/V_e = " << Up{r.speed_ratio}
+    out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << (r.units.empty() ? "" : " " + r.units + "/s")
+        << "  (V_g*/V_e = " << Up{r.speed_ratio}
         << ", " << r.cover_mobile_cells.size() << " mobile guard(s), the rest static)\n";
   } else if (mobile_guards == 0 || r.cover_delivered) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
-    out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << "  (V_g*/V_e = " << Up{r.speed_ratio}
+    out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << (r.units.empty() ? "" : " " + r.units + "/s")
+        << "  (V_g*/V_e = " << Up{r.speed_ratio}
         << ", " << mobile_guards << " mobile guard(s), solver " << solvers::solver_name(r.solver) << ")\n";
     double fixed = 0;
     bool any_joint = false;
@@ -310,15 +377,25 @@ struct PlanArgs {
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
   std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto", units, crs;
+  std::string layer, feature, name_field;
   int cover_max_vertices = 5000;
   double time_limit = 0;
   int max_coordinate_bits = kDefaultMaxCoordinateBits;
 
   void add_to(CLI::App* cmd, bool verify_optional) {
     cmd->add_option("FILE", file,
-                    "Floor plan: .pol (AGPLIB), .poly (CGAL), .wkt, .geojson/.json, .csv (y down), "
-                    ".graphml[.xz]")
+                    "Floor plan: .pol (AGPLIB), .poly (CGAL), .wkt, .geojson/.json, .csv, .graphml[.xz]; through "
+                    "GDAL .gpkg, .shp, .fgb, .kml, .gml, .dxf. A file of many plans (a layer, a FeatureCollection, a "
+                    "MULTIPOLYGON): solve plans each, the other commands one (--feature)")
         ->required();
+    cmd->add_option("--layer", layer,
+                    "The layer to read: of a GeoPackage or other GIS source of many layers; of a DXF drawing, the "
+                    "layer whose closed outlines are the walls (default: every layer)");
+    cmd->add_option("--feature", feature,
+                    "Plan only the plan of this name in a file of many (a feature's id, or its --name-field value; "
+                    "NAME picks the parts NAME.1, NAME.2, ... of a multi-part feature)");
+    cmd->add_option("--name-field", name_field,
+                    "The property (field) whose value names each plan of a file of many (default: the feature id)");
     cmd->add_option("--evader-speed", evader_speed, "Intruder's top speed V_e (> 0, default 1)");
     cmd->add_option("--format", format, "Input format, overriding the extension: pol, poly, wkt, "
                                         "geojson, csv, graphml");
@@ -439,6 +516,7 @@ struct PlanArgs {
     o.plan = parse_plan_choice(plan);
     o.units = units;
     o.crs = crs;
+    o.input = {layer, feature, name_field};
     o.cover_max_vertices = cover_max_vertices;
     o.max_coordinate_bits = max_coordinate_bits;
     if (!(time_limit >= 0) || time_limit > 1e9)
@@ -640,13 +718,13 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "guardspeed " GUARDSPEED_VERSION);
 
   PlanArgs plan_args;
-  std::string json_path, svg_path, geojson_path, html_path, report_detail = "full";
+  std::string json_path, svg_path, geojson_path, gpkg_path, html_path, report_detail = "full";
   bool quiet = false;
   CLI::App* solve = app.add_subcommand(
       "solve", "Partition a floor plan into pieces, plan a guard for each, verify, report JSON/SVG");
   plan_args.add_to(solve, true);
   // --json and --svg, for solve ("Write") and verify ("Also write").
-  auto add_outputs = [&json_path, &svg_path, &geojson_path, &html_path, &report_detail](CLI::App* cmd,
+  auto add_outputs = [&json_path, &svg_path, &geojson_path, &gpkg_path, &html_path, &report_detail](CLI::App* cmd,
                                                                                        const std::string& verb) {
     cmd->add_option("--json", json_path, verb + " the JSON report here ('-' for stdout)");
     cmd->add_option("--report", report_detail,
@@ -659,6 +737,9 @@ int main(int argc, char** argv) {
     cmd->add_option("--geojson", geojson_path,
                     verb + " the plan as GeoJSON here: pieces, cells, guards, hubs, spokes, pockets, zones "
                            "('-' for stdout)");
+    cmd->add_option("--gpkg", gpkg_path,
+                    verb + " the plan as a GeoPackage here (GDAL): one layer per kind (floor_plan, pieces, cells, "
+                           "static_guards, hubs, spokes, pockets, zones), in the plan's CRS");
   };
   add_outputs(solve, "Write");
   solve->add_flag("--quiet,-q", quiet, "Do not print the summary");
@@ -706,6 +787,10 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--format", batch_plan.format, "Input format for every plan, overriding extensions");
   batch_cmd->add_option("--units", batch_plan.units, "Every plan's length unit (as for solve)");
   batch_cmd->add_option("--crs", batch_plan.crs, "Every plan's coordinate reference system (as for solve)");
+  batch_cmd->add_option("--layer", batch_plan.layer, "The layer of every GIS file (as for solve)");
+  batch_cmd->add_option("--name-field", batch_plan.name_field,
+                        "The property naming each plan of a file of many (as for solve); each plan is a row "
+                        "FILE#NAME in summary.csv");
   batch_cmd->add_option("--partition-rule", batch_plan.rule, "Diagonal rule (as for solve)");
   batch_cmd->add_option("--merge", batch_plan.merge, "How pieces merge into cells (as for solve)");
   batch_cmd->add_option("--max-speed-ratio", batch_plan.max_speed_ratio, "Cap on any guard's proved V_g*/V_e");
@@ -762,7 +847,7 @@ int main(int argc, char** argv) {
       std::vector<InputFile> inputs{{"the floor plan", plan_args.file}};
       if (simulate_cmd->parsed()) inputs.push_back({"the --path file", sim_args.path_file});
       const std::vector<std::pair<std::string, std::string>> named{
-          {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--html", html_path},
+          {"--json", json_path}, {"--svg", svg_path}, {"--geojson", geojson_path}, {"--gpkg", gpkg_path}, {"--html", html_path},
           {"--html", sim_args.html}, {"--certificate", certificate_path},
           {"--csv", front_csv}, {"--json", front_json}, {"--svg", front_svg}, {"--animation", sim_args.animation},
           {"--json", sim_args.json}};
@@ -801,6 +886,9 @@ int main(int argc, char** argv) {
       if (!batch_plan.format.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--format", batch_plan.format});
       if (!batch_plan.units.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--units", batch_plan.units});
       if (!batch_plan.crs.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--crs", batch_plan.crs});
+      if (!batch_plan.layer.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--layer", batch_plan.layer});
+      if (!batch_plan.name_field.empty())
+        batch.solve_args.insert(batch.solve_args.end(), {"--name-field", batch_plan.name_field});
       if (!batch_plan.max_speed_ratio.empty())
         batch.solve_args.insert(batch.solve_args.end(), {"--max-speed-ratio", batch_plan.max_speed_ratio});
       if (batch_plan.no_replan) batch.solve_args.push_back("--no-replan");
@@ -862,16 +950,41 @@ int main(int argc, char** argv) {
       const bool all = std::all_of(front.begin(), front.end(), [](const FrontPoint& p) { return p.proved; });
       return all && r.handover.empty() ? 0 : kExitUnverified;
     }
-    Report report = solve_input(plan_args.file, options, report_progress);
+    Report report;
+    if (solve->parsed()) {
+      std::vector<Report> reports = solve_input_plans(plan_args.file, options, report_progress);
+      if (reports.size() > 1) {
+        const std::vector<std::pair<std::string, std::string>> one_plan{{"--svg", svg_path}, {"--html", html_path}};
+        for (const auto& [option, path] : one_plan)
+          if (!path.empty())
+            throw Error(plan_args.file + ": holds " + std::to_string(reports.size()) + " plans; " + option +
+                        " draws one: pick it with --feature NAME (--json, --geojson and --gpkg hold them all)");
+        if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_plans_json(reports, o, detail); });
+        if (!geojson_path.empty())
+          write_output(geojson_path, [&](std::ostream& o) { o << plans_to_geojson(reports).dump(1) << '\n'; });
+        if (!gpkg_path.empty()) write_output(gpkg_path, [&](std::ostream& o) { write_gpkg(plans_to_geojson(reports), o); });
+        commit_outputs();
+        const bool taken = json_path == "-" || geojson_path == "-" || gpkg_path == "-";
+        std::ostream null_stream(nullptr);
+        if (!quiet) print_plans_summary(reports, json_path, taken ? std::cerr : std::cout);
+        const bool all = std::all_of(reports.begin(), reports.end(), [](const Report& r) { return r.proved(); });
+        return all ? 0 : kExitUnverified;
+      }
+      report = std::move(reports.front());
+    } else {
+      report = solve_input(plan_args.file, options, report_progress);
+    }
     if (!json_path.empty()) write_output(json_path, [&](std::ostream& o) { write_json(report, o, detail); });
     if (!svg_path.empty()) write_output(svg_path, [&](std::ostream& o) { write_svg(report, o); });
     if (!geojson_path.empty()) write_output(geojson_path, [&](std::ostream& o) { write_geojson(report, o); });
+    if (!gpkg_path.empty()) write_output(gpkg_path, [&](std::ostream& o) { write_gpkg(report_to_geojson(report), o); });
     if (!html_path.empty()) write_output(html_path, [&](std::ostream& o) { write_html(report, nullptr, o); });
     if (!certificate_path.empty())
       write_output(certificate_path,
                    [&](std::ostream& o) { write_certificate(report, options.verify_options.proof, o); });
     if (!simulate_cmd->parsed()) commit_outputs();
-    const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || certificate_path == "-" ||
+    const bool stdout_taken = json_path == "-" || svg_path == "-" || geojson_path == "-" || gpkg_path == "-" ||
+                              certificate_path == "-" ||
                               html_path == "-" || sim_args.json == "-" || sim_args.html == "-";
     std::ostream null_stream(nullptr);
     std::ostream& out = quiet ? null_stream : stdout_taken ? std::cerr : std::cout;

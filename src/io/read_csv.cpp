@@ -1,5 +1,7 @@
-// Interesting Polygon Archive CSV: one contour per line, x0,y0,x1,y1,... with y down.
+// CSV in two layouts: the Interesting Polygon Archive's (one contour per line, x0,y0,x1,y1,... with
+// y down) and one vertex per row (x,y with y up, an optional header, blank rows between rings).
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 
 #include "error.h"
@@ -17,6 +19,37 @@ std::string trim(const std::string& s) {
 }
 }  // namespace
 
+/// One vertex per row, `x,y` (y up), an optional header row, rings separated by blank rows (the
+/// first the outer wall, the others holes).
+std::vector<Point> parse_csv_rows(const std::string& text, const std::string& where, Rings* holes) {
+  std::istringstream in(text);
+  std::vector<std::vector<Point>> rings(1);
+  std::size_t row = 0;
+  bool header_seen = false;
+  for (std::string line; std::getline(in, line);) {
+    ++row;
+    const std::string t = trim(line);
+    if (t.empty()) {
+      if (!rings.back().empty()) rings.emplace_back();
+      continue;
+    }
+    const std::size_t comma = t.find(',');
+    const std::string x = trim(t.substr(0, comma)), y = trim(t.substr(comma + 1));
+    const bool numeric = !x.empty() && (std::isdigit(static_cast<unsigned char>(x[0])) || x[0] == '-' || x[0] == '+' || x[0] == '.');
+    if (!numeric && !header_seen && rings.size() == 1 && rings[0].empty()) {
+      header_seen = true;  // a header row such as "x,y"
+      continue;
+    }
+    const std::string at = where + ": row " + std::to_string(row);
+    rings.back().push_back({parse_decimal(x, at), parse_decimal(y, at)});
+  }
+  if (rings.back().empty()) rings.pop_back();
+  if (rings.empty()) throw Error(where + ": no vertex rows");
+  if (rings.size() > 1 && !holes) throw Error(holes_message(where));
+  for (std::size_t r = 1; r < rings.size(); ++r) holes->push_back(std::move(rings[r]));
+  return std::move(rings[0]);
+}
+
 std::vector<Point> parse_csv(const std::string& text, const std::string& where, Rings* holes) {
   std::istringstream in(text);
   std::vector<std::string> lines;
@@ -24,9 +57,10 @@ std::vector<Point> parse_csv(const std::string& text, const std::string& where, 
     if (!trim(line).empty()) lines.push_back(trim(line));
   if (lines.empty()) throw Error(where + ": empty file");
   const auto fields_of = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+  // Every row one x,y pair (a header row allowed): a vertex per row. A contour per line has at
+  // least 3 pairs, so the two layouts never meet.
   if (lines.size() >= 3 && std::all_of(lines.begin(), lines.end(), [&](const std::string& l) { return fields_of(l) == 2; }))
-    throw Error(where + ": one x,y pair per row is not the CSV layout guardspeed reads (the Interesting Polygon "
-                        "Archive's: one ring per line, x0,y0,x1,y1,..., y down); put each ring on one line, or use WKT");
+    return parse_csv_rows(text, where, holes);
   if (lines.size() > 1 && !holes) throw Error(holes_message(where));
   std::vector<Point> outer;
   for (std::size_t r = 0; r < lines.size(); ++r) {

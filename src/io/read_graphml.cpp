@@ -1,8 +1,13 @@
 // GraphML floor plans: nodes with x/y data, undirected edges forming cycles in any order: the
-// outer wall (the cycle of largest area) and holes.
-#include <cctype>
-#include <map>
+// outer wall (the cycle of largest area) and holes. XML through expat (CDATA, character
+// references, namespaces and key defaults as XML has them), with entity declarations and
+// nesting deeper than 64 refused.
+#include <expat.h>
+
+#include <algorithm>
+#include <memory>
 #include <optional>
+#include <type_traits>
 #include <unordered_map>
 
 #include "error.h"
@@ -13,132 +18,165 @@ namespace guardspeed {
 
 namespace {
 
-/// One XML start tag: its name and attributes (entities are not expanded; none are needed).
-struct Tag {
-  std::string name;
-  std::map<std::string, std::string> attributes;
-  bool self_closing = false;
-  bool closing = false;
-};
-
-class XmlScanner {
- public:
-  XmlScanner(const std::string& text, const std::string& where) : s_(text), where_(where) {}
-
-  /// Advances to the next tag; returns false at the end. Text between tags goes to `text_`.
-  bool next(Tag& tag) {
-    for (;;) {
-      const std::size_t lt = s_.find('<', i_);
-      if (lt == std::string::npos) return false;
-      text_ = s_.substr(i_, lt - i_);
-      if (s_.compare(lt, 4, "<!--") == 0) {
-        i_ = find_or_throw("-->", lt) + 3;
-        continue;
-      }
-      if (s_.compare(lt, 2, "<?") == 0 || s_.compare(lt, 2, "<!") == 0) {
-        i_ = find_or_throw(">", lt) + 1;
-        continue;
-      }
-      const std::size_t gt = find_or_throw(">", lt);
-      parse_tag(s_.substr(lt + 1, gt - lt - 1), tag);
-      i_ = gt + 1;
-      return true;
-    }
-  }
-  const std::string& text_before() const { return text_; }
-
- private:
-  std::size_t find_or_throw(const char* what, std::size_t from) const {
-    const std::size_t p = s_.find(what, from);
-    if (p == std::string::npos) throw Error(where_ + ": malformed GraphML (unterminated tag)");
-    return p;
-  }
-  void parse_tag(std::string body, Tag& tag) const {
-    tag = Tag{};
-    if (!body.empty() && body[0] == '/') {
-      tag.closing = true;
-      body.erase(0, 1);
-    }
-    if (!body.empty() && body.back() == '/') {
-      tag.self_closing = true;
-      body.pop_back();
-    }
-    std::size_t k = 0;
-    while (k < body.size() && !std::isspace(static_cast<unsigned char>(body[k]))) ++k;
-    tag.name = body.substr(0, k);
-    while (k < body.size()) {
-      while (k < body.size() && std::isspace(static_cast<unsigned char>(body[k]))) ++k;
-      const std::size_t eq = body.find('=', k);
-      if (eq == std::string::npos) break;
-      std::string key = body.substr(k, eq - k);
-      while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
-      std::size_t q = eq + 1;
-      while (q < body.size() && std::isspace(static_cast<unsigned char>(body[q]))) ++q;
-      if (q >= body.size() || (body[q] != '"' && body[q] != '\''))
-        throw Error(where_ + ": malformed GraphML attribute '" + key + "'");
-      const std::size_t close = body.find(body[q], q + 1);
-      if (close == std::string::npos) throw Error(where_ + ": malformed GraphML attribute");
-      tag.attributes[key] = body.substr(q + 1, close - q - 1);
-      k = close + 1;
-    }
-  }
-
-  const std::string& s_;
-  const std::string& where_;
-  std::size_t i_ = 0;
-  std::string text_;
-};
-
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   return s.substr(b, s.find_last_not_of(" \t\r\n") - b + 1);
 }
 
+/// GraphML needs 5 levels (graphml, graph, node, data, text); deeper input is refused.
+constexpr int kMaxDepth = 64;
+
+/// What the expat callbacks collect: keys (with defaults), nodes with their data, edges.
+struct GraphmlDocument {
+  std::string where;
+  std::string error;  ///< set by a callback that stopped the parser
+  XML_Parser parser = nullptr;
+  int depth = 0;
+  bool seen_graphml = false;
+  // Keys for nodes: id -> which coordinate; their <default> values.
+  std::string key_x, key_y;
+  std::optional<std::string> default_x, default_y;
+  std::string open_key;     ///< the <key> being read (its id), for its <default>
+  bool in_default = false;
+  std::vector<std::string> node_ids;
+  std::unordered_map<std::string, int> node_index;
+  std::vector<std::optional<std::string>> xs, ys;
+  std::vector<std::pair<std::string, std::string>> raw_edges;
+  int current = -1;         ///< the <node> being read
+  std::string data_key;     ///< the <data> being read (its key)
+  bool in_data = false;
+  std::string text;         ///< character data of the <data> or <default> being read
+
+  void stop(const std::string& message) {
+    if (error.empty()) error = message;
+    XML_StopParser(parser, XML_FALSE);
+  }
+};
+
+/// An element's name without its namespace prefix ("g:node" -> "node").
+std::string local(const XML_Char* name) {
+  const std::string n = name;
+  const auto colon = n.rfind(':');
+  return colon == std::string::npos ? n : n.substr(colon + 1);
+}
+
+std::string attribute(const XML_Char** atts, const char* want) {
+  for (int i = 0; atts[i]; i += 2)
+    if (local(atts[i]) == want) return atts[i + 1];
+  return "";
+}
+
+void XMLCALL on_start(void* user, const XML_Char* name, const XML_Char** atts) {
+  auto& d = *static_cast<GraphmlDocument*>(user);
+  if (++d.depth > kMaxDepth) return d.stop(d.where + ": XML nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  const std::string tag = local(name);
+  if (tag == "graphml") {
+    d.seen_graphml = true;
+  } else if (tag == "key") {
+    const std::string for_what = attribute(atts, "for");
+    const std::string attr = attribute(atts, "attr.name");
+    const std::string id = attribute(atts, "id");
+    d.open_key.clear();
+    if (for_what.empty() || for_what == "node" || for_what == "all") {
+      if (attr == "vertex-coordinate-x" || attr == "x") d.key_x = id, d.open_key = id;
+      if (attr == "vertex-coordinate-y" || attr == "y") d.key_y = id, d.open_key = id;
+    }
+  } else if (tag == "default") {
+    d.in_default = !d.open_key.empty();
+    d.text.clear();
+  } else if (tag == "node") {
+    const std::string id = attribute(atts, "id");
+    if (d.node_index.count(id)) return d.stop(d.where + ": GraphML node '" + one_line(id, 60) + "' is defined twice");
+    d.node_index[id] = static_cast<int>(d.node_ids.size());
+    d.current = static_cast<int>(d.node_ids.size());
+    d.node_ids.push_back(id);
+    d.xs.emplace_back();
+    d.ys.emplace_back();
+  } else if (tag == "data") {
+    d.in_data = d.current >= 0;
+    d.data_key = attribute(atts, "key");
+    d.text.clear();
+  } else if (tag == "edge") {
+    d.raw_edges.emplace_back(attribute(atts, "source"), attribute(atts, "target"));
+  }
+}
+
+void XMLCALL on_end(void* user, const XML_Char* name) {
+  auto& d = *static_cast<GraphmlDocument*>(user);
+  --d.depth;
+  const std::string tag = local(name);
+  if (tag == "data" && d.in_data) {
+    if (d.data_key == d.key_x && !d.key_x.empty()) d.xs[d.current] = trim(d.text);
+    if (d.data_key == d.key_y && !d.key_y.empty()) d.ys[d.current] = trim(d.text);
+    d.in_data = false;
+  } else if (tag == "default" && d.in_default) {
+    if (d.open_key == d.key_x) d.default_x = trim(d.text);
+    if (d.open_key == d.key_y) d.default_y = trim(d.text);
+    d.in_default = false;
+  } else if (tag == "key") {
+    d.open_key.clear();
+  } else if (tag == "node") {
+    d.current = -1;
+  }
+}
+
+void XMLCALL on_text(void* user, const XML_Char* s, int len) {
+  auto& d = *static_cast<GraphmlDocument*>(user);
+  if (d.in_data || d.in_default) {
+    if (d.text.size() + static_cast<std::size_t>(len) > 8192)
+      return d.stop(d.where + ": a GraphML data value longer than 8192 characters");
+    d.text.append(s, static_cast<std::size_t>(len));
+  }
+}
+
+// An entity declaration is how an XML bomb starts (a billion laughs): refused, with its DTD.
+void XMLCALL on_entity(void* user, const XML_Char*, int, const XML_Char*, int, const XML_Char*, const XML_Char*,
+                       const XML_Char*, const XML_Char*) {
+  auto& d = *static_cast<GraphmlDocument*>(user);
+  d.stop(d.where + ": XML entity declarations are refused (GraphML needs none; an XML bomb?)");
+}
+
 }  // namespace
 
 std::vector<Point> parse_graphml(const std::string& text, const std::string& where, Rings* holes) {
   if (trim(text).empty()) throw Error(where + ": empty file");
-  XmlScanner xml(text, where);
-  std::string key_x, key_y;
-  std::vector<std::string> node_ids;
-  std::unordered_map<std::string, int> node_index;
-  std::vector<std::optional<Rational>> xs, ys;
-  std::vector<std::pair<int, int>> edges;
-  std::vector<std::pair<std::string, std::string>> raw_edges;
-  bool seen_graphml = false;
-  int current = -1;
-  std::string data_key;
-  for (Tag tag; xml.next(tag);) {
-    if (tag.name == "graphml" && !tag.closing) seen_graphml = true;
-    if (tag.closing) {
-      if (tag.name == "data" && current >= 0 && !data_key.empty()) {
-        const std::string at = where + ": node '" + node_ids[current] + "'";
-        if (data_key == key_x) xs[current] = parse_decimal(trim(xml.text_before()), at);
-        if (data_key == key_y) ys[current] = parse_decimal(trim(xml.text_before()), at);
-        data_key.clear();
-      }
-      if (tag.name == "node") current = -1;
-      continue;
+  GraphmlDocument doc;
+  doc.where = where;
+  std::unique_ptr<std::remove_pointer_t<XML_Parser>, decltype(&XML_ParserFree)> parser(XML_ParserCreate(nullptr),
+                                                                                       &XML_ParserFree);
+  if (!parser) throw Error(where + ": cannot start the XML parser");
+  doc.parser = parser.get();
+  XML_SetUserData(parser.get(), &doc);
+  XML_SetElementHandler(parser.get(), on_start, on_end);
+  XML_SetCharacterDataHandler(parser.get(), on_text);
+  XML_SetEntityDeclHandler(parser.get(), on_entity);
+  // Fed in pieces: XML_Parse takes an int length.
+  constexpr std::size_t kChunk = std::size_t{1} << 24;
+  for (std::size_t at = 0; at < text.size() || at == 0; at += kChunk) {
+    const std::size_t len = std::min(kChunk, text.size() - at);
+    const bool last = at + len >= text.size();
+    if (XML_Parse(parser.get(), text.data() + at, static_cast<int>(len), last ? XML_TRUE : XML_FALSE) != XML_STATUS_OK) {
+      if (!doc.error.empty()) throw Error(doc.error);
+      throw Error(where + ": malformed GraphML (line " + std::to_string(XML_GetCurrentLineNumber(parser.get())) + ": " +
+                  XML_ErrorString(XML_GetErrorCode(parser.get())) + ")");
     }
-    if (tag.name == "key") {
-      const std::string& name = tag.attributes["attr.name"];
-      if (name == "vertex-coordinate-x" || name == "x") key_x = tag.attributes["id"];
-      if (name == "vertex-coordinate-y" || name == "y") key_y = tag.attributes["id"];
-    } else if (tag.name == "node") {
-      const std::string id = tag.attributes["id"];
-      if (node_index.count(id)) throw Error(where + ": GraphML node '" + id + "' is defined twice");
-      node_index[id] = static_cast<int>(node_ids.size());
-      node_ids.push_back(id);
-      xs.emplace_back();
-      ys.emplace_back();
-      current = tag.self_closing ? -1 : node_index[id];
-    } else if (tag.name == "data") {
-      data_key = tag.self_closing ? "" : tag.attributes["key"];
-    } else if (tag.name == "edge") {
-      raw_edges.emplace_back(tag.attributes["source"], tag.attributes["target"]);
-    }
+    if (last) break;
   }
+  const bool seen_graphml = doc.seen_graphml;
+  const std::string& key_x = doc.key_x;
+  const std::string& key_y = doc.key_y;
+  std::vector<std::string>& node_ids = doc.node_ids;
+  std::unordered_map<std::string, int>& node_index = doc.node_index;
+  std::vector<std::optional<Rational>> xs(node_ids.size()), ys(node_ids.size());
+  for (std::size_t i = 0; i < node_ids.size(); ++i) {
+    const std::string at = where + ": node '" + one_line(node_ids[i], 60) + "'";
+    const std::optional<std::string>& x = doc.xs[i] ? doc.xs[i] : doc.default_x;
+    const std::optional<std::string>& y = doc.ys[i] ? doc.ys[i] : doc.default_y;
+    if (x) xs[i] = parse_decimal(*x, at);
+    if (y) ys[i] = parse_decimal(*y, at);
+  }
+  const std::vector<std::pair<std::string, std::string>>& raw_edges = doc.raw_edges;
   if (!seen_graphml) throw Error(where + ": not a GraphML document");
   if (key_x.empty() || key_y.empty())
     throw Error(where + ": GraphML has no vertex-coordinate-x / vertex-coordinate-y keys");

@@ -7,11 +7,13 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "error.h"
-#include "io/sha256.h"
+#include "io/read_gdal.h"
 #include "io/readers.h"
+#include "io/sha256.h"
 
 namespace guardspeed {
 
@@ -87,7 +89,8 @@ InputFormat parse_format_name(const std::string& name) {
   if (name == "geojson" || name == "json") return InputFormat::kGeoJson;
   if (name == "csv") return InputFormat::kCsv;
   if (name == "graphml") return InputFormat::kGraphml;
-  throw Error("unknown format '" + name + "' (expected pol, poly, wkt, geojson, csv or graphml)");
+  if (name == "gdal") return InputFormat::kGdal;
+  throw Error("unknown format '" + name + "' (expected pol, poly, wkt, geojson, csv, graphml or gdal)");
 }
 
 std::string format_name(InputFormat format) {
@@ -98,6 +101,7 @@ std::string format_name(InputFormat format) {
     case InputFormat::kGeoJson: return "geojson";
     case InputFormat::kCsv: return "csv";
     case InputFormat::kGraphml: return "graphml";
+    case InputFormat::kGdal: return "gdal";
   }
   return "?";
 }
@@ -111,57 +115,168 @@ std::optional<InputFormat> format_from_extension(const std::string& path) {
   if (ends_with(p, ".geojson") || ends_with(p, ".json")) return InputFormat::kGeoJson;
   if (ends_with(p, ".csv")) return InputFormat::kCsv;
   if (ends_with(p, ".graphml")) return InputFormat::kGraphml;
+  if (p.size() == path.size())
+    for (const char* gis : {".gpkg", ".shp", ".fgb", ".kml", ".gml", ".dxf", ".sqlite"})
+      if (ends_with(p, gis)) return InputFormat::kGdal;
   return std::nullopt;
 }
 
 std::string decompress_xz(const std::string& data, const std::string& where) { return xz_decompress(data, where); }
 
-RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const std::string& where) {
-  if (text.size() > kMaxFileBytes) throw Error(where + ": input is larger than 512 MiB");
-  RawPolygon raw;
-  raw.source = where;
-  raw.format = format;
-  // A UTF-8 byte order mark (editors on Windows write one) is not part of the text.
-  const std::string_view body =
-      text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? std::string_view(text).substr(3) : std::string_view(text);
-  const std::string unmarked = body.size() == text.size() ? std::string() : std::string(body);
-  const std::string& t = body.size() == text.size() ? text : unmarked;
-  switch (format) {
-    case InputFormat::kPol: raw.ring = parse_pol(t, where, &raw.holes); break;
-    case InputFormat::kPoly: raw.ring = parse_cgal_poly(t, where, &raw.holes); break;
-    case InputFormat::kWkt: raw.ring = parse_wkt(t, where, &raw.holes, &raw.notes); break;
-    case InputFormat::kGeoJson: raw.ring = parse_geojson(t, where, &raw.holes); break;
-    case InputFormat::kCsv: raw.ring = parse_csv(t, where, &raw.holes); break;
-    case InputFormat::kGraphml: raw.ring = parse_graphml(t, where, &raw.holes); break;
+std::string many_plans_message(const std::string& where, const std::vector<RawPolygon>& plans) {
+  if (plans.empty()) return where + ": no polygon to plan";
+  std::string names;
+  for (std::size_t i = 0; i < plans.size() && i < 5; ++i) names += (i ? ", " : "") + plans[i].name;
+  if (plans.size() > 5) names += ", ...";
+  return where + ": holds " + std::to_string(plans.size()) + " plans (" + names +
+         "); solve and batch plan each, the other commands one: pick it with --feature NAME";
+}
+
+namespace {
+
+/// The plans `selection.feature` names: NAME itself, or the parts NAME.1, NAME.2, ... of NAME.
+std::vector<RawPolygon> select_plans(std::vector<RawPolygon> plans, const InputSelection& selection,
+                                     const std::string& where) {
+  if (plans.empty()) throw Error(where + ": no polygon to plan");
+  {
+    std::set<std::string> seen;
+    for (const RawPolygon& p : plans)
+      if (plans.size() > 1 && !seen.insert(p.name).second)
+        throw Error(where + ": two plans are named '" + one_line(p.name).substr(0, 60) + "'" +
+                    (selection.name_field.empty() ? std::string(" (give --name-field a property whose values are unique)")
+                                                  : " by --name-field " + selection.name_field + "; names must be unique"));
   }
-  // Vertices as planned: a ring's closing vertex (a repeat of its first, as WKT, GeoJSON and CSV
-  // write it) does not count.
+  if (selection.feature.empty()) return plans;
+  std::vector<RawPolygon> picked;
+  for (RawPolygon& p : plans)
+    if (p.name == selection.feature ||
+        (p.name.size() > selection.feature.size() && p.name.compare(0, selection.feature.size(), selection.feature) == 0 &&
+         p.name[selection.feature.size()] == '.' &&
+         p.name.find_first_not_of("0123456789", selection.feature.size() + 1) == std::string::npos))
+      picked.push_back(std::move(p));
+  if (picked.empty()) {
+    std::string names;
+    for (std::size_t i = 0; i < plans.size() && i < 8; ++i) names += (i ? ", " : "") + one_line(plans[i].name).substr(0, 40);
+    if (plans.size() > 8) names += ", ...";
+    throw Error(where + ": no plan named '" + one_line(selection.feature).substr(0, 60) + "' (--feature; the plans: " +
+                names + ")");
+  }
+  return picked;
+}
+
+/// Vertices as planned: a ring's closing vertex (a repeat of its first, as WKT, GeoJSON and CSV
+/// write it) does not count.
+void check_size(const RawPolygon& raw, const std::string& where) {
   const auto count = [](const std::vector<Point>& ring) {
     return ring.size() - (ring.size() > 1 && ring.front() == ring.back() ? 1 : 0);
   };
   std::size_t vertices = count(raw.ring);
   for (const auto& hole : raw.holes) vertices += count(hole);
   if (vertices > kMaxInputVertices)
-    throw Error(where + ": " + std::to_string(vertices) + " vertices; at most " +
-                std::to_string(kMaxInputVertices) + " are planned");
-  return raw;
+    throw Error(where + (raw.name.empty() ? "" : ": plan " + raw.name) + ": " + std::to_string(vertices) +
+                " vertices; at most " + std::to_string(kMaxInputVertices) + " are planned");
 }
 
-RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> format) {
+/// The input's CRS: a geographic one (degrees) is refused; a projected one gives the units.
+void check_crs(RawPolygon& raw, const std::string& where) {
+  if (raw.crs.empty()) return;
+  const CrsFacts facts = crs_facts(raw.crs);
+  if (facts.geographic)
+    throw Error(where + ": the coordinates are in a geographic CRS (" + raw.crs + (facts.name.empty() ? "" : ", " + facts.name) +
+                ": degrees of longitude and latitude, not lengths); project it first (ogr2ogr -t_srs EPSG:<a "
+                "projected CRS>), or if the CRS is mislabelled assign the right one (ogr2ogr -a_srs)");
+  if (raw.units.empty()) raw.units = facts.units;
+  if (raw.crs.rfind("EPSG:", 0) != 0) raw.crs.clear();  // a CRS without an EPSG code: its units only
+}
+
+}  // namespace
+
+std::vector<RawPolygon> parse_plans_text(const std::string& text, InputFormat format, const std::string& where,
+                                         const InputSelection& selection) {
+  if (text.size() > kMaxFileBytes) throw Error(where + ": input is larger than 512 MiB");
+  // A UTF-8 byte order mark (editors on Windows write one) is not part of the text.
+  const std::string_view body =
+      text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? std::string_view(text).substr(3) : std::string_view(text);
+  const std::string unmarked = body.size() == text.size() ? std::string() : std::string(body);
+  const std::string& t = body.size() == text.size() ? text : unmarked;
+  std::vector<RawPolygon> plans;
+  std::vector<std::string> notes;
+  if (format == InputFormat::kGeoJson) {
+    plans = parse_geojson_plans(t, where, selection.name_field);
+  } else if (format == InputFormat::kWkt) {
+    plans = parse_wkt_plans(t, where, &notes);
+  } else {
+    RawPolygon raw;
+    switch (format) {
+      case InputFormat::kPol: raw.ring = parse_pol(t, where, &raw.holes); break;
+      case InputFormat::kPoly: raw.ring = parse_cgal_poly(t, where, &raw.holes); break;
+      case InputFormat::kCsv: raw.ring = parse_csv(t, where, &raw.holes); break;
+      case InputFormat::kGraphml: raw.ring = parse_graphml(t, where, &raw.holes); break;
+      case InputFormat::kGdal:
+        throw Error(where + ": GIS data sources (GDAL) are read from files, not from standard input");
+      default: break;
+    }
+    plans.push_back(std::move(raw));
+  }
+  if (!selection.layer.empty())
+    throw Error(where + ": --layer is for GIS files with layers (GeoPackage, DXF, ...); a " + format_name(format) +
+                " file has none");
+  plans = select_plans(std::move(plans), selection, where);
+  for (RawPolygon& raw : plans) {
+    raw.source = where;
+    raw.format = format;
+    raw.notes.insert(raw.notes.end(), notes.begin(), notes.end());
+    check_size(raw, where);
+    check_crs(raw, where);
+  }
+  return plans;
+}
+
+RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const std::string& where) {
+  std::vector<RawPolygon> plans = parse_plans_text(text, format, where);
+  if (plans.size() != 1) throw Error(many_plans_message(where, plans));
+  return std::move(plans[0]);
+}
+
+std::vector<RawPolygon> read_plans(const std::string& path, std::optional<InputFormat> format,
+                                   const InputSelection& selection) {
   if (path.find('\0') != std::string::npos)
     throw Error(one_line(path) + ": a file name with a NUL character (no file has such a name)");
   if (!format) format = format_from_extension(path);
   if (!format)
     throw Error(path + ": unknown format (extension not one of .pol .poly .wkt .geojson .json "
-                       ".csv .graphml[.xz]; use --format)");
+                       ".csv .graphml[.xz], or through GDAL .gpkg .shp .fgb .kml .gml .dxf; use --format)");
+  if (*format == InputFormat::kGdal) {
+    std::string digest;
+    {
+      const std::string bytes = read_file_bytes(path);
+      if (bytes.empty()) throw Error(path + ": empty file");
+      digest = sha256_hex(bytes);
+    }
+    std::vector<RawPolygon> plans = select_plans(read_gdal(path, selection), selection, path);
+    for (RawPolygon& raw : plans) {
+      raw.source = path;
+      raw.format = InputFormat::kGdal;
+      raw.sha256 = digest;
+      check_size(raw, path);
+      check_crs(raw, path);
+    }
+    return plans;
+  }
   std::string text = read_file_bytes(path);
   if (text.empty()) throw Error(path + ": empty file");
   const std::string digest = sha256_hex(text);
   if (ends_with(path, ".xz")) text = xz_decompress(text, path);
   if (text.find('\0') != std::string::npos) throw Error(path + ": binary data, not a text floor plan");
-  RawPolygon raw = parse_polygon_text(text, *format, path);
-  raw.sha256 = digest;
-  return raw;
+  std::vector<RawPolygon> plans = parse_plans_text(text, *format, path, selection);
+  for (RawPolygon& raw : plans) raw.sha256 = digest;
+  return plans;
+}
+
+RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> format) {
+  std::vector<RawPolygon> plans = read_plans(path, format);
+  if (plans.size() != 1) throw Error(many_plans_message(path, plans));
+  return std::move(plans[0]);
 }
 
 }  // namespace guardspeed

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "types.h"
 
@@ -13,7 +14,19 @@ namespace guardspeed {
 /// minutes; see the README's limits).
 constexpr std::size_t kMaxInputVertices = 1000000;
 
-/// The format named by `name` (`pol`, `poly`, `wkt`, `geojson`, `csv`, `graphml`).
+/// Which plans of a file of many are read.
+struct InputSelection {
+  /// The layer of a GIS file (GeoPackage, a GDAL data source of many layers); for DXF, the
+  /// drawing's layer whose closed outlines are the walls. Empty: the only layer (DXF: every layer).
+  std::string layer;
+  /// One plan by name (a feature's id or --name-field value; NAME picks all parts NAME.k of a
+  /// multi-part feature). Empty: every plan.
+  std::string feature;
+  /// The attribute naming each plan (a GeoJSON property, a GIS field). Empty: the feature id.
+  std::string name_field;
+};
+
+/// The format named by `name` (`pol`, `poly`, `wkt`, `geojson`, `csv`, `graphml`, `gdal`).
 /// Throws Error on an unknown name.
 InputFormat parse_format_name(const std::string& name);
 /// The canonical name of a format.
@@ -21,7 +34,8 @@ std::string format_name(InputFormat format);
 /// The format implied by a file name's extension (`.graphml.xz` included), if any.
 std::optional<InputFormat> format_from_extension(const std::string& path);
 
-/// Reads `path` exactly (no rounding). `format` overrides the extension.
+/// Reads the one plan in `path` exactly (no rounding; a file of many is an Error). `format`
+/// overrides the extension.
 /// Files ending in `.xz` are decompressed first.
 /// @throws Error naming the file and the problem (missing, empty, malformed, holes, ...).
 RawPolygon read_polygon(const std::string& path, std::optional<InputFormat> format = {});
@@ -34,6 +48,20 @@ constexpr std::size_t kMaxInputBytes = std::size_t{512} << 20;  // 512 MiB
 /// xz bomb) with an Error naming `where`.
 std::string decompress_xz(const std::string& data, const std::string& where);
 
+/// The message for a file holding more than one plan where one is expected.
+std::string many_plans_message(const std::string& where, const std::vector<RawPolygon>& plans);
+
+/// The one plan in `text`; a text holding many is an Error (many_plans_message).
 RawPolygon parse_polygon_text(const std::string& text, InputFormat format, const std::string& where);
+
+/// Every plan in `text` (GeoJSON collections and MULTIPOLYGON parts are many; the other text
+/// formats one), narrowed by `selection`. @throws Error naming `where`, the plan and the problem.
+std::vector<RawPolygon> parse_plans_text(const std::string& text, InputFormat format, const std::string& where,
+                                         const InputSelection& selection = {});
+
+/// Every plan in `path`: as parse_plans_text, and through GDAL for GIS formats (GeoPackage,
+/// Shapefile, FlatGeobuf, KML, GML, DXF; `gdal` for any other GDAL vector source).
+std::vector<RawPolygon> read_plans(const std::string& path, std::optional<InputFormat> format = {},
+                                   const InputSelection& selection = {});
 
 }  // namespace guardspeed

@@ -1,5 +1,5 @@
-// WKT POLYGON((x y, x y, ...), (hole), ...): the outer ring, then holes. MULTIPOLYGON(((...))) with one
-// part is read as its polygon.
+// WKT POLYGON((x y, x y, ...), (hole), ...): the outer ring, then holes. MULTIPOLYGON(((...)), ...):
+// one plan per part, named 1, 2, ... (a one-part MULTIPOLYGON is read as its polygon).
 #include <cctype>
 
 #include "error.h"
@@ -42,8 +42,8 @@ struct WktCursor {
 
 }  // namespace
 
-std::vector<Point> parse_wkt(const std::string& text, const std::string& where, Rings* holes,
-                             std::vector<std::string>* notes) {
+std::vector<RawPolygon> parse_wkt_plans(const std::string& text, const std::string& where,
+                                        std::vector<std::string>* notes) {
   WktCursor c{text, where};
   c.skip_space();
   if (c.i == text.size()) throw Error(where + ": empty file");
@@ -73,7 +73,7 @@ std::vector<Point> parse_wkt(const std::string& text, const std::string& where, 
   }
   if (tag != "POLYGON" && tag != "MULTIPOLYGON")
     throw Error(where + ": WKT geometry '" + tag.substr(0, 40) +
-                "' is not supported (expected POLYGON or a one-part MULTIPOLYGON)");
+                "' is not supported (expected POLYGON or MULTIPOLYGON)");
   if (extra.empty()) {
     const std::size_t before = c.i;
     const std::string next = upper(c.word());
@@ -91,43 +91,62 @@ std::vector<Point> parse_wkt(const std::string& text, const std::string& where, 
                        " were dropped; the plan is the 2-D ring");
   }
   const bool multi = tag == "MULTIPOLYGON";
-  if (multi) c.expect('(');
-  c.expect('(');
-  std::vector<Point> outer;
-  for (int r = 0;; ++r) {
+  // One polygon's rings: the outer ring, then holes; `part` names a MULTIPOLYGON's part in errors.
+  const auto polygon = [&](const std::string& part) {
+    RawPolygon plan;
     c.expect('(');
-    std::vector<Point> ring;
-    const std::string label = r == 0 ? "" : "hole " + std::to_string(r) + " ";
+    for (int r = 0;; ++r) {
+      c.expect('(');
+      std::vector<Point> ring;
+      const std::string label = part + (r == 0 ? "" : "hole " + std::to_string(r) + " ");
+      do {
+        const std::string at = where + ": " + label + "vertex " + std::to_string(ring.size());
+        const std::string x = c.word(), y = c.word();
+        if (x.empty() || y.empty()) throw Error(at + ": malformed WKT coordinate pair");
+        ring.push_back({parse_decimal(x, at), parse_decimal(y, at)});
+        for (int d = 2; d < dims; ++d) {  // z and m: checked as numbers, then dropped
+          const std::string v = c.word();
+          if (v.empty()) throw Error(at + ": WKT " + extra + " coordinate with fewer than " + std::to_string(dims) + " values");
+          (void)parse_decimal(v, at);
+        }
+        c.skip_space();
+        if (c.i < text.size() && text[c.i] != ',' && text[c.i] != ')')
+          throw Error(at + ": malformed WKT coordinate: more than " + std::to_string(dims) +
+                      " values (a 3-D ring is written POLYGON Z, with a measure POLYGON M or ZM)");
+      } while (c.accept(','));
+      c.expect(')');
+      if (r == 0) plan.ring = std::move(ring);
+      else plan.holes.push_back(std::move(ring));
+      if (!c.accept(',')) break;
+    }
+    c.expect(')');
+    return plan;
+  };
+  std::vector<RawPolygon> plans;
+  if (!multi) {
+    plans.push_back(polygon(""));
+  } else {
+    c.expect('(');
     do {
-      const std::string at = where + ": " + label + "vertex " + std::to_string(ring.size());
-      const std::string x = c.word(), y = c.word();
-      if (x.empty() || y.empty()) throw Error(at + ": malformed WKT coordinate pair");
-      ring.push_back({parse_decimal(x, at), parse_decimal(y, at)});
-      for (int d = 2; d < dims; ++d) {  // z and m: checked as numbers, then dropped
-        const std::string v = c.word();
-        if (v.empty()) throw Error(at + ": WKT " + extra + " coordinate with fewer than " + std::to_string(dims) + " values");
-        (void)parse_decimal(v, at);
-      }
-      c.skip_space();
-      if (c.i < text.size() && text[c.i] != ',' && text[c.i] != ')')
-        throw Error(at + ": malformed WKT coordinate: more than " + std::to_string(dims) +
-                    " values (a 3-D ring is written POLYGON Z, with a measure POLYGON M or ZM)");
+      const std::string name = std::to_string(plans.size() + 1);
+      plans.push_back(polygon("part " + name + " "));
+      plans.back().name = name;
     } while (c.accept(','));
     c.expect(')');
-    if (r == 0) outer = std::move(ring);
-    else holes->push_back(std::move(ring));
-    if (!c.accept(',')) break;
-    if (!holes) throw Error(holes_message(where));
-  }
-  c.expect(')');
-  if (multi) {
-    if (c.accept(','))
-      throw Error(where + ": WKT MULTIPOLYGON has more than one part; guardspeed plans one floor plan");
-    c.expect(')');
+    if (plans.size() == 1) plans[0].name.clear();
   }
   c.skip_space();
   if (c.i != text.size()) throw Error(where + ": unexpected text after the WKT polygon");
-  return outer;
+  return plans;
+}
+
+std::vector<Point> parse_wkt(const std::string& text, const std::string& where, Rings* holes,
+                             std::vector<std::string>* notes) {
+  std::vector<RawPolygon> plans = parse_wkt_plans(text, where, notes);
+  if (plans.size() != 1) throw Error(many_plans_message(where, plans));
+  if (!plans[0].holes.empty() && !holes) throw Error(holes_message(where));
+  if (holes) *holes = std::move(plans[0].holes);
+  return std::move(plans[0].ring);
 }
 
 }  // namespace guardspeed

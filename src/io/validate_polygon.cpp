@@ -176,6 +176,9 @@ Polygon validate_polygon(RawPolygon&& raw, int max_coordinate_bits) {
   polygon.source = src;
   polygon.notes = std::move(raw.notes);
   polygon.sha256 = std::move(raw.sha256);
+  polygon.name = std::move(raw.name);
+  polygon.crs = std::move(raw.crs);
+  polygon.units = std::move(raw.units);
   polygon.reversed = area < 0;
   if (polygon.reversed) std::reverse(ring.begin(), ring.end());
   polygon.vertices = std::move(ring);

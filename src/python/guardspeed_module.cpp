@@ -69,7 +69,7 @@ SolveOptions options_from(double evader_speed, const std::string& merge, std::op
   return o;
 }
 
-/// Runs `solve` (a callable that owns its data) on a worker thread with a StopToken for the time
+/// Runs `solve` (a callable that owns its data and returns the result as JSON) on a worker thread with a StopToken for the time
 /// limit, while the calling thread, the GIL released, waits and runs Python's signal handlers every
 /// 50 ms: Ctrl-C cancels the run and raises KeyboardInterrupt at once. The cancelled worker stops at
 /// its next check (waited for up to 2 s, then left to finish alone: it holds no Python object).
@@ -80,7 +80,7 @@ py::object guarded(const SolveOptions& options, F solve) {
     std::mutex mutex;
     std::condition_variable finished;
     bool done = false;
-    std::optional<Report> report;
+    std::optional<nlohmann::ordered_json> result;
     std::exception_ptr error;
     StopToken token;
     explicit State(double seconds) : token(seconds) {}
@@ -96,15 +96,15 @@ py::object guarded(const SolveOptions& options, F solve) {
     const py::gil_scoped_release release;
     std::thread worker([state, solve = std::move(solve)]() mutable {
       const StopScope scope(&state->token);
-      std::optional<Report> report;
+      std::optional<nlohmann::ordered_json> result;
       std::exception_ptr error;
       try {
-        report = solve();
+        result = solve();
       } catch (...) {
         error = std::current_exception();
       }
       const std::lock_guard<std::mutex> lock(state->mutex);
-      state->report = std::move(report);
+      state->result = std::move(result);
       state->error = error;
       state->done = true;
       state->finished.notify_all();
@@ -135,7 +135,7 @@ py::object guarded(const SolveOptions& options, F solve) {
   if (interrupted) throw py::error_already_set();  // the KeyboardInterrupt its handler raised
   try {
     if (state->error) std::rethrow_exception(state->error);
-    return to_python(report_to_json(*state->report));
+    return to_python(*state->result);
   } catch (const TimeLimitError& e) {
     PyErr_SetString(PyExc_TimeoutError, one_line(e.what()).c_str());
     throw py::error_already_set();
@@ -156,7 +156,8 @@ PYBIND11_MODULE(_guardspeed, m) {
       "solve",
       [](const std::string& path, double evader_speed, const std::string& merge, std::optional<double> max_speed_ratio,
          const std::string& partition_rule, bool verify, std::optional<std::string> format, const std::string& plan,
-         std::optional<double> time_limit, std::optional<int> threads, const std::string& units, const std::string& crs) {
+         std::optional<double> time_limit, std::optional<int> threads, const std::string& units, const std::string& crs,
+         const std::string& layer, const std::string& feature, const std::string& name_field, bool many) {
         SolveOptions o;
         try {
           o = options_from(evader_speed, merge, max_speed_ratio, partition_rule, verify, plan, time_limit);
@@ -164,16 +165,24 @@ PYBIND11_MODULE(_guardspeed, m) {
           if (threads) o.threads = *threads;
           o.units = units;
           o.crs = crs;
+          o.input = {layer, feature, name_field};
           check_options(o);
         } catch (const Error& e) {
           throw py::value_error(one_line(e.what()));
         }
-        return guarded(o, [path, o] { return solve_file(path, o); });
+        if (many)
+          return guarded(o, [path, o] {
+            nlohmann::ordered_json all = nlohmann::ordered_json::array();
+            for (const Report& r : solve_file_plans(path, o)) all.push_back(report_to_json(r));
+            return all;
+          });
+        return guarded(o, [path, o] { return report_to_json(solve_file(path, o)); });
       },
       py::arg("path"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,
       py::arg("format") = py::none(), py::arg("plan") = "auto", py::arg("time_limit") = py::none(),
-      py::arg("threads") = py::none(), py::arg("units") = "", py::arg("crs") = "",
+      py::arg("threads") = py::none(), py::arg("units") = "", py::arg("crs") = "", py::arg("layer") = "",
+      py::arg("feature") = "", py::arg("name_field") = "", py::arg("many") = false,
       "Plans and proves the floor plan in `path` (pol, poly, wkt, geojson, csv, graphml[.xz]); returns the "
       "report as a dict (the JSON report's fields). `plan`: auto, cells, cover (the static cover, the art "
       "gallery problem) or fewest, as for `guardspeed solve --plan`. `time_limit`: seconds, then TimeoutError; "
@@ -212,7 +221,9 @@ PYBIND11_MODULE(_guardspeed, m) {
             raw.holes.back().emplace_back(Rational(x), Rational(y));
           }
         }
-        return guarded(o, [raw = std::move(raw), o]() mutable { return solve_polygon(validate_polygon(std::move(raw)), o); });
+        return guarded(o, [raw = std::move(raw), o]() mutable {
+          return report_to_json(solve_polygon(validate_polygon(std::move(raw)), o));
+        });
       },
       py::arg("points"), py::arg("evader_speed") = 1.0, py::arg("merge") = "optimal",
       py::arg("max_speed_ratio") = py::none(), py::arg("partition_rule") = "hybrid", py::arg("verify") = true,

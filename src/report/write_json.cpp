@@ -297,6 +297,12 @@ json report_head(const Report& r, bool lean = false) {
                   {"format", format_name(r.format)},
                   {"n", r.cut ? r.cut->input_vertices() : r.polygon.size()},
                   {"holes", r.holes}};
+  if (!r.plan_name.empty()) {
+    json input = {{"path", r.path}, {"plan", r.plan_name}};
+    for (auto it = out["input"].begin(); it != out["input"].end(); ++it)
+      if (it.key() != "path") input[it.key()] = it.value();
+    out["input"] = std::move(input);
+  }
   if (!r.polygon.notes.empty()) out["input"]["notes"] = r.polygon.notes;
   if (!r.units.empty()) out["input"]["units"] = r.units;
   if (!r.crs.empty()) out["input"]["crs"] = r.crs;
@@ -333,6 +339,7 @@ json report_head(const Report& r, bool lean = false) {
   out["solver"] = solvers::solver_name(r.solver);
   out["speed_ratio"] = r.speed_ratio;
   out["guard_speed"] = mul_up(r.speed_ratio, r.evader_speed);  // rounded up: never below V_e x speed_ratio
+  if (!r.units.empty()) out["speed_unit"] = r.units + "/s";
   out["guards_total"] = r.guards_total;
   out["plan_kind"] = !r.cover_delivered ? "cells" : r.cover_mobile_cells.empty() ? "static-cover" : "mixed";
   out["cell_guards_total"] = r.cell_guards_total;

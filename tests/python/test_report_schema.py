@@ -80,7 +80,7 @@ def test_decimals_round_trip():
         assert [9.8, 0.0] in r["polygon"] and [9.8, 4.1] in r["polygon"]
 
 
-def test_one_part_multipolygons_are_read_and_many_parts_refused():
+def test_one_part_multipolygons_are_read_and_many_parts_are_plans():
     with tempfile.TemporaryDirectory() as tmp:
         one = os.path.join(tmp, "one.geojson")
         json.dump({"type": "MultiPolygon", "coordinates": [[[[0, 0], [4, 0], [4, 3], [0, 3], [0, 0]]]]}, open(one, "w"))
@@ -91,4 +91,23 @@ def test_one_part_multipolygons_are_read_and_many_parts_refused():
         two = os.path.join(tmp, "two.wkt")
         open(two, "w").write("MULTIPOLYGON(((0 0, 1 0, 1 1, 0 0)), ((5 5, 6 5, 6 6, 5 5)))")
         out = subprocess.run([CLI, "solve", two], capture_output=True, text=True)
-        assert out.returncode == 1 and "more than one part" in out.stderr and out.stderr.count("\n") == 1
+        assert out.returncode == 0 and "(wkt, 2 plans)" in out.stdout
+        # The commands that plan one refuse it in one line, saying how to pick a part.
+        out = subprocess.run([CLI, "verify", two], capture_output=True, text=True)
+        assert out.returncode == 1 and "holds 2 plans (1, 2)" in out.stderr and out.stderr.count("\n") == 1
+        assert report(two, ["--feature", "2"])["input"]["plan"] == "2"
+
+
+def test_a_file_of_many_plans_gives_a_plans_report_that_validates():
+    plans_schema = json.load(open(os.path.join(os.path.dirname(os.environ["GUARDSPEED_SCHEMA"]), "plans.schema.json")))
+    with tempfile.TemporaryDirectory() as tmp:
+        two = os.path.join(tmp, "two.wkt")
+        open(two, "w").write("MULTIPOLYGON(((0 0, 4 0, 4 3, 2 1, 0 3, 0 0)), ((5 5, 6 5, 6 6, 5 5)))")
+        r = report(two, [])
+        resolver = jsonschema.RefResolver(SCHEMA["$id"], SCHEMA, store={SCHEMA["$id"]: SCHEMA})
+        jsonschema.validate(r, plans_schema, resolver=resolver)
+        assert [p["input"]["plan"] for p in r["plans"]] == ["1", "2"]
+        assert r["total"]["guards_total"] == sum(p["guards_total"] for p in r["plans"])
+        broken = dict(r, total=dict(r["total"], verdict="maybe"))
+        with pytest.raises(jsonschema.ValidationError):
+            jsonschema.validate(broken, plans_schema, resolver=resolver)
