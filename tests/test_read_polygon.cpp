@@ -5,6 +5,8 @@
 
 #include "error.h"
 #include "geometry/exact_geometry.h"
+#include "io/nest_outlines.h"
+#include "io/read_gdal.h"
 #include "io/read_polygon.h"
 #include "io/validate_polygon.h"
 #include "test_support.h"
@@ -109,9 +111,128 @@ TEST(ReadPolygon, FormatFromExtension) {
   EXPECT_EQ(format_from_extension("a/b.graphml.xz"), InputFormat::kGraphml);
   EXPECT_EQ(format_from_extension("x.POL"), InputFormat::kPol);
   EXPECT_EQ(format_from_extension("x.geojson"), InputFormat::kGeoJson);
-  EXPECT_FALSE(format_from_extension("x.shp").has_value());
+  EXPECT_EQ(format_from_extension("x.shp"), InputFormat::kGdal);  // GIS formats: through GDAL
+  EXPECT_EQ(format_from_extension("x.GPKG"), InputFormat::kGdal);
+  EXPECT_EQ(format_from_extension("plan.dxf"), InputFormat::kGdal);
+  EXPECT_FALSE(format_from_extension("x.gpkg.xz").has_value());  // GDAL reads no .xz
+  EXPECT_FALSE(format_from_extension("x.dwg").has_value());
   EXPECT_THROW(parse_format_name("shp"), Error);
+  EXPECT_EQ(parse_format_name("gdal"), InputFormat::kGdal);
 }
 
+
+std::vector<Point> ring_of(std::initializer_list<std::pair<int, int>> pts) {
+  std::vector<Point> r;
+  for (auto [x, y] : pts) r.push_back({Rational(x), Rational(y)});
+  return r;
+}
+
+TEST(ReadPlans, FeatureCollectionsAndMultiPolygonsAreOnePlanPerPolygon) {
+  const std::string fc = R"({"type":"FeatureCollection","features":[
+    {"type":"Feature","id":"hall","properties":{"no":7},"geometry":{"type":"Polygon","coordinates":[[[0,0],[4,0],[0,4],[0,0]]]}},
+    {"type":"Feature","properties":{"no":8},"geometry":{"type":"MultiPolygon","coordinates":[
+      [[[10,0],[14,0],[10,4],[10,0]]],[[[20,0],[24,0],[20,4],[20,0]],[[21,1],[21,2],[22,1],[21,1]]]]}}]})";
+  std::vector<RawPolygon> plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc");
+  ASSERT_EQ(plans.size(), 3u);
+  EXPECT_EQ(plans[0].name, "hall");
+  EXPECT_EQ(plans[1].name, "1.1");  // no id: its place in the collection, then the part
+  EXPECT_EQ(plans[2].name, "1.2");
+  EXPECT_EQ(plans[2].holes.size(), 1u);
+  EXPECT_EQ(plans[1].ring[1], Point(14, 0));
+  plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "", "no"});
+  EXPECT_EQ(plans[0].name, "7");
+  EXPECT_EQ(plans[2].name, "8.2");
+  plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "8", "no"});  // both parts of 8
+  ASSERT_EQ(plans.size(), 2u);
+  EXPECT_EQ(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "8.1", "no"}).size(), 1u);
+  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "9", "no"}), Error);
+  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "", "height"}), Error);
+  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"rooms", "", ""}), Error);  // no layers
+  // One plan only where one is asked for, saying how to pick it.
+  try {
+    (void)parse_polygon_text(fc, InputFormat::kGeoJson, "fc");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fc: holds 3 plans (hall, 1.1, 1.2)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--feature"), std::string::npos);
+  }
+  // WKT MULTIPOLYGON: parts 1, 2, ...; a one-part MULTIPOLYGON is its polygon.
+  plans = parse_plans_text("MULTIPOLYGON(((0 0, 4 0, 0 4, 0 0)), ((9 0, 12 0, 9 3, 9 0), (9.5 0.5, 10 0.5, 9.5 1, 9.5 0.5)))",
+                           InputFormat::kWkt, "w");
+  ASSERT_EQ(plans.size(), 2u);
+  EXPECT_EQ(plans[1].name, "2");
+  EXPECT_EQ(plans[1].holes.size(), 1u);
+  EXPECT_EQ(parse_plans_text("MULTIPOLYGON(((0 0, 4 0, 0 4, 0 0)))", InputFormat::kWkt, "w")[0].name, "");
+  // Names must be unique.
+  EXPECT_THROW(parse_plans_text(R"({"type":"FeatureCollection","features":[
+    {"type":"Feature","id":1,"properties":{},"geometry":{"type":"Polygon","coordinates":[[[0,0],[4,0],[0,4],[0,0]]]}},
+    {"type":"Feature","id":1,"properties":{},"geometry":{"type":"Polygon","coordinates":[[[9,0],[14,0],[9,4],[9,0]]]}}]})",
+                                InputFormat::kGeoJson, "dup"),
+               Error);
+}
+
+TEST(ReadPlans, GeoJsonCrsGivesTheUnitsAndGeographicIsRefused) {
+  const std::string square = R"("features":[{"type":"Feature","properties":{},"geometry":{"type":"Polygon","coordinates":[[[0,0],[4,0],[0,4],[0,0]]]}}]})";
+  const RawPolygon metres = parse_polygon_text(
+      R"({"type":"FeatureCollection","crs":{"type":"name","properties":{"name":"urn:ogc:def:crs:EPSG::25832"}},)" + square,
+      InputFormat::kGeoJson, "m");
+  EXPECT_EQ(metres.crs, "EPSG:25832");
+  EXPECT_EQ(metres.units, "m");
+  try {
+    (void)parse_polygon_text(
+        R"({"type":"FeatureCollection","crs":{"type":"name","properties":{"name":"urn:ogc:def:crs:OGC:1.3:CRS84"}},)" + square,
+        InputFormat::kGeoJson, "deg");
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("deg: the coordinates are in a geographic CRS"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ReadPlans, TheBuiltinCrsTableAgreesWithGdal) {
+#ifndef GUARDSPEED_HAVE_GDAL
+  GTEST_SKIP() << "built without GDAL";
+#endif
+  ASSERT_TRUE(gdal_available()) << "built with GDAL, but its plugin is not found";
+  const std::vector<std::string> codes = builtin_crs_codes();
+  EXPECT_GT(codes.size(), 200u);
+  for (const std::string& code : codes) {
+    const std::optional<CrsFacts> mine = builtin_crs_facts(code), gdal = gdal_crs_facts(code);
+    ASSERT_TRUE(mine && gdal) << code;
+    EXPECT_EQ(mine->geographic, gdal->geographic) << code;
+    EXPECT_EQ(mine->units, gdal->units) << code;
+  }
+  EXPECT_FALSE(builtin_crs_facts("EPSG:2227"));  // California zone 3 (US feet): GDAL's database
+  EXPECT_EQ(crs_facts("EPSG:2227").units, "ft");
+}
+
+TEST(NestOutlines, OutlinesNestIntoPlansWithHolesAndIslands) {
+  // A building with a courtyard holding an island, and a second building apart.
+  std::vector<Outline> outlines{{"court", ring_of({{2, 2}, {8, 2}, {8, 8}, {2, 8}})},
+                                {"hall", ring_of({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}})},
+                                {"shed", ring_of({{20, 0}, {24, 0}, {24, 3}})},
+                                {"island", ring_of({{4, 4}, {6, 4}, {6, 6}, {4, 6}})}};
+  const std::vector<RawPolygon> plans = nest_outlines(outlines, "d.dxf");
+  ASSERT_EQ(plans.size(), 3u);
+  EXPECT_EQ(plans[0].name, "hall");
+  ASSERT_EQ(plans[0].holes.size(), 1u);
+  EXPECT_EQ(plans[0].holes[0], outlines[0].ring);
+  EXPECT_EQ(plans[0].ring.size(), 4u);  // the repeated closing vertex dropped
+  EXPECT_EQ(plans[1].name, "shed");
+  EXPECT_TRUE(plans[1].holes.empty());
+  EXPECT_EQ(plans[2].name, "island");
+  // Crossing or touching outlines are overlapping rooms: refused, naming both.
+  for (const auto& other : {ring_of({{5, 5}, {15, 5}, {15, 15}, {5, 15}}),       // a corner inside
+                            ring_of({{-2, 4}, {12, 4}, {12, 6}, {-2, 6}}),       // crossing, no vertex inside
+                            ring_of({{10, 2}, {14, 2}, {14, 4}, {10, 4}})}) {    // touching along a wall
+    try {
+      (void)nest_outlines({{"a", ring_of({{0, 0}, {10, 0}, {10, 10}, {0, 10}})}, {"b", other}}, "d.dxf");
+      ADD_FAILURE();
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("d.dxf: outlines b and a cross or touch (overlapping rooms)"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_THROW(nest_outlines({{"a", ring_of({{0, 0}, {1, 0}, {0, 0}})}}, "d.dxf"), Error);
+}
 }  // namespace
 }  // namespace guardspeed
