@@ -139,15 +139,15 @@ TEST(ReadPlans, FeatureCollectionsAndMultiPolygonsAreOnePlanPerPolygon) {
   EXPECT_EQ(plans[2].name, "1.2");
   EXPECT_EQ(plans[2].holes.size(), 1u);
   EXPECT_EQ(plans[1].ring[1], Point(14, 0));
-  plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "", "no"});
+  plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "", "no", ""});
   EXPECT_EQ(plans[0].name, "7");
   EXPECT_EQ(plans[2].name, "8.2");
-  plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "8", "no"});  // both parts of 8
+  plans = parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "8", "no", ""});  // both parts of 8
   ASSERT_EQ(plans.size(), 2u);
-  EXPECT_EQ(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "8.1", "no"}).size(), 1u);
-  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "9", "no"}), Error);
-  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "", "height"}), Error);
-  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"rooms", "", ""}), Error);  // no layers
+  EXPECT_EQ(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "8.1", "no", ""}).size(), 1u);
+  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "9", "no", ""}), Error);
+  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"", "", "height", ""}), Error);
+  EXPECT_THROW(parse_plans_text(fc, InputFormat::kGeoJson, "fc", {"rooms", "", "", ""}), Error);  // no layers
   // One plan only where one is asked for, saying how to pick it.
   try {
     (void)parse_polygon_text(fc, InputFormat::kGeoJson, "fc");

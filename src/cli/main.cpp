@@ -377,7 +377,7 @@ struct PlanArgs {
   bool joint = false, no_verify = false, no_replan = false, progress = false, no_merge = false;
   int verify_samples = 2000, merge_group = 6, merge_mobile_group = 3, merge_max_reflex = 5, threads = 0;
   std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto", units, crs;
-  std::string layer, feature, name_field;
+  std::string layer, feature, name_field, where;
   int cover_max_vertices = 5000;
   double time_limit = 0;
   int max_coordinate_bits = kDefaultMaxCoordinateBits;
@@ -396,6 +396,9 @@ struct PlanArgs {
                     "NAME picks the parts NAME.1, NAME.2, ... of a multi-part feature)");
     cmd->add_option("--name-field", name_field,
                     "The property (field) whose value names each plan of a file of many (default: the feature id)");
+    cmd->add_option("--where", where,
+                    "Only the features of a GIS source that match this OGR SQL filter, e.g. \"storey = 2\" "
+                    "(through GDAL; --format gdal reads a GeoJSON so)");
     cmd->add_option("--evader-speed", evader_speed, "Intruder's top speed V_e (> 0, default 1)");
     cmd->add_option("--format", format, "Input format, overriding the extension: pol, poly, wkt, "
                                         "geojson, csv, graphml");
@@ -516,7 +519,7 @@ struct PlanArgs {
     o.plan = parse_plan_choice(plan);
     o.units = units;
     o.crs = crs;
-    o.input = {layer, feature, name_field};
+    o.input = {layer, feature, name_field, where};
     o.cover_max_vertices = cover_max_vertices;
     o.max_coordinate_bits = max_coordinate_bits;
     if (!(time_limit >= 0) || time_limit > 1e9)
@@ -788,6 +791,7 @@ int main(int argc, char** argv) {
   batch_cmd->add_option("--units", batch_plan.units, "Every plan's length unit (as for solve)");
   batch_cmd->add_option("--crs", batch_plan.crs, "Every plan's coordinate reference system (as for solve)");
   batch_cmd->add_option("--layer", batch_plan.layer, "The layer of every GIS file (as for solve)");
+  batch_cmd->add_option("--where", batch_plan.where, "The features of every GIS file to plan (as for solve)");
   batch_cmd->add_option("--name-field", batch_plan.name_field,
                         "The property naming each plan of a file of many (as for solve); each plan is a row "
                         "FILE#NAME in summary.csv");
@@ -887,6 +891,7 @@ int main(int argc, char** argv) {
       if (!batch_plan.units.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--units", batch_plan.units});
       if (!batch_plan.crs.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--crs", batch_plan.crs});
       if (!batch_plan.layer.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--layer", batch_plan.layer});
+      if (!batch_plan.where.empty()) batch.solve_args.insert(batch.solve_args.end(), {"--where", batch_plan.where});
       if (!batch_plan.name_field.empty())
         batch.solve_args.insert(batch.solve_args.end(), {"--name-field", batch_plan.name_field});
       if (!batch_plan.max_speed_ratio.empty())

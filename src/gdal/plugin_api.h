@@ -15,7 +15,7 @@
 
 namespace guardspeed::gdal {
 
-constexpr int kPluginApiVersion = 1;
+constexpr int kPluginApiVersion = 2;
 
 /// One layer as read: polygon features as plans, or a DXF drawing's closed outlines (nested by
 /// the caller, io/nest_outlines.h), with the layer's CRS, unit and the reader's notes.

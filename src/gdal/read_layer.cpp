@@ -155,6 +155,11 @@ void read_layer(const std::string& path, const InputSelection& selection, LayerR
                   (fields.empty() ? std::string("none") : fields) + ")");
     }
   }
+  if (!selection.where.empty()) {
+    CPLErrorReset();
+    if (layer->SetAttributeFilter(selection.where.c_str()) != OGRERR_NONE)
+      throw Error(where + ": bad --where '" + one_line(selection.where, 80) + "'" + last_gdal_error());
+  }
   std::vector<RawPolygon> plans;
   std::vector<Outline> outlines;
   std::set<std::string> drawing_layers;
@@ -240,6 +245,9 @@ void read_layer(const std::string& path, const InputSelection& selection, LayerR
       }
     }
   }
+  // Some drivers (GeoPackage: SQLite) check the filter only while reading.
+  if (!selection.where.empty() && CPLGetLastErrorType() == CE_Failure)
+    throw Error(where + ": bad --where '" + one_line(selection.where, 80) + "'" + last_gdal_error());
   if (dxf) {
     if (!selection.layer.empty() && !drawing_layers.count(selection.layer)) {
       std::string names;
@@ -252,7 +260,8 @@ void read_layer(const std::string& path, const InputSelection& selection, LayerR
                   (selection.layer.empty() ? std::string(" in the drawing") : " on layer " + selection.layer) +
                   " (walls are closed LWPOLYLINE or POLYLINE entities)");
   } else if (plans.empty()) {
-    throw Error(where + ": no polygon to plan");
+    throw Error(where + ": no polygon to plan" +
+                (selection.where.empty() ? std::string() : " (no feature matches --where " + one_line(selection.where, 80) + ")"));
   }
   std::vector<std::string> notes{"read through GDAL's " + driver + " driver" +
                                  (dxf ? "" : ", layer " + layer_name)};

@@ -221,6 +221,9 @@ std::vector<RawPolygon> parse_plans_text(const std::string& text, InputFormat fo
   if (!selection.layer.empty())
     throw Error(where + ": --layer is for GIS files with layers (GeoPackage, DXF, ...); a " + format_name(format) +
                 " file has none");
+  if (!selection.where.empty())
+    throw Error(where + ": --where filters GIS sources read through GDAL; a " + format_name(format) +
+                " file is read by guardspeed's own reader (add --format gdal to read it through GDAL)");
   plans = select_plans(std::move(plans), selection, where);
   for (RawPolygon& raw : plans) {
     raw.source = where;

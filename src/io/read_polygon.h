@@ -24,6 +24,8 @@ struct InputSelection {
   std::string feature;
   /// The attribute naming each plan (a GeoJSON property, a GIS field). Empty: the feature id.
   std::string name_field;
+  /// An attribute filter in OGR SQL (`storey = 2 AND use = 'office'`), GIS sources only.
+  std::string where;
 };
 
 /// The format named by `name` (`pol`, `poly`, `wkt`, `geojson`, `csv`, `graphml`, `gdal`).

@@ -165,7 +165,7 @@ PYBIND11_MODULE(_guardspeed, m) {
           if (threads) o.threads = *threads;
           o.units = units;
           o.crs = crs;
-          o.input = {layer, feature, name_field};
+          o.input = {layer, feature, name_field, ""};
           check_options(o);
         } catch (const Error& e) {
           throw py::value_error(one_line(e.what()));

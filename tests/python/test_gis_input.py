@@ -202,6 +202,12 @@ def test_a_file_of_many_plans_is_planned_plan_by_plan(tmp_path):
         # --feature picks one: the plain report.
         one = json.loads(run(CLI, "solve", path, "--name-field", "name", "--feature", "b007", "--json", "-", "-q").stdout)
         assert one["schema"] == "guardspeed-report/1" and one["input"]["plan"] == "b007"
+    # --where (through GDAL) plans the features that match.
+    p = run(CLI, "solve", tmp_path / "campus.gpkg", "--name-field", "name", "--where", "name IN ('b003', 'b004')")
+    assert [l.split()[0] for l in p.stdout.splitlines() if l.startswith("  b")] == ["b003", "b004"]
+    assert "no feature matches --where" in one_line_error(tmp_path / "campus.gpkg", "--where", "name = 'x'")
+    assert "bad --where" in one_line_error(tmp_path / "campus.gpkg", "--where", "name ==== 3")
+    assert "add --format gdal" in one_line_error(src, "--where", "name = 'b001'")
     # batch: each plan a row FILE#NAME, with its own numbers.
     run(CLI, "batch", src, tmp_path / "campus.gpkg", "--name-field", "name", "--out", tmp_path / "out", "-q")
     import csv
