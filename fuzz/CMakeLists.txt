@@ -2,7 +2,7 @@
 #   CXX=clang++ cmake -S . -B build-fuzz -DGUARDSPEED_BUILD_FUZZ=ON
 # and run them with fuzz/run.sh build-fuzz SECONDS. Every library is instrumented (coverage,
 # AddressSanitizer, UndefinedBehaviorSanitizer) by the options the top level sets.
-foreach(target pol poly wkt geojson csv graphml graphml_xz pipeline cover)
+foreach(target pol poly wkt geojson csv graphml graphml_xz pipeline cover outlines)
   add_executable(fuzz_${target} libfuzzer_main.cpp fuzz_targets.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE GUARDSPEED_FUZZ_TARGET="${target}")
   target_link_libraries(fuzz_${target} PRIVATE guardspeed_app)

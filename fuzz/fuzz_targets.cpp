@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "error.h"
+#include "io/nest_outlines.h"
 #include "io/read_polygon.h"
 #include "io/validate_polygon.h"
 #include "pipeline.h"
@@ -11,7 +12,7 @@
 namespace guardspeed::fuzz {
 
 bool known_target(const std::string& t) {
-  for (const char* k : {"pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline", "cover"})
+  for (const char* k : {"pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline", "cover", "outlines"})
     if (t == k) return true;
   return false;
 }
@@ -67,9 +68,33 @@ void run_target(const std::string& target, const std::uint8_t* data, std::size_t
       if (r.cover_delivered && r.static_cover && r.guards_total < r.static_cover->lower_bound()) std::abort();
       return;
     }
+    if (target == "outlines") {
+      // A drawing's closed outlines (DXF walls): byte pairs are small integer vertices, a 0x80
+      // byte ends an outline. Nesting either refuses them or puts every outline in one plan.
+      std::vector<Outline> outlines(1);
+      for (std::size_t i = 0; i < size && outlines.size() < 40; ++i) {
+        if (data[i] == 0x80) {
+          outlines.push_back({std::to_string(outlines.size()), {}});
+          continue;
+        }
+        if (i + 1 == size) break;
+        const int x = static_cast<std::int8_t>(data[i]) % 16, y = static_cast<std::int8_t>(data[i + 1]) % 16;
+        outlines.back().ring.push_back({Rational(x), Rational(y)});
+        ++i;
+      }
+      std::size_t rings = outlines.size();
+      const std::vector<RawPolygon> plans = nest_outlines(std::move(outlines), "<fuzz>");
+      std::size_t placed = 0;
+      for (const RawPolygon& p : plans) placed += 1 + p.holes.size();
+      if (placed != rings) std::abort();  // an outline lost or counted twice
+      for (const RawPolygon& p : plans) (void)validate_polygon(p);
+      return;
+    }
     const std::string format = target == "graphml_xz" ? "graphml" : target;
     const std::string body = target == "graphml_xz" ? decompress_xz(text, "<fuzz>") : text;
-    (void)validate_polygon(parse_polygon_text(body, parse_format_name(format), "<fuzz>"));
+    // Every plan of the text (collections and MULTIPOLYGON parts are many), each validated.
+    for (RawPolygon& plan : parse_plans_text(body, parse_format_name(format), "<fuzz>"))
+      (void)validate_polygon(std::move(plan));
   } catch (const Error&) {
     // bad input, said in one line: fine
   }

@@ -8,7 +8,8 @@
 
 namespace guardspeed::fuzz {
 
-/// "pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline"; false when unknown.
+/// "pol", "poly", "wkt", "geojson", "csv", "graphml", "graphml_xz", "pipeline", "cover",
+/// "outlines" (a drawing's closed outlines nested into plans); false when unknown.
 bool known_target(const std::string& target);
 
 /// Runs one input through `target`.

@@ -23,10 +23,11 @@ seed() {  # target -> files to seed it with
     csv) find "$DATA" -name '*.csv' ;;
     graphml) for f in $(find "$DATA" -name '*.graphml.xz' -size -20k); do xz -dc "$f" > "$WORK/$(basename "$f" .xz)"; echo "$WORK/$(basename "$f" .xz)"; done ;;
     graphml_xz) find "$DATA" -name '*.graphml.xz' ;;
+    outlines) printf '\x00\x00\x0a\x00\x0a\x0a\x00\x0a\x80\x02\x02\x02\x04\x04\x04\x04\x02' > "$WORK/outlines.bin"; echo "$WORK/outlines.bin" ;;
     pipeline|cover) find "$DATA/agplib" -name '*-[0-9]*-1.pol' -size -4k; find "$ROOT/tests/data/holes" -name '*.wkt' ;;
   esac
 }
-for target in ${TARGETS:-pol poly wkt geojson csv graphml graphml_xz pipeline cover}; do
+for target in ${TARGETS:-pol poly wkt geojson csv graphml graphml_xz pipeline cover outlines}; do
   corpus=$WORK/corpus-$target
   mkdir -p "$corpus" "$WORK/crashes-$target"
   for f in $(seed "$target"); do
