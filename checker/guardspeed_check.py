@@ -51,7 +51,48 @@ def read_counted(text):
     return pts, holes
 
 
-def read_wkt(text):
+def wkt_polygons(t, dims):
+    """The polygons of a WKT body: for POLYGON one, for MULTIPOLYGON each part, as lists of rings."""
+    multi = t.lstrip().upper().startswith("MULTI")
+    polys, depth, rings, body = [], 0, [], ""
+    for ch in t:
+        if ch == "(":
+            depth += 1
+            body = ""
+        elif ch == ")":
+            if body.strip():
+                pts = []
+                for pair in body.split(","):
+                    vals = pair.split()
+                    if len(vals) != dims:
+                        raise Refuted("WKT coordinate with %d values" % len(vals))
+                    pts.append((num(vals[0]), num(vals[1])))
+                rings.append(pts)
+            body = ""
+            depth -= 1
+            if multi and depth == 1 and rings:
+                polys.append(rings)
+                rings = []
+        else:
+            body += ch
+    if rings:
+        polys.append(rings)
+    return polys
+
+
+def pick_plan(named, plan):
+    """The rings of the plan named `plan` (None: the file's only one)."""
+    if plan is None:
+        if len(named) != 1:
+            raise Refuted("the file holds %d plans and the certificate names none" % len(named))
+        return named[0][1]
+    found = [rings for name, rings in named if name == plan]
+    if len(found) != 1:
+        raise Refuted("the file holds %s plan named %r" % ("no" if not found else "more than one", plan))
+    return found[0]
+
+
+def read_wkt(text, plan=None, name_field=None):
     t = text.strip()
     if t.upper().startswith("SRID="):
         t = t[t.index(";") + 1:]
@@ -59,33 +100,55 @@ def read_wkt(text):
     if not m:
         raise Refuted("not a WKT POLYGON")
     dims = {None: 2, "Z": 3, "M": 3, "ZM": 4}[m.group(2).upper() if m.group(2) else None]
-    rings = []
-    for body in re.findall(r"\(([^()]*)\)", t):
-        ring = []
-        for pair in body.split(","):
-            vals = pair.split()
-            if len(vals) != dims:
-                raise Refuted("WKT coordinate with %d values" % len(vals))
-            ring.append((num(vals[0]), num(vals[1])))
-        rings.append(ring)
+    polys = wkt_polygons(t, dims)
+    # A MULTIPOLYGON's parts are the plans 1, 2, ... (one part: the polygon itself).
+    named = [("" if len(polys) == 1 else str(k + 1), p) for k, p in enumerate(polys)]
+    rings = pick_plan(named, plan)
     return rings[0], rings[1:]
 
 
-def read_geojson(text):
+def read_geojson(text, plan=None, name_field=None):
     doc = json.loads(text, parse_float=F, parse_int=F)
+    named = []
+
+    def text_of(v):
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if isinstance(v, F):
+            return str(v.numerator) if v.denominator == 1 else None
+        return v if isinstance(v, str) else None
+
+    def rings_of(coords):
+        return [[(F(p[0]), F(p[1])) for p in ring] for ring in coords]
+
+    def geometry(g, name):
+        if g["type"] == "Polygon":
+            named.append((name, rings_of(g["coordinates"])))
+        elif g["type"] == "MultiPolygon":
+            parts = g["coordinates"]
+            for k, part in enumerate(parts):
+                named.append((name if len(parts) == 1 else (name + "." if name else "") + str(k + 1), rings_of(part)))
+        else:
+            raise Refuted("a GeoJSON %s, not a Polygon" % g["type"])
+
+    def feature(f, index, in_collection):
+        if name_field:
+            name = text_of((f.get("properties") or {}).get(name_field))
+        elif f.get("id") is not None and text_of(f["id"]):
+            name = text_of(f["id"])
+        else:
+            name = str(index) if in_collection else ""
+        geometry(f["geometry"], name)
+
     if doc.get("type") == "FeatureCollection":
         feats = doc["features"]
-        if len(feats) != 1:
-            raise Refuted("a FeatureCollection with %d features" % len(feats))
-        doc = feats[0]
-    if doc.get("type") == "Feature":
-        doc = doc["geometry"]
-    coords = doc["coordinates"]
-    if doc["type"] == "MultiPolygon":
-        if len(coords) != 1:
-            raise Refuted("a MultiPolygon with %d parts" % len(coords))
-        coords = coords[0]
-    rings = [[(F(p[0]), F(p[1])) for p in ring] for ring in coords]
+        for i, f in enumerate(feats):
+            feature(f, i, len(feats) > 1)
+    elif doc.get("type") == "Feature":
+        feature(doc, 0, False)
+    else:
+        geometry(doc, "")
+    rings = pick_plan(named, plan)
     return rings[0], rings[1:]
 
 
@@ -128,16 +191,22 @@ def read_graphml(text):
     return rings[0], rings[1:]
 
 
-def read_plan(path, fmt):
+def read_plan(path, fmt, plan=None, name_field=None):
     raw = open(path, "rb").read()
     digest = hashlib.sha256(raw).hexdigest()
+    if fmt == "gdal":
+        return digest, None, None  # a GIS source (GeoPackage, DXF, ...): not read here
     if path.endswith(".xz"):
         raw = lzma.decompress(raw)
     text = raw.decode("utf-8")
     if text.startswith("\ufeff"):
         text = text[1:]
-    outer, holes = {"pol": read_counted, "poly": read_counted, "wkt": read_wkt, "geojson": read_geojson,
-                    "csv": read_csv, "graphml": read_graphml}[fmt](text)
+    if fmt in ("wkt", "geojson"):
+        outer, holes = {"wkt": read_wkt, "geojson": read_geojson}[fmt](text, plan, name_field)
+    else:
+        if plan is not None:
+            raise Refuted("a %s file holds one plan; the certificate names plan %r" % (fmt, plan))
+        outer, holes = {"pol": read_counted, "poly": read_counted, "csv": read_csv, "graphml": read_graphml}[fmt](text)
     return digest, outer, holes
 
 
@@ -959,9 +1028,20 @@ def main(argv):
     try:
         if cert.get("schema") != "guardspeed-certificate/2":
             raise Refuted("not a guardspeed-certificate/2")
-        digest, outer, holes = read_plan(args[1], cert["input"]["format"])
+        digest, outer, holes = read_plan(args[1], cert["input"]["format"], cert["input"].get("plan"),
+                                         cert["input"].get("name_field"))
         if digest != cert["input"]["sha256"]:
             raise Refuted("the floor plan's SHA-256 is not the certificate's: another file")
+        if outer is None:
+            # Read through GDAL: the file is the certificate's (its SHA-256), its rings are taken from
+            # the certificate; every other claim is checked on them.
+            beyond.append("the floor plan is a GIS source read through GDAL, which this checker does not read: "
+                          "its rings are the certificate's own (export the plan as GeoJSON or WKT to check "
+                          "them against a file)")
+            unscale = F(2) ** -cert.get("frame_exponent", 0)
+            source = [cert["outer"]] + cert["holes"] if cert.get("holes") else [cert["polygon"]]
+            rings = [[(P(p)[0] * unscale, P(p)[1] * unscale) for p in r] for r in source]
+            outer, holes = rings[0], rings[1:]
         outer, holes = normalised(outer), [normalised(h) for h in holes]
         scale = F(2) ** cert.get("frame_exponent", 0)
         outer = [(x * scale, y * scale) for x, y in outer]

@@ -227,6 +227,7 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
   report.units = options.units.empty() ? polygon.units : options.units;
   report.crs = options.crs.empty() ? polygon.crs : options.crs;
   report.plan_name = polygon.name;
+  if (!polygon.name.empty()) report.plan_name_field = options.input.name_field;
   report.rule = options.rule;
   int n = polygon.size();
   for (const auto& hole : polygon.holes) n += static_cast<int>(hole.size());

@@ -161,6 +161,7 @@ struct MergedCell {
 struct Report {
   std::string path;
   std::string plan_name;  ///< the plan's name in a file of many (Polygon::name); "" for a file of one
+  std::string plan_name_field;  ///< the property plans were named by (InputSelection::name_field)
   InputFormat format = InputFormat::kPol;
   /// The polygon the stages worked on: the input ring, or with holes the cut polygon (every
   /// piece, cell and guard indexes its vertices; `cut->origin` maps them to the input's).

@@ -145,6 +145,10 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
               {"polygon", exact_ring(report.polygon.vertices)},
               {"handover", report.handover.empty() ? json("proved") : json(report.handover)},
               {"cells", cells}};
+  if (!report.plan_name.empty()) {  // one plan of a file of many: the checker picks it by this name
+    out["input"]["plan"] = report.plan_name;
+    if (!report.plan_name_field.empty()) out["input"]["name_field"] = report.plan_name_field;
+  }
   if (report.static_cover && report.static_cover->verdict == cover::CoverVerdict::kProved) {
     const cover::StaticCover& c = *report.static_cover;
     json pieces = json::array();

@@ -279,3 +279,36 @@ def test_every_cover_tamper_is_refused(name, cover_certificates, tmp_path):
     plan, cert = cover_certificates[which]
     rc, out = check(tampered(cert, change), plan, tmp_path)
     assert rc == 1 and out.startswith("REFUTED: ") and words in out, out
+
+
+def test_one_plan_of_a_file_of_many_is_checked_against_that_plan(tmp_path):
+    """A certificate names its plan (input.plan, input.name_field): the checker reads that plan of
+    the GeoJSON or MULTIPOLYGON; naming another plan is refused; a GIS source read through GDAL is
+    checked on the certificate's rings, with the file's SHA-256, and said INCOMPLETE."""
+    campus = os.path.join(os.path.dirname(OFFICE), "campus.geojson")
+    cert = certificate(campus, tmp_path, "--name-field", "name", "--feature", "lab")
+    jsonschema.validate(cert, SCHEMA)
+    assert cert["input"]["plan"] == "lab" and cert["input"]["name_field"] == "name"
+    rc, out = check(cert, campus, tmp_path)
+    assert rc == 0 and out.startswith("VERIFIED: "), out
+    rc, out = check(tampered(cert, lambda c: c["input"].update(plan="gym")), campus, tmp_path)
+    assert rc == 1 and "REFUTED" in out, out
+    rc, out = check(tampered(cert, lambda c: c["input"].pop("plan")), campus, tmp_path)
+    assert rc == 1 and "holds 3 plans" in out, out
+    wkt = tmp_path / "two.wkt"
+    wkt.write_text("MULTIPOLYGON(((0 0, 4 0, 4 4, 2 1, 0 4, 0 0)), ((10 0, 14 0, 12 3, 10 0)))")
+    cert = certificate(str(wkt), tmp_path, "--feature", "2")
+    rc, out = check(cert, str(wkt), tmp_path)
+    assert rc == 0 and out.startswith("VERIFIED: "), out
+    if subprocess.run(["sh", "-c", "command -v ogr2ogr"], capture_output=True).returncode == 0:
+        gpkg = tmp_path / "campus.gpkg"
+        subprocess.run(["ogr2ogr", "-f", "GPKG", str(gpkg), campus], check=True)
+        cert = certificate(str(gpkg), tmp_path, "--name-field", "name", "--feature", "lab")
+        jsonschema.validate(cert, SCHEMA)
+        rc, out = check(cert, str(gpkg), tmp_path)
+        assert rc == 2 and out.startswith("INCOMPLETE: ") and "read through GDAL" in out, out
+        rc, out = check(tampered(cert, lambda c: c["cells"][0].update(guard=c["cells"][1]["guard"])), str(gpkg),
+                        tmp_path)
+        assert rc == 1 and "REFUTED" in out, out
+        rc, out = check(cert, campus, tmp_path)  # another file
+        assert rc == 1 and "SHA-256" in out, out
