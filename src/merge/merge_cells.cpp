@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <mutex>
 #include <numeric>
 #include <thread>
@@ -219,7 +220,7 @@ class Merger {
       }
       o.pieces = ids;
       const std::lock_guard<std::mutex> lock(memo_mutex_);
-      entry = &memo_.emplace(ids, std::move(o)).first->second;  // std::map: entries never move
+      entry = &memo_.emplace(ids, std::move(o)).first->second;  // node-based: entries never move
     }
     Option& o = *entry;
     if (mobile && !o.feasible && !o.mobile_tried && ids.size() > 1) {
@@ -254,6 +255,7 @@ class Merger {
   /// The memoised cell of `ids`, to tighten in place (it must have been formed).
   Option& option_for_update(const std::vector<int>& ids) {
     option(ids);
+    const std::lock_guard<std::mutex> lock(memo_mutex_);
     return memo_.find(ids)->second;
   }
 
@@ -290,7 +292,16 @@ class Merger {
   std::vector<std::vector<int>> adjacent_;
   std::vector<std::vector<std::pair<int, int>>> across_;  // per piece edge: (piece, edge) of its twin, or -1
   std::vector<PointD> doubles_;  // of the polygon's vertices
-  std::map<std::vector<int>, Option> memo_;
+  /// Sets of pieces (sorted ids) hashed: a lookup costs O(set size), not a tree's log of the
+  /// candidates times a comparison of vectors (the largest own cost in a profile at 10^5).
+  struct IdsHash {
+    std::size_t operator()(const std::vector<int>& ids) const {
+      std::size_t h = 0xcbf29ce484222325ull;
+      for (int id : ids) h = (h ^ static_cast<std::size_t>(id)) * 0x100000001b3ull;
+      return h;
+    }
+  };
+  std::unordered_map<std::vector<int>, Option, IdsHash> memo_;
   mutable std::mutex memo_mutex_;
   std::atomic<long> mobile_tried_{0};
   std::atomic<long> tested_{0};
