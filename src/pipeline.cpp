@@ -345,14 +345,18 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
 
 }  // namespace
 
-std::vector<Report> solve_file_plans(const std::string& path, const SolveOptions& options,
-                                     const ProgressFn& progress) {
-  check_options(options);
-  const OwnStop stop(options);
+namespace {
+
+/// Reads and validates every plan of `path` (with `one`, a file of many is an Error), a
+/// validation error naming its plan; the format and the read time per plan go out.
+std::vector<Polygon> read_valid_plans(const std::string& path, const SolveOptions& options, const ProgressFn& progress,
+                                      bool one, InputFormat* format, double* read_ms) {
   set_stop_stage("reading " + path);
   if (options.progress_min_vertices == 0) say(progress, "reading " + path);
   const auto t0 = Clock::now();
   std::vector<RawPolygon> raws = read_plans(path, options.format, options.input);
+  if (one && raws.size() != 1) throw Error(many_plans_message(path, raws));
+  *format = raws.empty() ? InputFormat::kPol : raws.front().format;
   std::vector<Polygon> polygons;
   for (RawPolygon& raw : raws) {
     const std::string name = raw.name;
@@ -368,17 +372,33 @@ std::vector<Report> solve_file_plans(const std::string& path, const SolveOptions
       throw;
     }
   }
-  const double read_ms = ms_since(t0) / std::max<std::size_t>(1, polygons.size());
+  *read_ms = ms_since(t0) / static_cast<double>(std::max<std::size_t>(1, polygons.size()));
+  return polygons;
+}
+
+Report solve_read_plan(Polygon polygon, const std::string& path, InputFormat format, double read_ms,
+                       const SolveOptions& options, const ProgressFn& progress) {
+  Report report = solve_polygon(std::move(polygon), options, progress);
+  report.path = path;
+  report.format = format;
+  report.timings.read_ms = read_ms;
+  return report;
+}
+
+}  // namespace
+
+std::vector<Report> solve_file_plans(const std::string& path, const SolveOptions& options,
+                                     const ProgressFn& progress) {
+  check_options(options);
+  const OwnStop stop(options);
+  InputFormat format;
+  double read_ms = 0;
+  std::vector<Polygon> polygons = read_valid_plans(path, options, progress, false, &format, &read_ms);
   std::vector<Report> reports;
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     if (polygons.size() > 1 && options.progress_min_vertices == 0)
       say(progress, "plan " + polygons[i].name + " (" + std::to_string(i + 1) + " of " + std::to_string(polygons.size()) + ")");
-    const InputFormat format = raws[i].format;
-    Report report = solve_polygon(std::move(polygons[i]), options, progress);
-    report.path = path;
-    report.format = format;
-    report.timings.read_ms = read_ms;
-    reports.push_back(std::move(report));
+    reports.push_back(solve_read_plan(std::move(polygons[i]), path, format, read_ms, options, progress));
   }
   return reports;
 }
@@ -386,20 +406,10 @@ std::vector<Report> solve_file_plans(const std::string& path, const SolveOptions
 Report solve_file(const std::string& path, const SolveOptions& options, const ProgressFn& progress) {
   check_options(options);
   const OwnStop stop(options);
-  set_stop_stage("reading " + path);
-  if (options.progress_min_vertices == 0) say(progress, "reading " + path);
-  const auto t0 = Clock::now();
-  std::vector<RawPolygon> raws = read_plans(path, options.format, options.input);
-  if (raws.size() != 1) throw Error(many_plans_message(path, raws));
-  RawPolygon raw = std::move(raws[0]);
-  const InputFormat format = raw.format;
-  Polygon polygon = validate_polygon(std::move(raw), options.max_coordinate_bits);
-  const double read_ms = ms_since(t0);
-  Report report = solve_polygon(std::move(polygon), options, progress);
-  report.path = path;
-  report.format = format;
-  report.timings.read_ms = read_ms;
-  return report;
+  InputFormat format;
+  double read_ms = 0;
+  std::vector<Polygon> polygons = read_valid_plans(path, options, progress, true, &format, &read_ms);
+  return solve_read_plan(std::move(polygons.front()), path, format, read_ms, options, progress);
 }
 
 }  // namespace guardspeed

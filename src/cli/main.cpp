@@ -50,9 +50,8 @@ constexpr int kExitUnverified = 2;
 constexpr int kExitInternal = 3;
 constexpr int kExitTimeLimit = 4;
 
-/// Solves FILE, or standard input for "-" (which needs --format; at most 512 MiB are read).
-Report solve_input(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
-  if (file != "-") return solve_file(file, options, progress);
+/// Standard input, whole (it needs --format; at most 512 MiB are read).
+std::string read_stdin(const SolveOptions& options) {
   if (!options.format) throw Error("<stdin>: reading the floor plan from standard input needs --format");
   std::string text;
   char buffer[1 << 16];
@@ -60,6 +59,13 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
     text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
     if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
   }
+  return text;
+}
+
+/// Solves FILE, or standard input for "-".
+Report solve_input(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
+  if (file != "-") return solve_file(file, options, progress);
+  const std::string text = read_stdin(options);
   std::vector<RawPolygon> raws = parse_plans_text(text, *options.format, "<stdin>", options.input);
   if (raws.size() != 1) throw Error(many_plans_message("<stdin>", raws));
   RawPolygon raw = std::move(raws[0]);
@@ -74,13 +80,7 @@ Report solve_input(const std::string& file, const SolveOptions& options, const P
 /// Every plan of FILE (or standard input): one report each.
 std::vector<Report> solve_input_plans(const std::string& file, const SolveOptions& options, const ProgressFn& progress) {
   if (file != "-") return solve_file_plans(file, options, progress);
-  if (!options.format) throw Error("<stdin>: reading the floor plan from standard input needs --format");
-  std::string text;
-  char buffer[1 << 16];
-  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
-    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
-    if (text.size() > kMaxInputBytes) throw Error("<stdin>: input is larger than 512 MiB");
-  }
+  const std::string text = read_stdin(options);
   std::vector<RawPolygon> raws = parse_plans_text(text, *options.format, "<stdin>", options.input);
   const std::string digest = sha256_hex(text);
   std::vector<Polygon> polygons;

@@ -101,10 +101,10 @@ def _plans():
 
 def test_the_functions_pickle_and_keep_their_docs():
     import pickle
-    for f in (guardspeed.solve, guardspeed.solve_polygon):
+    for f in (guardspeed.solve, guardspeed.solve_plans, guardspeed.solve_polygon):
         assert pickle.loads(pickle.dumps(f)) is f
         assert f.__doc__ and "time_limit" in (guardspeed.solve.__doc__ or "")
-    assert guardspeed.__all__ == ["solve", "solve_polygon", "__version__"]
+    assert guardspeed.__all__ == ["solve", "solve_plans", "solve_polygon", "__version__"]
 
 
 def test_a_process_pool_gives_the_same_reports():
