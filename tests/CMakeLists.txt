@@ -184,7 +184,7 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_SCHEMA=${PROJECT_SOURCE_DIR}/docs/report.schema.json"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_SCHEMA=${PROJECT_SOURCE_DIR}/docs/report.schema.json;GUARDSPEED_HAVE_GDAL=$<BOOL:${GUARDSPEED_HAVE_GDAL}>"
     TIMEOUT 600)
   # Faults: signals inside the write, a full disk, read-only folders, the time limit (strace's
   # fault injection; about a minute).
@@ -201,7 +201,7 @@ if(GUARDSPEED_BUILD_PYTHON AND NOT GUARDSPEED_SANITIZE)
   add_test(NAME checker.certificates COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_CURRENT_SOURCE_DIR}/checker)
   set_tests_properties(checker.certificates PROPERTIES
-    ENVIRONMENT "GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CHECKER=${PROJECT_SOURCE_DIR}/checker/guardspeed_check.py"
+    ENVIRONMENT "GUARDSPEED_CLI=$<TARGET_FILE:guardspeed>;GUARDSPEED_DATA=${GUARDSPEED_DATA_DIR};GUARDSPEED_OFFICE=${EX}/office.wkt;GUARDSPEED_CHECKER=${PROJECT_SOURCE_DIR}/checker/guardspeed_check.py;GUARDSPEED_HAVE_GDAL=$<BOOL:${GUARDSPEED_HAVE_GDAL}>"
     TIMEOUT 1800 LABELS slow)
   # The README's and docs' printed examples, run and compared line by line.
   add_test(NAME docs.examples COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider

@@ -300,7 +300,8 @@ def test_one_plan_of_a_file_of_many_is_checked_against_that_plan(tmp_path):
     cert = certificate(str(wkt), tmp_path, "--feature", "2")
     rc, out = check(cert, str(wkt), tmp_path)
     assert rc == 0 and out.startswith("VERIFIED: "), out
-    if subprocess.run(["sh", "-c", "command -v ogr2ogr"], capture_output=True).returncode == 0:
+    if os.environ.get("GUARDSPEED_HAVE_GDAL") != "0" and \
+            subprocess.run(["sh", "-c", "command -v ogr2ogr"], capture_output=True).returncode == 0:
         gpkg = tmp_path / "campus.gpkg"
         subprocess.run(["ogr2ogr", "-f", "GPKG", str(gpkg), campus], check=True)
         cert = certificate(str(gpkg), tmp_path, "--name-field", "name", "--feature", "lab")

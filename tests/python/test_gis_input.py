@@ -12,7 +12,8 @@ import pytest
 
 CLI = os.environ["GUARDSPEED_CLI"]
 DATA = os.environ["GUARDSPEED_DATA"]
-pytestmark = pytest.mark.skipif(shutil.which("ogr2ogr") is None, reason="no GDAL (Debian package gdal-bin)")
+pytestmark = pytest.mark.skipif(shutil.which("ogr2ogr") is None or os.environ.get("GUARDSPEED_HAVE_GDAL") == "0",
+                                reason="no GDAL (Debian packages gdal-bin, libgdal-dev)")
 
 # A plan with two holes, every coordinate a small dyadic number (exact in doubles, so every
 # format's writer keeps it).
