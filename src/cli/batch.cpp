@@ -88,6 +88,12 @@ std::string report_fields(const nlohmann::json& r) {
   return csv.str();
 }
 
+/// Whether a plan's report says it is proved (every piece, and the hand-over).
+bool report_proved(const nlohmann::json& r) {
+  const nlohmann::json& v = r["verification"];
+  return v["failed"] == 0 && v["unproved"] == 0 && v["skipped"] == 0 && v["handover"] == "proved";
+}
+
 /// The plans of a report with their summary keys: the report itself under `file`, or for a file
 /// of many plans each plan under "FILE#PLAN".
 std::vector<std::pair<std::string, nlohmann::json>> plan_reports(const nlohmann::json& r, const std::string& file) {
@@ -322,8 +328,7 @@ int run_batch(const BatchOptions& options, const std::string& self) {
       }
       const nlohmann::json r = finished_report(j.json, j.file);
       for (const auto& [key, one] : plan_reports(r, j.file)) {
-        const bool proved = one["verification"]["failed"] == 0 && one["verification"]["unproved"] == 0 &&
-                            one["verification"]["skipped"] == 0 && one["verification"]["handover"] == "proved";
+        const bool proved = report_proved(one);
         failed += !proved;
         std::ostringstream row;
         row << csv_field(key) << ',' << csv_field(j.json) << ',' << (proved ? 0 : 2) << ",\"\"," << report_fields(one);
@@ -340,8 +345,7 @@ int run_batch(const BatchOptions& options, const std::string& self) {
       // A file of many plans: a row each, "FILE#PLAN", its own verdict, the file's time shared.
       const auto plans = plan_reports(r, j.file);
       for (const auto& [key, one] : plans) {
-        const bool proved = one["verification"]["failed"] == 0 && one["verification"]["unproved"] == 0 &&
-                            one["verification"]["skipped"] == 0 && one["verification"]["handover"] == "proved";
+        const bool proved = report_proved(one);
         std::ostringstream row;
         row << csv_field(key) << ',' << csv_field(j.json) << ',' << (proved ? 0 : 2) << ",\"\"," << report_fields(one)
             << j.ms / static_cast<double>(plans.size());

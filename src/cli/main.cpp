@@ -272,11 +272,11 @@ void print_plans_summary(const std::vector<Report>& reports, const std::string& 
   const nlohmann::ordered_json total = plans_total(reports);
   long long vertices = 0;
   for (const Report& r : reports) {
-    const nlohmann::ordered_json one = plans_total({r});
+    const int mobile = mobile_guards(r);
     vertices += r.input_vertices;
     std::snprintf(line, sizeof line, "  %-*s  %8d  %6d  %6d  %6d  %9s  %s\n", static_cast<int>(width),
-                  r.plan_name.substr(0, 24).c_str(), r.input_vertices, r.guards_total,
-                  one["static_guards"].get<int>(), one["mobile_guards"].get<int>(), fixed_up(r.speed_ratio).c_str(),
+                  r.plan_name.substr(0, 24).c_str(), r.input_vertices, r.guards_total, r.guards_total - mobile, mobile,
+                  fixed_up(r.speed_ratio).c_str(),
                   r.proved() ? "proved" : "NOT PROVED");
     out << line;
   }

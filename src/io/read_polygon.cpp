@@ -123,11 +123,21 @@ std::optional<InputFormat> format_from_extension(const std::string& path) {
 
 std::string decompress_xz(const std::string& data, const std::string& where) { return xz_decompress(data, where); }
 
+namespace {
+
+/// The first `most` plans' names, "a, b, c, ..." (each made one line and cut at 40 characters).
+std::string plan_names(const std::vector<RawPolygon>& plans, std::size_t most) {
+  std::string names;
+  for (std::size_t i = 0; i < plans.size() && i < most; ++i) names += (i ? ", " : "") + one_line(plans[i].name).substr(0, 40);
+  if (plans.size() > most) names += ", ...";
+  return names;
+}
+
+}  // namespace
+
 std::string many_plans_message(const std::string& where, const std::vector<RawPolygon>& plans) {
   if (plans.empty()) return where + ": no polygon to plan";
-  std::string names;
-  for (std::size_t i = 0; i < plans.size() && i < 5; ++i) names += (i ? ", " : "") + plans[i].name;
-  if (plans.size() > 5) names += ", ...";
+  const std::string names = plan_names(plans, 5);
   return where + ": holds " + std::to_string(plans.size()) + " plans (" + names +
          "); solve and batch plan each, the other commands one: pick it with --feature NAME";
 }
@@ -154,13 +164,9 @@ std::vector<RawPolygon> select_plans(std::vector<RawPolygon> plans, const InputS
          p.name[selection.feature.size()] == '.' &&
          p.name.find_first_not_of("0123456789", selection.feature.size() + 1) == std::string::npos))
       picked.push_back(std::move(p));
-  if (picked.empty()) {
-    std::string names;
-    for (std::size_t i = 0; i < plans.size() && i < 8; ++i) names += (i ? ", " : "") + one_line(plans[i].name).substr(0, 40);
-    if (plans.size() > 8) names += ", ...";
+  if (picked.empty())
     throw Error(where + ": no plan named '" + one_line(selection.feature).substr(0, 60) + "' (--feature; the plans: " +
-                names + ")");
-  }
+                plan_names(plans, 8) + ")");
   return picked;
 }
 
@@ -177,16 +183,32 @@ void check_size(const RawPolygon& raw, const std::string& where) {
                 " vertices; at most " + std::to_string(kMaxInputVertices) + " are planned");
 }
 
-/// The input's CRS: a geographic one (degrees) is refused; a projected one gives the units.
-void check_crs(RawPolygon& raw, const std::string& where) {
-  if (raw.crs.empty()) return;
-  const CrsFacts facts = crs_facts(raw.crs);
+/// The input's CRS, one per file (a GeoJSON's crs member, a layer's): a geographic one (degrees) is
+/// refused; a projected one gives the units. Looked up once, not per plan.
+void check_crs(std::vector<RawPolygon>& plans, const std::string& where) {
+  if (plans.empty() || plans.front().crs.empty()) return;
+  const std::string crs = plans.front().crs;
+  const CrsFacts facts = crs_facts(crs);
   if (facts.geographic)
-    throw Error(where + ": the coordinates are in a geographic CRS (" + raw.crs + (facts.name.empty() ? "" : ", " + facts.name) +
+    throw Error(where + ": the coordinates are in a geographic CRS (" + crs + (facts.name.empty() ? "" : ", " + facts.name) +
                 ": degrees of longitude and latitude, not lengths); project it first (ogr2ogr -t_srs EPSG:<a "
                 "projected CRS>), or if the CRS is mislabelled assign the right one (ogr2ogr -a_srs)");
-  if (raw.units.empty()) raw.units = facts.units;
-  if (raw.crs.rfind("EPSG:", 0) != 0) raw.crs.clear();  // a CRS without an EPSG code: its units only
+  for (RawPolygon& raw : plans) {
+    if (raw.crs != crs) continue;
+    if (raw.units.empty()) raw.units = facts.units;
+    if (crs.rfind("EPSG:", 0) != 0) raw.crs.clear();  // a CRS without an EPSG code: its units only
+  }
+}
+
+/// Every plan of a file as read: named by its source, in its format, within the size limit, its
+/// CRS checked.
+void finish_plans(std::vector<RawPolygon>& plans, const std::string& where, InputFormat format) {
+  for (RawPolygon& raw : plans) {
+    raw.source = where;
+    raw.format = format;
+    check_size(raw, where);
+  }
+  check_crs(plans, where);
 }
 
 }  // namespace
@@ -225,13 +247,8 @@ std::vector<RawPolygon> parse_plans_text(const std::string& text, InputFormat fo
     throw Error(where + ": --where filters GIS sources read through GDAL; a " + format_name(format) +
                 " file is read by guardspeed's own reader (add --format gdal to read it through GDAL)");
   plans = select_plans(std::move(plans), selection, where);
-  for (RawPolygon& raw : plans) {
-    raw.source = where;
-    raw.format = format;
-    raw.notes.insert(raw.notes.end(), notes.begin(), notes.end());
-    check_size(raw, where);
-    check_crs(raw, where);
-  }
+  for (RawPolygon& raw : plans) raw.notes.insert(raw.notes.end(), notes.begin(), notes.end());
+  finish_plans(plans, where, format);
   return plans;
 }
 
@@ -257,13 +274,8 @@ std::vector<RawPolygon> read_plans(const std::string& path, std::optional<InputF
       digest = sha256_hex(bytes);
     }
     std::vector<RawPolygon> plans = select_plans(read_gdal(path, selection), selection, path);
-    for (RawPolygon& raw : plans) {
-      raw.source = path;
-      raw.format = InputFormat::kGdal;
-      raw.sha256 = digest;
-      check_size(raw, path);
-      check_crs(raw, path);
-    }
+    finish_plans(plans, path, InputFormat::kGdal);
+    for (RawPolygon& raw : plans) raw.sha256 = digest;
     return plans;
   }
   std::string text = read_file_bytes(path);

@@ -9,19 +9,14 @@
 
 namespace guardspeed {
 
-namespace {
-
 using json = nlohmann::ordered_json;
 
-/// Mobile guards of the delivered plan.
 int mobile_guards(const Report& r) {
   if (r.cover_delivered) return static_cast<int>(r.cover_mobile_cells.size());
   int m = 0;
   for (const GuardCell& g : guard_cells(r)) m += g.kind == GuardKind::kMobile;
   return m;
 }
-
-}  // namespace
 
 json plans_total(const std::vector<Report>& reports) {
   int proved = 0, guards = 0, mobile = 0, partition = 0;
@@ -67,10 +62,13 @@ void write_plans_json(const std::vector<Report>& reports, std::ostream& out, Rep
 
 json plans_to_geojson(const std::vector<Report>& reports) {
   json features = json::array();
-  std::string crs = reports.empty() ? "" : reports.front().crs;
-  for (const Report& r : reports) {
-    if (r.crs != crs) crs.clear();
+  json crs;  // the plans' "crs" member (report_to_geojson's) when they all have the same one
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    const Report& r = reports[k];
     json one = report_to_geojson(r);
+    const json mine = one.contains("crs") ? one["crs"] : json();
+    if (k == 0) crs = mine;
+    else if (crs != mine) crs = nullptr;
     for (json& f : one["features"]) {
       json props = {{"plan", r.plan_name}};
       for (auto it = f["properties"].begin(); it != f["properties"].end(); ++it) props[it.key()] = std::move(it.value());
@@ -80,8 +78,7 @@ json plans_to_geojson(const std::vector<Report>& reports) {
     }
   }
   json out = {{"type", "FeatureCollection"}};
-  if (!crs.empty())
-    out["crs"] = {{"type", "name"}, {"properties", {{"name", "urn:ogc:def:crs:EPSG::" + crs.substr(5)}}}};
+  if (!crs.is_null()) out["crs"] = std::move(crs);
   out["features"] = std::move(features);
   return out;
 }

@@ -13,6 +13,9 @@
 
 namespace guardspeed {
 
+/// The delivered plan's mobile guards (a cell plan's mobile cells, a mixed plan's).
+int mobile_guards(const Report& report);
+
 /// The totals over the plans: plans, proved, guards (static, mobile), the paper's partition's
 /// guards, the largest speed ratio and the guard speed (rounded up), the verdict.
 nlohmann::ordered_json plans_total(const std::vector<Report>& reports);
