@@ -107,17 +107,28 @@ CoverOutcome compute_static_cover(const Polygon& polygon, const SolveOptions& op
   return out;
 }
 
-std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& r, std::vector<int>* cells) {
+std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& r, std::vector<int>* source) {
   std::vector<cover::MobileCellOffer> offers;
-  for (std::size_t i = 0; i < r.cells.size(); ++i) {
-    const MergedCell& c = r.cells[i];
-    if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
+  const auto offer = [&](const MergedCell& c, int from) {
     cover::MobileCellOffer o;
     for (int p : c.pieces)
       for (int t : r.partition.pieces[p].triangles) o.triangles.push_back(t);
     o.speed_ratio = c.speed_ratio;
     offers.push_back(std::move(o));
-    if (cells) cells->push_back(static_cast<int>(i));
+    if (source) source->push_back(from);
+  };
+  std::vector<std::vector<int>> own;  // the cell plan's mobile cells, by their pieces
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    const MergedCell& c = r.cells[i];
+    if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
+    offer(c, static_cast<int>(i));
+    own.push_back(c.pieces);
+  }
+  std::sort(own.begin(), own.end());
+  for (std::size_t i = 0; i < r.mobile_candidates.size(); ++i) {
+    const MergedCell& c = r.mobile_candidates[i];
+    if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
+    if (!std::binary_search(own.begin(), own.end(), c.pieces)) offer(c, -1 - static_cast<int>(i));
   }
   return offers;
 }
@@ -149,8 +160,10 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   Report r = solve_cell_plan(std::move(polygon), options, progress_in);
   r.cell_guards_total = r.guards_total, r.cell_speed_ratio = r.speed_ratio;
   std::vector<cover::MobileCellOffer> offers;
-  std::vector<int> offer_cell;
-  if (plan == PlanChoice::kFewest && !r.cut && r.proved()) offers = mobile_cell_offers(r, &offer_cell);
+  std::vector<int> offer_source;  // per offer: an id of r.cells, or -1 - an id of r.mobile_candidates
+  if (plan == PlanChoice::kFewest && !r.cut && r.proved()) offers = mobile_cell_offers(r, &offer_source);
+  std::vector<double> offer_speed;
+  for (const cover::MobileCellOffer& o : offers) offer_speed.push_back(o.speed_ratio);
   CoverOutcome outcome = compute_static_cover(floor, options, progress_in, std::move(offers), &r.triangulation);
   r.timings.cover_ms = outcome.ms;
   r.cover_check = outcome.check;
@@ -158,21 +171,34 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   if (outcome.ok()) {
     const cover::StaticCover& c = *outcome.cover;
     double speed = 0;
-    std::vector<int> cells;
-    for (int m : c.mobile_cells) {
-      cells.push_back(offer_cell.at(m));
-      speed = std::max(speed, r.cells[offer_cell.at(m)].speed_ratio);
-    }
-    const int g = static_cast<int>(c.guards.size() + cells.size());
+    for (int m : c.mobile_cells) speed = std::max(speed, offer_speed.at(m));
+    const int g = static_cast<int>(c.guards.size() + c.mobile_cells.size());
     // It wins unless the cells need fewer guards, or as few at no higher speed.
     const bool cells_better = r.proved() && (r.guards_total < g || (r.guards_total == g && r.speed_ratio <= speed));
     if (plan == PlanChoice::kCover || !cells_better) {
+      std::vector<int> cells;
+      std::vector<MergedCell> forced;
+      bool own = true;  // every chosen mobile cell is one of the cell plan's
+      for (int m : c.mobile_cells) {
+        const int from = offer_source.at(m);
+        own = own && from >= 0;
+        cells.push_back(from);
+        forced.push_back(from >= 0 ? r.cells.at(from) : r.mobile_candidates.at(-1 - from));
+      }
+      if (!own) {
+        // The cells round the chosen ones: each piece in one proved cell, as the certificate needs.
+        cells = reform_cells(r, options, forced);
+        r.handover = check_handover(r.polygon.size(), guard_cells(r));
+        if (!r.handover.empty()) throw Error("internal error: the cells re-formed round a mixed plan's: " + r.handover);
+      }
       r.cover_delivered = true;
       r.cover_mobile_cells = cells;
       r.guards_total = g;
       r.speed_ratio = speed;
     }
   }
+  r.mobile_candidates.clear();
+  r.mobile_candidates.shrink_to_fit();
   r.static_cover = std::move(outcome.cover);
   return r;
 }
@@ -333,7 +359,8 @@ Report solve_cell_plan(Polygon polygon, const SolveOptions& options, const Progr
     report.timings.verify_ms = ms_since(t0);
     say(progress, "merging pieces into cells (" + merge_method_name(options.merge) + ")");
     t0 = Clock::now();
-    merge_report(report, options, progress);
+    const bool offer = resolved_plan(options) == PlanChoice::kFewest && !report.cut;
+    merge_report(report, options, progress, offer ? &report.mobile_candidates : nullptr);
     report.handover = check_handover(report.polygon.size(), guard_cells(report));
     if (report.handover.empty() && report.cut) report.handover = check_hole_loops(report);
     report.timings.merge_ms = ms_since(t0);

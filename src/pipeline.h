@@ -26,9 +26,11 @@ CoverOutcome compute_static_cover(const Polygon& floor, const SolveOptions& opti
                                   std::vector<cover::MobileCellOffer> mobile = {},
                                   const Triangulation* mobile_triangulation = nullptr);
 
-/// A merged cell plan's proved single-guard mobile cells, as offers to the static cover (their
-/// pieces' triangles, their speed), and the ids of `report.cells` they come from, in order.
-std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& report, std::vector<int>* cells = nullptr);
+/// The proved single-guard mobile cells a mixed plan may use, as offers to the static cover (their
+/// pieces' triangles, their speed): the merged cell plan's own, then its other candidates
+/// (report.mobile_candidates, merge_report's). They may overlap. `source` gets, per offer, the
+/// id of `report.cells` it is, or -1 - its id in report.mobile_candidates.
+std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& report, std::vector<int>* source = nullptr);
 
 /// The floor a report's plan stands on: the input's rings (with holes, before they were cut).
 Polygon report_floor(const Report& report);

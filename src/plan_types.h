@@ -216,9 +216,15 @@ struct Report {
   bool cover_delivered = false;
   std::string cover_check;       ///< check_cover_proof's verdict on the cover ("" when it holds)
   std::string cover_note;        ///< why the cover was asked for and not delivered ("" otherwise)
-  /// A mixed plan (the static cover with some of the cell plan's mobile cells): those cells, as
-  /// indices into `cells`; empty for a static cover.
+  /// A mixed plan (the static cover with proved mobile cells): those cells, as indices into
+  /// `cells`; empty for a static cover. Where they are not all the cell plan's own, `cells` is
+  /// re-formed round them (reform_cells): every piece still in one proved cell, and
+  /// `cell_guards_total` the cell plan's count as merged.
   std::vector<int> cover_mobile_cells;
+  /// With PlanChoice kFewest, between the cell plan and the mixed plan: every proved mobile cell
+  /// the merge could form (merge_report's candidates) to offer the cover. Not written; emptied
+  /// once the plan is chosen.
+  std::vector<MergedCell> mobile_candidates;
   int cell_guards_total = 0;
   double cell_speed_ratio = 0;
   /// True when the delivered plan is proved: every cell (and the hand-over premises), or the

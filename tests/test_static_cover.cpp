@@ -1,3 +1,4 @@
+#include <algorithm>
 // The static cover (src/cover/): exact sight tests, visibility polygons, the cover and its proof.
 #include <gtest/gtest.h>
 
@@ -5,6 +6,7 @@
 #include <vector>
 
 #include "cover/floor_index.h"
+#include "cover/set_cover.h"
 #include "cover/static_cover.h"
 #include "cover/visibility_polygon.h"
 #include "geometry/exact_geometry.h"
@@ -343,4 +345,64 @@ TEST(StaticCover, MixedPlansUseMobileCellsToGoBelowTheStaticCover) {
     EXPECT_GT(in_cells, 0) << name;
     EXPECT_GT(by_static, 0) << name;
   }
+}
+
+// Offered mobile cells may overlap; the program chooses at most one of a packing group, and a
+// column of a group is never used to drop another as dominated (that swap could break the group).
+TEST(SetCover, PackingGroupsAreKeptAndNeverDominate) {
+  using guardspeed::cover::solve_set_cover;
+  // Rows 0 and 1; columns 0 and 1 (one each, cost 1, packed together), column 2 both (cost 3).
+  const std::vector<std::vector<int>> rows{{0, 2}, {1, 2}};
+  EXPECT_EQ(solve_set_cover(3, rows, {}, 10, {1, 1, 3}).chosen, (std::vector<int>{0, 1}));
+  EXPECT_EQ(solve_set_cover(3, rows, {}, 10, {1, 1, 3}, {{0, 1}}).chosen, (std::vector<int>{2}));
+  // Column 0 (free) sees row 0 only, a subset of packed column 1's rows at the same cost: were it
+  // dropped for column 1, rows 0 and 2 would need both packed columns.
+  const std::vector<std::vector<int>> rows2{{0, 1}, {1, 2}, {2}};
+  EXPECT_EQ(solve_set_cover(3, rows2, {}, 10, {}, {{1, 2}}).chosen, (std::vector<int>{0, 2}));
+  // A start that breaks a group is not handed to CBC (and never returned).
+  EXPECT_EQ(solve_set_cover(3, rows, {0, 1}, 10, {1, 1, 3}, {{0, 1}}).chosen, (std::vector<int>{2}));
+}
+
+// Mixed plans choose among every proved mobile cell the merge can form (they overlap), not only
+// the merged plan's own. Where a chosen one is not a cell of the merged plan, the cells are
+// formed round it: every piece in exactly one proved cell, the hand-over premises holding, the
+// chosen cells mobile and within the cap, the certificate's cells those of the new plan.
+TEST(StaticCover, MixedPlansMayUseMobileCellsBeyondTheMergedPlan) {
+  const std::string path = kData + "/agplib/random-1000-1.pol";
+  SolveOptions fewest, cells;
+  fewest.plan = PlanChoice::kFewest;
+  cells.plan = PlanChoice::kCells;
+  const Report r = solve_file(path, fewest), c = solve_file(path, cells);
+  ASSERT_TRUE(r.cover_delivered);
+  ASSERT_TRUE(r.proved());
+  EXPECT_EQ(r.handover, "");
+  EXPECT_TRUE(r.mobile_candidates.empty());
+  EXPECT_EQ(r.cell_guards_total, c.guards_total);
+  EXPECT_LE(r.speed_ratio, c.speed_ratio);
+  std::vector<int> owner(r.partition.pieces.size(), -1);
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    EXPECT_TRUE(r.cells[i].check.ok()) << "cell " << i;
+    for (int p : r.cells[i].pieces) {
+      EXPECT_EQ(owner.at(p), -1) << "piece " << p << " in two cells";
+      owner.at(p) = static_cast<int>(i);
+    }
+  }
+  EXPECT_EQ(std::count(owner.begin(), owner.end(), -1), 0) << "a piece in no cell";
+  std::vector<std::vector<int>> merged;
+  for (const MergedCell& m : c.cells) merged.push_back(m.pieces);
+  std::sort(merged.begin(), merged.end());
+  int beyond = 0;
+  for (int id : r.cover_mobile_cells) {
+    const MergedCell& m = r.cells.at(id);
+    ASSERT_EQ(m.guards.size(), 1u);
+    EXPECT_EQ(m.guards[0].kind, GuardKind::kMobile);
+    EXPECT_LE(m.speed_ratio, r.speed_cap);
+    beyond += !std::binary_search(merged.begin(), merged.end(), m.pieces);
+  }
+  EXPECT_GT(beyond, 0) << "every chosen mobile cell is one of the merged plan's";
+  // Fewer guards than the merged plan's own mobile cells alone give the same program.
+  const guardspeed::CoverOutcome own =
+      guardspeed::compute_static_cover(guardspeed::report_floor(c), fewest, {}, guardspeed::mobile_cell_offers(c), &c.triangulation);
+  ASSERT_TRUE(own.ok());
+  EXPECT_LT(r.guards_total, static_cast<int>(own.cover->guards.size() + own.cover->mobile_cells.size()));
 }

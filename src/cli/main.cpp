@@ -200,7 +200,7 @@ void print_cover(const Report& r, std::ostream& out) {
   if (r.cover_delivered && !r.cover_mobile_cells.empty())
     out << "  delivered: a mixed plan (" << r.guards_total << " guards: " << r.static_cover->guards.size()
         << " static that share what they see, " << r.cover_mobile_cells.size()
-        << " mobile holding cells of the cell plan, V_g*/V_e " << Up{r.speed_ratio} << "; the cell plan needs "
+        << " mobile holding proved cells, V_g*/V_e " << Up{r.speed_ratio} << "; the cell plan needs "
         << r.cell_guards_total << " at " << Up{r.cell_speed_ratio} << ")\n";
   else if (r.cover_delivered)
     out << "  delivered: the static cover (" << r.guards_total << " static guards; the cell plan needs "

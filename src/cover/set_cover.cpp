@@ -13,12 +13,19 @@ namespace guardspeed::cover {
 namespace {
 
 SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& rows, const std::vector<int>& start,
-                             double seconds, const std::vector<double>& costs);
+                             double seconds, const std::vector<double>& costs,
+                             const std::vector<std::vector<int>>& packing);
 
-bool covers(const std::vector<std::vector<int>>& rows, const std::vector<char>& in) {
-  return std::all_of(rows.begin(), rows.end(), [&](const std::vector<int>& r) {
-    return std::any_of(r.begin(), r.end(), [&](int c) { return in[c] != 0; });
-  });
+/// Whether the chosen columns `in` cover every row and keep to every packing group.
+bool feasible(const std::vector<std::vector<int>>& rows, const std::vector<std::vector<int>>& packing,
+              const std::vector<char>& in) {
+  return std::all_of(rows.begin(), rows.end(),
+                     [&](const std::vector<int>& r) {
+                       return std::any_of(r.begin(), r.end(), [&](int c) { return in[c] != 0; });
+                     }) &&
+         std::all_of(packing.begin(), packing.end(), [&](const std::vector<int>& g) {
+           return std::count_if(g.begin(), g.end(), [&](int c) { return in[c] != 0; }) <= 1;
+         });
 }
 
 bool subset(const std::vector<int>& a, const std::vector<int>& b) {  // both ascending
@@ -27,7 +34,8 @@ bool subset(const std::vector<int>& a, const std::vector<int>& b) {  // both asc
 
 /// The two exact reductions of a set cover: a column whose rows all lie in another column's of
 /// no higher cost can be swapped for it (dominated: dropped, the lower index kept of two equal ones),
-/// and a row whose columns include all of another row's is covered whenever that one is.
+/// and a row whose columns include all of another row's is covered whenever that one is. A column
+/// of a packing group dominates none (swapping it in could break its group).
 /// Returns the kept columns (ascending) and, per kept row, its kept columns.
 struct Reduced {
   std::vector<int> columns;
@@ -35,7 +43,8 @@ struct Reduced {
   std::vector<std::vector<int>> rows;
 };
 
-Reduced reduce(int columns, const std::vector<std::vector<int>>& rows, const std::vector<double>& cost) {
+Reduced reduce(int columns, const std::vector<std::vector<int>>& rows, const std::vector<double>& cost,
+               const std::vector<char>& packed) {
   std::vector<std::vector<int>> by_column(columns);
   for (std::size_t i = 0; i < rows.size(); ++i)
     for (int c : rows[i]) by_column[c].push_back(static_cast<int>(i));
@@ -54,7 +63,7 @@ Reduced reduce(int columns, const std::vector<std::vector<int>>& rows, const std
     for (int r : rc)
       if (rows[r].size() < rows[rare].size()) rare = r;
     for (int d : rows[rare]) {
-      if (d == c || dropped[d]) continue;
+      if (d == c || dropped[d] || packed[d]) continue;
       const auto& rd = by_column[d];
       if (cost[d] > cost[c] || rd.size() < rc.size() || (rd.size() == rc.size() && cost[d] == cost[c] && d > c)) continue;
       if (subset(rc, rd)) {
@@ -99,12 +108,16 @@ Reduced reduce(int columns, const std::vector<std::vector<int>>& rows, const std
 }  // namespace
 
 SetCoverResult solve_set_cover(int all_columns, const std::vector<std::vector<int>>& all_rows,
-                               const std::vector<int>& all_start, double seconds, const std::vector<double>& all_costs) {
+                               const std::vector<int>& all_start, double seconds, const std::vector<double>& all_costs,
+                               const std::vector<std::vector<int>>& all_packing) {
   for (const auto& r : all_rows)
     if (r.empty()) throw Error("internal error: a witness that no candidate sees");
   const std::vector<double> cost = all_costs.empty() ? std::vector<double>(all_columns, 1.0) : all_costs;
+  std::vector<char> packed(all_columns, 0);
+  for (const auto& g : all_packing)
+    for (int c : g) packed.at(c) = 1;
   // Solve the reduced program over the kept columns, renumbered.
-  const Reduced red = reduce(all_columns, all_rows, cost);
+  const Reduced red = reduce(all_columns, all_rows, cost, packed);
   std::vector<int> index_of(all_columns, -1);
   for (std::size_t k = 0; k < red.columns.size(); ++k) index_of[red.columns[k]] = static_cast<int>(k);
   const int columns = static_cast<int>(red.columns.size());
@@ -117,7 +130,14 @@ SetCoverResult solve_set_cover(int all_columns, const std::vector<std::vector<in
   start.erase(std::unique(start.begin(), start.end()), start.end());
   std::vector<double> kept_cost;
   for (int c : red.columns) kept_cost.push_back(cost[c]);
-  SetCoverResult reduced = solve_reduced(columns, rows, start, seconds, kept_cost);
+  std::vector<std::vector<int>> packing;  // over the kept columns; groups of one say nothing
+  for (const auto& g : all_packing) {
+    std::vector<int> kept;
+    for (int c : g)
+      if (index_of[c] >= 0) kept.push_back(index_of[c]);
+    if (kept.size() > 1) packing.push_back(std::move(kept));
+  }
+  SetCoverResult reduced = solve_reduced(columns, rows, start, seconds, kept_cost, packing);
   for (int& c : reduced.chosen) c = red.columns[c];
   std::sort(reduced.chosen.begin(), reduced.chosen.end());
   return reduced;
@@ -126,18 +146,22 @@ SetCoverResult solve_set_cover(int all_columns, const std::vector<std::vector<in
 namespace {
 
 SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& rows,
-                             const std::vector<int>& start, double seconds, const std::vector<double>& obj) {
+                             const std::vector<int>& start, double seconds, const std::vector<double>& obj,
+                             const std::vector<std::vector<int>>& packing) {
   SetCoverResult result;
   if (rows.empty()) {
     result.optimal = true;
     return result;
   }
-  // Compressed columns.
+  // Compressed columns: the cover rows (each >= 1), then the packing rows (each <= 1).
+  const int nrows = static_cast<int>(rows.size() + packing.size());
   std::vector<std::vector<int>> by_column(columns);
   for (std::size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].empty()) throw Error("internal error: a witness that no candidate sees");
     for (int c : rows[i]) by_column[c].push_back(static_cast<int>(i));
   }
+  for (std::size_t i = 0; i < packing.size(); ++i)
+    for (int c : packing[i]) by_column[c].push_back(static_cast<int>(rows.size() + i));
   std::vector<CoinBigIndex> col_start(columns + 1, 0);
   std::vector<int> index;
   for (int c = 0; c < columns; ++c) {
@@ -145,10 +169,11 @@ SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& r
     col_start[c + 1] = static_cast<CoinBigIndex>(index.size());
   }
   const std::vector<double> value(index.size(), 1.0), lb(columns, 0.0), ub(columns, 1.0);
-  const std::vector<double> row_lb(rows.size(), 1.0), row_ub(rows.size(), 1e30);
+  std::vector<double> row_lb(nrows, 1.0), row_ub(nrows, 1e30);
+  for (int i = static_cast<int>(rows.size()); i < nrows; ++i) row_lb[i] = -1e30, row_ub[i] = 1.0;
 
   std::unique_ptr<Cbc_Model, void (*)(Cbc_Model*)> model(Cbc_newModel(), Cbc_deleteModel);
-  Cbc_loadProblem(model.get(), columns, static_cast<int>(rows.size()), col_start.data(), index.data(), value.data(),
+  Cbc_loadProblem(model.get(), columns, nrows, col_start.data(), index.data(), value.data(),
                   lb.data(), ub.data(), obj.data(), row_lb.data(), row_ub.data());
   for (int c = 0; c < columns; ++c) Cbc_setInteger(model.get(), c);
   Cbc_setObjSense(model.get(), 1);
@@ -158,7 +183,7 @@ SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& r
 
   std::vector<char> in_start(columns, 0);
   for (int c : start) in_start[c] = 1;
-  const bool start_covers = !start.empty() && covers(rows, in_start);
+  const bool start_covers = !start.empty() && feasible(rows, packing, in_start);
   if (start_covers) {
     std::vector<int> idx(columns);
     std::vector<double> val(columns);
@@ -171,7 +196,7 @@ SetCoverResult solve_reduced(int columns, const std::vector<std::vector<int>>& r
   if (x) {
     for (int c = 0; c < columns; ++c) in[c] = x[c] > 0.5;
   }
-  if (!x || !covers(rows, in)) {
+  if (!x || !feasible(rows, packing, in)) {
     if (!start_covers) throw Error("internal error: the set-cover program found no cover");
     in = in_start;
   }

@@ -197,7 +197,7 @@ class CoverSolver {
   const StaticCoverOptions& options_;
   const CoverProgress& progress_;
   const std::vector<MobileCellOffer>& offers_;
-  std::vector<int> tri_offer_;  // per triangle: the offered mobile cell holding it, or -1
+  std::vector<std::vector<int>> tri_offers_;  // per triangle: the offered mobile cells holding it
   FloorIndex floor_;
   VisibilityOracle oracle_;
   Clock::time_point start_;
@@ -466,16 +466,26 @@ StaticCover CoverSolver::run() {
     }
     add_witness(q, t);
   }
-  tri_offer_.assign(nt, -1);
+  // Offered mobile cells may overlap; the program chooses pairwise disjoint ones (at most one of
+  // the offers holding a triangle).
+  tri_offers_.assign(nt, {});
   for (std::size_t m = 0; m < offers_.size(); ++m)
     for (int t : offers_[m].triangles) {
-      if (t < 0 || t >= nt || tri_offer_[t] >= 0) throw Error("internal error: mobile cells offered that overlap");
-      tri_offer_[t] = static_cast<int>(m);
+      if (t < 0 || t >= nt || (!tri_offers_[t].empty() && tri_offers_[t].back() == static_cast<int>(m)))
+        throw Error("internal error: a mobile cell offered with a triangle not of the floor, or twice");
+      tri_offers_[t].push_back(static_cast<int>(m));
     }
   const int offers = static_cast<int>(offers_.size());
+  std::vector<std::vector<int>> overlapping;  // offer groups, each holding a triangle (offer ids)
+  for (const auto& held : tri_offers_)
+    if (held.size() > 1) overlapping.push_back(held);
+  std::sort(overlapping.begin(), overlapping.end());
+  overlapping.erase(std::unique(overlapping.begin(), overlapping.end()), overlapping.end());
   std::vector<int> solution;               // static candidates
   std::vector<char> mobile_on(offers, 0);  // offered mobile cells chosen
-  const auto in_mobile = [&](int t) { return t >= 0 && tri_offer_[t] >= 0 && mobile_on[tri_offer_[t]]; };
+  const auto in_mobile = [&](int t) {
+    return t >= 0 && std::any_of(tri_offers_[t].begin(), tri_offers_[t].end(), [&](int m) { return mobile_on[m] != 0; });
+  };
   std::vector<TriangleProof> proofs(nt);
   std::vector<char> proof_valid(nt, 0);
   double ilp_seconds = 0, proof_seconds = 0;
@@ -498,7 +508,8 @@ StaticCover CoverSolver::run() {
     rows.reserve(wit_.size());
     for (const Witness& w : wit_) {
       rows.push_back(w.seers);
-      if (w.triangle >= 0 && tri_offer_[w.triangle] >= 0) rows.back().push_back(columns + tri_offer_[w.triangle]);
+      if (w.triangle >= 0)
+        for (int m : tri_offers_[w.triangle]) rows.back().push_back(columns + m);
     }
     // Start from the last round's cover, completed greedily for the new witnesses.
     std::vector<char> in(columns + offers, 0);
@@ -519,7 +530,10 @@ StaticCover CoverSolver::run() {
     // wins, and never a guard more for it (the offers' extra costs add up to less than one).
     std::vector<double> costs(columns, 1.0);
     costs.resize(columns + offers, 1.0 + 0.5 / std::max(1, offers));
-    const SetCoverResult ilp = solve_set_cover(columns + offers, rows, start, budget, costs);
+    std::vector<std::vector<int>> packing = overlapping;
+    for (auto& g : packing)
+      for (int& m : g) m += columns;
+    const SetCoverResult ilp = solve_set_cover(columns + offers, rows, start, budget, costs, packing);
     ilp_seconds += seconds_since(t0);
     solution.clear();
     std::fill(mobile_on.begin(), mobile_on.end(), 0);

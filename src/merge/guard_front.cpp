@@ -38,8 +38,9 @@ std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOp
     Report q = partition;
     SolveOptions o = options;
     o.max_speed_ratio = cap;
-    merge_report(q, o);
-    if (std::find(mixed_caps.begin(), mixed_caps.end(), cap) != mixed_caps.end() && q.proved()) {
+    const bool mixed = std::find(mixed_caps.begin(), mixed_caps.end(), cap) != mixed_caps.end();
+    merge_report(q, o, {}, mixed ? &q.mobile_candidates : nullptr);
+    if (mixed && q.proved()) {
       // As solve --plan fewest at this cap: the merged plan's proved mobile cells offered to the cover.
       std::vector<cover::MobileCellOffer> offers = mobile_cell_offers(q);
       std::vector<double> speed;

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <numeric>
 #include <thread>
+#include <tuple>
 
 #include "error.h"
 #include "geometry/exact_geometry.h"
@@ -257,6 +258,13 @@ class Merger {
     option(ids);
     const std::lock_guard<std::mutex> lock(memo_mutex_);
     return memo_.find(ids)->second;
+  }
+
+  /// The memo's entry of `ids`, formed already (by a plain or speculative call), to tighten in
+  /// place without counting it again.
+  Option& entry(const std::vector<int>& ids) {
+    const std::lock_guard<std::mutex> lock(memo_mutex_);
+    return memo_.at(ids);
   }
 
   /// Whether a mobile guard could be tried on `ids` at all (size, cap, and no piece on a loop
@@ -912,9 +920,64 @@ std::vector<std::vector<int>> exhaustive(Merger& m) {
   return best_cells;
 }
 
+/// The delivered cell of the pieces `ids` formed as `o`.
+MergedCell cell_of(const std::vector<int>& ids, const Option& o) {
+  MergedCell c;
+  c.pieces = ids;
+  c.vertices = o.vertices;
+  c.guards = o.guards;
+  for (GuardCell& g : c.guards) g.pieces = ids;
+  c.speed_ratio = o.ratio;
+  c.check = o.check;
+  return c;
+}
+
+/// Every connected set of at most options.merge_mobile_group pieces that one mobile guard holds,
+/// proved within the cap (merge_report's `candidates`), in the order of their pieces.
+std::vector<MergedCell> mobile_candidates(Merger& m, const SolveOptions& options, double cap) {
+  const int k = m.pieces();
+  std::vector<std::vector<int>> sets, level;
+  for (int p = 0; p < k; ++p) level.push_back({p});
+  sets = level;
+  for (int size = 2; size <= options.merge_mobile_group; ++size) {
+    std::vector<std::vector<int>> next;
+    for (const std::vector<int>& s : level)
+      for (int p : s)
+        for (int q : m.adjacent(p))
+          if (!std::binary_search(s.begin(), s.end(), q)) {
+            std::vector<int> u = s;
+            u.insert(std::upper_bound(u.begin(), u.end(), q), q);
+            next.push_back(std::move(u));
+          }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    for (const std::vector<int>& u : next)
+      if (m.mobile_allowed(u)) sets.push_back(u);
+    level = std::move(next);
+  }
+  // Formed ahead of need, like the optimal merge's idle cores do: not counted, and a set whose
+  // forming fails is left out (the cell plan's own cells were formed by plain calls already).
+  const int workers = m.parallel() ? m.threads() : 1;
+  parallel_for(static_cast<int>(sets.size()), workers, [&](int i, int) { m.option(sets[i], sets[i].size() > 1, true); });
+  std::vector<Option*> kept;
+  for (const std::vector<int>& ids : sets) {
+    Option& o = m.entry(ids);
+    if (o.error || !o.feasible || o.count != 1 || o.guards.size() != 1 || o.guards[0].kind != GuardKind::kMobile ||
+        !(o.ratio <= cap) || !o.check.ok())
+      continue;
+    kept.push_back(&o);
+  }
+  parallel_for(static_cast<int>(kept.size()), workers, [&](int i, int) { m.refine(*kept[i]); });
+  std::vector<MergedCell> out;
+  for (const Option* o : kept)
+    if (o->check.ok() && o->ratio <= cap) out.push_back(cell_of(o->pieces, *o));
+  return out;
+}
+
 }  // namespace
 
-void merge_report(Report& report, const SolveOptions& options, const ProgressFn& progress) {
+void merge_report(Report& report, const SolveOptions& options, const ProgressFn& progress,
+                  std::vector<MergedCell>* candidates) {
   const int k = static_cast<int>(report.partition.pieces.size());
   report.partition_guards_total = report.guards_total;
   report.partition_speed_ratio = report.speed_ratio;
@@ -940,21 +1003,53 @@ void merge_report(Report& report, const SolveOptions& options, const ProgressFn&
   for (const std::vector<int>& ids : groups) kept.push_back(&m.option_for_update(ids));
   parallel_for(static_cast<int>(kept.size()), worker_threads(options), [&](int i, int) { m.refine(*kept[i]); });
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    const std::vector<int>& ids = groups[g];
-    const Option& o = *kept[g];
-    MergedCell c;
-    c.pieces = ids;
-    c.vertices = o.vertices;
-    c.guards = o.guards;
-    for (GuardCell& g : c.guards) g.pieces = ids;
-    c.speed_ratio = o.ratio;
-    c.check = o.check;
+    MergedCell c = cell_of(groups[g], *kept[g]);
     report.guards_total += static_cast<int>(c.guards.size());
     report.speed_ratio = std::max(report.speed_ratio, c.speed_ratio);
     report.cells.push_back(std::move(c));
   }
   report.merge_candidates = m.tested();
   report.merge_mobile_tried = m.mobile_tried();
+  if (candidates) {
+    *candidates = mobile_candidates(m, options, cap);
+    if (progress) progress("  " + std::to_string(candidates->size()) + " proved mobile cells to offer a mixed plan");
+  }
+}
+
+std::vector<int> reform_cells(Report& report, const SolveOptions& options, const std::vector<MergedCell>& forced) {
+  const int k = static_cast<int>(report.partition.pieces.size());
+  std::vector<int> forced_of(k, -1);
+  for (std::size_t i = 0; i < forced.size(); ++i)
+    for (int p : forced[i].pieces) {
+      if (p < 0 || p >= k || forced_of[p] >= 0) throw Error("internal error: forced cells that overlap");
+      forced_of[p] = static_cast<int>(i);
+    }
+  Merger m(report, options, report.speed_cap);
+  // (first piece, forced index or -1, cell), ordered by first piece as merge_report orders cells
+  std::vector<std::tuple<int, int, MergedCell>> ordered;
+  for (const MergedCell& c : report.cells) {
+    if (std::none_of(c.pieces.begin(), c.pieces.end(), [&](int p) { return forced_of[p] >= 0; })) {
+      ordered.emplace_back(c.pieces.front(), -1, c);
+      continue;
+    }
+    for (int p : c.pieces)
+      if (forced_of[p] < 0) ordered.emplace_back(p, -1, cell_of({p}, m.option({p}, false)));
+  }
+  for (std::size_t i = 0; i < forced.size(); ++i)
+    ordered.emplace_back(forced[i].pieces.front(), static_cast<int>(i), forced[i]);
+  std::sort(ordered.begin(), ordered.end(),
+            [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+  std::vector<int> at(forced.size(), -1);
+  report.cells.clear();
+  report.guards_total = 0;
+  report.speed_ratio = 0;
+  for (auto& [first, f, c] : ordered) {
+    if (f >= 0) at[f] = static_cast<int>(report.cells.size());
+    report.guards_total += static_cast<int>(c.guards.size());
+    report.speed_ratio = std::max(report.speed_ratio, c.speed_ratio);
+    report.cells.push_back(std::move(c));
+  }
+  return at;
 }
 
 }  // namespace guardspeed

@@ -36,6 +36,19 @@ std::string merge_method_name(MergeMethod method);
 /// keeping the pieces' own plans in report.plans for comparison (partition_guards_total).
 /// The cap on a merged mobile cell's V_g*/V_e is options.max_speed_ratio, else the partition's
 /// own system ratio (merging then never raises the system speed).
-void merge_report(Report& report, const SolveOptions& options, const ProgressFn& progress = {});
+///
+/// With `candidates` (mixed plans, issue 21), also every cell one mobile guard holds, proved at a
+/// speed within the cap: each connected set of at most options.merge_mobile_group pieces (a single
+/// piece whose own plan is one mobile guard included), tightened like the kept cells. They overlap;
+/// the delivered cells' mobile ones are among them.
+void merge_report(Report& report, const SolveOptions& options, const ProgressFn& progress = {},
+                  std::vector<MergedCell>* candidates = nullptr);
+
+/// Re-forms report.cells so that `forced` (pairwise disjoint proved cells of the same partition,
+/// e.g. merge_report's candidates) are among them: a cell that shares no piece with them stays,
+/// the other pieces become cells of their own (their own plans, as the merge forms them). Returns
+/// the indices of the forced cells in the new report.cells, in their order; guards_total and
+/// speed_ratio are the new cells' (the hand-over is the caller's to re-check).
+std::vector<int> reform_cells(Report& report, const SolveOptions& options, const std::vector<MergedCell>& forced);
 
 }  // namespace guardspeed
