@@ -299,12 +299,26 @@ void verify_report(Report& report, const SolveOptions& options, const ProgressFn
     }
   });
   report.verification.assign(pieces, PieceVerification{});
-  int replanning = 0;
+  // The failures, re-planned in piece order; with the closed-form solver (re-entrant) and no OMPL
+  // comparison, one worker per core: each piece's re-plan writes its own plan alone, so the
+  // result is the same on any number of threads.
+  std::vector<int> failing;
   for (int k = 0; k < pieces; ++k) {
-    if (checked[k].verdict.status != VerifyStatus::kProved && progress && ++replanning % 50 == 0)
-      progress("  re-planned " + std::to_string(replanning) + " pieces");
-    report.verification[k] = finish_piece(report, k, options, std::move(checked[k]));
+    if (checked[k].verdict.status == VerifyStatus::kProved) report.verification[k] = std::move(checked[k].verdict);
+    else failing.push_back(k);
   }
+  const bool reentrant = options.solver == solvers::SolverKind::kClosedForm && !options.ompl;
+  std::atomic<int> replanned{0};
+  int said = 0;  // worker 0 reports for all
+  parallel_for(static_cast<int>(failing.size()), reentrant ? worker_threads(options) : 1, [&](int i, int worker) {
+    const int k = failing[i];
+    report.verification[k] = finish_piece(report, k, options, std::move(checked[k]));
+    const int n = ++replanned;
+    if (worker == 0 && progress && n / 50 > said) {
+      said = n / 50;
+      progress("  re-planned " + std::to_string(said * 50) + " pieces");
+    }
+  });
   report.guards_total = 0;
   report.speed_ratio = 0;
   for (int k = 0; k < pieces; ++k) {
