@@ -1,6 +1,7 @@
 #include "merge/merge_cells.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <memory>
 #include <unordered_map>
 #include <mutex>
 #include <numeric>
@@ -133,6 +135,34 @@ std::optional<Point> kernel_point_fast(const std::vector<Point>& points, const s
 
 namespace {
 
+/// A cell's proof on the heap: the memo holds an Option per set of pieces tried (10^6 and more
+/// on a large plan), most of them with no proof to keep, so 8 bytes each instead of 256.
+class BoxedCheck {
+ public:
+  BoxedCheck() = default;
+  BoxedCheck(const BoxedCheck& o) : p_(o.p_ ? std::make_unique<CellCheck>(*o.p_) : nullptr) {}
+  BoxedCheck(BoxedCheck&&) = default;
+  BoxedCheck& operator=(const BoxedCheck& o) {
+    p_ = o.p_ ? std::make_unique<CellCheck>(*o.p_) : nullptr;
+    return *this;
+  }
+  BoxedCheck& operator=(BoxedCheck&&) = default;
+  BoxedCheck& operator=(CellCheck c) {
+    p_ = std::make_unique<CellCheck>(std::move(c));
+    return *this;
+  }
+  const CellCheck& get() const {
+    static const CellCheck none;
+    return p_ ? *p_ : none;
+  }
+  operator const CellCheck&() const { return get(); }
+  bool ok() const { return get().ok(); }
+  void reset() { p_.reset(); }
+
+ private:
+  std::unique_ptr<CellCheck> p_;
+};
+
 /// What one cell of the plan would be: its guards (as guard cells), their number, its speed.
 struct Option {
   bool feasible = false;
@@ -141,9 +171,9 @@ struct Option {
   std::vector<GuardCell> guards;
   int count = 0;
   double ratio = 0;
-  CellCheck check;
+  BoxedCheck check;
   bool mobile_tried = false;
-  std::optional<GuardCell> refine;  ///< a mobile cell kept at the cap's radii, to tighten if kept
+  std::unique_ptr<GuardCell> refine;  ///< a mobile cell kept at the cap's radii, to tighten if kept
   /// Intruder positions its guard missed at larger zone scales: each is tried (cheaply, exactly)
   /// at a new scale before a whole proof, and refutes it when the guard misses it there too.
   std::vector<Point> witnesses;
@@ -205,9 +235,10 @@ class Merger {
     check_stop();
     Option* entry = nullptr;
     {
-      const std::lock_guard<std::mutex> lock(memo_mutex_);
-      const auto it = memo_.find(ids);
-      if (it != memo_.end()) entry = &it->second;
+      Shard& shard = shard_of(ids);
+      const std::lock_guard<std::mutex> lock(shard.mutex);
+      const auto it = shard.map.find(ids);
+      if (it != shard.map.end()) entry = &it->second;
     }
     if (!entry) {
       Option o;
@@ -220,8 +251,9 @@ class Merger {
         o.error = std::current_exception();
       }
       o.pieces = ids;
-      const std::lock_guard<std::mutex> lock(memo_mutex_);
-      entry = &memo_.emplace(ids, std::move(o)).first->second;  // node-based: entries never move
+      Shard& shard = shard_of(ids);
+      const std::lock_guard<std::mutex> lock(shard.mutex);
+      entry = &shard.map.emplace(ids, std::move(o)).first->second;  // node-based: entries never move
     }
     Option& o = *entry;
     if (mobile && !o.feasible && !o.mobile_tried && ids.size() > 1) {
@@ -234,6 +266,8 @@ class Merger {
         o.error = std::current_exception();
       }
     }
+    // A set no guard can hold keeps its verdict only: nothing reads its ring or checks again.
+    if (!o.feasible && !o.error && (o.mobile_tried || ids.size() == 1 || !mobile_allowed(ids))) forget(o);
     if (!speculative) {
       if (o.error) std::rethrow_exception(o.error);
       if (!o.counted) {
@@ -256,16 +290,32 @@ class Merger {
   /// The memoised cell of `ids`, to tighten in place (it must have been formed).
   Option& option_for_update(const std::vector<int>& ids) {
     option(ids);
-    const std::lock_guard<std::mutex> lock(memo_mutex_);
-    return memo_.find(ids)->second;
+    Shard& shard = shard_of(ids);
+    const std::lock_guard<std::mutex> lock(shard.mutex);
+    return shard.map.find(ids)->second;
   }
 
   /// The memo's entry of `ids`, formed already (by a plain or speculative call), to tighten in
   /// place without counting it again.
   Option& entry(const std::vector<int>& ids) {
-    const std::lock_guard<std::mutex> lock(memo_mutex_);
-    return memo_.at(ids);
+    Shard& shard = shard_of(ids);
+    const std::lock_guard<std::mutex> lock(shard.mutex);
+    return shard.map.at(ids);
   }
+
+  /// After the optimal merge has settled a piece: a set with that piece on top that it did not
+  /// choose is never asked for again (every set has one top piece, and only the chosen set of
+  /// each piece makes the plan), so it leaves the memo, which then holds about one set per
+  /// piece instead of every set tried. Not when every cell is wanted afterwards (keep_all:
+  /// mixed plans' candidates).
+  void release(const std::vector<int>& ids) {
+    if (keep_all_) return;
+    Shard& shard = shard_of(ids);
+    const std::lock_guard<std::mutex> lock(shard.mutex);
+    const auto it = shard.map.find(ids);
+    if (it != shard.map.end() && !it->second.error) shard.map.erase(it);
+  }
+  void keep_all(bool keep) { keep_all_ = keep; }
 
   /// Whether a mobile guard could be tried on `ids` at all (size, cap, and no piece on a loop
   /// round a hole: those keep static guards).
@@ -287,9 +337,10 @@ class Merger {
   void piece_done() { --busy_; }
   /// Whether the cell of `ids` is formed already, its mobile guard tried (or not needed).
   bool formed(const std::vector<int>& ids) const {
-    const std::lock_guard<std::mutex> lock(memo_mutex_);
-    const auto it = memo_.find(ids);
-    return it != memo_.end() && (it->second.mobile_tried || it->second.feasible);
+    Shard& shard = shard_of(ids);
+    const std::lock_guard<std::mutex> lock(shard.mutex);
+    const auto it = shard.map.find(ids);
+    return it != shard.map.end() && (it->second.mobile_tried || it->second.feasible);
   }
 
  private:
@@ -309,12 +360,30 @@ class Merger {
       return h;
     }
   };
-  std::unordered_map<std::vector<int>, Option, IdsHash> memo_;
-  mutable std::mutex memo_mutex_;
+  /// The memo in shards by hash, each with its own lock: workers forming cells at once rarely
+  /// wait for each other (one lock for all was a tenth of a merge on two threads).
+  struct Shard {
+    std::unordered_map<std::vector<int>, Option, IdsHash> map;
+    std::mutex mutex;
+  };
+  static constexpr std::size_t kShards = 64;
+  mutable std::array<Shard, kShards> memo_;
+  Shard& shard_of(const std::vector<int>& ids) const { return memo_[(IdsHash{}(ids) >> 7) % kShards]; }
   std::atomic<long> mobile_tried_{0};
   std::atomic<long> tested_{0};
   int workers_ = 0;  // of the optimal merge, when on several threads
+  bool keep_all_ = false;
   std::atomic<int> busy_{0};
+
+  /// Frees what an infeasible set holds beyond its verdict (most of the memo at 10^5 pieces).
+  static void forget(Option& o) {
+    if (o.vertices.capacity() == 0 && o.guards.empty() && o.witnesses.empty()) return;
+    std::vector<int>().swap(o.vertices);
+    std::vector<GuardCell>().swap(o.guards);
+    std::vector<Point>().swap(o.witnesses);
+    o.check.reset();
+    o.refine.reset();
+  }
 
   /// A piece on its own: its proved plan, or (its speed above the cap) static guards on parts.
   Option single(int k) {
@@ -633,7 +702,7 @@ class Merger {
       if (refuted(strategy, o.witnesses)) return;
       check = verify_cell(strategy, o_.verify_options);
       if (!check.ok()) return;
-      o.refine = c;
+      o.refine = std::make_unique<GuardCell>(c);
       c = std::move(low);
     }
     o.check = std::move(check);
@@ -812,6 +881,8 @@ std::vector<std::vector<int>> optimal(Merger& m, int limit) {
       for (std::thread& t : ahead) t.join();
       consider(sets[i], o);
     }
+    for (const auto& sh : sets)
+      if (sh.first != best_set[v]) m.release(sh.first);
   };
   // Children before parents. On several threads: a piece is ready once all its children are
   // done, and each worker takes the next ready piece. Two pieces in progress at once are never
@@ -985,6 +1056,7 @@ void merge_report(Report& report, const SolveOptions& options, const ProgressFn&
   report.speed_cap = cap;
   report.merge = options.merge;
   Merger m(report, options, cap);
+  m.keep_all(candidates != nullptr);
   std::vector<std::vector<int>> groups;
   switch (options.merge) {
     case MergeMethod::kNone:
