@@ -1,3 +1,4 @@
+#include <algorithm>
 // Simulated intruders against the whole-polygon strategy (model §6).
 #include <gtest/gtest.h>
 
@@ -193,6 +194,38 @@ TEST(Simulate, StaticCoversAndMixedPlansNeverLoseSightAtFactorOne) {
   EXPECT_GE(mixed, 2);
   EXPECT_GE(covers, 5);
   std::cout << "static covers " << covers << ", mixed plans " << mixed << ", " << runs << " runs\n";
+}
+
+// A mixed plan whose mobile cells are not all the merged plan's (the cells formed round them,
+// reform_cells): the intruder models never lose sight at factor 1 either.
+TEST(Simulate, MixedPlanWithMobileCellsBeyondTheMergedPlanNeverLosesSight) {
+  const Polygon p = test::load(test::data_path("agplib/random-1000-1.pol"));
+  SolveOptions fewest, cells;
+  fewest.plan = PlanChoice::kFewest;
+  cells.plan = PlanChoice::kCells;
+  const Report r = solve_polygon(p, fewest), c = solve_polygon(p, cells);
+  ASSERT_TRUE(r.cover_delivered && r.proved());
+  std::vector<std::vector<int>> merged;
+  for (const MergedCell& m : c.cells) merged.push_back(m.pieces);
+  std::sort(merged.begin(), merged.end());
+  int beyond = 0;
+  for (int id : r.cover_mobile_cells) beyond += !std::binary_search(merged.begin(), merged.end(), r.cells.at(id).pieces);
+  ASSERT_GT(beyond, 0);
+  const PolygonStrategy s = strategy_of(r);
+  for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kWallHugger, IntruderModel::kShadowSeeker}) {
+    const SimulationResult run = simulate(s, 1.0, seeded(m, 300, 2));
+    EXPECT_FALSE(run.first_loss) << intruder_model_name(m);
+    EXPECT_FALSE(run.first_own_loss) << intruder_model_name(m);
+  }
+  int from = 0;
+  for (int i = 0; i < s.size(); ++i) {
+    if (s.held(i)) continue;
+    SimulationOptions so = seeded(IntruderModel::kShadowSeeker, 200, 1);
+    so.start_cell = i;
+    EXPECT_FALSE(simulate(s, 1.0, so).first_own_loss) << "shadow-seeker from mobile cell " << i;
+    ++from;
+  }
+  EXPECT_EQ(from, static_cast<int>(r.cover_mobile_cells.size()));
 }
 
 TEST(Simulate, AnimationHasOneMovingMarkPerGuardAndTheIntruder) {

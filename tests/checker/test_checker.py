@@ -7,6 +7,7 @@ import glob
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 
@@ -212,6 +213,8 @@ def test_a_mobile_guard_on_a_loop_round_a_hole_is_refused(tmp_path):
 COVERS = [(OFFICE, ["--max-speed-ratio", "0"], "static-cover"),
           (os.path.join(DATA, "agplib", "randsimple-200-1.pol"), ["--max-speed-ratio", "0"], "static-cover"),
           (os.path.join(DATA, "agplib", "randsimple-500-1.pol"), ["--plan", "fewest"], "mixed"),
+          # mobile cells beyond the merged plan's: the cells formed round them
+          (os.path.join(DATA, "agplib", "random-1000-1.pol"), ["--plan", "fewest"], "mixed"),
           (os.path.join(DATA, "with_holes", "gB_simple-simple_25_100v-10h_1.pol"), ["--max-speed-ratio", "0"],
            "static-cover"),
           (os.path.join(DATA, "with_holes", "general_400_1.graphml.xz"), ["--plan", "cover"], "static-cover")]
@@ -225,7 +228,7 @@ def test_static_covers_and_mixed_plans_are_verified(plan, options, kind, tmp_pat
     rc, out = check(cert, plan, tmp_path)
     assert rc == 0 and out.startswith("VERIFIED: "), out
     if kind == "mixed":
-        assert cert["static_cover"]["mobile_cells"] and "0 cells" not in out
+        assert cert["static_cover"]["mobile_cells"] and not re.search(r"\b0 cells", out), out
 
 
 @pytest.fixture(scope="module")
