@@ -161,22 +161,28 @@ def test_front_csv_caps_round_trip(name):
 
 def test_guardspeed_dask_gathers_rows_as_batch_does(tmp_path):
     """guardspeed.dask.solve_many on a 2-worker LocalCluster: the same rows as `guardspeed batch`
-    (every column but the time and the report's path), failures included, and the same reports."""
+    (every column but the time and the report's path), failures included, and the same reports;
+    a file of many plans (examples/campus.geojson) a row per plan, FILE#NAME, as batch gives them."""
     distributed = pytest.importorskip("distributed")
     import csv
     import guardspeed.dask
-    plans = _plans()[:6] + [os.path.normpath(os.path.join(os.environ["GUARDSPEED_DATA"], "..", "nested_hole.wkt"))]
+    campus = os.path.join(os.path.dirname(OFFICE), "campus.geojson")
+    singles = _plans()[:6]
+    plans = singles + [campus, os.path.normpath(os.path.join(os.environ["GUARDSPEED_DATA"], "..", "nested_hole.wkt"))]
     batch = subprocess.run([CLI, "batch", *plans, "--out", str(tmp_path / "batch"), "-j", "2", "-q"],
                            capture_output=True, text=True)
     assert batch.returncode == 2, batch.stderr  # the nested hole
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
         with distributed.Client(cluster) as client:
             rows = guardspeed.dask.solve_many(plans, client, out=tmp_path / "dask")
-    assert [r["file"] for r in rows] == plans
+    names = [p["input"]["plan"] for p in guardspeed.solve_plans(campus, threads=1)]
+    assert len(names) > 1
+    assert [r["file"] for r in rows] == singles + [campus + "#" + n for n in names] + plans[-1:]
     assert rows[-1]["exit_code"] == 1 and "lies inside hole 1" in rows[-1]["error"] and rows[-1]["report"] is None
     mine = list(csv.DictReader(open(tmp_path / "dask" / "summary.csv")))
     theirs = list(csv.DictReader(open(tmp_path / "batch" / "summary.csv")))
     assert list(mine[0].keys()) == list(theirs[0].keys())
+    assert [a["file"] for a in mine] == [b["file"] for b in theirs]
     for a, b in zip(mine, theirs):
         for key in a:
             if key in ("ms", "report"):
@@ -187,6 +193,9 @@ def test_guardspeed_dask_gathers_rows_as_batch_does(tmp_path):
                 assert a[key] == b[key], (a["file"], key, a[key], b[key])
         if b["report"]:
             ra, rb = json.load(open(a["report"])), json.load(open(b["report"]))
+            if "#" in a["file"]:  # batch's report of the file holds every plan; dask's one each
+                assert rb["schema"] == "guardspeed-plans/1" and a["report"].endswith("#%s.json" % ra["input"]["plan"])
+                rb = next(p for p in rb["plans"] if p["input"]["plan"] == ra["input"]["plan"])
             ra.pop("timings_ms"), rb.pop("timings_ms")
             assert ra == rb
     assert guardspeed.dask.plans_in(os.path.dirname(plans[0]))  # a folder lists its plans

@@ -5,10 +5,13 @@
     >>> rows = guardspeed.dask.solve_many("plans/", client, out="reports", max_speed_ratio=0.5)
     >>> [r["exit_code"] for r in rows]                      # 0 proved, 1 bad input, 2 not proved, 4 time limit
 
-One task per plan, one solver thread per task (the cluster's workers fill the cores). A plan that
-fails is a row with its exit code and one-line error, not a stop. With ``out`` each report is
-written to ``out/<name>.json`` and the rows to ``out/summary.csv`` in batch's columns, each file
-written whole (a temporary file renamed into place).
+One task per file, one solver thread per task (the cluster's workers fill the cores). A plan that
+fails is a row with its exit code and one-line error, not a stop. A file of many plans (a
+FeatureCollection, a GIS layer of buildings, a MULTIPOLYGON's parts) gives a row per plan,
+``FILE#NAME`` as batch names them, each with its own verdict and report, the file's time shared.
+With ``out`` each report is written to ``out/<name>.json`` (a plan of many to ``out/<name>#<plan>.json``)
+and the rows to ``out/summary.csv`` in batch's columns, each file written whole (a temporary file
+renamed into place).
 """
 from __future__ import annotations
 
@@ -20,9 +23,9 @@ import tempfile
 import time
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
 
-from . import solve
+from . import solve, solve_plans
 
-__all__ = ["plans_in", "solve_row", "solve_many", "write_summary"]
+__all__ = ["plans_in", "solve_row", "solve_rows", "solve_many", "write_summary"]
 
 #: The extensions ``batch`` and :func:`plans_in` take as floor plans.
 PLAN_EXTENSIONS = (".pol", ".poly", ".wkt", ".geojson", ".json", ".csv", ".graphml", ".xz")
@@ -54,6 +57,27 @@ def _line(e: BaseException, otherwise: str) -> str:
     return (str(e).splitlines() or [otherwise])[0]
 
 
+def _failure(e: BaseException) -> Dict[str, Any]:
+    """The exit code and error line of a failed solve, as the command line gives them."""
+    if isinstance(e, ValueError):  # the error line as the command line prints it, so the rows match batch's
+        return {"exit_code": 1, "error": "guardspeed: error: " + _line(e, "bad input")}
+    if isinstance(e, TimeoutError):
+        return {"exit_code": 4, "error": "guardspeed: error: " + _line(e, "time limit")}
+    if isinstance(e, MemoryError):
+        return {"exit_code": 3, "error": "guardspeed: error: out of memory"}
+    # an internal error is a row too, as in batch
+    return {"exit_code": 3, "error": "guardspeed: internal error: " + _line(e, type(e).__name__)}
+
+
+def _finish(row: Dict[str, Any], report_path: Optional[str], ms: float) -> Dict[str, Any]:
+    if report_path is not None and row["report"] is not None:
+        # compact: the C encoder (an indent would run the pure-Python one, several times slower)
+        _write_whole(report_path, json.dumps(row["report"], separators=(",", ":")) + "\n")
+        row["path"] = report_path
+    row["ms"] = ms
+    return row
+
+
 def solve_row(path: PathLike, options: Optional[Dict[str, Any]] = None,
               report_path: Optional[str] = None) -> Dict[str, Any]:
     """Solves one plan with one thread and returns its row: ``file``, ``exit_code`` (0 proved, 1 bad
@@ -67,29 +91,49 @@ def solve_row(path: PathLike, options: Optional[Dict[str, Any]] = None,
     try:
         report = solve(path, **options)
         row = {"file": path, "exit_code": 0 if _proved(report) else 2, "error": "", "report": report}
-    except ValueError as e:  # the error line as the command line prints it, so the rows match batch's
-        row = {"file": path, "exit_code": 1, "error": "guardspeed: error: " + _line(e, "bad input"), "report": None}
-    except TimeoutError as e:
-        row = {"file": path, "exit_code": 4, "error": "guardspeed: error: " + _line(e, "time limit"), "report": None}
-    except MemoryError:
-        row = {"file": path, "exit_code": 3, "error": "guardspeed: error: out of memory", "report": None}
-    except Exception as e:  # noqa: BLE001 -- an internal error is a row too, as in batch
-        row = {"file": path, "exit_code": 3, "error": "guardspeed: internal error: " + _line(e, type(e).__name__),
-               "report": None}
-    if report_path is not None and row["report"] is not None:
-        # compact: the C encoder (an indent would run the pure-Python one, several times slower)
-        _write_whole(report_path, json.dumps(row["report"], separators=(",", ":")) + "\n")
-        row["path"] = report_path
-    row["ms"] = (time.monotonic() - start) * 1000
-    return row
+    except Exception as e:  # noqa: BLE001 -- every failure is a row
+        row = dict(_failure(e), file=path, report=None)
+    return _finish(row, report_path, (time.monotonic() - start) * 1000)
+
+
+def solve_rows(path: PathLike, options: Optional[Dict[str, Any]] = None,
+               report_path: Optional[str] = None) -> List[Dict[str, Any]]:
+    """Solves every plan of one file with one thread: for a file of one plan ``[solve_row(...)]``'s
+    row; for a file of many, a row per plan in the file's order, ``file`` ``FILE#NAME`` (its
+    ``input.plan``), its own exit code and report (written to ``report_path`` with ``#NAME`` before
+    its extension), the file's time shared. A file that cannot be read is one row with the error.
+    Runs on a worker; never raises for a bad plan."""
+    start = time.monotonic()
+    path = os.fspath(path)
+    options = dict(options or {})
+    options.setdefault("threads", 1)
+    try:
+        reports = solve_plans(path, **options)
+    except Exception as e:  # noqa: BLE001 -- every failure is a row
+        return [_finish(dict(_failure(e), file=path, report=None), report_path, (time.monotonic() - start) * 1000)]
+    ms = (time.monotonic() - start) * 1000 / max(1, len(reports))
+    if len(reports) == 1 and not reports[0]["input"].get("plan"):
+        row = {"file": path, "exit_code": 0 if _proved(reports[0]) else 2, "error": "", "report": reports[0]}
+        return [_finish(row, report_path, ms)]
+    rows = []
+    for r in reports:
+        name = r["input"]["plan"]
+        where = None
+        if report_path is not None:
+            stem, ext = os.path.splitext(report_path)
+            where = stem + "#" + name + ext
+        row = {"file": path + "#" + name, "exit_code": 0 if _proved(r) else 2, "error": "", "report": r}
+        rows.append(_finish(row, where, ms))
+    return rows
 
 
 def solve_many(plans: Union[PathLike, Iterable[PathLike]], client: Any = None, out: Optional[PathLike] = None,
                **options: Any) -> List[Dict[str, Any]]:
     """Solves every plan (a folder or a list of paths) on the Dask ``client`` (default: the current
-    one, ``distributed.get_client()``), one task per plan, and returns the rows of
-    :func:`solve_row` in the order of the plans. ``options`` are :func:`guardspeed.solve`'s
-    (``threads`` defaults to 1). With ``out`` the reports and summary.csv are written there."""
+    one, ``distributed.get_client()``), one task per file, and returns the rows of
+    :func:`solve_rows` in the order of the files (a file of many plans a row per plan).
+    ``options`` are :func:`guardspeed.solve`'s (``threads`` defaults to 1). With ``out`` the
+    reports and summary.csv are written there."""
     files = plans_in(plans)
     if client is None:
         from distributed import get_client
@@ -108,7 +152,7 @@ def solve_many(plans: Union[PathLike, Iterable[PathLike]], client: Any = None, o
             k = names.get(stem, 0)
             names[stem] = k + 1
             paths[i] = os.path.join(os.path.abspath(os.fspath(out)), (stem if k == 0 else "%s-%d" % (stem, k + 1)) + ".json")
-    task = functools.partial(solve_row, options=options)
+    task = functools.partial(solve_rows, options=options)
     # Largest files first (a plan's cost grows with its size), so no big plan starts last and
     # leaves the other workers idle; the rows keep the plans' order.
     def size(f: str) -> int:
@@ -120,7 +164,7 @@ def solve_many(plans: Union[PathLike, Iterable[PathLike]], client: Any = None, o
     futures: List[Any] = [None] * len(files)
     for rank, i in enumerate(order):
         futures[i] = client.submit(task, files[i], report_path=paths[i], pure=False, priority=len(files) - rank)
-    rows = client.gather(futures)
+    rows = [row for rows_of_file in client.gather(futures) for row in rows_of_file]
     if out is not None:
         write_summary(rows, os.path.join(os.fspath(out), "summary.csv"))
     return rows
