@@ -314,9 +314,9 @@ void verify_report(Report& report, const SolveOptions& options, const ProgressFn
     const int k = failing[i];
     report.verification[k] = finish_piece(report, k, options, std::move(checked[k]));
     const int n = ++replanned;
-    if (worker == 0 && progress && n / 50 > said) {
-      said = n / 50;
-      progress("  re-planned " + std::to_string(said * 50) + " pieces");
+    if (worker == 0 && progress && n / 500 > said) {
+      said = n / 500;
+      progress("  re-planned " + std::to_string(said * 500) + " of " + std::to_string(failing.size()) + " pieces");
     }
   });
   report.guards_total = 0;
