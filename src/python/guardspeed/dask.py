@@ -69,6 +69,13 @@ def _failure(e: BaseException) -> Dict[str, Any]:
     return {"exit_code": 3, "error": "guardspeed: internal error: " + _line(e, type(e).__name__)}
 
 
+def _one_thread(options: Optional[Dict[str, Any]]) -> Dict[str, Any]:
+    """A task's options: one solver thread unless said (the cluster's workers fill the cores)."""
+    options = dict(options or {})
+    options.setdefault("threads", 1)
+    return options
+
+
 def _finish(row: Dict[str, Any], report_path: Optional[str], ms: float) -> Dict[str, Any]:
     if report_path is not None and row["report"] is not None:
         # compact: the C encoder (an indent would run the pure-Python one, several times slower)
@@ -84,10 +91,7 @@ def solve_row(path: PathLike, options: Optional[Dict[str, Any]] = None,
     input or options, 2 not proved, 3 internal error, 4 time limit), ``error`` (one line or ""),
     ``report`` (the report dict, or None) and ``ms``; with ``report_path`` the report is also
     written there, whole (row ``path``). Runs on a worker; never raises for a bad plan."""
-    start = time.monotonic()
-    path = os.fspath(path)
-    options = dict(options or {})
-    options.setdefault("threads", 1)
+    start, path, options = time.monotonic(), os.fspath(path), _one_thread(options)
     try:
         report = solve(path, **options)
         row = {"file": path, "exit_code": 0 if _proved(report) else 2, "error": "", "report": report}
@@ -103,10 +107,7 @@ def solve_rows(path: PathLike, options: Optional[Dict[str, Any]] = None,
     ``input.plan``), its own exit code and report (written to ``report_path`` with ``#NAME`` before
     its extension), the file's time shared. A file that cannot be read is one row with the error.
     Runs on a worker; never raises for a bad plan."""
-    start = time.monotonic()
-    path = os.fspath(path)
-    options = dict(options or {})
-    options.setdefault("threads", 1)
+    start, path, options = time.monotonic(), os.fspath(path), _one_thread(options)
     try:
         reports = solve_plans(path, **options)
     except Exception as e:  # noqa: BLE001 -- every failure is a row
