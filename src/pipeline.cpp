@@ -117,18 +117,19 @@ std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& r, std::vec
     offers.push_back(std::move(o));
     if (source) source->push_back(from);
   };
+  const auto one_mobile = [](const MergedCell& c) {
+    return c.guards.size() == 1 && c.guards[0].kind == GuardKind::kMobile && c.check.ok();
+  };
   std::vector<std::vector<int>> own;  // the cell plan's mobile cells, by their pieces
-  for (std::size_t i = 0; i < r.cells.size(); ++i) {
-    const MergedCell& c = r.cells[i];
-    if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
-    offer(c, static_cast<int>(i));
-    own.push_back(c.pieces);
-  }
+  for (std::size_t i = 0; i < r.cells.size(); ++i)
+    if (one_mobile(r.cells[i])) {
+      offer(r.cells[i], static_cast<int>(i));
+      own.push_back(r.cells[i].pieces);
+    }
   std::sort(own.begin(), own.end());
   for (std::size_t i = 0; i < r.mobile_candidates.size(); ++i) {
     const MergedCell& c = r.mobile_candidates[i];
-    if (c.guards.size() != 1 || c.guards[0].kind != GuardKind::kMobile || !c.check.ok()) continue;
-    if (!std::binary_search(own.begin(), own.end(), c.pieces)) offer(c, -1 - static_cast<int>(i));
+    if (one_mobile(c) && !std::binary_search(own.begin(), own.end(), c.pieces)) offer(c, -1 - static_cast<int>(i));
   }
   return offers;
 }

@@ -76,6 +76,11 @@ def _one_thread(options: Optional[Dict[str, Any]]) -> Dict[str, Any]:
     return options
 
 
+def _solved(file: str, report: Dict[str, Any]) -> Dict[str, Any]:
+    """The row of a plan that was solved: exit code 0 proved, 2 not."""
+    return {"file": file, "exit_code": 0 if _proved(report) else 2, "error": "", "report": report}
+
+
 def _finish(row: Dict[str, Any], report_path: Optional[str], ms: float) -> Dict[str, Any]:
     if report_path is not None and row["report"] is not None:
         # compact: the C encoder (an indent would run the pure-Python one, several times slower)
@@ -93,8 +98,7 @@ def solve_row(path: PathLike, options: Optional[Dict[str, Any]] = None,
     written there, whole (row ``path``). Runs on a worker; never raises for a bad plan."""
     start, path, options = time.monotonic(), os.fspath(path), _one_thread(options)
     try:
-        report = solve(path, **options)
-        row = {"file": path, "exit_code": 0 if _proved(report) else 2, "error": "", "report": report}
+        row = _solved(path, solve(path, **options))
     except Exception as e:  # noqa: BLE001 -- every failure is a row
         row = dict(_failure(e), file=path, report=None)
     return _finish(row, report_path, (time.monotonic() - start) * 1000)
@@ -114,8 +118,7 @@ def solve_rows(path: PathLike, options: Optional[Dict[str, Any]] = None,
         return [_finish(dict(_failure(e), file=path, report=None), report_path, (time.monotonic() - start) * 1000)]
     ms = (time.monotonic() - start) * 1000 / max(1, len(reports))
     if len(reports) == 1 and not reports[0]["input"].get("plan"):
-        row = {"file": path, "exit_code": 0 if _proved(reports[0]) else 2, "error": "", "report": reports[0]}
-        return [_finish(row, report_path, ms)]
+        return [_finish(_solved(path, reports[0]), report_path, ms)]
     rows = []
     for r in reports:
         name = r["input"]["plan"]
@@ -123,8 +126,7 @@ def solve_rows(path: PathLike, options: Optional[Dict[str, Any]] = None,
         if report_path is not None:
             stem, ext = os.path.splitext(report_path)
             where = stem + "#" + name + ext
-        row = {"file": path + "#" + name, "exit_code": 0 if _proved(r) else 2, "error": "", "report": r}
-        rows.append(_finish(row, where, ms))
+        rows.append(_finish(_solved(path + "#" + name, r), where, ms))
     return rows
 
 
