@@ -400,7 +400,7 @@ def sqrt_bounds(q):
 
 class Counts:
     def __init__(self):
-        self.cells = self.mobile = self.leaves = self.guard_sets = self.hull_sides = self.spokes = 0
+        self.cells = self.mobile = self.leaves = self.guard_sets = self.hull_sides = self.spokes = self.patrols = 0
 
 
 def simple_ring(ring, what):
@@ -854,6 +854,8 @@ class FloorIndex:
                 self.rows.setdefault(gy, []).append(k)
                 for gx in range(gx0, gx1 + 1):
                     self.cells.setdefault((gx, gy), []).append(k)
+        self.gx_lo, self.gx_hi = min(k[0] for k in self.cells), max(k[0] for k in self.cells)
+        self.gy_lo, self.gy_hi = min(k[1] for k in self.cells), max(k[1] for k in self.cells)
 
     def gx(self, x):
         return math.floor((x - self.x0) / self.size)
@@ -863,8 +865,11 @@ class FloorIndex:
 
     def near(self, p, q):
         found = set()
-        for gx in range(self.gx(min(p[0], q[0])), self.gx(max(p[0], q[0])) + 1):
-            for gy in range(self.gy(min(p[1], q[1])), self.gy(max(p[1], q[1])) + 1):
+        # Only the grid's own cells hold sides (a segment far outside the floor costs no more).
+        x0, x1 = max(self.gx(min(p[0], q[0])), self.gx_lo), min(self.gx(max(p[0], q[0])), self.gx_hi)
+        y0, y1 = max(self.gy(min(p[1], q[1])), self.gy_lo), min(self.gy(max(p[1], q[1])), self.gy_hi)
+        for gx in range(x0, x1 + 1):
+            for gy in range(y0, y1 + 1):
                 found.update(self.cells.get((gx, gy), ()))
         return [self.sides[k] for k in sorted(found)]
 
@@ -918,7 +923,12 @@ def check_static_cover(cert, cells, outer, holes, system, counts, say):
     held by a mobile cell the pieces are convex, lie in it, have disjoint interiors and add up to its
     area; the convex hull of each piece and its guard lies in the floor (its sides in the floor, no
     hole inside it). A mixed plan's mobile cells are proved like any mobile cell and are the union
-    of their triangles. Returns the number of static guards and of mobile cells."""
+    of their triangles. A patrol (a guard at the point of its segment ab nearest to the intruder,
+    in a floor without holes) holds a piece in one of four ways: from a, where the piece lies on
+    a's side of the perpendicular to ab at a (the hull of the piece and a in the floor); from b
+    likewise; from every point of ab (the hull of the piece, a and b); from the foot of the
+    perpendicular, where the piece's projection lies on ab (the hull of the piece and its
+    projection). Returns the numbers of static guards, mobile cells and patrols."""
     sc = cert["static_cover"]
     rings = [outer] + holes
     points = [p for r in rings for p in r]
@@ -944,6 +954,19 @@ def check_static_cover(cert, cells, outer, holes, system, counts, say):
     if any(w != 0 for w in chain.values()):
         raise Refuted("the floor's triangles do not tile it (their sides are not the rings' sides)")
     guards = [P(g) for g in sc["guards"]]
+    patrols = []
+    for k, q in enumerate(sc.get("patrols", [])):
+        a, b = P(q["a"]), P(q["b"])
+        if holes:
+            raise Refuted("patrol %d in a floor with holes" % k)
+        if a == b:
+            raise Refuted("patrol %d has a segment of no length" % k)
+        if F(q["speed_ratio"]) < 1 or system < F(q["speed_ratio"]):
+            # The projection onto a segment moves no faster than the point projected: the intruder's
+            # speed, and no less when the intruder runs along ab.
+            raise Refuted("patrol %d claims a speed ratio %r below 1, or above the system speed" % (k, q["speed_ratio"]))
+        patrols.append((a, b))
+    counts.patrols = len(patrols)
     held = {}
     for m in sc.get("mobile_cells", []):
         cell = cells[m["cell"]]
@@ -967,12 +990,19 @@ def check_static_cover(cert, cells, outer, holes, system, counts, say):
             raise Refuted("mobile cell %d is not the union of its triangles" % m["cell"])
         say("mobile cell %d: verified (%d triangles, speed %r)" % (m["cell"], len(m["triangles"]), cell["speed_ratio"]))
     floor = FloorIndex(rings)
+    for k, (a, b) in enumerate(patrols):
+        if not floor.segment_in(a, b):
+            raise Refuted("patrol %d's segment leaves the floor" % k)
     inside_holes = [point_inside(h) for h in holes]
     by_triangle = {}
     for piece in sc["pieces"]:
         poly = [P(p) for p in piece["polygon"]]
         t, g = piece["triangle"], piece["guard"]
-        if not 0 <= g < len(guards):
+        patrol = piece.get("patrol", -1)
+        if patrol >= 0:
+            if patrol >= len(patrols):
+                raise Refuted("a piece names patrol %d of %d" % (patrol, len(patrols)))
+        elif not 0 <= g < len(guards):
             raise Refuted("a piece names guard %d of %d" % (g, len(guards)))
         if t in held:
             raise Refuted("a piece lies in triangle %d, which a mobile cell holds" % t)
@@ -982,12 +1012,33 @@ def check_static_cover(cert, cells, outer, holes, system, counts, say):
         tri = tris[t]
         if any(orient(tri[i], tri[(i + 1) % 3], v) < 0 for v in poly for i in range(3)):
             raise Refuted("a piece of triangle %d leaves it" % t)
-        h = hull(poly + [guards[g]])
+        if patrol >= 0:
+            a, b = patrols[patrol]
+            way = piece.get("way")
+            u = (b[0] - a[0], b[1] - a[1])
+            length2 = u[0] * u[0] + u[1] * u[1]
+            along = [(v[0] - a[0]) * u[0] + (v[1] - a[1]) * u[1] for v in poly]
+            if way == 0 and max(along) <= 0:
+                extra = [a]
+            elif way == 1 and min(along) >= length2:
+                extra = [b]
+            elif way == 2:
+                extra = [a, b]
+            elif way == 3 and min(along) >= 0 and max(along) <= length2:
+                extra = [(a[0] + t_ / length2 * u[0], a[1] + t_ / length2 * u[1]) for t_ in (min(along), max(along))]
+            else:
+                raise Refuted("patrol %d's piece in triangle %d is not where it can be seen the way it says (%r)" %
+                              (patrol, t, way))
+            h = hull(poly + extra)
+            who = "patrol %d" % patrol
+        else:
+            h = hull(poly + [guards[g]])
+            who = "guard %d" % g
         for i in range(len(h)):
             counts.hull_sides += 1
             if not floor.segment_in(h[i], h[(i + 1) % len(h)]):
-                raise Refuted("guard %d does not see all of its piece in triangle %d: a side of their hull "
-                              "leaves the floor" % (g, t))
+                raise Refuted("%s does not see all of its piece in triangle %d: a side of their hull "
+                              "leaves the floor" % (who, t))
         if len(h) >= 3 and any(all(orient(h[i], h[(i + 1) % len(h)], x) > 0 for i in range(len(h)))
                                for x in inside_holes):
             raise Refuted("guard %d's hull with its piece in triangle %d holds a hole" % (g, t))
@@ -1003,10 +1054,10 @@ def check_static_cover(cert, cells, outer, holes, system, counts, say):
                 if not convex_apart(pieces[i], pieces[j]):
                     raise Refuted("two pieces of triangle %d overlap" % t)
     counts.guard_sets += len(sc["pieces"])
-    say("static cover: verified (%d guards see %d pieces tiling %d triangles%s)" %
-        (len(guards), len(sc["pieces"]), len(tris) - len(held),
+    say("static cover: verified (%d guards%s see %d pieces tiling %d triangles%s)" %
+        (len(guards), " and %d patrols" % len(patrols) if patrols else "", len(sc["pieces"]), len(tris) - len(held),
          "; %d triangles in %d mobile cells" % (len(held), len(sc.get("mobile_cells", []))) if held else ""))
-    return len(guards), len(sc.get("mobile_cells", []))
+    return len(guards), len(sc.get("mobile_cells", [])), len(patrols)
 
 
 def normalised(ring):
@@ -1082,11 +1133,11 @@ def main(argv):
             if "static_cover" not in cert:
                 raise Refuted("a %s plan without its static cover" % cert["options"]["plan_kind"])
             rings_outer = [P(p) for p in cert["outer"]] if holes else polygon
-            static, mobile = check_static_cover(cert, cells, rings_outer, holes, system, counts, say)
-            if cert["guards_total"] != static + mobile:
-                raise Refuted("%d guards claimed for %d static guards and %d mobile cells" %
-                              (cert["guards_total"], static, mobile))
-            if mobile == 0 and system != 0:
+            static, mobile, patrols = check_static_cover(cert, cells, rings_outer, holes, system, counts, say)
+            if cert["guards_total"] != static + mobile + patrols:
+                raise Refuted("%d guards claimed for %d static guards, %d mobile cells and %d patrols" %
+                              (cert["guards_total"], static, mobile, patrols))
+            if mobile + patrols == 0 and system != 0:
                 raise Refuted("a static cover with a speed ratio above 0")
             say("lower bound and private witnesses: not re-checked (claims about optimality, not about "
                 "the plan)")
@@ -1126,8 +1177,9 @@ def main(argv):
         problems.append(str(e))
     except (KeyError, IndexError, TypeError, ValueError) as e:
         problems.append("malformed certificate or plan: %s" % e)
-    summary = ("%d cells (%d mobile), %d leaves, %d guard sets, %d hull sides, %d spokes checked"
-               % (counts.cells, counts.mobile, counts.leaves, counts.guard_sets, counts.hull_sides, counts.spokes))
+    summary = ("%d cells (%d mobile), %s%d leaves, %d guard sets, %d hull sides, %d spokes checked"
+               % (counts.cells, counts.mobile, "%d patrols, " % counts.patrols if counts.patrols else "", counts.leaves,
+                  counts.guard_sets, counts.hull_sides, counts.spokes))
     if problems:
         print("REFUTED: %s; %s" % (problems[0], summary))
         return 1

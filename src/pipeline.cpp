@@ -165,7 +165,10 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   if (plan == PlanChoice::kFewest && !r.cut && r.proved()) offers = mobile_cell_offers(r, &offer_source);
   std::vector<double> offer_speed;
   for (const cover::MobileCellOffer& o : offers) offer_speed.push_back(o.speed_ratio);
-  CoverOutcome outcome = compute_static_cover(floor, options, progress_in, std::move(offers), &r.triangulation);
+  // Patrols (mobile guards on a segment between two static positions) at the merge's own cap.
+  SolveOptions cover_options = options;
+  if (plan == PlanChoice::kFewest && r.proved() && r.speed_cap > 0) cover_options.cover.patrol_speed_cap = r.speed_cap;
+  CoverOutcome outcome = compute_static_cover(floor, cover_options, progress_in, std::move(offers), &r.triangulation);
   r.timings.cover_ms = outcome.ms;
   r.cover_check = outcome.check;
   r.cover_note = outcome.note.empty() ? "" : outcome.note + "; the cell plan is delivered";
@@ -173,7 +176,8 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
     const cover::StaticCover& c = *outcome.cover;
     double speed = 0;
     for (int m : c.mobile_cells) speed = std::max(speed, offer_speed.at(m));
-    const int g = static_cast<int>(c.guards.size() + c.mobile_cells.size());
+    for (const cover::Patrol& p : c.patrols) speed = std::max(speed, p.speed_ratio);
+    const int g = c.total_guards();
     // It wins unless the cells need fewer guards, or as few at no higher speed.
     const bool cells_better = r.proved() && (r.guards_total < g || (r.guards_total == g && r.speed_ratio <= speed));
     if (plan == PlanChoice::kCover || !cells_better) {

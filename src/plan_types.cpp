@@ -71,6 +71,11 @@ PlanChoice resolved_plan(const SolveOptions& options) {
   return options.max_speed_ratio && *options.max_speed_ratio == 0 ? PlanChoice::kFewest : PlanChoice::kCells;
 }
 
+const char* Report::plan_kind() const {
+  if (!cover_delivered) return "cells";
+  return cover_mobile_cells.empty() && cover_patrols() == 0 ? "static-cover" : "mixed";
+}
+
 bool Report::proved() const {
   if (cover_delivered)
     return static_cover && static_cover->verdict == cover::CoverVerdict::kProved && cover_check.empty();

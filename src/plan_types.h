@@ -227,6 +227,10 @@ struct Report {
   std::vector<MergedCell> mobile_candidates;
   int cell_guards_total = 0;
   double cell_speed_ratio = 0;
+  /// "cells", "static-cover" or "mixed" (a delivered cover with mobile cells or patrols).
+  const char* plan_kind() const;
+  /// Patrols of the delivered cover (0 for a cell plan).
+  int cover_patrols() const { return cover_delivered && static_cover ? static_cast<int>(static_cover->patrols.size()) : 0; }
   /// True when the delivered plan is proved: every cell (and the hand-over premises), or the
   /// static cover and its independent check.
   bool proved() const;

@@ -277,6 +277,7 @@ TEST(Front, PointsAreNonDominatedProvedAndReproducedBySolve) {
     EXPECT_LE(p.guards, r.guards_total + (p.cap < r.speed_ratio ? r.guards_total : 0));
     SolveOptions o;
     o.max_speed_ratio = p.cap;
+    if (p.mixed) o.plan = PlanChoice::kFewest;  // a mixed point: solve --plan fewest at its cap
     const Report q = solve_file(file, o);  // the same plan from solve
     EXPECT_EQ(q.guards_total, p.guards) << "cap " << p.cap;
     EXPECT_EQ(q.speed_ratio, p.speed_ratio) << "cap " << p.cap;

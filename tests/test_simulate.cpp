@@ -202,6 +202,7 @@ TEST(Simulate, MixedPlanWithMobileCellsBeyondTheMergedPlanNeverLosesSight) {
   const Polygon p = test::load(test::data_path("agplib/random-1000-1.pol"));
   SolveOptions fewest, cells;
   fewest.plan = PlanChoice::kFewest;
+  fewest.cover.patrol_passes = 0;  // mobile cells and static guards only (patrols: their own test)
   cells.plan = PlanChoice::kCells;
   const Report r = solve_polygon(p, fewest), c = solve_polygon(p, cells);
   ASSERT_TRUE(r.cover_delivered && r.proved());
@@ -226,6 +227,31 @@ TEST(Simulate, MixedPlanWithMobileCellsBeyondTheMergedPlanNeverLosesSight) {
     ++from;
   }
   EXPECT_EQ(from, static_cast<int>(r.cover_mobile_cells.size()));
+}
+
+// A mixed plan with patrols (guards at the intruder's projection on a segment): never out of sight
+// at factor 1; without its patrols the same plan loses the intruder (the simulation uses them).
+TEST(Simulate, MixedPlanWithPatrolsNeverLosesSight) {
+  const Polygon p = test::load(test::data_path("agplib/random-500-1.pol"));
+  SolveOptions fewest;
+  fewest.plan = PlanChoice::kFewest;
+  const Report r = solve_polygon(p, fewest);
+  ASSERT_TRUE(r.cover_delivered && r.proved());
+  ASSERT_GT(r.cover_patrols(), 0);
+  const PolygonStrategy s = strategy_of(r);
+  ASSERT_EQ(static_cast<int>(s.patrols().size()), r.cover_patrols());
+  for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kWallHugger, IntruderModel::kShadowSeeker})
+    for (unsigned seed : {1u, 2u, 3u}) {
+      const SimulationResult run = simulate(s, 1.0, seeded(m, 400, seed));
+      EXPECT_FALSE(run.first_loss) << intruder_model_name(m) << " seed " << seed;
+      EXPECT_FALSE(run.first_own_loss) << intruder_model_name(m) << " seed " << seed;
+    }
+  PolygonStrategy without = s;
+  without.set_patrols({});
+  int lost = 0;
+  for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kWallHugger, IntruderModel::kShadowSeeker})
+    for (unsigned seed : {1u, 2u, 3u}) lost += simulate(without, 1.0, seeded(m, 400, seed)).first_loss.has_value();
+  EXPECT_GT(lost, 0) << "the plan's static guards alone never lost the intruder: the test shows nothing";
 }
 
 TEST(Simulate, AnimationHasOneMovingMarkPerGuardAndTheIntruder) {

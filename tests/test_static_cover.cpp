@@ -140,6 +140,93 @@ TEST(StaticCover, CombWithKTeethNeedsK) {
   }
 }
 
+namespace {
+
+/// The point of ab nearest to x (the projection, clamped to the segment): where a patrol stands.
+Point nearest_on_ab(const Point& a, const Point& b, const Point& x) {
+  const Rational ux = b.x - a.x, uy = b.y - a.y;
+  Rational t = ((x.x - a.x) * ux + (x.y - a.y) * uy) / (ux * ux + uy * uy);
+  if (t < 0) t = 0;
+  if (t > 1) t = 1;
+  return {a.x + t * ux, a.y + t * uy};
+}
+
+/// What a mixed plan with patrols must satisfy, with code the cover does not use: every sampled
+/// point of the floor is seen by a static guard or by a patrol standing where the intruder there
+/// puts it, and each patrol's private witness is seen by it alone.
+void expect_patrols_sound(const Polygon& p, const StaticCover& c, const std::string& label) {
+  ASSERT_EQ(c.verdict, CoverVerdict::kProved) << label;
+  EXPECT_EQ(check_cover_proof(p, triangulate_polygon(p), c), "") << label;
+  const auto seen_by = [&](const Point& x, int skip_guard, int skip_patrol) {
+    for (std::size_t g = 0; g < c.guards.size(); ++g)
+      if (static_cast<int>(g) != skip_guard && floor_segment(p, c.guards[g], x)) return true;
+    for (std::size_t k = 0; k < c.patrols.size(); ++k)
+      if (static_cast<int>(k) != skip_patrol && floor_segment(p, nearest_on_ab(c.patrols[k].a, c.patrols[k].b, x), x))
+        return true;
+    return false;
+  };
+  for (const Point& x : floor_grid(p, 24))
+    EXPECT_TRUE(seen_by(x, -1, -1)) << label << ": (" << x.x.get_d() << ", " << x.y.get_d() << ") is seen by no guard";
+  for (std::size_t k = 0; k < c.patrols.size(); ++k) {
+    const Patrol& q = c.patrols[k];
+    EXPECT_TRUE(floor_segment(p, q.a, q.b)) << label << ": patrol " << k << "'s segment";
+    EXPECT_EQ(q.speed_ratio, 1.0) << label;
+    const Point& w = q.private_witness;
+    EXPECT_TRUE(floor_segment(p, nearest_on_ab(q.a, q.b, w), w)) << label << ": patrol " << k << " misses its witness";
+    EXPECT_FALSE(seen_by(w, -1, static_cast<int>(k))) << label << ": patrol " << k << "'s witness is not its own";
+  }
+  for (std::size_t g = 0; g < c.guards.size(); ++g)
+    EXPECT_FALSE(seen_by(c.private_witness[g], static_cast<int>(g), -1)) << label << ": guard " << g << "'s witness";
+}
+
+}  // namespace
+
+// A patrol on the comb's base sees up every tooth from the foot of the perpendicular: one guard
+// at the intruder's speed where static guards need one per tooth.
+TEST(StaticCover, PatrolsHoldWhatSeveralStaticGuardsNeed) {
+  const Polygon p = comb(5, 10);
+  StaticCoverOptions o;
+  o.threads = 2;
+  o.patrol_speed_cap = 1;
+  const StaticCover c = solve_static_cover(p, triangulate_polygon(p), o);
+  expect_patrols_sound(p, c, "comb 5");
+  ASSERT_FALSE(c.patrols.empty());
+  EXPECT_LT(c.total_guards(), 5);
+  // Tampered certificates fail the check: a piece claimed from the wrong end, a segment moved out.
+  StaticCover wrong = c;
+  bool changed = false;
+  for (CoverPiece& piece : wrong.pieces)
+    if (piece.patrol >= 0 && piece.end == 3 && !changed) piece.end = 0, changed = true;
+  ASSERT_TRUE(changed);
+  EXPECT_NE(check_cover_proof(p, triangulate_polygon(p), wrong), "");
+  wrong = c;
+  wrong.patrols[0].b = Point(wrong.patrols[0].b.x, Rational(-1));
+  EXPECT_NE(check_cover_proof(p, triangulate_polygon(p), wrong), "");
+  wrong = c;
+  wrong.patrols[0].speed_ratio = 0.5;
+  EXPECT_NE(check_cover_proof(p, triangulate_polygon(p), wrong), "");
+  // A cap below the intruder's speed allows none.
+  o.patrol_speed_cap = 0.99;
+  EXPECT_TRUE(solve_static_cover(p, triangulate_polygon(p), o).patrols.empty());
+}
+
+// The shared plans without holes where patrols pay: mixed plans re-checked with independent code.
+TEST(StaticCover, MixedPlansWithPatrolsAreSound) {
+  for (const std::string name : {"agplib/random-200-1.pol", "agplib/random-500-1.pol", "agplib/randvon-100-1.pol"}) {
+    const Polygon p = load(kData + "/" + name);
+    StaticCoverOptions o;
+    o.threads = 2;
+    o.patrol_speed_cap = 1;
+    const StaticCover c = solve_static_cover(p, triangulate_polygon(p), o);
+    expect_patrols_sound(p, c, name);
+    const StaticCover alone = cover_of(p);
+    EXPECT_LE(c.total_guards(), static_cast<int>(alone.guards.size())) << name;
+    if (name == "agplib/random-500-1.pol") {
+      EXPECT_LT(c.total_guards(), static_cast<int>(alone.guards.size())) << name;
+    }
+  }
+}
+
 TEST(StaticCover, StarShapedPolygonNeedsOne) {
   // A five-pointed star (its kernel is the inner pentagon) and the office-like hexagon H2.
   const Polygon star = polygon_from({{"0", "-10"}, {"3", "-4"}, {"10", "-3"}, {"5", "1"}, {"6", "8"}, {"0", "4"},
@@ -371,6 +458,7 @@ TEST(StaticCover, MixedPlansMayUseMobileCellsBeyondTheMergedPlan) {
   const std::string path = kData + "/agplib/random-1000-1.pol";
   SolveOptions fewest, cells;
   fewest.plan = PlanChoice::kFewest;
+  fewest.cover.patrol_passes = 0;  // mobile cells and static guards only: the cells are what this is about
   cells.plan = PlanChoice::kCells;
   const Report r = solve_file(path, fewest), c = solve_file(path, cells);
   ASSERT_TRUE(r.cover_delivered);

@@ -191,17 +191,22 @@ void print_cover(const Report& r, std::ostream& out) {
     out << "  static cover: " << g << " static guards that share what they see (the art gallery problem), "
         << (r.cover_check.empty() ? "proved" : "NOT proved: " + r.cover_check) << " by " << c.pieces.size()
         << " convex pieces";
-    if (c.mobile_cells.empty())
+    if (c.mobile_cells.empty() && c.patrols.empty())
       out << "; lower bound " << c.lower_bound() << " (gap " << g - c.lower_bound() << ")\n";
     else
-      out << " with " << c.mobile_cells.size() << " mobile cells; an all-static plan needs at least " << c.lower_bound()
-          << "\n";
+      out << " with " << (c.mobile_cells.empty() ? "" : std::to_string(c.mobile_cells.size()) + " mobile cells")
+          << (c.mobile_cells.empty() || c.patrols.empty() ? "" : " and ")
+          << (c.patrols.empty() ? "" : std::to_string(c.patrols.size()) + " patrols")
+          << "; an all-static plan needs at least " << c.lower_bound() << "\n";
   }
-  if (r.cover_delivered && !r.cover_mobile_cells.empty())
+  if (r.cover_delivered && std::string(r.plan_kind()) == "mixed") {
     out << "  delivered: a mixed plan (" << r.guards_total << " guards: " << r.static_cover->guards.size()
-        << " static that share what they see, " << r.cover_mobile_cells.size()
-        << " mobile holding proved cells, V_g*/V_e " << Up{r.speed_ratio} << "; the cell plan needs "
-        << r.cell_guards_total << " at " << Up{r.cell_speed_ratio} << ")\n";
+        << " static that share what they see";
+    if (!r.cover_mobile_cells.empty()) out << ", " << r.cover_mobile_cells.size() << " mobile holding proved cells";
+    if (r.cover_patrols() > 0) out << ", " << r.cover_patrols() << " patrolling segments at the intruder's speed";
+    out << ", V_g*/V_e " << Up{r.speed_ratio} << "; the cell plan needs " << r.cell_guards_total << " at "
+        << Up{r.cell_speed_ratio} << ")\n";
+  }
   else if (r.cover_delivered)
     out << "  delivered: the static cover (" << r.guards_total << " static guards; the cell plan needs "
         << r.cell_guards_total << " at V_g*/V_e " << Up{r.cell_speed_ratio} << ")\n";
@@ -300,7 +305,7 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
   for (const std::string& note : r.polygon.notes) out << "  note: " << note << "\n";
   out << "  guards: " << r.guards_total << "   (";
   if (r.cover_delivered)
-    out << (r.cover_mobile_cells.empty() ? "the static cover; " : "a mixed plan; ");
+    out << (std::string(r.plan_kind()) == "mixed" ? "a mixed plan; " : "the static cover; ");
   else if (!r.cells.empty())
     out << r.cells.size() << " cells merged " << merge_method_name(r.merge) << " from " << r.plans.size()
         << " pieces, which need " << r.partition_guards_total << "; ";
@@ -329,10 +334,10 @@ void print_summary(const Report& r, const std::string& json_path, const std::str
     out << "  (an orthogonal polygon: --partition-rule orthogonal plans groups of convex quadrilaterals, against "
            "floor(n/4) = "
         << r.polygon.size() / 4 << ")\n";
-  if (r.cover_delivered && !r.cover_mobile_cells.empty()) {
+  if (r.cover_delivered && std::string(r.plan_kind()) == "mixed") {
     out << "  guard speed: V_g* = " << Up{mul_up(r.speed_ratio, r.evader_speed)} << (r.units.empty() ? "" : " " + r.units + "/s")
         << "  (V_g*/V_e = " << Up{r.speed_ratio}
-        << ", " << r.cover_mobile_cells.size() << " mobile guard(s), the rest static)\n";
+        << ", " << r.cover_mobile_cells.size() + r.cover_patrols() << " mobile guard(s), the rest static)\n";
   } else if (mobile_guards == 0 || r.cover_delivered) {
     out << "  guard speed: 0 (every guard is static)\n";
   } else {
@@ -379,6 +384,7 @@ struct PlanArgs {
   std::string merge = "optimal", max_speed_ratio, hole_cuts = "best", plan = "auto", units, crs;
   std::string layer, feature, name_field, where;
   int cover_max_vertices = 5000;
+  bool no_patrols = false;
   double time_limit = 0;
   int max_coordinate_bits = kDefaultMaxCoordinateBits;
 
@@ -461,6 +467,9 @@ struct PlanArgs {
     cmd->add_option("--cover-max-vertices", cover_max_vertices,
                     "The static cover runs on plans of at most this many vertices, else the cell plan is "
                     "delivered and the report says so (default 5000)");
+    cmd->add_flag("--no-patrols", no_patrols,
+                  "Mixed plans (--plan fewest) without patrols, guards that follow the intruder's projection on a "
+                  "segment at its speed; only static guards and mobile cells");
     cmd->add_option("--time-limit", time_limit,
                     "Stop after this many seconds (default 0: no limit): nothing is written, exit 4, and one line "
                     "names the stage reached");
@@ -521,6 +530,7 @@ struct PlanArgs {
     o.crs = crs;
     o.input = {layer, feature, name_field, where};
     o.cover_max_vertices = cover_max_vertices;
+    if (no_patrols) o.cover.patrol_passes = 0;
     o.max_coordinate_bits = max_coordinate_bits;
     if (!(time_limit >= 0) || time_limit > 1e9)
       throw Error("--time-limit must be a number of seconds from 0 (no limit) to 1e9");
@@ -587,7 +597,7 @@ int run_simulate(const Report& report, const PlanArgs& plan, const SimulateArgs&
   }
   if (args.start_piece >= 0) o.start_cell = first_cell_of(strategy, args.start_piece);
   out << "guardspeed simulate: " << report.path << " (" << size_text(report) << ", " << report.guards_total
-      << " guards" << (strategy.has_cover() ? report.cover_mobile_cells.empty() ? ", the static cover" : ", a mixed plan" : "")
+      << " guards" << (strategy.has_cover() ? std::string(report.plan_kind()) == "mixed" ? ", a mixed plan" : ", the static cover" : "")
       << ", system V_g*/V_e = " << Up{report.speed_ratio} << ")\n";
   if (args.sweep) {
     out << "  sweep, intruder " << args.model << ", " << o.steps << " steps per run\n";

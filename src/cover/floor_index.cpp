@@ -213,6 +213,8 @@ bool strictly_inside_convex(const std::vector<Point>& hull, const Point& p, cons
 
 }  // namespace
 
+std::vector<Point> convex_hull_with(const Point& g, const std::vector<Point>& piece) { return hull_with(g, piece); }
+
 std::optional<Point> FloorIndex::shoot(const Point& from, const Point& to) const {
   const PointD fd = to_double(from), td = to_double(to);
   const double dx = td.x - fd.x, dy = td.y - fd.y, len = std::hypot(dx, dy);

@@ -69,4 +69,7 @@ class FloorIndex {
   std::vector<int> hole_vertices_;              // vertices of holes (for sees_convex)
 };
 
+/// The convex hull of a convex counter-clockwise polygon and one more point, counter-clockwise.
+std::vector<Point> convex_hull_with(const Point& g, const std::vector<Point>& piece);
+
 }  // namespace guardspeed::cover

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
+#include <tuple>
 
 #include "cover/floor_index.h"
 #include "cover/set_cover.h"
@@ -155,6 +157,31 @@ bool rings_disjoint(const std::vector<Point>& a, const std::vector<PointD>& ad, 
   return locate_in_polygon(b, bd, a[0], ad[0]) < 0 && locate_in_polygon(a, ad, b[0], bd[0]) < 0;
 }
 
+/// Exact: the patrol on ab (in a floor without holes) sees every point of the convex piece in
+/// the way `way`: 0 from a, where it stands at a ((x - a).(b - a) <= 0); 1 from b likewise; 2 from
+/// every point of ab; 3 from the foot of the perpendicular, for a piece whose projection lies on
+/// ab. A convex hull lies in a floor without holes when its boundary does: for 2 the hull of the
+/// piece, a and b (both see the piece whole, and a sees b); for 3 the hull of the piece and its
+/// projection [f, h], whose boundary is the piece's edges, [f, h] and sight lines from the piece's
+/// corners to f and h: it holds every segment from a point of the piece to its foot.
+bool patrol_sees_convex(const FloorIndex& floor, const Point& a, const Point& b, int way, const std::vector<Point>& piece) {
+  if (way == 2) return floor.sees_convex(a, piece) && floor.sees_convex(b, piece);
+  const Rational ux = b.x - a.x, uy = b.y - a.y, len2 = ux * ux + uy * uy;
+  std::vector<Rational> t;
+  for (const Point& v : piece) t.push_back((v.x - a.x) * ux + (v.y - a.y) * uy);
+  const auto [lo, hi] = std::minmax_element(t.begin(), t.end());
+  if (way == 0) return *hi <= 0 && floor.sees_convex(a, piece);
+  if (way == 1) return *lo >= len2 && floor.sees_convex(b, piece);
+  if (way != 3 || *lo < 0 || *hi > len2) return false;
+  for (const Rational* e : {&*lo, &*hi}) {
+    const Point f(a.x + *e / len2 * ux, a.y + *e / len2 * uy);
+    const PointD fd = to_double(f);
+    for (const Point& v : piece)
+      if (!floor.sees(f, fd, v, to_double(v))) return false;
+  }
+  return true;
+}
+
 class CoverSolver {
  public:
   CoverSolver(const Polygon& polygon, const Triangulation& triangulation, const StaticCoverOptions& options,
@@ -180,9 +207,21 @@ class CoverSolver {
   int cell_of(double v, double o) const { return std::clamp(static_cast<int>(std::floor((v - o) / gcell_)), 0, grid_n_ - 1); }
   int add_candidate(const Point& p);
   int add_witness(const Point& p, int triangle);
-  TriangleProof prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list) const;
+  TriangleProof prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list,
+                               const std::vector<int>& patrol_list = {}) const;
   bool prove_piece(const ConvexPiece& c, std::vector<int>& local, const std::vector<int>& chosen_list, int depth,
                    TriangleProof& out) const;
+  // Patrols in the proof: a guard id g < 0 is a way patrol p sees (g = -1 - (4p + k)): k = 0 from
+  // its end a (where the patrol stands at a), 1 from b, 2 from all of ab, 3 from the foot of the
+  // perpendicular on ab (docs/static_cover.md, Patrols).
+  static int patrol_guard(int p, int k) { return -1 - (4 * p + k); }
+  static int patrol_of(int g) { return (-1 - g) / 4; }
+  static int end_of(int g) { return (-1 - g) % 4; }
+  bool guard_sees(int g, const Point& x, const PointD& xd) const;
+  bool guard_sees_convex(int g, const std::vector<Point>& piece) const;
+  bool patrol_covers(int p, const Witness& w) const;
+  int add_patrols(const std::vector<int>& statics);
+  void cut_for_patrol(int p, const ConvexPiece& c, std::vector<ConvexPiece>& slices) const;
   std::vector<Point> lower_bound() const;
   void add_chord_candidates();
   bool out_of_time() const {
@@ -214,6 +253,22 @@ class CoverSolver {
   std::vector<Witness> wit_;
   std::map<Point, int> wit_index_;
   std::vector<std::vector<int>> tri_witnesses_;  // per triangle: witnesses inside it
+
+  // Patrol columns: the segment ab (in the floor), |ab|^2, and the witnesses it covers among the
+  // first `checked` (witnesses are only ever added).
+  struct PatrolColumn {
+    Point a, b;
+    PointD ad, bd;
+    Rational len2;
+    std::vector<int> covers;
+    std::size_t checked = 0;
+    // (x - a).(b - a): <= 0 where the patrol stands at a, >= len2 at b, the foot between.
+    Rational along(const Point& x) const { return (x.x - a.x) * (b.x - a.x) + (x.y - a.y) * (b.y - a.y); }
+    Point foot(const Rational& t) const { return {a.x + t / len2 * (b.x - a.x), a.y + t / len2 * (b.y - a.y)}; }
+  };
+  std::vector<PatrolColumn> patrols_;
+  std::set<std::pair<Point, Point>> patrol_segments_;  // segments already formed
+  std::vector<std::array<PointD, 3>> tri_d_;
 };
 
 int CoverSolver::add_candidate(const Point& p) {
@@ -255,6 +310,71 @@ int CoverSolver::add_witness(const Point& p, int triangle) {
   return id;
 }
 
+bool CoverSolver::guard_sees(int g, const Point& x, const PointD& xd) const {
+  if (g >= 0) return floor_.sees(cand_[g], cand_d_[g], x, xd);
+  const PatrolColumn& p = patrols_[patrol_of(g)];
+  switch (end_of(g)) {
+    case 0: return p.along(x) <= 0 && floor_.sees(p.a, p.ad, x, xd);
+    case 1: return p.along(x) >= p.len2 && floor_.sees(p.b, p.bd, x, xd);
+    case 2: return floor_.sees(p.a, p.ad, x, xd) && floor_.sees(p.b, p.bd, x, xd);
+    default: {
+      const Rational t = p.along(x);
+      if (t < 0 || t > p.len2) return false;
+      const Point f = p.foot(t);
+      return floor_.sees(f, to_double(f), x, xd);
+    }
+  }
+}
+
+bool CoverSolver::guard_sees_convex(int g, const std::vector<Point>& piece) const {
+  if (g >= 0) return floor_.sees_convex(cand_[g], piece);
+  const PatrolColumn& p = patrols_[patrol_of(g)];
+  return patrol_sees_convex(floor_, p.a, p.b, end_of(g), piece);
+}
+
+bool CoverSolver::patrol_covers(int p, const Witness& w) const {
+  for (int k = 0; k < 4; ++k)
+    if (guard_sees(patrol_guard(p, k), w.p, w.d)) return true;
+  return false;
+}
+
+void CoverSolver::cut_for_patrol(int p, const ConvexPiece& c, std::vector<ConvexPiece>& slices) const {
+  // Along the perpendiculars to ab at a and b (each slice then lies where the patrol stands at a,
+  // at b, or at the foot), the lines of the walls through a and b, the lines from a and from b
+  // through the floor's vertices in the closed hull of c and that end, and the perpendiculars
+  // through the floor's vertices in the closed hull of c and its projection on ab. Every wall
+  // that meets one of these hulls' interiors then ends on a cut or crosses it from side to side,
+  // so each slice is seen whole or not at all in each way.
+  const PatrolColumn& q = patrols_[p];
+  const auto cut_all = [&](const Point& a, const Point& b) {
+    std::vector<ConvexPiece> next;
+    for (const ConvexPiece& s : slices)
+      for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
+    slices = std::move(next);
+  };
+  const Point dir(q.b.y - q.a.y, q.a.x - q.b.x);  // perpendicular to ab
+  const auto perpendicular = [&](const Point& x) { cut_all(x, Point(x.x + dir.x, x.y + dir.y)); };
+  perpendicular(q.a);
+  perpendicular(q.b);
+  for (const Point* e : {&q.a, &q.b}) {
+    for (int w : floor_.edges_containing(*e)) cut_all(floor_.vertices()[w], floor_.vertices()[floor_.next(w)]);
+    for (int v : floor_.vertices_inside_hull(*e, c.v, true))
+      if (floor_.vertices()[v] != *e) cut_all(*e, floor_.vertices()[v]);
+  }
+  std::vector<Rational> t;
+  for (const Point& v : c.v) t.push_back(q.along(v));
+  Rational lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
+  if (lo < 0) lo = 0;
+  if (hi > q.len2) hi = q.len2;
+  if (lo <= hi) {
+    // The floor's vertices in the closed hull of c and its projection [f, h] on ab.
+    const std::vector<Point> with_f = convex_hull_with(q.foot(lo), c.v);
+    std::set<int> vs;
+    for (int v : floor_.vertices_inside_hull(q.foot(hi), with_f, true)) vs.insert(v);
+    for (int v : vs) perpendicular(floor_.vertices()[v]);
+  }
+}
+
 bool CoverSolver::prove_piece(const ConvexPiece& c, std::vector<int>& local, const std::vector<int>& chosen_list,
                               int depth, TriangleProof& out) const {
   if (depth > 64 || ++out.tested > options_.max_pieces_per_triangle) {
@@ -262,49 +382,58 @@ bool CoverSolver::prove_piece(const ConvexPiece& c, std::vector<int>& local, con
     return false;
   }
   for (int g : local)
-    if (floor_.sees_convex(cand_[g], c.v)) {
+    if (guard_sees_convex(g, c.v)) {
       out.leaves.emplace_back(c.v, g);
       return true;
     }
   const Point x = centroid(c.v);
   const PointD xd = to_double(x);
   int guard = -1;
+  bool found = false;
   for (int g : local)
-    if (floor_.sees(cand_[g], cand_d_[g], x, xd)) {
-      guard = g;
+    if (guard_sees(g, x, xd)) {
+      guard = g, found = true;
       break;
     }
-  if (guard < 0) {
+  if (!found) {
     for (int g : chosen_list)
-      if (!std::binary_search(local.begin(), local.end(), g) && floor_.sees(cand_[g], cand_d_[g], x, xd)) {
-        guard = g;
+      if (!std::binary_search(local.begin(), local.end(), g) && guard_sees(g, x, xd)) {
+        guard = g, found = true;
         local.insert(std::upper_bound(local.begin(), local.end(), g), g);
         break;
       }
   }
-  if (guard < 0) {
+  if (!found) {
     // x is unseen; its rounding is kept as the witness when it is unseen too.
     const Point r = simple_interior_point(c.v);
     const PointD rd = to_double(r);
     bool seen = false;
-    for (int g : chosen_list) seen = seen || floor_.sees(cand_[g], cand_d_[g], r, rd);
+    for (int g : chosen_list) seen = seen || guard_sees(g, r, rd);
     out.counterexamples.push_back(seen ? x : r);
     return false;
   }
   // The guard sees x but not all of c: cut c along the lines of the walls through the guard and
   // the lines from the guard through the floor's vertices in the closed hull of the guard and c.
   // Every wall that meets the hull's interior then either ends on one of these lines or crosses
-  // the hull from side to side, so each slice is seen whole or not at all.
+  // the hull from side to side, so each slice is seen whole or not at all. (A patrol: every way it
+  // sees, cut_for_patrol.)
   std::vector<ConvexPiece> slices{c};
-  const auto cut_all = [&](const Point& a, const Point& b) {
-    std::vector<ConvexPiece> next;
-    for (const ConvexPiece& s : slices)
-      for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
-    slices = std::move(next);
-  };
-  for (int e : floor_.edges_containing(cand_[guard]))
-    cut_all(floor_.vertices()[e], floor_.vertices()[floor_.next(e)]);
-  for (int v : floor_.vertices_inside_hull(cand_[guard], c.v, true)) cut_all(cand_[guard], floor_.vertices()[v]);
+  std::vector<int> ways{guard};
+  if (guard >= 0) {
+    const auto cut_all = [&](const Point& a, const Point& b) {
+      std::vector<ConvexPiece> next;
+      for (const ConvexPiece& s : slices)
+        for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
+      slices = std::move(next);
+    };
+    for (int e : floor_.edges_containing(cand_[guard]))
+      cut_all(floor_.vertices()[e], floor_.vertices()[floor_.next(e)]);
+    for (int v : floor_.vertices_inside_hull(cand_[guard], c.v, true)) cut_all(cand_[guard], floor_.vertices()[v]);
+  } else {
+    const int p = patrol_of(guard);
+    cut_for_patrol(p, c, slices);
+    ways = {patrol_guard(p, 2), patrol_guard(p, 0), patrol_guard(p, 1), patrol_guard(p, 3)};
+  }
   if (slices.size() == 1) {
     // No vertex to cut along (a hole's edge seen edge-on): halve the piece instead.
     const Point mid((c.v[0].x + c.v[1].x) / 2, (c.v[0].y + c.v[1].y) / 2);
@@ -313,10 +442,14 @@ bool CoverSolver::prove_piece(const ConvexPiece& c, std::vector<int>& local, con
   // Every slice is tried, so that one round finds each unseen part of the triangle (up to a few).
   bool all = true;
   for (const ConvexPiece& s : slices) {
-    if (floor_.sees_convex(cand_[guard], s.v)) {
-      out.leaves.emplace_back(s.v, guard);
-      continue;
-    }
+    bool held = false;
+    for (int g : ways)
+      if (guard_sees_convex(g, s.v)) {
+        out.leaves.emplace_back(s.v, g);
+        held = true;
+        break;
+      }
+    if (held) continue;
     if (!prove_piece(s, local, chosen_list, depth + 1, out)) {
       all = false;
       if (out.limit || out.counterexamples.size() >= 16) return false;
@@ -325,12 +458,21 @@ bool CoverSolver::prove_piece(const ConvexPiece& c, std::vector<int>& local, con
   return all;
 }
 
-TriangleProof CoverSolver::prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list) const {
+TriangleProof CoverSolver::prove_triangle(int t, const std::vector<char>& chosen, const std::vector<int>& chosen_list,
+                                          const std::vector<int>& patrol_list) const {
   TriangleProof out;
   std::vector<int> local;
   for (int w : tri_witnesses_[t])
     for (int g : wit_[w].seers)
       if (chosen[g]) local.push_back(g);
+  // Patrols take part in every way they see (from all of ab first).
+  std::vector<int> all = chosen_list;
+  for (int p : patrol_list) {
+    for (int k : {2, 0, 1, 3}) all.push_back(patrol_guard(p, k));
+    for (int w : tri_witnesses_[t])
+      for (int k : {2, 0, 1, 3})
+        if (guard_sees(patrol_guard(p, k), wit_[w].p, wit_[w].d)) local.push_back(patrol_guard(p, k));
+  }
   std::sort(local.begin(), local.end());
   local.erase(std::unique(local.begin(), local.end()), local.end());
   ConvexPiece c;
@@ -339,11 +481,51 @@ TriangleProof CoverSolver::prove_triangle(int t, const std::vector<char>& chosen
     c.v.push_back(floor_.vertices()[tr[k]]);
     c.line.push_back({floor_.vertices()[tr[k]], floor_.vertices()[tr[(k + 1) % 3]]});
   }
-  out.proved = prove_piece(c, local, chosen_list, 0, out);
+  out.proved = prove_piece(c, local, all, 0, out);
   for (const auto& leaf : out.leaves) out.used.push_back(leaf.second);
   std::sort(out.used.begin(), out.used.end());
   out.used.erase(std::unique(out.used.begin(), out.used.end()), out.used.end());
   return out;
+}
+
+int CoverSolver::add_patrols(const std::vector<int>& statics) {
+  // Segments: between two of the cover's static guards that see each other, the same extended to
+  // the walls both ways, and through each static guard the longest horizontal and vertical
+  // segments in the floor. The program chooses.
+  int added = 0;
+  const auto add = [&](const Point& a, const Point& b) {
+    if (a == b) return;
+    const std::pair<Point, Point> key = a < b ? std::make_pair(a, b) : std::make_pair(b, a);
+    if (!patrol_segments_.insert(key).second) return;
+    if (!floor_.sees(a, b)) return;
+    PatrolColumn c;
+    c.a = key.first, c.b = key.second;
+    c.ad = to_double(c.a), c.bd = to_double(c.b);
+    const Rational dx = c.b.x - c.a.x, dy = c.b.y - c.a.y;
+    c.len2 = dx * dx + dy * dy;
+    patrols_.push_back(std::move(c));
+    ++added;
+  };
+  const auto reach = [&](const Point& from, const Point& toward) -> Point {
+    const Point beyond(2 * from.x - toward.x, 2 * from.y - toward.y);  // away from `toward`
+    const std::optional<Point> hit = floor_.shoot(from, beyond);
+    return hit ? *hit : from;
+  };
+  for (int g : statics) {
+    const Point& p = cand_[g];
+    for (const Point& d : {Point(1, 0), Point(0, 1)}) {
+      const Point fwd(p.x + d.x, p.y + d.y), back(p.x - d.x, p.y - d.y);
+      add(reach(p, back), reach(p, fwd));
+    }
+  }
+  for (std::size_t i = 0; i < statics.size(); ++i)
+    for (std::size_t j = i + 1; j < statics.size(); ++j) {
+      const Point &a = cand_[statics[i]], &b = cand_[statics[j]];
+      if (!floor_.sees(a, cand_d_[statics[i]], b, cand_d_[statics[j]])) continue;
+      add(a, b);
+      add(reach(a, b), reach(b, a));
+    }
+  return added;
 }
 
 std::vector<Point> CoverSolver::lower_bound() const {
@@ -438,6 +620,11 @@ StaticCover CoverSolver::run() {
   StaticCover cover;
   const int nt = static_cast<int>(tri_.triangles.size());
   tri_witnesses_.assign(nt, {});
+  tri_d_.resize(nt);
+  for (int t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) tri_d_[t][k] = floor_.vertices_d()[tri_.triangles[t][k]];
+  const bool patrols_allowed = options_.patrol_speed_cap >= 1 && floor_.rings() == 1;
+  int patrol_passes = 0;
   for (int v = 0; v < floor_.size(); ++v) add_candidate(floor_.vertices()[v]);
   if (options_.chord_candidates) add_chord_candidates();
   // First witnesses: each triangle's centre, and a point near each convex corner.
@@ -483,6 +670,8 @@ StaticCover CoverSolver::run() {
   overlapping.erase(std::unique(overlapping.begin(), overlapping.end()), overlapping.end());
   std::vector<int> solution;               // static candidates
   std::vector<char> mobile_on(offers, 0);  // offered mobile cells chosen
+  std::vector<char> patrol_on;             // patrol columns chosen
+  std::vector<int> patrol_list;            // ... as a list
   const auto in_mobile = [&](int t) {
     return t >= 0 && std::any_of(tri_offers_[t].begin(), tri_offers_[t].end(), [&](int m) { return mobile_on[m] != 0; });
   };
@@ -502,8 +691,11 @@ StaticCover CoverSolver::run() {
     // Witnesses no candidate sees become candidates themselves.
     for (std::size_t w = 0; w < wit_.size(); ++w)
       if (wit_[w].seers.empty()) add_candidate(wit_[w].p);
-    // Columns: the static candidates, then the offered mobile cells (each covers its witnesses).
+    // Columns: the static candidates, then the offered mobile cells (each covers its witnesses),
+    // then the patrols.
     const int columns = static_cast<int>(cand_.size());
+    const int npatrols = static_cast<int>(patrols_.size());
+    patrol_on.resize(npatrols, 0);
     std::vector<std::vector<int>> rows;
     rows.reserve(wit_.size());
     for (const Witness& w : wit_) {
@@ -511,10 +703,25 @@ StaticCover CoverSolver::run() {
       if (w.triangle >= 0)
         for (int m : tri_offers_[w.triangle]) rows.back().push_back(columns + m);
     }
+    // A patrol's witnesses: checked once each (witnesses are only added), in parallel.
+    parallel_for(npatrols, std::max(1, options_.threads), [&](int p, int) {
+      PatrolColumn& c = patrols_[p];
+      const double x0 = std::min(c.ad.x, c.bd.x), x1 = std::max(c.ad.x, c.bd.x);
+      const double y0 = std::min(c.ad.y, c.bd.y), y1 = std::max(c.ad.y, c.bd.y);
+      for (; c.checked < wit_.size(); ++c.checked) {
+        const Witness& w = wit_[c.checked];
+        // It sees a point of ab: its visibility polygon's box meets the segment's.
+        if (w.vis.x1 < x0 - margin_ || w.vis.x0 > x1 + margin_ || w.vis.y1 < y0 - margin_ || w.vis.y0 > y1 + margin_) continue;
+        if (patrol_covers(p, w)) c.covers.push_back(static_cast<int>(c.checked));
+      }
+    });
+    for (int p = 0; p < npatrols; ++p)
+      for (int w : patrols_[p].covers) rows[w].push_back(columns + offers + p);
     // Start from the last round's cover, completed greedily for the new witnesses.
-    std::vector<char> in(columns + offers, 0);
+    std::vector<char> in(columns + offers + npatrols, 0);
     for (int g : solution) in[g] = 1;
     for (int m = 0; m < offers; ++m) in[columns + m] = mobile_on[m];
+    for (int p = 0; p < npatrols; ++p) in[columns + offers + p] = patrol_on[p];
     for (const auto& r : rows)
       if (std::none_of(r.begin(), r.end(), [&](int c) { return in[c] != 0; })) in[r.front()] = 1;
     std::vector<int> start;
@@ -528,18 +735,23 @@ StaticCover CoverSolver::run() {
       budget = std::min(budget, std::max(0.05, stop->seconds_left()));
     // A mobile cell costs a little more than a static guard: on a tie the static plan (speed 0)
     // wins, and never a guard more for it (the offers' extra costs add up to less than one).
+    // A patrol likewise (its extra costs add up to less than a quarter).
     std::vector<double> costs(columns, 1.0);
     costs.resize(columns + offers, 1.0 + 0.5 / std::max(1, offers));
+    costs.resize(columns + offers + npatrols, 1.0 + 0.25 / std::max(1, npatrols));
     std::vector<std::vector<int>> packing = overlapping;
     for (auto& g : packing)
       for (int& m : g) m += columns;
-    const SetCoverResult ilp = solve_set_cover(columns + offers, rows, start, budget, costs, packing);
+    const SetCoverResult ilp = solve_set_cover(columns + offers + npatrols, rows, start, budget, costs, packing);
     ilp_seconds += seconds_since(t0);
     solution.clear();
+    patrol_list.clear();
     std::fill(mobile_on.begin(), mobile_on.end(), 0);
+    std::fill(patrol_on.begin(), patrol_on.end(), 0);
     for (int c : ilp.chosen) {
       if (c < columns) solution.push_back(c);
-      else mobile_on[c - columns] = 1;
+      else if (c < columns + offers) mobile_on[c - columns] = 1;
+      else patrol_on[c - columns - offers] = 1, patrol_list.push_back(c - columns - offers);
     }
     cover.discretisation_optimal = ilp.optimal;
     std::vector<char> chosen(cand_.size(), 0);
@@ -550,11 +762,11 @@ StaticCover CoverSolver::run() {
     for (int t = 0; t < nt; ++t) {
       if (in_mobile(t)) continue;  // a chosen mobile cell's own proof holds there
       bool valid = proof_valid[t] && proofs[t].proved;
-      for (int g : proofs[t].used) valid = valid && chosen[g];
+      for (int g : proofs[t].used) valid = valid && (g >= 0 ? chosen[g] != 0 : patrol_on[patrol_of(g)] != 0);
       if (!valid) todo.push_back(t);
     }
     parallel_for(static_cast<int>(todo.size()), std::max(1, options_.threads), [&](int k, int) {
-      proofs[todo[k]] = prove_triangle(todo[k], chosen, solution);
+      proofs[todo[k]] = prove_triangle(todo[k], chosen, solution, patrol_list);
     });
     for (int t : todo) proof_valid[t] = 1;
     proof_seconds += seconds_since(t0);
@@ -568,9 +780,18 @@ StaticCover CoverSolver::run() {
     }
     const int mobile_count = static_cast<int>(std::count(mobile_on.begin(), mobile_on.end(), 1));
     say("static cover: round " + std::to_string(cover.iterations) + ": " + std::to_string(solution.size()) +
-        " guards" + (offers ? " + " + std::to_string(mobile_count) + " mobile cells" : std::string()) + (ilp.optimal ? "" : " (not proved optimal)") + ", " + std::to_string(wit_.size()) + " witnesses, " +
+        " guards" + (offers ? " + " + std::to_string(mobile_count) + " mobile cells" : std::string()) +
+        (npatrols ? " + " + std::to_string(patrol_list.size()) + " patrols of " + std::to_string(npatrols) : std::string()) + (ilp.optimal ? "" : " (not proved optimal)") + ", " + std::to_string(wit_.size()) + " witnesses, " +
         std::to_string(cand_.size()) + " candidates, " + std::to_string(failed) + " triangles not yet seen");
     if (failed == 0) {
+      // Proved. Patrols through its static guards may replace two or more of them with one.
+      if (patrols_allowed && patrol_passes < options_.patrol_passes && !out_of_time()) {
+        ++patrol_passes;
+        const int added = add_patrols(solution);
+        say("static cover: " + std::to_string(added) + " patrols formed through its " + std::to_string(solution.size()) +
+            " static guards");
+        if (added > 0) continue;
+      }
       cover.verdict = CoverVerdict::kProved;
       break;
     }
@@ -596,18 +817,33 @@ StaticCover CoverSolver::run() {
     return cover;
   }
   // Irredundant: each guard needs a witness no other guard sees. A guard without one is dropped
-  // when the proof holds without it.
+  // when the proof holds without it. Units: static guards (their candidate) and patrols (-1 - p).
   std::vector<char> chosen(cand_.size(), 0);
   for (int g : solution) chosen[g] = 1;
+  const auto unit_active = [&](int u) { return u >= 0 ? chosen[u] != 0 : patrol_on[-1 - u] != 0; };
+  const auto unit_covers = [&](int u, const Witness& w, bool exact) {
+    if (u < 0) return patrol_covers(-1 - u, w);
+    return exact ? floor_.sees(cand_[u], cand_d_[u], w.p, w.d) : std::binary_search(w.seers.begin(), w.seers.end(), u);
+  };
+  const auto unit_used = [&](int u, const TriangleProof& pr) {
+    if (u >= 0) return std::binary_search(pr.used.begin(), pr.used.end(), u);
+    return std::any_of(pr.used.begin(), pr.used.end(), [&](int g) { return g < 0 && patrol_of(g) == -1 - u; });
+  };
+  std::vector<int> units = solution;
+  for (int p : patrol_list) units.push_back(-1 - p);
+  const auto active_lists = [&](std::vector<int>& statics, std::vector<int>& pats) {
+    statics.clear(), pats.clear();
+    for (int u : units)
+      if (unit_active(u)) (u >= 0 ? statics : pats).push_back(u >= 0 ? u : -1 - u);
+  };
   std::map<int, Point> private_of;
-  for (std::size_t k = 0; k < solution.size(); ++k) {
-    const int g = solution[k];
+  for (int g : units) {
     std::optional<Point> mine;
     for (const Witness& w : wit_) {
-      if (in_mobile(w.triangle) || !std::binary_search(w.seers.begin(), w.seers.end(), g)) continue;
+      if (in_mobile(w.triangle) || !unit_covers(g, w, false)) continue;
       bool alone = true;
-      for (int h : solution)
-        if (h != g && chosen[h] && floor_.sees(cand_[h], cand_d_[h], w.p, w.d)) {
+      for (int h : units)
+        if (h != g && unit_active(h) && unit_covers(h, w, true)) {
           alone = false;
           break;
         }
@@ -621,15 +857,14 @@ StaticCover CoverSolver::run() {
       continue;
     }
     // Try without g: re-prove the triangles that used it.
-    chosen[g] = 0;
-    std::vector<int> rest;
-    for (int h : solution)
-      if (chosen[h]) rest.push_back(h);
+    (g >= 0 ? chosen[g] : patrol_on[-1 - g]) = 0;
+    std::vector<int> rest, rest_patrols;
+    active_lists(rest, rest_patrols);
     bool holds = true;
     std::vector<std::pair<int, TriangleProof>> redone;
     for (int t = 0; t < nt && holds; ++t) {
-      if (in_mobile(t) || !std::binary_search(proofs[t].used.begin(), proofs[t].used.end(), g)) continue;
-      TriangleProof p = prove_triangle(t, chosen, rest);
+      if (in_mobile(t) || !unit_used(g, proofs[t])) continue;
+      TriangleProof p = prove_triangle(t, chosen, rest, rest_patrols);
       if (!p.proved) {
         holds = false;
         if (!p.counterexamples.empty()) mine = p.counterexamples.front();
@@ -640,20 +875,19 @@ StaticCover CoverSolver::run() {
       for (auto& [t, p] : redone) proofs[t] = std::move(p);
       continue;  // g dropped
     }
-    chosen[g] = 1;
-    if (!mine) throw Error("internal error: a static guard with no private witness");
+    (g >= 0 ? chosen[g] : patrol_on[-1 - g]) = 1;
+    if (!mine) throw Error("internal error: a guard of the static cover with no private witness");
     private_of.emplace(g, *mine);
   }
-  // A chosen mobile cell is dropped when the static guards prove its triangles without it.
-  std::vector<int> kept_static;
-  for (int g : solution)
-    if (chosen[g]) kept_static.push_back(g);
+  // A chosen mobile cell is dropped when the other guards prove its triangles without it.
+  std::vector<int> kept_static, kept_patrols;
+  active_lists(kept_static, kept_patrols);
   for (int m = 0; m < offers; ++m) {
     if (!mobile_on[m]) continue;
     std::vector<std::pair<int, TriangleProof>> redone;
     bool holds = true;
     for (int t : offers_[m].triangles) {
-      TriangleProof p = prove_triangle(t, chosen, kept_static);
+      TriangleProof p = prove_triangle(t, chosen, kept_static, kept_patrols);
       holds = holds && p.proved;
       if (!holds) break;
       redone.emplace_back(t, std::move(p));
@@ -668,15 +902,42 @@ StaticCover CoverSolver::run() {
       cover.mobile_cell_triangles.push_back(offers_[m].triangles);
     }
   std::map<int, int> guard_of;
-  for (int g : solution) {
-    if (!chosen[g]) continue;
+  for (int g : kept_static) {
     guard_of[g] = static_cast<int>(cover.guards.size());
     cover.guards.push_back(cand_[g]);
     cover.private_witness.push_back(private_of.at(g));
   }
+  // Patrols: the projection on a segment moves no faster than the point projected, so a patrol
+  // needs the intruder's speed (ratio 1). One whose pieces are all seen from one end stands there:
+  // a static guard.
+  std::map<int, std::pair<int, int>> patrol_as;  // patrol -> (static guard, -1) or (-1, patrol index)
+  for (int p : kept_patrols) {
+    int ways = 0;  // bit k: a piece held from its end k (0: a, 1: b), 4 from every point, 8 from the foot
+    for (int t = 0; t < nt; ++t)
+      if (!in_mobile(t))
+        for (const auto& [piece, g] : proofs[t].leaves)
+          if (g < 0 && patrol_of(g) == p) ways |= 1 << end_of(g);
+    const PatrolColumn& c = patrols_[p];
+    if ((ways & ~5) == 0 || (ways & ~6) == 0) {
+      patrol_as[p] = {static_cast<int>(cover.guards.size()), -1};
+      cover.guards.push_back((ways & ~5) == 0 ? c.a : c.b);
+      cover.private_witness.push_back(private_of.at(-1 - p));
+      continue;
+    }
+    patrol_as[p] = {-1, static_cast<int>(cover.patrols.size())};
+    cover.patrols.push_back({c.a, c.b, 1.0, private_of.at(-1 - p)});
+  }
   for (int t = 0; t < nt; ++t)
     if (!in_mobile(t))
-      for (const auto& [piece, g] : proofs[t].leaves) cover.pieces.push_back({piece, guard_of.at(g), t});
+      for (const auto& [piece, g] : proofs[t].leaves) {
+        if (g >= 0) {
+          cover.pieces.push_back({piece, guard_of.at(g), t});
+          continue;
+        }
+        const auto [as_static, as_patrol] = patrol_as.at(patrol_of(g));
+        if (as_static >= 0) cover.pieces.push_back({piece, as_static, t});
+        else cover.pieces.push_back({piece, -1, t, as_patrol, end_of(g)});
+      }
   cover.triangles = tri_.triangles;
   say("static cover: lower bound");
   cover.lower_bound_witnesses = lower_bound();
@@ -695,11 +956,18 @@ StaticCover solve_static_cover(const Polygon& polygon, const Triangulation& tria
 
 std::string check_cover_proof(const Polygon& polygon, const Triangulation& triangulation, const StaticCover& cover) {
   const FloorIndex floor(polygon);
+  if (!cover.patrols.empty() && floor.rings() != 1) return "patrols in a floor with holes";
+  for (std::size_t k = 0; k < cover.patrols.size(); ++k) {
+    const Patrol& q = cover.patrols[k];
+    if (q.a == q.b || !floor.sees(q.a, q.b)) return "patrol " + std::to_string(k) + ": its segment leaves the floor";
+    if (!(q.speed_ratio >= 1)) return "patrol " + std::to_string(k) + ": a speed bound below the intruder's";
+  }
   std::vector<std::vector<int>> by_triangle(triangulation.triangles.size());
   for (std::size_t i = 0; i < cover.pieces.size(); ++i) {
     const CoverPiece& p = cover.pieces[i];
     if (p.triangle < 0 || p.triangle >= static_cast<int>(by_triangle.size())) return "piece " + std::to_string(i) + ": no such triangle";
-    if (p.guard < 0 || p.guard >= static_cast<int>(cover.guards.size())) return "piece " + std::to_string(i) + ": no such guard";
+    if (p.patrol < 0 && (p.guard < 0 || p.guard >= static_cast<int>(cover.guards.size())))
+      return "piece " + std::to_string(i) + ": no such guard";
     by_triangle[p.triangle].push_back(static_cast<int>(i));
   }
   std::vector<char> mobile(by_triangle.size(), 0);
@@ -726,8 +994,14 @@ std::string check_cover_proof(const Polygon& polygon, const Triangulation& trian
       for (const Point& q : p.polygon)
         for (int k = 0; k < 3; ++k)
           if (orientation(tr[k], tr[(k + 1) % 3], q) < 0) return "piece " + std::to_string(i) + ": outside its triangle";
-      if (!floor.sees_convex(cover.guards[p.guard], p.polygon))
+      if (p.patrol >= 0) {
+        if (p.patrol >= static_cast<int>(cover.patrols.size())) return "piece " + std::to_string(i) + ": no such patrol";
+        const Patrol& q = cover.patrols[p.patrol];
+        if (!patrol_sees_convex(floor, q.a, q.b, p.end, p.polygon))
+          return "piece " + std::to_string(i) + ": its patrol does not see it whole from where it stands";
+      } else if (!floor.sees_convex(cover.guards[p.guard], p.polygon)) {
         return "piece " + std::to_string(i) + ": its guard does not see it whole";
+      }
       area += twice_signed_area(p.polygon);
     }
     // Pairwise disjoint interiors (a separating edge line), and the areas add up.

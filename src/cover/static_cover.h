@@ -25,6 +25,12 @@ struct StaticCoverOptions {
   int threads = 1;                ///< proof workers (the result does not depend on it)
   /// Guard candidates at the ends and crossings of the walls' extensions at reflex vertices.
   bool chord_candidates = true;
+  /// Patrols (docs/static_cover.md): mobile guards that follow the intruder's projection on a
+  /// segment, at the intruder's speed; offered when this cap on V_g/V_e is at least 1 (0: none).
+  /// Floors without holes only.
+  double patrol_speed_cap = 0;
+  /// Rounds in which patrols are formed through the proved cover's static guards.
+  int patrol_passes = 3;
 };
 
 /// A proved mobile guard's cell that a mixed plan may use instead of static guards there: the
@@ -44,8 +50,24 @@ enum class CoverVerdict {
 /// hull of the piece and the guard lies in the floor).
 struct CoverPiece {
   std::vector<Point> polygon;  ///< counter-clockwise
-  int guard = 0;               ///< index into StaticCover::guards
+  int guard = 0;               ///< index into StaticCover::guards (-1 for a patrol's piece)
   int triangle = 0;            ///< the triangle of the floor's triangulation it lies in
+  int patrol = -1;             ///< >= 0: held by that patrol (index into StaticCover::patrols)
+  /// How its patrol sees it: 0 from a (the piece lies where the patrol stands at a:
+  /// (x - a).(b - a) <= 0), 1 from b likewise, 2 from every point of ab (the convex hull of the
+  /// piece, a and b lies in the floor), 3 from the foot of the perpendicular on ab (the piece's
+  /// projection lies on ab, and the hull of the piece and its projection lies in the floor).
+  int end = 0;
+};
+
+/// A patrol: a mobile guard on the segment ab (in the floor) that stands at the point of ab
+/// nearest to the intruder (its orthogonal projection, clamped to a and b). The projection onto a
+/// convex set moves no faster than the point projected, so the patrol needs only the intruder's
+/// speed; the intruder is in its sight wherever one of its pieces holds it (docs/static_cover.md).
+struct Patrol {
+  Point a, b;
+  double speed_ratio = 1;  ///< V_g / V_e needed: 1
+  Point private_witness;   ///< a point of its pieces no other guard of the plan sees
 };
 
 struct StaticCover {
@@ -57,6 +79,10 @@ struct StaticCover {
   /// static guards see every other triangle. Empty for a static cover.
   std::vector<int> mobile_cells;
   std::vector<std::vector<int>> mobile_cell_triangles;
+  /// Mixed plans: patrols, each counted as one guard.
+  std::vector<Patrol> patrols;
+  /// Every guard of the plan: static, mobile cells and patrols.
+  int total_guards() const { return static_cast<int>(guards.size() + mobile_cells.size() + patrols.size()); }
   /// The floor's triangulation the pieces refer to (indices into the outer ring's vertices, then
   /// each hole's), so that a checker can see the pieces fill the floor.
   std::vector<std::array<int, 3>> triangles;
@@ -89,7 +115,7 @@ StaticCover solve_static_cover(const Polygon& polygon, const Triangulation& tria
                                const std::vector<MobileCellOffer>& mobile = {});
 
 /// Exact check of a cover's proof, independent of how it was found: every piece is convex,
-/// its guard sees it whole, and the pieces of each triangle of `triangulation` add up to the
+/// its guard (or its patrol, in the way it says) sees it whole, and the pieces of each triangle of `triangulation` add up to the
 /// triangle's area, except for the triangles of the chosen mobile cells (each in one cell, with no
 /// pieces). Returns "" when it holds, else what fails.
 std::string check_cover_proof(const Polygon& polygon, const Triangulation& triangulation, const StaticCover& cover);

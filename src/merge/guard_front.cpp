@@ -45,17 +45,21 @@ std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOp
       std::vector<cover::MobileCellOffer> offers = mobile_cell_offers(q);
       std::vector<double> speed;
       for (const cover::MobileCellOffer& offer : offers) speed.push_back(offer.speed_ratio);
-      if (!offers.empty()) {
+      // Patrols at the merge's cap, as solve --plan fewest forms them.
+      SolveOptions po = o;
+      if (q.speed_cap > 0) po.cover.patrol_speed_cap = q.speed_cap;
+      if (!offers.empty() || po.cover.patrol_speed_cap > 0) {
         if (progress) progress("front: mixed plan at cap " + std::to_string(cap));
-        const CoverOutcome m = compute_static_cover(report_floor(q), o, progress, std::move(offers), &q.triangulation);
-        if (m.ok() && !m.cover->mobile_cells.empty()) {
+        const CoverOutcome m = compute_static_cover(report_floor(q), po, progress, std::move(offers), &q.triangulation);
+        if (m.ok() && (!m.cover->mobile_cells.empty() || !m.cover->patrols.empty())) {
           FrontPoint p;
           p.cap = cap;
           p.mixed = true;
           p.proved = true;
-          p.mobile = static_cast<int>(m.cover->mobile_cells.size());
-          p.guards = static_cast<int>(m.cover->guards.size()) + p.mobile;
+          p.mobile = static_cast<int>(m.cover->mobile_cells.size() + m.cover->patrols.size());
+          p.guards = m.cover->total_guards();
           for (int k : m.cover->mobile_cells) p.speed_ratio = std::max(p.speed_ratio, speed.at(k));
+          for (const cover::Patrol& pt : m.cover->patrols) p.speed_ratio = std::max(p.speed_ratio, pt.speed_ratio);
           // Only where solve --plan fewest delivers it: fewer guards than the cells, or as few
           // at a lower speed.
           if (p.guards < q.guards_total || (p.guards == q.guards_total && p.speed_ratio < q.speed_ratio))

@@ -138,8 +138,7 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
                            {"partition_rule", partition_rule_name(report.rule)},
                            {"merge", merge_method_name(report.merge)},
                            {"speed_cap", report.speed_cap},
-                           {"plan_kind", !report.cover_delivered ? "cells"
-                                         : report.cover_mobile_cells.empty() ? "static-cover" : "mixed"}}},
+                           {"plan_kind", report.plan_kind()}}},
               {"guards_total", report.guards_total},
               {"speed_ratio", report.speed_ratio},
               {"polygon", exact_ring(report.polygon.vertices)},
@@ -152,8 +151,14 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
   if (report.static_cover && report.static_cover->verdict == cover::CoverVerdict::kProved) {
     const cover::StaticCover& c = *report.static_cover;
     json pieces = json::array();
-    for (const cover::CoverPiece& p : c.pieces)
+    for (const cover::CoverPiece& p : c.pieces) {
       pieces.push_back({{"polygon", exact_ring(p.polygon)}, {"guard", p.guard}, {"triangle", p.triangle}});
+      if (p.patrol >= 0) pieces.back()["patrol"] = p.patrol, pieces.back()["way"] = p.end;
+    }
+    json patrols = json::array();
+    for (const cover::Patrol& q : c.patrols)
+      patrols.push_back({{"a", exact_json(q.a)}, {"b", exact_json(q.b)}, {"speed_ratio", q.speed_ratio},
+                         {"private_witness", exact_json(q.private_witness)}});
     out["static_cover"] = {
         {"delivered", report.cover_delivered},
         {"test", "each piece is convex, lies in its triangle, and the convex hull of the piece and its guard lies in "
@@ -161,6 +166,7 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
         {"guards", exact_ring(c.guards)},
         {"triangles", c.triangles},
         {"pieces", pieces},
+        {"patrols", patrols},
         {"private_witnesses", exact_ring(c.private_witness)},
         {"lower_bound_witnesses", exact_ring(c.lower_bound_witnesses)},
         {"check", report.cover_check.empty() ? json("passed") : json(report.cover_check)}};

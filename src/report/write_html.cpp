@@ -94,7 +94,7 @@ json viewer_data(const Report& r, const SimulationResult* run) {
   d["speed_text"] = ratio_text(r.speed_ratio);
   d["guard_speed_text"] = format_up("%.6g", mul_up(r.speed_ratio, r.evader_speed));
   d["proved"] = r.proved();
-  d["plan_kind"] = !r.cover_delivered ? "cells" : r.cover_mobile_cells.empty() ? "static-cover" : "mixed";
+  d["plan_kind"] = r.plan_kind();
 
   json pieces = json::array();
   for (const Piece& p : r.partition.pieces) pieces.push_back(u.ring(cycle_points(v, p.vertices)));
@@ -144,14 +144,20 @@ json viewer_data(const Report& r, const SimulationResult* run) {
   if (r.cover_delivered && r.static_cover) {
     const cover::StaticCover& c = *r.static_cover;
     json cp = json::array();
-    for (const cover::CoverPiece& p : c.pieces) cp.push_back({{"ring", u.ring(p.polygon)}, {"guard", p.guard}});
+    // A patrol's pieces take colour ids after the static guards'.
+    const int g = static_cast<int>(c.guards.size());
+    for (const cover::CoverPiece& p : c.pieces)
+      cp.push_back({{"ring", u.ring(p.polygon)}, {"guard", p.patrol >= 0 ? g + p.patrol : p.guard}});
+    json patrols = json::array();
+    for (const cover::Patrol& q : c.patrols) patrols.push_back(u.ring(std::vector<Point>{q.a, q.b}));
     d["cover"] = {{"guards", u.ring(c.guards)},
                   {"pieces", cp},
                   {"witnesses", u.ring(c.lower_bound_witnesses)},
                   {"lower_bound", c.lower_bound()},
                   {"verdict", c.verdict == cover::CoverVerdict::kProved ? "proved" : "unfinished"},
                   {"check", r.cover_check.empty() ? "passed" : r.cover_check},
-                  {"mobile_cells", r.cover_mobile_cells}};
+                  {"mobile_cells", r.cover_mobile_cells},
+                  {"patrols", patrols}};
   }
 
   if (run && !run->frames.empty()) {

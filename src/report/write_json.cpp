@@ -157,7 +157,12 @@ static json static_cover_json(const Report& r) {
   // Each guard with what it must see: the proof's pieces it holds, and a point no other guard sees.
   std::vector<int> pieces(s.guards.size(), 0);
   std::vector<Rational> area(s.guards.size(), 0);
-  for (const cover::CoverPiece& p : s.pieces) ++pieces[p.guard], area[p.guard] += twice_signed_area(p.polygon) / 2;
+  std::vector<int> patrol_pieces(s.patrols.size(), 0);
+  std::vector<Rational> patrol_area(s.patrols.size(), 0);
+  for (const cover::CoverPiece& p : s.pieces) {
+    if (p.patrol >= 0) ++patrol_pieces[p.patrol], patrol_area[p.patrol] += twice_signed_area(p.polygon) / 2;
+    else ++pieces[p.guard], area[p.guard] += twice_signed_area(p.polygon) / 2;
+  }
   json guards = json::array();
   for (std::size_t i = 0; i < s.guards.size(); ++i)
     guards.push_back({{"position", point_json(s.guards[i])},
@@ -165,6 +170,16 @@ static json static_cover_json(const Report& r) {
                       {"pieces", pieces[i]},
                       {"area", nearest_double(area[i])}});
   c["guards"] = guards;
+  // Patrols: a guard at the point of the segment nearest to the intruder (docs/static_cover.md).
+  json patrols = json::array();
+  for (std::size_t i = 0; i < s.patrols.size(); ++i)
+    patrols.push_back({{"a", point_json(s.patrols[i].a)},
+                       {"b", point_json(s.patrols[i].b)},
+                       {"speed_ratio", s.patrols[i].speed_ratio},
+                       {"private_witness", point_json(s.patrols[i].private_witness)},
+                       {"pieces", patrol_pieces[i]},
+                       {"area", nearest_double(patrol_area[i])}});
+  c["patrols"] = patrols;
   c["mobile_cells"] = r.cover_mobile_cells;  // mixed plans: the cells (ids of `cells`) whose mobile guards hold them
   c["lower_bound"] = s.lower_bound();
   c["lower_bound_witnesses"] = ring_json(s.lower_bound_witnesses);
@@ -341,7 +356,7 @@ json report_head(const Report& r, bool lean = false) {
   out["guard_speed"] = mul_up(r.speed_ratio, r.evader_speed);  // rounded up: never below V_e x speed_ratio
   if (!r.units.empty()) out["speed_unit"] = r.units + "/s";
   out["guards_total"] = r.guards_total;
-  out["plan_kind"] = !r.cover_delivered ? "cells" : r.cover_mobile_cells.empty() ? "static-cover" : "mixed";
+  out["plan_kind"] = r.plan_kind();
   out["cell_guards_total"] = r.cell_guards_total;
   if (r.static_cover || !r.cover_note.empty()) out["static_cover"] = static_cover_json(r);
   out["partition_guards_total"] = r.cells.empty() ? r.guards_total : r.partition_guards_total;
@@ -366,7 +381,7 @@ json report_head(const Report& r, bool lean = false) {
   if (r.static_cover && r.static_cover->verdict == cover::CoverVerdict::kProved) {
     // A certified lower bound for static guards, and how far the static cover can be from it.
     out["bounds"]["static_lower"] = r.static_cover->lower_bound();
-    if (r.static_cover->mobile_cells.empty())  // a gap only means something for an all-static cover
+    if (r.static_cover->mobile_cells.empty() && r.static_cover->patrols.empty())  // a gap only means something for an all-static cover
       out["bounds"]["static_gap"] = static_cast<int>(r.static_cover->guards.size()) - r.static_cover->lower_bound();
   }
   if (r.cut) {

@@ -115,7 +115,15 @@ void write_cover_svg(const Report& r, std::ostream& picture) {
   std::ostringstream out;
   out << "<g id=\"cover-pieces\" stroke=\"none\">\n";
   for (const cover::CoverPiece& p : c.pieces)
-    draw_ring(out, f, p.polygon, "fill=\"" + piece_colour(p.guard) + "\" fill-opacity=\"0.55\"");
+    draw_ring(out, f, p.polygon,
+              "fill=\"" + piece_colour(p.patrol >= 0 ? g + p.patrol : p.guard) + "\" fill-opacity=\"0.55\"");
+  // Patrols: the segment its guard keeps to, nearest the intruder.
+  out << "</g>\n<g id=\"patrols\">\n";
+  for (const cover::Patrol& q : c.patrols) {
+    const PointD a = f.map(q.a), b = f.map(q.b);
+    out << "<line x1=\"" << fmt(a.x) << "\" y1=\"" << fmt(a.y) << "\" x2=\"" << fmt(b.x) << "\" y2=\"" << fmt(b.y)
+        << "\" stroke=\"#1b5e20\" stroke-width=\"" << fmt(mark * 0.8) << "\" stroke-linecap=\"round\"/>\n";
+  }
   // A mixed plan's mobile cells: their guards hold them (the cell plan's roadmaps).
   out << "</g>\n<g id=\"mobile-cells\">\n";
   for (int id : r.cover_mobile_cells) {
@@ -156,9 +164,9 @@ void write_cover_svg(const Report& r, std::ostream& picture) {
   out << "</g>\n";
   SvgLegend legend;
   legend.title(file_name(r.path));
-  const bool mixed = !r.cover_mobile_cells.empty();
+  const bool mixed = std::string(r.plan_kind()) == "mixed";
   const std::string facts[] = {mixed ? "mixed: " + std::to_string(g) + " static + " +
-                                           std::to_string(r.cover_mobile_cells.size()) + " mobile"
+                                           std::to_string(r.cover_mobile_cells.size() + c.patrols.size()) + " mobile"
                                      : "the static cover: " + std::to_string(g) + " guards",
                                mixed ? "V_g*/V_e " + fmt_ratio(r.speed_ratio) + "; static >= " +
                                            std::to_string(c.lower_bound())
@@ -167,10 +175,15 @@ void write_cover_svg(const Report& r, std::ostream& picture) {
                                "the cell plan: " + std::to_string(r.cell_guards_total) + " guards",
                                std::string(r.proved() ? "proved" : "NOT proved") + " by " +
                                    std::to_string(c.pieces.size()) + " convex pieces",
-                               mixed ? "mobile guards in the dashed cells" : "guard speed 0 (every guard static)"};
+                               mixed ? (c.patrols.empty() ? "mobile guards in the dashed cells"
+                                                          : "mobile guards in dashed cells and on green segments")
+                                     : "guard speed 0 (every guard static)"};
   for (const std::string& line : facts) legend.fact(line);
   auto entry = [&legend](const std::string& swatch, const std::string& label) { legend.entry(swatch, label); };
   entry("<rect x=\"5\" y=\"-3\" width=\"8\" height=\"8\" fill=\"#0d47a1\"/>", "static guard");
+  if (!c.patrols.empty())
+    entry("<line x1=\"0\" y1=\"1\" x2=\"18\" y2=\"1\" stroke=\"#1b5e20\" stroke-width=\"3\"/>",
+          "patrol: at the point of the segment nearest the intruder");
   entry("<rect x=\"0\" y=\"-5\" width=\"18\" height=\"12\" fill=\"" + piece_colour(1) + "\" fill-opacity=\"0.55\"/>",
         "what one guard is proved to see");
   entry("<path d=\"M4,-4 L14,6 M4,6 L14,-4\" stroke=\"#d00000\" stroke-width=\"1.2\"/>",

@@ -190,6 +190,23 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
   if (cell < 0) throw Error("the intruder's start lies outside the polygon");
 
   std::vector<RoadmapPosition> guards = strategy.targets(x, cell);
+  // Patrols: the parameter t of a + t (b - a), exact; the target is the intruder's projection on
+  // ab (clamped), which moves no faster than the intruder.
+  const auto& patrols = strategy.patrols();
+  const auto patrol_target = [&](std::size_t k) {
+    const Point &a = patrols[k][0], &b = patrols[k][1];
+    const Rational ux = b.x - a.x, uy = b.y - a.y;
+    Rational t = ((x.x - a.x) * ux + (x.y - a.y) * uy) / (ux * ux + uy * uy);
+    if (t < 0) t = 0;
+    if (t > 1) t = 1;
+    return t;
+  };
+  const auto patrol_point = [&](std::size_t k, const Rational& t) {
+    const Point &a = patrols[k][0], &b = patrols[k][1];
+    return Point(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
+  };
+  std::vector<Rational> patrol_at;
+  for (std::size_t k = 0; k < patrols.size(); ++k) patrol_at.push_back(patrol_target(k));
   std::map<int, std::vector<Point>> candidates;                        // shadow-seeker, per cell
   std::map<int, std::unique_ptr<roadmap::PieceGeodesics>> geodesics;  // shadow-seeker, per cell
   double heading = 2 * kPi * unit(rng);
@@ -306,6 +323,14 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
       const double speed = o.speed_factor * strategy.cell(i).cell().speed_ratio * evader_speed * (1 + 1e-9);
       guards[i] = strategy.cell(i).advance(guards[i], targets[i], speed * dt);
     }
+    for (std::size_t k = 0; k < patrols.size(); ++k) {
+      const Rational target = patrol_target(k);
+      const double length = distance(to_double(patrols[k][0]), to_double(patrols[k][1]));
+      const double reach = o.speed_factor * evader_speed * (1 + 1e-9) * dt / length;  // in t
+      const double gap = Rational(target - patrol_at[k]).get_d();
+      if (std::fabs(gap) <= reach) patrol_at[k] = target;
+      else patrol_at[k] += Rational(gap > 0 ? reach : -reach);
+    }
     // 3. In sight? In a cell the static cover holds, the plan's promise is that some cover guard
     // sees the intruder (that guard is "its own"); elsewhere the cell's guard does.
     const CellStrategy& own = strategy.cell(cell);
@@ -324,6 +349,10 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
         }
         const double d = std::hypot(cd.x - xd.x, cd.y - xd.y);
         if (d < nearest) nearest = d, g = c;  // reported as its guard when none sees it
+      }
+      for (std::size_t k = 0; k < patrols.size() && !own_sees; ++k) {
+        const Point p = patrol_point(k, patrol_at[k]);
+        if (world.sees(x, xd, p, to_double(p))) own_sees = true, g = p;
       }
     } else {
       own_sees = own.ring().contains_segment(x, xd, g, to_double(g));

@@ -291,7 +291,12 @@ PolygonStrategy report_strategy(const Report& report) {
   }
   PolygonStrategy s(report.polygon.vertices, std::move(cells));
   if (report.cut) s.set_holes(report.cut->outer, report.cut->holes);
-  if (!held.empty()) s.set_static_cover(report.static_cover->guards, std::move(held));
+  if (!held.empty()) {
+    s.set_static_cover(report.static_cover->guards, std::move(held));
+    std::vector<std::array<Point, 2>> patrols;
+    for (const cover::Patrol& p : report.static_cover->patrols) patrols.push_back({p.a, p.b});
+    s.set_patrols(std::move(patrols));
+  }
   return s;
 }
 

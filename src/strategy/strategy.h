@@ -170,6 +170,9 @@ class PolygonStrategy {
     held_ = std::move(held);
   }
   const std::vector<Point>& cover_guards() const { return cover_guards_; }
+  /// A mixed plan's patrols: segments ab whose guard stands at the point nearest to the intruder.
+  void set_patrols(std::vector<std::array<Point, 2>> patrols) { patrols_ = std::move(patrols); }
+  const std::vector<std::array<Point, 2>>& patrols() const { return patrols_; }
   bool held(int i) const { return !held_.empty() && held_[i]; }
   bool has_cover() const { return !held_.empty(); }
 
@@ -191,6 +194,7 @@ class PolygonStrategy {
   std::vector<CellStrategy> cells_;
   std::vector<std::vector<Neighbour>> adjacency_;
   std::vector<Point> cover_guards_;
+  std::vector<std::array<Point, 2>> patrols_;
   std::vector<char> held_;
 };
 

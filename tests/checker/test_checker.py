@@ -215,6 +215,8 @@ COVERS = [(OFFICE, ["--max-speed-ratio", "0"], "static-cover"),
           (os.path.join(DATA, "agplib", "randsimple-500-1.pol"), ["--plan", "fewest"], "mixed"),
           # mobile cells beyond the merged plan's: the cells formed round them
           (os.path.join(DATA, "agplib", "random-1000-1.pol"), ["--plan", "fewest"], "mixed"),
+          # patrols: guards at the intruder's projection on a segment
+          (os.path.join(DATA, "agplib", "random-500-1.pol"), ["--plan", "fewest"], "mixed"),
           (os.path.join(DATA, "with_holes", "gB_simple-simple_25_100v-10h_1.pol"), ["--max-speed-ratio", "0"],
            "static-cover"),
           (os.path.join(DATA, "with_holes", "general_400_1.graphml.xz"), ["--plan", "cover"], "static-cover")]
@@ -228,7 +230,12 @@ def test_static_covers_and_mixed_plans_are_verified(plan, options, kind, tmp_pat
     rc, out = check(cert, plan, tmp_path)
     assert rc == 0 and out.startswith("VERIFIED: "), out
     if kind == "mixed":
-        assert cert["static_cover"]["mobile_cells"] and not re.search(r"\b0 cells", out), out
+        sc = cert["static_cover"]
+        assert sc["mobile_cells"] or sc["patrols"], out
+        if sc["mobile_cells"]:
+            assert not re.search(r"\b0 cells", out), out
+        if sc["patrols"]:
+            assert re.search(r"\b%d patrols, " % len(sc["patrols"]), out), out
 
 
 @pytest.fixture(scope="module")
@@ -237,7 +244,21 @@ def cover_certificates(tmp_path_factory):
     static = certificate(OFFICE, d, "--max-speed-ratio", "0")
     mixed_plan = os.path.join(DATA, "agplib", "randsimple-500-1.pol")
     mixed = certificate(mixed_plan, d, "--plan", "fewest")
-    return {"static": (OFFICE, static), "mixed": (mixed_plan, mixed)}
+    patrol_plan = os.path.join(DATA, "agplib", "random-500-1.pol")
+    patrol = certificate(patrol_plan, d, "--plan", "fewest")
+    assert patrol["static_cover"]["patrols"]
+    return {"static": (OFFICE, static), "mixed": (mixed_plan, mixed), "patrol": (patrol_plan, patrol)}
+
+
+def _patrol_piece_way(c, old, new):
+    piece = next(p for p in c["static_cover"]["pieces"] if p.get("way") == old)
+    piece["way"] = new
+
+
+def _patrol_end_out(c):
+    """A patrol's end b moved far outside the floor."""
+    q = c["static_cover"]["patrols"][0]
+    q["b"] = [str(frac(q["b"][0]) + 10 ** 9), q["b"][1]]
 
 
 def _far_guard(c):
@@ -273,6 +294,13 @@ COVER_TAMPERS = {
     "mobile cell's triangles dropped": ("mixed", lambda c: c["static_cover"]["mobile_cells"][0]["triangles"].pop(),
                                         "not the union"),
     "mixed speed halved": ("mixed", lambda c: c.update(speed_ratio=c["speed_ratio"] / 2), "above the system"),
+    "patrol piece seen from the foot claimed from a": ("patrol", lambda c: _patrol_piece_way(c, 3, 0), "patrol"),
+    "patrol piece seen from a claimed from the foot": ("patrol", lambda c: _patrol_piece_way(c, 0, 3), "patrol"),
+    "patrol end moved out": ("patrol", _patrol_end_out, "leaves the floor"),
+    "patrol slower than the intruder": ("patrol", lambda c: c["static_cover"]["patrols"][0].update(speed_ratio=0.5),
+                                        "below 1"),
+    "patrol dropped": ("patrol", lambda c: c["static_cover"]["patrols"].pop(), "names patrol"),
+    "patrol count lowered": ("patrol", lambda c: c.update(guards_total=c["guards_total"] - 1), "guards claimed"),
 }
 
 

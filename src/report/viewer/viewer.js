@@ -33,8 +33,10 @@
   $('title').textContent = data.title;
   let summary;
   if (cover) {
-    const mixed = cover.mobile_cells.length > 0;
-    summary = (mixed ? 'mixed plan: ' + cover.guards.length + ' static + ' + cover.mobile_cells.length + ' mobile guards'
+    const patrols = (cover.patrols || []).length;
+    const mixed = cover.mobile_cells.length + patrols > 0;
+    summary = (mixed ? 'mixed plan: ' + cover.guards.length + ' static + ' + cover.mobile_cells.length + ' mobile guards' +
+                       (patrols ? ' + ' + patrols + ' patrols' : '')
                      : 'static cover: ' + cover.guards.length + ' guards that share what they see') +
       '; static guards needed \u2265 ' + cover.lower_bound + '; V_g*/V_e = ' + data.speed_text +
       ' (rounded up); ' + (data.proved ? 'proved' : 'NOT proved');
@@ -122,6 +124,11 @@
                       fill: 'hsl(' + hue(p.guard) + ',60%,68%)', 'fill-opacity': 0.55 }, L.cover);
     });
     cover.guards.forEach((p, i) => marker(L.guards, p, square(4.5), { class: 'guard static', 'data-guard': i }));
+    // Patrols: a guard at the point of the segment nearest to the intruder.
+    (cover.patrols || []).forEach((s, k) => {
+      el('polyline', { points: pts(s), class: 'patrol', stroke: 'hsl(' + hue(cover.guards.length + k) + ',70%,35%)',
+                       'stroke-width': 3, fill: 'none' }, L.guards);
+    });
     cover.witnesses.forEach((p) => marker(L.witnesses, p, cross(4), { class: 'witness' }));
   }
 
