@@ -2,8 +2,8 @@
 // point-guard counts are in tests/data/reference: guards, certified lower bound, the ratio to the
 // best known, and the time, all measured in one run.
 //   bench_cover [--threads N] [--time-limit S] [--progress] [FILE...]
-//   bench_cover --mixed [FILE...]: solve --plan fewest (the cell plan, and the cover with the cell
-//   plan's mobile cells offered), against the best known static count.
+//   bench_cover --mixed [--no-patrols] [FILE...]: solve --plan fewest (the cell plan, and the cover
+//   with proved mobile cells and patrols offered), against the best known static count.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,10 +28,11 @@ int main(int argc, char** argv) {
   cover::StaticCoverOptions options;
   options.threads = 2;
   std::vector<std::string> files;
-  bool verbose = false, mixed = false;
+  bool verbose = false, mixed = false, no_patrols = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--progress")) { verbose = true; continue; }
     if (!std::strcmp(argv[i], "--mixed")) { mixed = true; continue; }
+    if (!std::strcmp(argv[i], "--no-patrols")) { no_patrols = true; continue; }
     if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) options.threads = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--time-limit") && i + 1 < argc) options.time_limit_seconds = std::atof(argv[++i]);
     else files.push_back(argv[i]);
@@ -56,14 +57,15 @@ int main(int argc, char** argv) {
     }
   }
   if (mixed) {
-    std::printf("%-36s %6s %6s %6s %7s %7s %7s %9s %7s %9s %8s\n", "instance", "n", "best", "plan", "ratio", "static",
-                "mobile", "V/Ve", "cells", "cells V/Ve", "total s");
+    std::printf("%-36s %6s %6s %6s %7s %7s %7s %7s %9s %9s %7s %9s %8s\n", "instance", "n", "best", "plan", "ratio",
+                "static", "mobile", "patrols", "V/Ve", "part V/Ve", "cells", "cells V/Ve", "total s");
     int sum_best = 0, sum_plan = 0, sum_cells = 0, worst_i = -1;
     double worst = 0, total = 0;
     for (std::size_t i = 0; i < files.size(); ++i) {
       const std::string stem = std::filesystem::path(files[i]).stem().string();
       SolveOptions o;
       o.plan = PlanChoice::kFewest;
+      if (no_patrols) o.cover.patrol_passes = 0;
       const auto t0 = std::chrono::steady_clock::now();
       const Report r = solve_file(files[i], o);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -71,10 +73,13 @@ int main(int argc, char** argv) {
       const int mobile = static_cast<int>(r.cover_mobile_cells.size());
       const int stat = r.cover_delivered ? static_cast<int>(r.static_cover->guards.size()) : -1;
       const double ratio = b != best.end() ? static_cast<double>(r.guards_total) / b->second : 0;
-      std::printf("%-36s %6d %6s %6d %7.3f %7s %7d %9.4f %7d %9.4f %8.2f %s\n", stem.c_str(), r.input_vertices,
+      // The plan's speed against the partition's own (the merge's cap): never above it.
+      const bool above = r.speed_ratio > r.partition_speed_ratio;
+      std::printf("%-36s %6d %6s %6d %7.3f %7s %7d %7d %9.4f %9.4f %7d %9.4f %8.2f %s%s\n", stem.c_str(), r.input_vertices,
                   b != best.end() ? std::to_string(b->second).c_str() : "-", r.guards_total, ratio,
-                  stat < 0 ? "cells" : std::to_string(stat).c_str(), mobile, r.speed_ratio, r.cell_guards_total,
-                  r.cell_speed_ratio, s, r.proved() ? "proved" : "NOT PROVED");
+                  stat < 0 ? "cells" : std::to_string(stat).c_str(), mobile, r.cover_patrols(), r.speed_ratio,
+                  r.partition_speed_ratio, r.cell_guards_total, r.cell_speed_ratio, s, r.proved() ? "proved" : "NOT PROVED",
+                  above ? " ABOVE THE PARTITION'S SPEED" : "");
       std::fflush(stdout);
       total += s;
       if (b != best.end()) {
