@@ -12,7 +12,7 @@ namespace guardspeed {
 using json = nlohmann::ordered_json;
 
 int mobile_guards(const Report& r) {
-  if (r.cover_delivered) return static_cast<int>(r.cover_mobile_cells.size());
+  if (r.cover_delivered) return static_cast<int>(r.cover_mobile_cells.size()) + r.cover_patrols();
   int m = 0;
   for (const GuardCell& g : guard_cells(r)) m += g.kind == GuardKind::kMobile;
   return m;
