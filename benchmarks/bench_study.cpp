@@ -2,12 +2,17 @@
 // mobile pieces, the system speed (the paper's and the verified one), what verification did,
 // and the time taken. Prints a table, writes a CSV and an SVG plot of n_g against n.
 //
-//   bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]] [--timing]
+//   bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]] [--timing] [--cover]
 //
 // Then, for the orthogonal ones, the orthogonal rule (model §7): convex quadrilaterals in groups of
 // 2-4, n_g against floor(n/4) and against the triangle rule's n_g (own table and CSV).
 //
 // --timing prints only the two time ratios on randsimple-2500-1 (the proof's and the merge's).
+//
+// --cover prints only the fewest-guards table on the AGPLIB instances with a best known static count
+// (tests/data/reference): the static cover (solve --max-speed-ratio 0), its certified lower bound,
+// the mixed plan (solve --plan fewest: static guards, mobile cells, patrols) and its speed against
+// the partition's own, and the time of each, one run.
 //
 // --sweep also starts the shadow-seeker in every piece with a mobile guard and lowers the guard's
 // speed factor from 1 in steps of 0.05 until its piece's guard loses sight of it (about 4
@@ -19,6 +24,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -206,11 +212,53 @@ void print_timings() {
 
 }  // namespace
 
+/// The fewest-guards table (--cover): static cover and mixed plan against the best known counts.
+int print_cover_table() {
+  using namespace guardspeed;
+  const std::filesystem::path data(GUARDSPEED_DATA_DIR);
+  std::ifstream tsv(data.parent_path() / "reference" / "agplib_best_known_guards.tsv");
+  std::string line;
+  std::getline(tsv, line);
+  std::printf("%-34s %6s %5s %6s %6s %7s %6s %7s %8s %8s %8s %8s\n", "instance", "n", "best", "static", "lower",
+              "static s", "mixed", "patrols", "V/Ve", "part V/Ve", "mixed s", "ratio");
+  int sum_best = 0, sum_static = 0, sum_lower = 0, sum_mixed = 0;
+  while (std::getline(tsv, line)) {
+    std::istringstream in(line);
+    std::string name;
+    int n = 0, best = 0;
+    if (!(in >> name >> n >> best)) continue;
+    std::filesystem::path path = data / "agplib" / (name + ".pol");
+    if (!std::filesystem::exists(path)) path = data / "with_holes" / (name + ".pol");
+    SolveOptions all_static, fewest;
+    all_static.max_speed_ratio = 0;
+    fewest.plan = PlanChoice::kFewest;
+    auto t0 = std::chrono::steady_clock::now();
+    const Report s = solve_file(path.string(), all_static);
+    const double static_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    t0 = std::chrono::steady_clock::now();
+    const Report m = solve_file(path.string(), fewest);
+    const double mixed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const int lower = s.static_cover ? s.static_cover->lower_bound() : 0;
+    std::printf("%-34s %6d %5d %6d %6d %7.2f %6d %7d %8.4f %8.4f %8.2f %8.3f%s%s\n", name.c_str(), n, best, s.guards_total,
+                lower, static_s, m.guards_total, m.cover_patrols(), m.speed_ratio, m.partition_speed_ratio, mixed_s,
+                static_cast<double>(m.guards_total) / best, s.proved() && m.proved() ? "" : "  NOT PROVED",
+                m.speed_ratio > m.partition_speed_ratio ? "  ABOVE THE PARTITION'S SPEED" : "");
+    std::fflush(stdout);
+    sum_best += best, sum_static += s.guards_total, sum_lower += lower, sum_mixed += m.guards_total;
+  }
+  if (sum_best == 0) return 1;
+  std::printf("summed: best known static %d; static cover %d (%.4fx), lower bound %d; mixed plan (--plan fewest) %d "
+              "(%.4fx)\n",
+              sum_best, sum_static, static_cast<double>(sum_static) / sum_best, sum_lower, sum_mixed,
+              static_cast<double>(sum_mixed) / sum_best);
+  return 0;
+}
+
 int main(int argc, char** argv) {
   guardspeed::bench::require_data("bench_study");
   std::string csv_path = "benchmarks/study.csv", svg_path = "benchmarks/study.svg",
               sweep_path = "benchmarks/study_sweep.csv", orthogonal_path = "benchmarks/study_orthogonal.csv";
-  bool sweep = false, timing_only = false;
+  bool sweep = false, timing_only = false, cover_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--csv" && i + 1 < argc) csv_path = argv[++i];
@@ -219,9 +267,10 @@ int main(int argc, char** argv) {
     else if (a == "--orthogonal-csv" && i + 1 < argc) orthogonal_path = argv[++i];
     else if (a == "--sweep") sweep = true;
     else if (a == "--timing") timing_only = true;
+    else if (a == "--cover") cover_only = true;
     else {
       std::cerr << "usage: bench_study [--csv FILE] [--svg FILE] [--orthogonal-csv FILE] [--sweep [--sweep-csv FILE]] "
-                   "[--timing]\n";
+                   "[--timing] [--cover]\n";
       return 1;
     }
   }
@@ -229,6 +278,7 @@ int main(int argc, char** argv) {
     print_timings();
     return 0;
   }
+  if (cover_only) return print_cover_table();
   std::ofstream sweep_csv;
   if (sweep) {
     sweep_csv.open(sweep_path);
