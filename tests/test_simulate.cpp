@@ -254,6 +254,23 @@ TEST(Simulate, MixedPlanWithPatrolsNeverLosesSight) {
   EXPECT_GT(lost, 0) << "the plan's static guards alone never lost the intruder: the test shows nothing";
 }
 
+// The wall-hugger starts on a wall, away from where the other intruders start: the patrols must
+// start at its projection there (random-2500-1's first step was out of sight when they did not).
+TEST(Simulate, PatrolsStartWhereTheWallHuggerStarts) {
+  const Polygon p = test::load(test::data_path("agplib/random-2500-1.pol"));
+  SolveOptions fewest;
+  fewest.plan = PlanChoice::kFewest;
+  const Report r = solve_polygon(p, fewest);
+  ASSERT_TRUE(r.cover_delivered && r.proved());
+  ASSERT_GT(r.cover_patrols(), 0);
+  const PolygonStrategy s = strategy_of(r);
+  for (unsigned seed : {1u, 2u}) {
+    const SimulationResult run = simulate(s, 1.0, seeded(IntruderModel::kWallHugger, 300, seed));
+    EXPECT_FALSE(run.first_loss) << "seed " << seed;
+    EXPECT_FALSE(run.first_own_loss) << "seed " << seed;
+  }
+}
+
 TEST(Simulate, AnimationHasOneMovingMarkPerGuardAndTheIntruder) {
   const Report r = solve_file(GUARDSPEED_EXAMPLES_DIR "/office.wkt", {});
   const PolygonStrategy s = strategy_of(r);

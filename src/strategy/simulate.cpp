@@ -205,8 +205,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
     const Point &a = patrols[k][0], &b = patrols[k][1];
     return Point(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y));
   };
-  std::vector<Rational> patrol_at;
-  for (std::size_t k = 0; k < patrols.size(); ++k) patrol_at.push_back(patrol_target(k));
+  std::vector<Rational> patrol_at;  // set where the intruder starts (below)
   std::map<int, std::vector<Point>> candidates;                        // shadow-seeker, per cell
   std::map<int, std::unique_ptr<roadmap::PieceGeodesics>> geodesics;  // shadow-seeker, per cell
   double heading = 2 * kPi * unit(rng);
@@ -217,6 +216,7 @@ SimulationResult simulate(const PolygonStrategy& strategy, double evader_speed, 
     cell = strategy.locate(x);
     guards = strategy.targets(x, cell);
   }
+  for (std::size_t k = 0; k < patrols.size(); ++k) patrol_at.push_back(patrol_target(k));
   std::size_t path_leg = 1;
   std::optional<Point> seek_target;  // shadow-seeker: where it is heading
   int seek_cell = -1;
