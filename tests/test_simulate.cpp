@@ -231,13 +231,15 @@ TEST(Simulate, MixedPlanWithMobileCellsBeyondTheMergedPlanNeverLosesSight) {
 
 // A mixed plan with patrols (guards at the intruder's projection on a segment): never out of sight
 // at factor 1; without its patrols the same plan loses the intruder (the simulation uses them).
-TEST(Simulate, MixedPlanWithPatrolsNeverLosesSight) {
-  const Polygon p = test::load(test::data_path("agplib/random-500-1.pol"));
+Report fewest_plan(const char* file) {
   SolveOptions fewest;
   fewest.plan = PlanChoice::kFewest;
-  const Report r = solve_polygon(p, fewest);
-  ASSERT_TRUE(r.cover_delivered && r.proved());
-  ASSERT_GT(r.cover_patrols(), 0);
+  return solve_polygon(test::load(test::data_path(file)), fewest);
+}
+
+TEST(Simulate, MixedPlanWithPatrolsNeverLosesSight) {
+  const Report r = fewest_plan("agplib/random-500-1.pol");
+  ASSERT_TRUE(r.cover_delivered && r.proved() && r.cover_patrols() > 0);
   const PolygonStrategy s = strategy_of(r);
   ASSERT_EQ(static_cast<int>(s.patrols().size()), r.cover_patrols());
   for (IntruderModel m : {IntruderModel::kRandomWalk, IntruderModel::kWallHugger, IntruderModel::kShadowSeeker})
@@ -257,12 +259,8 @@ TEST(Simulate, MixedPlanWithPatrolsNeverLosesSight) {
 // The wall-hugger starts on a wall, away from where the other intruders start: the patrols must
 // start at its projection there (random-2500-1's first step was out of sight when they did not).
 TEST(Simulate, PatrolsStartWhereTheWallHuggerStarts) {
-  const Polygon p = test::load(test::data_path("agplib/random-2500-1.pol"));
-  SolveOptions fewest;
-  fewest.plan = PlanChoice::kFewest;
-  const Report r = solve_polygon(p, fewest);
-  ASSERT_TRUE(r.cover_delivered && r.proved());
-  ASSERT_GT(r.cover_patrols(), 0);
+  const Report r = fewest_plan("agplib/random-2500-1.pol");
+  ASSERT_TRUE(r.cover_delivered && r.proved() && r.cover_patrols() > 0);
   const PolygonStrategy s = strategy_of(r);
   for (unsigned seed : {1u, 2u}) {
     const SimulationResult run = simulate(s, 1.0, seeded(IntruderModel::kWallHugger, 300, seed));
