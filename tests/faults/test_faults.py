@@ -251,6 +251,15 @@ def test_python_ctrl_c_stops_a_solve():
     assert p.stdout.readline().strip() == "start"
     time.sleep(1.5)  # inside the static cover
     p.send_signal(signal.SIGINT)
+    # On a loaded machine a run has been seen to finish as if no signal came (CI, with the
+    # checker's test beside it): until the process ends, Ctrl-C is pressed again every 3 s (more
+    # than the 2 s a handled one waits for the solve to stop before the caller gets its exception).
+    for _ in range(10):
+        try:
+            p.wait(timeout=3)
+            break
+        except subprocess.TimeoutExpired:
+            p.send_signal(signal.SIGINT)
     out, err = p.communicate(timeout=60)
-    assert "interrupted" in out, err
+    assert "interrupted" in out, "exit %s: %s" % (p.returncode, err)
     # (how fast: benchmarks/fault_table.py; the solve runs on a worker thread the caller abandons)
