@@ -134,6 +134,13 @@ std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& r, std::vec
   return offers;
 }
 
+double cover_speed_ratio(const cover::StaticCover& c, const std::vector<double>& offer_speed) {
+  double speed = 0;
+  for (int m : c.mobile_cells) speed = std::max(speed, offer_speed.at(m));
+  for (const cover::Patrol& p : c.patrols) speed = std::max(speed, p.speed_ratio);
+  return speed;
+}
+
 Polygon report_floor(const Report& r) {
   if (!r.cut) return r.polygon;
   Polygon floor = r.polygon;
@@ -174,9 +181,7 @@ Report solve_polygon(Polygon polygon, const SolveOptions& options, const Progres
   r.cover_note = outcome.note.empty() ? "" : outcome.note + "; the cell plan is delivered";
   if (outcome.ok()) {
     const cover::StaticCover& c = *outcome.cover;
-    double speed = 0;
-    for (int m : c.mobile_cells) speed = std::max(speed, offer_speed.at(m));
-    for (const cover::Patrol& p : c.patrols) speed = std::max(speed, p.speed_ratio);
+    const double speed = cover_speed_ratio(c, offer_speed);
     const int g = c.total_guards();
     // It wins unless the cells need fewer guards, or as few at no higher speed.
     const bool cells_better = r.proved() && (r.guards_total < g || (r.guards_total == g && r.speed_ratio <= speed));

@@ -32,6 +32,10 @@ CoverOutcome compute_static_cover(const Polygon& floor, const SolveOptions& opti
 /// id of `report.cells` it is, or -1 - its id in report.mobile_candidates.
 std::vector<cover::MobileCellOffer> mobile_cell_offers(const Report& report, std::vector<int>* source = nullptr);
 
+/// A cover's system speed ratio: the largest of its chosen mobile cells' (`offer_speed`, per offer)
+/// and its patrols' (0 for an all-static cover).
+double cover_speed_ratio(const cover::StaticCover& cover, const std::vector<double>& offer_speed);
+
 /// The floor a report's plan stands on: the input's rings (with holes, before they were cut).
 Polygon report_floor(const Report& report);
 

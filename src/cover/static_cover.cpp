@@ -7,7 +7,6 @@
 #include <map>
 #include <numeric>
 #include <set>
-#include <tuple>
 
 #include "cover/floor_index.h"
 #include "cover/set_cover.h"
@@ -220,6 +219,12 @@ class CoverSolver {
   bool guard_sees(int g, const Point& x, const PointD& xd) const;
   bool guard_sees_convex(int g, const std::vector<Point>& piece) const;
   bool patrol_covers(int p, const Witness& w) const;
+  bool patrol_covers(int p, int w) const {  // its column's list (exact tests, made once per witness)
+    return std::binary_search(patrols_[p].covers.begin(), patrols_[p].covers.end(), w);
+  }
+  // The order a patrol's ways are tried in: from all of ab first (no side of it to keep to).
+  static constexpr std::array<int, 4> kPatrolWays{2, 0, 1, 3};
+  void cut_for_point(const Point& g, const ConvexPiece& c, std::vector<ConvexPiece>& slices) const;
   int add_patrols(const std::vector<int>& statics);
   void cut_for_patrol(int p, const ConvexPiece& c, std::vector<ConvexPiece>& slices) const;
   std::vector<Point> lower_bound() const;
@@ -268,7 +273,6 @@ class CoverSolver {
   };
   std::vector<PatrolColumn> patrols_;
   std::set<std::pair<Point, Point>> patrol_segments_;  // segments already formed
-  std::vector<std::array<PointD, 3>> tri_d_;
 };
 
 int CoverSolver::add_candidate(const Point& p) {
@@ -338,6 +342,20 @@ bool CoverSolver::patrol_covers(int p, const Witness& w) const {
   return false;
 }
 
+void cut_along(std::vector<ConvexPiece>& slices, const Point& a, const Point& b) {
+  std::vector<ConvexPiece> next;
+  for (const ConvexPiece& s : slices)
+    for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
+  slices = std::move(next);
+}
+
+void CoverSolver::cut_for_point(const Point& g, const ConvexPiece& c, std::vector<ConvexPiece>& slices) const {
+  // The lines of the walls through g, and the lines from g through the floor's vertices in the
+  // closed hull of g and c.
+  for (int e : floor_.edges_containing(g)) cut_along(slices, floor_.vertices()[e], floor_.vertices()[floor_.next(e)]);
+  for (int v : floor_.vertices_inside_hull(g, c.v, true)) cut_along(slices, g, floor_.vertices()[v]);
+}
+
 void CoverSolver::cut_for_patrol(int p, const ConvexPiece& c, std::vector<ConvexPiece>& slices) const {
   // Along the perpendiculars to ab at a and b (each slice then lies where the patrol stands at a,
   // at b, or at the foot), the lines of the walls through a and b, the lines from a and from b
@@ -346,21 +364,12 @@ void CoverSolver::cut_for_patrol(int p, const ConvexPiece& c, std::vector<Convex
   // that meets one of these hulls' interiors then ends on a cut or crosses it from side to side,
   // so each slice is seen whole or not at all in each way.
   const PatrolColumn& q = patrols_[p];
-  const auto cut_all = [&](const Point& a, const Point& b) {
-    std::vector<ConvexPiece> next;
-    for (const ConvexPiece& s : slices)
-      for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
-    slices = std::move(next);
-  };
   const Point dir(q.b.y - q.a.y, q.a.x - q.b.x);  // perpendicular to ab
-  const auto perpendicular = [&](const Point& x) { cut_all(x, Point(x.x + dir.x, x.y + dir.y)); };
+  const auto perpendicular = [&](const Point& x) { cut_along(slices, x, Point(x.x + dir.x, x.y + dir.y)); };
   perpendicular(q.a);
   perpendicular(q.b);
-  for (const Point* e : {&q.a, &q.b}) {
-    for (int w : floor_.edges_containing(*e)) cut_all(floor_.vertices()[w], floor_.vertices()[floor_.next(w)]);
-    for (int v : floor_.vertices_inside_hull(*e, c.v, true))
-      if (floor_.vertices()[v] != *e) cut_all(*e, floor_.vertices()[v]);
-  }
+  cut_for_point(q.a, c, slices);
+  cut_for_point(q.b, c, slices);
   std::vector<Rational> t;
   for (const Point& v : c.v) t.push_back(q.along(v));
   Rational lo = *std::min_element(t.begin(), t.end()), hi = *std::max_element(t.begin(), t.end());
@@ -369,9 +378,7 @@ void CoverSolver::cut_for_patrol(int p, const ConvexPiece& c, std::vector<Convex
   if (lo <= hi) {
     // The floor's vertices in the closed hull of c and its projection [f, h] on ab.
     const std::vector<Point> with_f = convex_hull_with(q.foot(lo), c.v);
-    std::set<int> vs;
-    for (int v : floor_.vertices_inside_hull(q.foot(hi), with_f, true)) vs.insert(v);
-    for (int v : vs) perpendicular(floor_.vertices()[v]);
+    for (int v : floor_.vertices_inside_hull(q.foot(hi), with_f, true)) perpendicular(floor_.vertices()[v]);
   }
 }
 
@@ -420,19 +427,12 @@ bool CoverSolver::prove_piece(const ConvexPiece& c, std::vector<int>& local, con
   std::vector<ConvexPiece> slices{c};
   std::vector<int> ways{guard};
   if (guard >= 0) {
-    const auto cut_all = [&](const Point& a, const Point& b) {
-      std::vector<ConvexPiece> next;
-      for (const ConvexPiece& s : slices)
-        for (ConvexPiece& t : split(s, a, b)) next.push_back(std::move(t));
-      slices = std::move(next);
-    };
-    for (int e : floor_.edges_containing(cand_[guard]))
-      cut_all(floor_.vertices()[e], floor_.vertices()[floor_.next(e)]);
-    for (int v : floor_.vertices_inside_hull(cand_[guard], c.v, true)) cut_all(cand_[guard], floor_.vertices()[v]);
+    cut_for_point(cand_[guard], c, slices);
   } else {
     const int p = patrol_of(guard);
     cut_for_patrol(p, c, slices);
-    ways = {patrol_guard(p, 2), patrol_guard(p, 0), patrol_guard(p, 1), patrol_guard(p, 3)};
+    ways.clear();
+    for (int k : kPatrolWays) ways.push_back(patrol_guard(p, k));
   }
   if (slices.size() == 1) {
     // No vertex to cut along (a hole's edge seen edge-on): halve the piece instead.
@@ -465,13 +465,14 @@ TriangleProof CoverSolver::prove_triangle(int t, const std::vector<char>& chosen
   for (int w : tri_witnesses_[t])
     for (int g : wit_[w].seers)
       if (chosen[g]) local.push_back(g);
-  // Patrols take part in every way they see (from all of ab first).
+  // Patrols take part in every way they see.
   std::vector<int> all = chosen_list;
   for (int p : patrol_list) {
-    for (int k : {2, 0, 1, 3}) all.push_back(patrol_guard(p, k));
+    for (int k : kPatrolWays) all.push_back(patrol_guard(p, k));
     for (int w : tri_witnesses_[t])
-      for (int k : {2, 0, 1, 3})
-        if (guard_sees(patrol_guard(p, k), wit_[w].p, wit_[w].d)) local.push_back(patrol_guard(p, k));
+      if (patrol_covers(p, w))
+        for (int k : kPatrolWays)
+          if (guard_sees(patrol_guard(p, k), wit_[w].p, wit_[w].d)) local.push_back(patrol_guard(p, k));
   }
   std::sort(local.begin(), local.end());
   local.erase(std::unique(local.begin(), local.end()), local.end());
@@ -620,9 +621,6 @@ StaticCover CoverSolver::run() {
   StaticCover cover;
   const int nt = static_cast<int>(tri_.triangles.size());
   tri_witnesses_.assign(nt, {});
-  tri_d_.resize(nt);
-  for (int t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) tri_d_[t][k] = floor_.vertices_d()[tri_.triangles[t][k]];
   const bool patrols_allowed = options_.patrol_speed_cap >= 1 && floor_.rings() == 1;
   int patrol_passes = 0;
   for (int v = 0; v < floor_.size(); ++v) add_candidate(floor_.vertices()[v]);
@@ -821,8 +819,9 @@ StaticCover CoverSolver::run() {
   std::vector<char> chosen(cand_.size(), 0);
   for (int g : solution) chosen[g] = 1;
   const auto unit_active = [&](int u) { return u >= 0 ? chosen[u] != 0 : patrol_on[-1 - u] != 0; };
-  const auto unit_covers = [&](int u, const Witness& w, bool exact) {
-    if (u < 0) return patrol_covers(-1 - u, w);
+  const auto unit_covers = [&](int u, int wi, bool exact) {
+    const Witness& w = wit_[wi];
+    if (u < 0) return exact ? patrol_covers(-1 - u, w) : patrol_covers(-1 - u, wi);
     return exact ? floor_.sees(cand_[u], cand_d_[u], w.p, w.d) : std::binary_search(w.seers.begin(), w.seers.end(), u);
   };
   const auto unit_used = [&](int u, const TriangleProof& pr) {
@@ -839,11 +838,12 @@ StaticCover CoverSolver::run() {
   std::map<int, Point> private_of;
   for (int g : units) {
     std::optional<Point> mine;
-    for (const Witness& w : wit_) {
-      if (in_mobile(w.triangle) || !unit_covers(g, w, false)) continue;
+    for (int wi = 0; wi < static_cast<int>(wit_.size()); ++wi) {
+      const Witness& w = wit_[wi];
+      if (in_mobile(w.triangle) || !unit_covers(g, wi, false)) continue;
       bool alone = true;
       for (int h : units)
-        if (h != g && unit_active(h) && unit_covers(h, w, true)) {
+        if (h != g && unit_active(h) && unit_covers(h, wi, true)) {
           alone = false;
           break;
         }

@@ -58,8 +58,7 @@ std::vector<FrontPoint> guard_speed_front(const Report& partition, const SolveOp
           p.proved = true;
           p.mobile = static_cast<int>(m.cover->mobile_cells.size() + m.cover->patrols.size());
           p.guards = m.cover->total_guards();
-          for (int k : m.cover->mobile_cells) p.speed_ratio = std::max(p.speed_ratio, speed.at(k));
-          for (const cover::Patrol& pt : m.cover->patrols) p.speed_ratio = std::max(p.speed_ratio, pt.speed_ratio);
+          p.speed_ratio = cover_speed_ratio(*m.cover, speed);
           // Only where solve --plan fewest delivers it: fewer guards than the cells, or as few
           // at a lower speed.
           if (p.guards < q.guards_total || (p.guards == q.guards_total && p.speed_ratio < q.speed_ratio))
