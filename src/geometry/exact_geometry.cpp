@@ -538,46 +538,50 @@ std::pair<Rational, Rational> root_bounds(const Rational& q, unsigned long k) {
   return {lo, hi};
 }
 
-/// 1: the polyline with these squared leg lengths is at most `bound` long; 0: longer; -1: not
-/// decided at this precision.
-int length_at_most(const std::vector<Rational>& squares, const Rational& bound) {
-  if (bound < 0) return 0;
-  if (squares.size() == 1) return squares[0] <= bound * bound ? 1 : 0;
+}  // namespace
+
+PathLengthBounds::PathLengthBounds(const std::vector<Point>& points) : upper_(path_length_up(points)) {
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const Rational dx = points[i].x - points[i - 1].x, dy = points[i].y - points[i - 1].y;
+    squares_.push_back(dx * dx + dy * dy);
+  }
+  if (squares_.size() < 2) return;
   // k bits below the unit of the largest leg's magnitude: 2^-200 relative, about.
   long top = 0;
-  for (const Rational& q : squares)
+  for (const Rational& q : squares_)
     top = std::max(top, static_cast<long>(mpz_sizeinbase(q.get_num_mpz_t(), 2)) -
                             static_cast<long>(mpz_sizeinbase(q.get_den_mpz_t(), 2)));
   const unsigned long k = static_cast<unsigned long>(std::max(0L, 200 - top / 2));
-  Rational lo = 0, hi = 0;
-  for (const Rational& q : squares) {
+  for (const Rational& q : squares_) {
     const auto [a, b] = root_bounds(q, k);
-    lo += a, hi += b;
+    lo_ += a, hi_ += b;
   }
-  if (hi <= bound) return 1;
-  if (lo > bound) return 0;
+}
+
+int PathLengthBounds::length_at_most(const Rational& bound) const {
+  if (bound < 0) return 0;
+  if (squares_.size() == 1) return squares_[0] <= bound * bound ? 1 : 0;
+  if (hi_ <= bound) return 1;
+  if (lo_ > bound) return 0;
   return -1;
 }
 
-}  // namespace
-
-double least_ratio_bound(const std::vector<Point>& points, double r) {
-  const double start = div_up(path_length_up(points), r);
-  std::vector<Rational> squares;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const Rational dx = points[i].x - points[i - 1].x, dy = points[i].y - points[i - 1].y;
-    squares.push_back(dx * dx + dy * dy);
-  }
-  if (squares.empty()) return 0;
+double PathLengthBounds::least_ratio_bound(double r) const {
+  if (squares_.empty()) return 0;
+  const double start = div_up(upper_, r);
   const Rational radius(r);
   double q = start;
   // `start` is a bound (a few ulps high at most): step down while the next double down is one too.
   for (int step = 0; step < 16 && q > 0; ++step) {
     const double lower = std::nextafter(q, 0.0);
-    if (length_at_most(squares, Rational(lower) * radius) != 1) break;
+    if (length_at_most(Rational(lower) * radius) != 1) break;
     q = lower;
   }
   return q;
+}
+
+double least_ratio_bound(const std::vector<Point>& points, double r) {
+  return PathLengthBounds(points).least_ratio_bound(r);
 }
 
 double add_up(double a, double b) {

@@ -90,6 +90,25 @@ double path_length_up(const std::vector<Point>& points);
 /// 2^-200 for several; where that cannot decide, a double a few ulps above. So a claim one ulp
 /// lower is false (docs/proof.md, Speed).
 double least_ratio_bound(const std::vector<Point>& points, double r);
+
+/// The exact length of one polyline, kept to answer least_ratio_bound at many radii: the same
+/// answers, with its squared legs and square-root bounds computed once (a zone search proves
+/// one spoke at a dozen radii).
+class PathLengthBounds {
+ public:
+  explicit PathLengthBounds(const std::vector<Point>& points);
+  /// path_length_up(points).
+  double upper() const { return upper_; }
+  /// least_ratio_bound(points, r), exactly.
+  double least_ratio_bound(double r) const;
+
+ private:
+  /// 1: the polyline is at most `bound` long; 0: longer; -1: not decided at this precision.
+  int length_at_most(const Rational& bound) const;
+  std::vector<Rational> squares_;
+  Rational lo_, hi_;  // sums of the legs' square roots bounded below and above (two legs or more)
+  double upper_ = 0;
+};
 /// a + b, a * b and a / b for finite a, b >= 0 (b > 0 for the quotient).
 double add_up(double a, double b);
 double mul_up(double a, double b);

@@ -488,21 +488,23 @@ class Merger {
     o.feasible = true;
   }
 
-  static GuardCell scaled(const GuardCell& c, double s) {
+  /// c with its radii times s; `bounds` is a strategy of c at any radii (its spokes' exact
+  /// lengths give the speed).
+  static GuardCell scaled(const GuardCell& c, double s, const CellStrategy& bounds) {
     GuardCell d = c;
     for (double& rr : d.radii) rr *= s;
-    d.speed_ratio = proved_speed_ratio(d.roadmap, d.radii);
+    d.speed_ratio = bounds.proved_speed_ratio(d.radii);
     return d;
   }
 
   /// c with its radii shrunk as far as `cap` allows: scaled by about c.speed_ratio / cap, and a
   /// few ulps more where the rounded-up speed would land just above the cap.
-  static std::pair<GuardCell, double> at_cap(const GuardCell& c, double cap) {
+  static std::pair<GuardCell, double> at_cap(const GuardCell& c, double cap, const CellStrategy& bounds) {
     double s = c.speed_ratio / cap;
-    GuardCell d = scaled(c, s);
+    GuardCell d = scaled(c, s, bounds);
     for (int k = 0; k < 16 && d.speed_ratio > cap; ++k) {
       s = std::nextafter(s, 2.0) * (1 + 0x1p-50);
-      d = scaled(c, s);
+      d = scaled(c, s, bounds);
     }
     return {std::move(d), s};
   }
@@ -511,7 +513,7 @@ class Merger {
   static void rescale(CellStrategy& strategy, const GuardCell& c, double s) {
     std::vector<double> radii = c.radii;
     for (double& rr : radii) rr *= s;
-    strategy.set_radii(radii, proved_speed_ratio(c.roadmap, radii));
+    strategy.set_radii(radii, strategy.proved_speed_ratio(radii));
   }
 
  public:
@@ -525,8 +527,8 @@ class Merger {
   void refine(Option& o) const {
     if (!o.refine) return;
     const GuardCell& c = *o.refine;
-    double lo = at_cap(c, cap_).second, hi = 1;  // lo proved, hi refuted
     CellStrategy strategy(c);
+    double lo = at_cap(c, cap_, strategy).second, hi = 1;  // lo proved, hi refuted
     int newest = o.witnesses.empty() ? -1 : static_cast<int>(o.witnesses.size()) - 1;
     int failed = 0;
     while (hi / lo > 1.02) {
@@ -564,7 +566,7 @@ class Merger {
         if (o.witnesses.size() > before) newest = static_cast<int>(before);
       }
     }
-    o.guards.assign(1, scaled(c, lo));
+    o.guards.assign(1, scaled(c, lo, strategy));
     o.ratio = o.guards[0].speed_ratio;
     o.refine.reset();
     o.witnesses.clear();
@@ -688,16 +690,19 @@ class Merger {
     // rounded up from the exact spoke lengths) has its zones shrunk by as much to meet it.
     if (!(m.speed.ratio <= cap_ * (1 + 0x1p-40))) return;
     GuardCell c = mobile_guard_cell(pts, ids[0], o.vertices, m);
-    if (c.speed_ratio > cap_) c = at_cap(c, cap_).first;
-    if (!(c.speed_ratio <= cap_)) return;
     CellStrategy strategy(c);
+    if (c.speed_ratio > cap_) {
+      c = at_cap(c, cap_, strategy).first;
+      strategy.set_radii(c.radii, c.speed_ratio);
+    }
+    if (!(c.speed_ratio <= cap_)) return;
     CellCheck check = verify_cell(strategy, o_.verify_options);
     if (!check.ok()) {
       // The smallest radii the cap allows: if they are not proved, none is. If they are, the
       // cell is feasible at a speed within the cap; the largest proved scale is searched only
       // for the cells the merge keeps (refine).
       keep_witness(check, o.witnesses);
-      GuardCell low = at_cap(c, cap_).first;
+      GuardCell low = at_cap(c, cap_, strategy).first;
       strategy.set_radii(low.radii, low.speed_ratio);
       if (refuted(strategy, o.witnesses)) return;
       check = verify_cell(strategy, o_.verify_options);

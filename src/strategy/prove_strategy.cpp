@@ -338,7 +338,7 @@ class Prover {
         }
       }
       // The exact spoke length, rounded up: the speed bound below has no slack.
-      d.bound = least_ratio_bound(rm.spokes[j].path.points, d.r);
+      d.bound = s_.spoke_ratio_bound(j, d.r);
       out_.lipschitz = std::max(out_.lipschitz, d.bound);
       spokes_.push_back(d);
     }

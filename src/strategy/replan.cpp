@@ -33,12 +33,14 @@ struct Shrunk {
 /// its ends are within a factor 1.005. Every scale tried is proved or refuted, so the answer is
 /// a proved plan and no scale above it by more than 0.5% was proved.
 std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
-  // The cell with every radius scaled by s.
+  // The cell with every radius scaled by s: one strategy, its radii set per scale (its shadows,
+  // first triangles and radius-free sight checks are kept across the proofs).
+  CellStrategy strategy(c);
   const auto at = [&](double s) {
-    GuardCell d = c;
-    for (double& r : d.radii) r *= s;
-    d.speed_ratio = proved_speed_ratio(d.roadmap, d.radii);
-    return check(d, options);
+    std::vector<double> radii = c.radii;
+    for (double& r : radii) r *= s;
+    strategy.set_radii(radii, strategy.proved_speed_ratio(radii));
+    return verify_cell(strategy, options.verify_options);
   };
   double lo = 0, hi = 1;
   std::optional<CellCheck> found;

@@ -202,6 +202,23 @@ RoadmapPosition CellStrategy::advance(const RoadmapPosition& from, const Roadmap
   return {to.spoke, step - lf};
 }
 
+double CellStrategy::spoke_ratio_bound(int j, double r) const {
+  std::call_once(cover_->lengths_once, [this] {
+    for (const Spoke& spoke : cell_.roadmap.spokes) cover_->lengths.emplace_back(spoke.path.points);
+  });
+  return cover_->lengths[j].least_ratio_bound(r);
+}
+
+double CellStrategy::proved_speed_ratio(const std::vector<double>& radii) const {
+  if (radii.size() != cell_.roadmap.spokes.size()) throw Error("internal error: one radius per spoke expected");
+  double ratio = 0;
+  for (std::size_t j = 0; j < radii.size(); ++j) {
+    if (!(radii[j] > 0) || !std::isfinite(radii[j])) return std::numeric_limits<double>::infinity();
+    ratio = std::max(ratio, spoke_ratio_bound(static_cast<int>(j), radii[j]));
+  }
+  return ratio;
+}
+
 double proved_speed_ratio(const Roadmap& roadmap, const std::vector<double>& radii) {
   if (radii.size() != roadmap.spokes.size()) throw Error("internal error: one radius per spoke expected");
   double ratio = 0;

@@ -78,6 +78,11 @@ class CellStrategy {
   const std::vector<double>& spoke_arc_lengths(int j) const { return lengths_[j]; }
   /// The pocket of spoke j with cached doubles (empty when its ray has no length).
   const FilteredRing& pocket(int j) const { return pockets_[j]; }
+  /// least_ratio_bound of spoke j's path at radius r: d_j / r rounded up from the exact d_j
+  /// (the path's exact length bounds are built once per cell, shared by copies).
+  double spoke_ratio_bound(int j, double r) const;
+  /// proved_speed_ratio(cell().roadmap, radii), from those bounds.
+  double proved_speed_ratio(const std::vector<double>& radii) const;
 
   /// A triangle the proof starts from, with its doubles in the frame at the ring's first vertex.
   struct CoverTriangle {
@@ -111,6 +116,8 @@ class CellStrategy {
     std::vector<CoverTriangle> triangles;
     std::mutex mutex;
     std::unordered_set<std::uint64_t> passed;
+    std::once_flag lengths_once;
+    std::vector<PathLengthBounds> lengths;  // per spoke
   };
   GuardCell cell_;
   FilteredRing ring_;
