@@ -35,12 +35,20 @@ struct Shrunk {
 std::optional<Shrunk> shrink_zones(const GuardCell& c, const SolveOptions& options) {
   // The cell with every radius scaled by s: one strategy, its radii set per scale (its shadows,
   // first triangles and radius-free sight checks are kept across the proofs).
+  // A counterexample of a failed proof is tried first at the next scale (one exact sight test,
+  // and where the zones meet): where it still refutes, that proof would fail too (it is sound),
+  // so the search takes the same steps without it.
   CellStrategy strategy(c);
+  std::vector<Point> witnesses;
   const auto at = [&](double s) {
     std::vector<double> radii = c.radii;
     for (double& r : radii) r *= s;
     strategy.set_radii(radii, strategy.proved_speed_ratio(radii));
-    return verify_cell(strategy, options.verify_options);
+    for (const Point& x : witnesses)
+      if (guard_misses(strategy, x) || zones_meet_at(strategy, x)) return CellCheck{};
+    CellCheck k = verify_cell(strategy, options.verify_options);
+    if ((k.reason == "visibility" || k.reason == "jump") && k.counterexample) witnesses.push_back(*k.counterexample);
+    return k;
   };
   double lo = 0, hi = 1;
   std::optional<CellCheck> found;
