@@ -11,7 +11,7 @@ function(guardspeed_benchmark name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)
 endfunction()
 
-guardspeed_benchmark(bench_scaling guardspeed_core guardspeed_cdt_baseline)
+guardspeed_benchmark(bench_scaling guardspeed_app guardspeed_cdt_baseline)
 guardspeed_benchmark(bench_solvers guardspeed_app)
 guardspeed_benchmark(bench_roadmaps guardspeed_app)
 guardspeed_benchmark(bench_study guardspeed_app)

@@ -4,12 +4,23 @@
 // orthogonal rule (model §7) on the orthogonal ones up to its 5000-vertex cap: quadrilateralize,
 // group, analyse, against the triangle rule's triangulate + partition.
 //
+// With --solve, instead: the whole default solve (merged, proved cell plan, one thread) of
+// generated stars (`guardspeed generate star --seed 1`) read from a WKT file, against a process
+// that reads, validates and runs CGAL's constrained triangulation of the same file, in CPU time,
+// 10^3 up to --solve-max vertices, and the growth exponent fitted from 10^4 up (issue 24).
+//
 // usage: bench_scaling [--quick] [--csv FILE]
+//        bench_scaling --solve [--solve-max N]
 //   --quick   fewer repetitions and no 100,000-vertex fixtures (a smoke run)
+//   --solve-max N   the largest star (default 100000; 1000000 takes about 5 minutes)
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -23,6 +34,7 @@
 #include "geometry/triangulate.h"
 #include "io/read_polygon.h"
 #include "io/validate_polygon.h"
+#include "pipeline.h"
 #include "partition/group_quadrilaterals.h"
 #include "partition/partition.h"
 #include "partition/quadrilateralize.h"
@@ -114,22 +126,103 @@ std::optional<OrthogonalRow> measure_orthogonal(const std::string& name, const P
   return row;
 }
 
+/// CPU seconds of this process (all threads) since some fixed point.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// The least-squares slope of log(y) against log(x).
+double fitted_exponent(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double k = static_cast<double>(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+}
+
+/// The --solve table: default solve against read + validate + CDT, CPU seconds, one run each.
+int solve_table(int max_n) {
+  const std::string dir = "/tmp/guardspeed-bench-scaling-" + std::to_string(::getpid());
+  std::filesystem::create_directories(dir);
+  struct SolveRow {
+    int n = 0, guards = 0;
+    double cdt = 0, solve = 0, merge = 0, verify = 0;
+    bool proved = false;
+  };
+  std::vector<SolveRow> rows;
+  for (int n = 1000; n <= max_n; n *= 10) {
+    const std::string path = dir + "/star-" + std::to_string(n) + ".wkt";
+    {
+      std::ofstream out(path);
+      out << polygon_wkt(star_polygon(n, 1));
+    }
+    std::cerr << "bench_scaling --solve: " << n << " vertices\n";
+    SolveRow row;
+    row.n = n;
+    double t0 = cpu_seconds();
+    {
+      const Polygon polygon = validate_polygon(read_polygon(path));
+      if (bench::cgal_cdt_only(polygon) == 0) std::cerr << "bench_scaling: no triangles?\n";
+    }
+    row.cdt = cpu_seconds() - t0;
+    SolveOptions options;
+    options.threads = 1;
+    t0 = cpu_seconds();
+    {
+      const Report report = solve_file(path, options);
+      row.guards = report.guards_total;
+      row.proved = report.proved();
+      row.merge = report.timings.merge_ms / 1000;
+      row.verify = report.timings.verify_ms / 1000;
+    }
+    row.solve = cpu_seconds() - t0;
+    std::filesystem::remove(path);
+    rows.push_back(row);
+  }
+  std::filesystem::remove_all(dir);
+  std::printf("%9s %8s %6s %10s %10s %9s %9s %8s %9s\n", "n", "guards", "proved", "cdt s", "solve s", "verify s",
+              "merge s", "ratio", "us/vert");
+  std::vector<double> xs, ys;
+  double worst = 0;
+  for (const SolveRow& r : rows) {
+    std::printf("%9d %8d %6s %10.3f %10.3f %9.3f %9.3f %8.1f %9.1f\n", r.n, r.guards, r.proved ? "yes" : "NO", r.cdt,
+                r.solve, r.verify, r.merge, r.solve / r.cdt, 1e6 * r.solve / r.n);
+    worst = std::max(worst, r.solve / r.cdt);
+    if (r.n >= 10000) xs.push_back(r.n), ys.push_back(r.solve);
+  }
+  std::printf("CPU seconds, one run each, one thread; cdt = read + validate + CGAL CDT of the same WKT file; "
+              "ratio = solve / cdt (goal <= 10: worst %.1f)\n", worst);
+  if (xs.size() >= 2)
+    std::printf("growth of the solve from 10^4: n^%.3f (goal <= 1.05)\n", fitted_exponent(xs, ys));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   guardspeed::bench::require_data("bench_scaling");
-  bool quick = false;
+  bool quick = false, solve = false;
+  int solve_max = 100000;
   std::string csv_path;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) {
       quick = true;
+    } else if (!std::strcmp(argv[i], "--solve")) {
+      solve = true;
+    } else if (!std::strcmp(argv[i], "--solve-max") && i + 1 < argc) {
+      solve_max = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {
       csv_path = argv[++i];
     } else {
-      std::cerr << "usage: bench_scaling [--quick] [--csv FILE]\n";
+      std::cerr << "usage: bench_scaling [--quick] [--csv FILE] | --solve [--solve-max N]\n";
       return 1;
     }
   }
+  if (solve) return solve_table(std::min(solve_max, 1000000));
   const std::string data = GUARDSPEED_DATA_DIR;
   std::vector<Fixture> fixtures;
   for (const char* f : {"randsimple-20-1", "randsimple-60-1", "randsimple-200-1", "randsimple-500-1",
