@@ -140,9 +140,10 @@ void convex_hull(std::vector<PointWithD>& pts, std::vector<PointWithD>& h) {
   h.resize(k - 1);
 }
 
-/// One triangle of the cover, with its doubles in the cell's frame.
+/// One triangle of the cover, with its doubles in the cell's frame. Its corners are not copied:
+/// they live in the strategy's first triangles or in the prover's list of midpoints.
 struct Tri {
-  std::array<Point, 3> p;
+  std::array<const Point*, 3> p;
   std::array<PointD, 3> d;  // in the cell's frame
   std::array<PointD, 3> a;  // to_double of each corner
   int depth = 0;
@@ -227,9 +228,24 @@ struct SpokeData {
   double L = 0;         // the spoke's length (doubles: the arc lengths)
   double bound = 0;     // d_j / r_j with the exact d_j, rounded up
   Point end;            // b_j
+  PointD end_d;         // to_double(b_j)
   BoxD pocket_box{0, 0, -1, -1};
   bool has_pocket = false;
   std::vector<PointD> pocket_d;  // the pocket's vertices in the cell's frame
+};
+
+/// A point of a guard set (not copied) with its doubles (to_double).
+struct GuardPoint {
+  const Point* p;
+  PointD d;
+};
+
+/// One group of a leaf's guard set: a single point, or the two ends of a straight stretch.
+struct GuardGroup {
+  std::array<GuardPoint, 2> p;
+  int size = 0;
+  static GuardGroup one(const GuardPoint& a) { return {{a, a}, 1}; }
+  static GuardGroup two(const GuardPoint& a, const GuardPoint& b) { return {{a, b}, 2}; }
 };
 
 class Prover {
@@ -253,8 +269,19 @@ class Prover {
   std::vector<SpokeData> spokes_;
   std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
   std::vector<PointWithD> hull_in_, hull_;  // scratch for the hulls of cover()
+  std::deque<Point> midpoints_;  // the corners split() makes (a deque: they do not move)
+  std::deque<Point> stretch_;    // the stretch ends of the current leaf, reused leaf after leaf
+  std::size_t stretch_used_ = 0;
+  PointD hub_d_;                 // to_double of the hub
+
+  static Point centroid(const Tri& t) {
+    return Point{(t.p[0]->x + t.p[1]->x + t.p[2]->x) / 3, (t.p[0]->y + t.p[1]->y + t.p[2]->y) / 3};
+  }
 
   PointD frame(const Point& p) const { return frame_double(p, origin_); }
+
+  /// Spoke j's end b_j, the guard of its pocket, as a group of one.
+  GuardGroup end_of(int j) const { return GuardGroup::one({&spokes_[j].end, spokes_[j].end_d}); }
 
   CellProof& fail(const std::string& reason, const Point& x, const Point& g) {
     out_.verdict = ProofVerdict::kFailed;
@@ -295,6 +322,7 @@ class Prover {
     // are bounded through their corner, below).
     eta_ = 2e-9 * std::max(extent, magnitude);
     const Roadmap& rm = cell_.roadmap;
+    hub_d_ = to_double(rm.hub);
     const int k = static_cast<int>(rm.spokes.size());
     if (static_cast<int>(cell_.radii.size()) != k) {
       out_.verdict = ProofVerdict::kFailed;
@@ -323,6 +351,7 @@ class Prover {
       d.r = cell_.radii[j];
       d.L = s_.spoke_length(j);
       d.end = rm.spokes[j].path.points.back();
+      d.end_d = to_double(d.end);
       if (!(d.r > 0) || !std::isfinite(d.r)) {
         fail("radius", sh.corner, d.end);
         return false;
@@ -404,9 +433,9 @@ class Prover {
 
   /// Exact: is p (pd in the cell's frame) in the closed triangle t?
   static bool in_tri(const Tri& t, const Point& p, const PointD& pd) {
-    return orientation(t.p[0], t.d[0], t.p[1], t.d[1], p, pd) >= 0 &&
-           orientation(t.p[1], t.d[1], t.p[2], t.d[2], p, pd) >= 0 &&
-           orientation(t.p[2], t.d[2], t.p[0], t.d[0], p, pd) >= 0;
+    return orientation(*t.p[0], t.d[0], *t.p[1], t.d[1], p, pd) >= 0 &&
+           orientation(*t.p[1], t.d[1], *t.p[2], t.d[2], p, pd) >= 0 &&
+           orientation(*t.p[2], t.d[2], *t.p[0], t.d[0], p, pd) >= 0;
   }
 
   /// Exact: is every point of t at distance >= r_j from ray j? (Decides the cases the
@@ -418,7 +447,7 @@ class Prover {
     if (in_tri(t, sh.corner, d.c) || in_tri(t, sh.end, d.e)) return false;
     for (int e = 0; e < 3; ++e) {
       const int f = (e + 1) % 3;
-      const Point &a = t.p[e], &b = t.p[f];
+      const Point &a = *t.p[e], &b = *t.p[f];
       if (segments_intersect(a, t.d[e], b, t.d[f], sh.corner, d.c, sh.end, d.e)) return false;
       if (closer_than(sh.corner, sh.end, a, r)) return false;
       if (closer_than(a, b, sh.corner, r) || closer_than(a, b, sh.end, r)) return false;
@@ -438,11 +467,11 @@ class Prover {
   std::pair<bool, bool> pocket_relation(const Tri& t, int j) const {
     const FilteredRing& pk = s_.pocket(j);
     int in = 0;
-    for (const Point& v : t.p) in += pk.locate(v) >= 0;
+    for (int i = 0; i < 3; ++i) in += pk.locate(*t.p[i], t.a[i]) >= 0;
     if (in == 3) {
       bool all = true;
       for (int i = 0; i < 3 && all; ++i)
-        all = pk.contains_segment(t.p[i], t.a[i], t.p[(i + 1) % 3], t.a[(i + 1) % 3]);
+        all = pk.contains_segment(*t.p[i], t.a[i], *t.p[(i + 1) % 3], t.a[(i + 1) % 3]);
       if (all) return {true, true};
     }
     if (in > 0) return {false, true};
@@ -454,7 +483,7 @@ class Prover {
       const std::size_t i1 = (i + 1) % ring.size();
       for (int e = 0; e < 3; ++e) {
         const int f = (e + 1) % 3;
-        if (segments_intersect(ring[i], rd[i], ring[i1], rd[i1], t.p[e], t.d[e], t.p[f], t.d[f])) return {false, true};
+        if (segments_intersect(ring[i], rd[i], ring[i1], rd[i1], *t.p[e], t.d[e], *t.p[f], t.d[f])) return {false, true};
       }
     }
     return {false, false};
@@ -462,24 +491,31 @@ class Prover {
 
   /// Spoke j between arc lengths a0 <= a1, as one straight piece per leg of its path (a piece
   /// that bent round a corner would have a hull cutting that corner).
-  void spoke_stretch(int j, double a0, double a1, std::vector<std::vector<Point>>& out,
-                     std::vector<GuardSetTag>& tags) const {
+  void spoke_stretch(int j, double a0, double a1, std::vector<GuardGroup>& out, std::vector<GuardSetTag>& tags) {
     const std::vector<double>& cum = s_.spoke_arc_lengths(j);
     const std::vector<Point>& pts = cell_.roadmap.spokes[j].path.points;
     if (cum.size() < 2) {
-      out.push_back({s_.point_at({j, a0})});
+      out.push_back(GuardGroup::one(stretch_point(j, a0)));
       tags.push_back({GuardSetTag::kStretch, j, 0});
       return;
     }
     for (std::size_t i = 1; i < cum.size(); ++i) {
       if (cum[i] < a0 && i + 1 < cum.size()) continue;
-      const Point from = cum[i - 1] >= a0 ? pts[i - 1] : s_.point_at({j, a0});
+      const GuardPoint from = cum[i - 1] >= a0 ? GuardPoint{&pts[i - 1], to_double(pts[i - 1])} : stretch_point(j, a0);
       const bool last = cum[i] >= a1 || i + 1 == cum.size();
-      const Point to = last ? s_.point_at({j, a1}) : pts[i];
-      out.push_back({from, to});
+      const GuardPoint to = last ? stretch_point(j, a1) : GuardPoint{&pts[i], to_double(pts[i])};
+      out.push_back(GuardGroup::two(from, to));
       tags.push_back({GuardSetTag::kStretch, j, static_cast<int>(i) - 1});
       if (last) break;
     }
+  }
+
+  /// The exact point at arc length a of spoke j, in this leaf's scratch.
+  GuardPoint stretch_point(int j, double a) {
+    if (stretch_used_ == stretch_.size()) stretch_.emplace_back();
+    Point& p = stretch_[stretch_used_++];
+    s_.point_at({j, a}, p);
+    return {&p, to_double(p)};
   }
 
   /// Exact check of one intruder position; true (and the proof failed) when it is hidden.
@@ -505,7 +541,7 @@ class Prover {
     return true;
   }
 
-  void split(const Tri& t, std::deque<Tri>& queue) const {
+  void split(const Tri& t, std::deque<Tri>& queue) {
     int e = 0;
     double best = -1;
     for (int i = 0; i < 3; ++i) {
@@ -513,9 +549,15 @@ class Prover {
       if (l > best) best = l, e = i;
     }
     const int a = e, b = (e + 1) % 3, c = (e + 2) % 3;
-    const Point m{(t.p[a].x + t.p[b].x) / 2, (t.p[a].y + t.p[b].y) / 2};
+    midpoints_.emplace_back();
+    Point& mp = midpoints_.back();
+    mpq_add(mp.x.get_mpq_t(), t.p[a]->x.get_mpq_t(), t.p[b]->x.get_mpq_t());
+    mpq_div_2exp(mp.x.get_mpq_t(), mp.x.get_mpq_t(), 1);
+    mpq_add(mp.y.get_mpq_t(), t.p[a]->y.get_mpq_t(), t.p[b]->y.get_mpq_t());
+    mpq_div_2exp(mp.y.get_mpq_t(), mp.y.get_mpq_t(), 1);
+    const Point* m = &mp;
     const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
-    const PointD ma = to_double(m);
+    const PointD ma = to_double(mp);
     const auto bit = [&t](int i, int to) { return ((t.checked >> i) & 1u) << to; };
     queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, {t.a[a], ma, t.a[c]}, t.depth + 1, t.pocket,
                         bit(a, 0) | bit(c, 2), t.root, t.path << 1});
@@ -557,14 +599,15 @@ class Prover {
     std::deque<Tri> queue;
     const std::vector<CellStrategy::CoverTriangle>& first = s_.cover_triangles(make);
     for (std::size_t i = 0; i < first.size(); ++i)
-      queue.push_back(Tri{first[i].p, first[i].d, first[i].a, 0, first[i].pocket, 0, static_cast<std::uint32_t>(i), 1});
+      queue.push_back(Tri{{&first[i].p[0], &first[i].p[1], &first[i].p[2]}, first[i].d, first[i].a, 0, first[i].pocket, 0,
+                          static_cast<std::uint32_t>(i), 1});
     return queue;
   }
 
   void cover() {
     std::deque<Tri> queue = first_triangles();
     const int k = static_cast<int>(spokes_.size());
-    std::vector<std::vector<Point>> guard;  // groups: straight stretches of spokes, single points
+    std::vector<GuardGroup> guard;    // groups: straight stretches of spokes, single points
     std::vector<int> kinds;
     std::vector<GuardSetTag> tags;    // per group, for the certificate
     std::vector<LeafZone> zones;      // per zone that may reach the leaf, for the certificate
@@ -580,13 +623,14 @@ class Prover {
       }
       out_.depth = std::max(out_.depth, t.depth);
       guard.clear();
+      stretch_used_ = 0;
       kinds.clear();  // per group: -1 the hub, j >= 0 spoke j's end, -2 a stretch of a spoke
       tags.clear();
       zones.clear();
       std::string region;  // what decided the guard set (for the certificate only)
       int inside_pocket = t.pocket >= 0 ? t.pocket : -1;
       if (inside_pocket >= 0) {
-        guard.assign(1, {spokes_[inside_pocket].end});
+        guard.assign(1, end_of(inside_pocket));
         kinds.assign(1, inside_pocket);
         tags.assign(1, {GuardSetTag::kSpokeEnd, inside_pocket, -1});
         if (o_.keep_certificate) region = "pocket " + std::to_string(inside_pocket);
@@ -596,12 +640,12 @@ class Prover {
         const auto [in, meets] = pocket_relation(t, j);
         if (in) {
           inside_pocket = j;
-          guard.assign(1, {spokes_[j].end});
+          guard.assign(1, end_of(j));
           kinds.assign(1, j);
           tags.assign(1, {GuardSetTag::kSpokeEnd, j, -1});
           if (o_.keep_certificate) region = "pocket " + std::to_string(j);
         } else if (meets) {
-          guard.push_back({spokes_[j].end});
+          guard.push_back(end_of(j));
           kinds.push_back(j);
           tags.push_back({GuardSetTag::kSpokeEnd, j, -1});
           if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("pocket ") + std::to_string(j);
@@ -632,19 +676,19 @@ class Prover {
           }
         }
         if (!in_some_zone) {
-          guard.push_back({cell_.roadmap.hub});
+          guard.push_back(GuardGroup::one({&cell_.roadmap.hub, hub_d_}));
           kinds.push_back(-1);
           tags.push_back({GuardSetTag::kHub, -1, -1});
           if (o_.keep_certificate) region += (region.empty() ? "" : " + ") + std::string("hub");
         } else if (!within_one_zone) {
-          guard.push_back({cell_.roadmap.hub});
+          guard.push_back(GuardGroup::one({&cell_.roadmap.hub, hub_d_}));
           kinds.push_back(-1);
           tags.push_back({GuardSetTag::kHub, -1, -1});
         }
         for (const auto& [a, b] : overlapping_)
           if (active[a] && active[b]) ambiguous = true;
         if (ambiguous) {
-          const Point x{(t.p[0].x + t.p[1].x + t.p[2].x) / 3, (t.p[0].y + t.p[1].y + t.p[2].y) / 3};
+          const Point x = centroid(t);
           for (const auto& [a, b] : overlapping_)
             if (active[a] && active[b] && tie_witness(x, a, b)) return;
           split(t, queue);
@@ -658,13 +702,13 @@ class Prover {
         const std::uint64_t key = kinds[g] >= -1 ? cover_key(t, kinds[g]) : 0;
         if (key && s_.cover_check_passed(key)) continue;  // passed in a proof at other radii
         hull_in_.clear();
-        for (const Point& q : guard[g]) hull_in_.push_back({&q, to_double(q)});
-        for (int e = 0; e < 3; ++e) hull_in_.push_back({&t.p[e], t.a[e]});
+        for (int q = 0; q < guard[g].size; ++q) hull_in_.push_back({guard[g].p[q].p, guard[g].p[q].d});
+        for (int e = 0; e < 3; ++e) hull_in_.push_back({t.p[e], t.a[e]});
         convex_hull(hull_in_, hull_);
         for (std::size_t i = 0; i < hull_.size() && ok; ++i) {
           const PointWithD &a = hull_[i], &b = hull_[(i + 1) % hull_.size()];
           bool own = false;  // a side of the triangle itself: inside the cell by construction
-          for (int e = 0; e < 3 && !own; ++e) own = (*a.p == t.p[e] && *b.p == t.p[(e + 1) % 3]);
+          for (int e = 0; e < 3 && !own; ++e) own = (*a.p == *t.p[e] && *b.p == *t.p[(e + 1) % 3]);
           if (!own) ok = s_.ring().contains_segment(*a.p, a.d, *b.p, b.d);
         }
         if (ok && key) s_.note_cover_check_passed(key);
@@ -673,8 +717,11 @@ class Prover {
         ++out_.subcells;
         if (o_.keep_certificate) {
           ProofSubcell leaf;
-          leaf.triangle = t.p;
-          leaf.guard = guard;
+          leaf.triangle = {*t.p[0], *t.p[1], *t.p[2]};
+          for (const GuardGroup& group : guard) {
+            leaf.guard.emplace_back();
+            for (int q = 0; q < group.size; ++q) leaf.guard.back().push_back(*group.p[q].p);
+          }
           leaf.tags = tags;
           leaf.region = region;
           leaf.zones = zones;
@@ -682,10 +729,10 @@ class Prover {
         }
         continue;
       }
-      const Point centre{(t.p[0].x + t.p[1].x + t.p[2].x) / 3, (t.p[0].y + t.p[1].y + t.p[2].y) / 3};
+      const Point centre = centroid(t);
       if (hidden(centre)) return;
       for (int i = 0; i < 3; ++i)  // a corner shared with a triangle probed before is not probed again
-        if (!((t.checked >> i) & 1u) && hidden(t.p[i])) return;
+        if (!((t.checked >> i) & 1u) && hidden(*t.p[i])) return;
       t.checked = 7;
       split(t, queue);
     }
@@ -701,7 +748,8 @@ CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options) 
 
 bool guard_misses(const CellStrategy& strategy, const Point& x) {
   const PointD xd = to_double(x);
-  const Point g = strategy.point_at(strategy.position_of(x, xd));
+  thread_local Point g;
+  strategy.point_at(strategy.position_of(x, xd), g);
   return !strategy.ring().contains_segment(x, xd, g, to_double(g));
 }
 

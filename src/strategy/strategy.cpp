@@ -183,6 +183,38 @@ Point CellStrategy::point_at(const RoadmapPosition& p) const {
   return Point{a.x + q * d.x, a.y + q * d.y};
 }
 
+void CellStrategy::point_at(const RoadmapPosition& p, Point& out) const {
+  if (cell_.kind != GuardKind::kMobile) {
+    out = cell_.position;
+    return;
+  }
+  if (p.spoke < 0 || p.along <= 0) {
+    out = cell_.roadmap.hub;
+    return;
+  }
+  const std::vector<Point>& pts = cell_.roadmap.spokes[p.spoke].path.points;
+  const std::vector<double>& cum = lengths_[p.spoke];
+  if (p.along >= cum.back()) {
+    out = pts.back();
+    return;
+  }
+  std::size_t k = 1;
+  while (k + 1 < cum.size() && cum[k] < p.along) ++k;
+  const double len = cum[k] - cum[k - 1];
+  const double f = len > 0 ? std::clamp((p.along - cum[k - 1]) / len, 0.0, 1.0) : 0.0;
+  if (f == 0 || f == 1) {
+    out = pts[f == 0 ? k - 1 : k];
+    return;
+  }
+  thread_local Rational q;
+  q = f;
+  const Point &a = pts[k - 1], &d = legs_[p.spoke][k];  // d = pts[k] - a
+  mpq_mul(out.x.get_mpq_t(), q.get_mpq_t(), d.x.get_mpq_t());
+  mpq_add(out.x.get_mpq_t(), out.x.get_mpq_t(), a.x.get_mpq_t());
+  mpq_mul(out.y.get_mpq_t(), q.get_mpq_t(), d.y.get_mpq_t());
+  mpq_add(out.y.get_mpq_t(), out.y.get_mpq_t(), a.y.get_mpq_t());
+}
+
 PointD CellStrategy::point_at_d(const RoadmapPosition& p) const { return to_double(point_at(p)); }
 
 double CellStrategy::roadmap_distance(const RoadmapPosition& a, const RoadmapPosition& b) const {

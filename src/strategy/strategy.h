@@ -67,6 +67,9 @@ class CellStrategy {
   const FilteredRing& ring() const { return ring_; }
   /// The exact point of a roadmap position (on a segment of the spoke's path).
   Point point_at(const RoadmapPosition& p) const;
+  /// The same point written into `out` (which keeps its storage: no allocation once it is big
+  /// enough); `out` must not be a point of this strategy.
+  void point_at(const RoadmapPosition& p, Point& out) const;
   PointD point_at_d(const RoadmapPosition& p) const;
   /// Length of the shortest way between two positions along the roadmap (a tree).
   double roadmap_distance(const RoadmapPosition& a, const RoadmapPosition& b) const;
