@@ -3,6 +3,7 @@
 # geometry/triangulate.cpp and geometry/star_region.cpp; everything else uses the plain data of
 # types.h.
 add_library(guardspeed_core
+  geometry/dyadic.cpp
   geometry/exact_geometry.cpp
   geometry/generate_polygon.cpp
   geometry/star_region.cpp

@@ -5,6 +5,7 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -45,7 +46,22 @@ inline bool operator<(const Point& a, const Point& b) {
 struct PointD {
   double x = 0, y = 0;
 };
-inline PointD to_double(const Point& p) { return {p.x.get_d(), p.y.get_d()}; }
+/// q.get_d() (GMP's: truncated toward zero), without its division where the denominator is a
+/// power of two (the input's coordinates, and their midpoints): the numerator truncated to a
+/// double (also toward zero), times an exact power of two, is the same double while it stays
+/// in the normal range (checked; else GMP's own).
+inline double to_double(const Rational& q) {
+  const mpz_srcptr num = mpq_numref(q.get_mpq_t()), den = mpq_denref(q.get_mpq_t());
+  const std::size_t den_bits = mpz_sizeinbase(den, 2);
+  if (mpz_scan1(den, 0) == den_bits - 1) {
+    const long shift = static_cast<long>(den_bits) - 1;
+    const long num_bits = static_cast<long>(mpz_sizeinbase(num, 2));
+    if (mpz_sgn(num) == 0) return 0.0;
+    if (num_bits <= 1000 && num_bits - shift > -1000) return std::ldexp(mpz_get_d(num), static_cast<int>(-shift));
+  }
+  return q.get_d();
+}
+inline PointD to_double(const Point& p) { return {to_double(p.x), to_double(p.y)}; }
 
 /// The floor-plan formats guardspeed reads.
 enum class InputFormat { kPol, kPoly, kWkt, kGeoJson, kCsv, kGraphml, kGdal };

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <tuple>
 
+#include "geometry/dyadic.h"
 #include "geometry/exact_geometry.h"
 #include "pipeline.h"
 #include "test_support.h"
@@ -154,6 +156,106 @@ TEST(ExactGeometry, FilteredPredicatesMatchThePlainExactReference) {
   EXPECT_GT(segments, 20000);
   EXPECT_GT(inside, segments / 20);       // both outcomes are well represented
   EXPECT_LT(inside, segments - segments / 20);
+}
+
+
+// to_double's shortcut for power-of-two denominators gives GMP's own truncated double: on dyadic
+// values of every size and sign (a double's own value, halves of sums, numerators past 1000 bits,
+// values near the ends of the normal range) and on others (thirds), where it defers to GMP.
+TEST(ExactGeometry, ToDoubleIsGmpsTruncatedDouble) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> e(-1070, 1023);  // finite doubles, subnormal ones included
+  int dyadic = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Rational q(std::ldexp(u(rng), e(rng)));
+    switch (k % 5) {
+      case 1: q = (q + Rational(std::ldexp(u(rng), e(rng)))) / 2; break;                 // a midpoint
+      case 2: q = q * Rational(std::ldexp(u(rng), e(rng))) + Rational(u(rng)); break;    // long numerator
+      case 3: q = q / 3; break;                                                          // not dyadic
+      case 4: mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<unsigned long>(k % 2048)); break;
+      default: break;
+    }
+    const mpz_srcptr den = mpq_denref(q.get_mpq_t());
+    dyadic += mpz_scan1(den, 0) == mpz_sizeinbase(den, 2) - 1;
+    const double fast = to_double(q), gmp = q.get_d();
+    ASSERT_TRUE(fast == gmp || (std::isnan(fast) && std::isnan(gmp))) << q.get_str() << ": " << fast << " against " << gmp;
+  }
+  EXPECT_GT(dyadic, 10000);  // the shortcut was taken
+  for (const Rational& q : {Rational(0), Rational(-1, 1024), Rational(1, 3), Rational(-7, 2)})
+    EXPECT_EQ(to_double(q), q.get_d());
+}
+
+// PathLengthBounds (a spoke's exact length kept for many radii) answers as least_ratio_bound does
+// from scratch, and its answer q is the least double with q * r at least the exact length: a
+// reference with the square roots bounded to 300 bits here says q * r covers the length and the
+// double below does not, where the reference can tell.
+TEST(ExactGeometry, PathLengthBoundsAnswerTheLeastRatioBound) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1e6, 1e6), r(1e-3, 1e4);
+  const auto root = [](const Rational& v, bool up) {  // sqrt(v) bounded to 2^-300
+    mpz_class n = v.get_num(), d = v.get_den(), s;
+    mpz_mul_2exp(n.get_mpz_t(), n.get_mpz_t(), 600);
+    mpz_tdiv_q(s.get_mpz_t(), n.get_mpz_t(), d.get_mpz_t());
+    mpz_sqrt(s.get_mpz_t(), s.get_mpz_t());
+    if (up) s += 1;
+    Rational q(s);
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), 300);
+    return q;
+  };
+  for (int k = 0; k < 300; ++k) {
+    std::vector<Point> path;
+    const int legs = 1 + k % 4;
+    for (int i = 0; i <= legs; ++i) path.push_back(Point{Rational(u(rng)), Rational(u(rng))});
+    const PathLengthBounds bounds(path);
+    EXPECT_EQ(bounds.upper(), path_length_up(path));
+    for (int t = 0; t < 4; ++t) {
+      const double radius = r(rng);
+      const double q = bounds.least_ratio_bound(radius);
+      ASSERT_EQ(q, least_ratio_bound(path, radius));
+      Rational lo = 0, hi = 0;
+      for (int i = 1; i <= legs; ++i) {
+        const Rational dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
+        lo += root(dx * dx + dy * dy, false);
+        hi += root(dx * dx + dy * dy, true);
+      }
+      EXPECT_GE(Rational(q) * Rational(radius), lo) << "the bound is below the length";
+      const Rational below = Rational(std::nextafter(q, 0.0)) * Rational(radius);
+      if (below > hi) ADD_FAILURE() << "a smaller double is also a bound";
+    }
+  }
+}
+
+
+// The dyadic shortcuts (midpoint, mean3) give GMP's own canonical rationals: on
+// dyadic values (doubles, their halves, huge and tiny exponents, zero, opposite signs that cancel)
+// and on others (thirds), where they defer to GMP.
+TEST(ExactGeometry, DyadicArithmeticIsGmpsArithmetic) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::uniform_int_distribution<int> e(-1070, 1023);
+  const auto value = [&](int k) {
+    Rational q(std::ldexp(u(rng), e(rng)));
+    if (k % 7 == 3) q /= 3;
+    if (k % 11 == 5) q = 0;
+    if (k % 13 == 7) mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), 1500);
+    return q;
+  };
+  for (int k = 0; k < 20000; ++k) {
+    const Rational a = value(k), b = (k % 17 == 0) ? Rational(-a) : value(k + 1), c = value(k + 2);
+    Rational m, g;
+    midpoint(m, a, b);
+    EXPECT_EQ(m, Rational((a + b) / 2));
+    mean3(m, a, b, c);
+    g = (a + b + c) / 3;
+    ASSERT_EQ(m, g);
+    ASSERT_EQ(mpz_cmp(mpq_denref(m.get_mpq_t()), mpq_denref(g.get_mpq_t())), 0) << "not canonical";
+    ASSERT_EQ(mpz_cmp(mpq_numref(m.get_mpq_t()), mpq_numref(g.get_mpq_t())), 0) << "not canonical";
+    midpoint(m, a, c);
+    g = (a + c) / 2;
+    ASSERT_EQ(mpz_cmp(mpq_numref(m.get_mpq_t()), mpq_numref(g.get_mpq_t())), 0) << "not canonical";
+    ASSERT_EQ(mpz_cmp(mpq_denref(m.get_mpq_t()), mpq_denref(g.get_mpq_t())), 0) << "not canonical";
+  }
 }
 
 }  // namespace

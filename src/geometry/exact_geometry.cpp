@@ -73,8 +73,8 @@ int orientation(const Point& a, const Point& b, const Point& c) {
   // magnitude (GMP truncates); with M the largest magnitude, the computed determinant is within
   // 48 * 2^-52 * M^2 of the true one (first-order bound; 128 leaves ample margin). Outside the
   // normal range, or when the bound is not cleared, decide exactly.
-  const double ax = a.x.get_d(), ay = a.y.get_d(), bx = b.x.get_d(), by = b.y.get_d();
-  const double cx = c.x.get_d(), cy = c.y.get_d();
+  const double ax = to_double(a.x), ay = to_double(a.y), bx = to_double(b.x), by = to_double(b.y);
+  const double cx = to_double(c.x), cy = to_double(c.y);
   const double m = std::max({std::fabs(ax), std::fabs(ay), std::fabs(bx), std::fabs(by),
                              std::fabs(cx), std::fabs(cy)});
   if (m > 1e-100 && m < 1e100) {
@@ -142,7 +142,7 @@ Rational twice_signed_area(const std::vector<Point>& pts, const std::vector<int>
 }
 
 PointD frame_double(const Point& p, const Point& origin) {
-  return {Rational(p.x - origin.x).get_d(), Rational(p.y - origin.y).get_d()};
+  return {to_double(Rational(p.x - origin.x)), to_double(Rational(p.y - origin.y))};
 }
 
 namespace {
@@ -499,7 +499,7 @@ double segment_length(const Point& a, const PointD& ad, const Point& b, const Po
   const double dx = bd.x - ad.x, dy = bd.y - ad.y, len = std::hypot(dx, dy);
   const double err = 0x1p-51 * (std::fabs(ad.x) + std::fabs(bd.x) + std::fabs(ad.y) + std::fabs(bd.y));
   if (std::isfinite(len) && err <= 0x1p-40 * len) return len;
-  return std::hypot(Rational(b.x - a.x).get_d(), Rational(b.y - a.y).get_d());
+  return std::hypot(to_double(Rational(b.x - a.x)), to_double(Rational(b.y - a.y)));
 }
 
 double segment_length_up(const Point& a, const Point& b) {
@@ -642,7 +642,7 @@ bool FilteredRing::contains_segment(const Point& p, const PointD& pd, const Poin
 BoxD bounding_box(const std::vector<Point>& ring) {
   BoxD b{1e300, 1e300, -1e300, -1e300};
   for (const Point& p : ring) {
-    const double x = p.x.get_d(), y = p.y.get_d();
+    const double x = to_double(p.x), y = to_double(p.y);
     b.x0 = std::min(b.x0, x);
     b.y0 = std::min(b.y0, y);
     b.x1 = std::max(b.x1, x);

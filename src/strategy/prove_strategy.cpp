@@ -1,11 +1,13 @@
 #include "strategy/prove_strategy.h"
 
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <map>
 #include <numeric>
 
+#include "geometry/dyadic.h"
 #include "geometry/exact_geometry.h"
 #include "stop.h"
 
@@ -234,6 +236,16 @@ struct SpokeData {
   std::vector<PointD> pocket_d;  // the pocket's vertices in the cell's frame
 };
 
+/// What a cell's proofs share whatever the radii (Prover::radius_free).
+struct RadiusFree {
+  Point origin;   // the frame's origin, the ring's first vertex
+  double eta = 0; // margin on every floating-point distance
+  std::optional<std::pair<Point, Point>> roadmap_fault;  // where the roadmap leaves the cell
+  std::vector<SpokeData> spokes;  // all but r and bound
+  std::optional<std::pair<Point, Point>> pockets_meet;  // a point where two pockets meet
+  std::vector<Rational> pair_distances;  // squared distance of rays a < b, pair by pair
+};
+
 /// A point of a guard set (not copied) with its doubles (to_double).
 struct GuardPoint {
   const Point* p;
@@ -275,7 +287,10 @@ class Prover {
   PointD hub_d_;                 // to_double of the hub
 
   static Point centroid(const Tri& t) {
-    return Point{(t.p[0]->x + t.p[1]->x + t.p[2]->x) / 3, (t.p[0]->y + t.p[1]->y + t.p[2]->y) / 3};
+    Point c;
+    mean3(c.x, t.p[0]->x, t.p[1]->x, t.p[2]->x);
+    mean3(c.y, t.p[0]->y, t.p[1]->y, t.p[2]->y);
+    return c;
   }
 
   PointD frame(const Point& p) const { return frame_double(p, origin_); }
@@ -307,20 +322,87 @@ class Prover {
     return out_;
   }
 
-  /// Radii, roadmap, speed, pockets and zone overlaps. False when the proof ends here.
-  bool premises() {
-    const std::vector<Point>& ring = cell_.ring;
-    origin_ = ring[0];
+  /// What premises() needs that does not depend on the radii: computed once per cell, shared by
+  /// its proofs at other radii (a zone search proves one cell a dozen times).
+  static RadiusFree radius_free(const CellStrategy& s) {
+    RadiusFree f;
+    const GuardCell& cell = s.cell();
+    const std::vector<Point>& ring = cell.ring;
+    f.origin = ring[0];
+    const auto frame = [&f](const Point& p) { return frame_double(p, f.origin); };
     double extent = 0, magnitude = 0;
     for (const Point& p : ring) {
-      const PointD f = frame(p), a = to_double(p);
-      extent = std::max({extent, std::fabs(f.x), std::fabs(f.y)});
+      const PointD fr = frame(p), a = to_double(p);
+      extent = std::max({extent, std::fabs(fr.x), std::fabs(fr.y)});
       magnitude = std::max({magnitude, std::fabs(a.x), std::fabs(a.y)});
     }
     // The map evaluates distances in absolute doubles; both its rounding and ours stay far
     // below 1e-9 of the largest coordinate for rays longer than 1e-4 of the cell (shorter rays
     // are bounded through their corner, below).
-    eta_ = 2e-9 * std::max(extent, magnitude);
+    f.eta = 2e-9 * std::max(extent, magnitude);
+    const Roadmap& rm = cell.roadmap;
+    const int k = static_cast<int>(rm.spokes.size());
+    if (s.ring().locate(rm.hub) < 0) {
+      f.roadmap_fault = {rm.hub, rm.hub};
+    } else {
+      for (const Spoke& sp : rm.spokes) {
+        for (std::size_t i = 1; i < sp.path.points.size() && !f.roadmap_fault; ++i) {
+          const Point &a = sp.path.points[i - 1], &b = sp.path.points[i];
+          if (!s.ring().contains_segment(a, to_double(a), b, to_double(b))) f.roadmap_fault = {b, a};
+        }
+        if (f.roadmap_fault) break;
+      }
+    }
+    if (f.roadmap_fault) return f;
+    for (int j = 0; j < k; ++j) {
+      const Shadow& sh = s.shadows()[j];
+      SpokeData d;
+      d.c = frame(sh.corner);
+      d.e = frame(sh.end);
+      d.len = dist_d(d.c, d.e);
+      d.short_ray = d.len < 1e-4 * std::max(extent, magnitude);
+      d.L = s.spoke_length(j);
+      d.end = rm.spokes[j].path.points.back();
+      d.end_d = to_double(d.end);
+      if (!s.pocket(j).empty()) {
+        d.has_pocket = true;
+        d.pocket_box = {1e300, 1e300, -1e300, -1e300};
+        for (const Point& p : sh.pocket) {
+          const PointD fr = frame(p);
+          d.pocket_d.push_back(fr);
+          d.pocket_box = {std::min(d.pocket_box.x0, fr.x), std::min(d.pocket_box.y0, fr.y),
+                          std::max(d.pocket_box.x1, fr.x), std::max(d.pocket_box.y1, fr.y)};
+        }
+      }
+      f.spokes.push_back(std::move(d));
+    }
+    // Continuity. Pockets map to their spoke ends: two pockets that meet make g jump there.
+    for (int a = 0; a < k && !f.pockets_meet; ++a)
+      for (int b = a + 1; b < k && !f.pockets_meet; ++b)
+        if (f.spokes[a].has_pocket && f.spokes[b].has_pocket)
+          if (auto p = rings_meet(s.shadows()[a].pocket, s.shadows()[b].pocket)) f.pockets_meet = {*p, f.spokes[a].end};
+    for (int a = 0; a < k; ++a)
+      for (int b = a + 1; b < k; ++b) {
+        const Shadow &sa = s.shadows()[a], &sb = s.shadows()[b];
+        Rational d2;
+        if (segments_intersect(sa.corner, sa.end, sb.corner, sb.end)) {
+          d2 = 0;
+        } else {
+          d2 = std::min({squared_distance_to_segment(sb.corner, sb.end, sa.corner),
+                         squared_distance_to_segment(sb.corner, sb.end, sa.end),
+                         squared_distance_to_segment(sa.corner, sa.end, sb.corner),
+                         squared_distance_to_segment(sa.corner, sa.end, sb.end)});
+        }
+        f.pair_distances.push_back(std::move(d2));
+      }
+    return f;
+  }
+
+  /// Radii, roadmap, speed, pockets and zone overlaps. False when the proof ends here.
+  bool premises() {
+    const RadiusFree& f = s_.radius_free_cache<RadiusFree>([this] { return radius_free(s_); });
+    origin_ = f.origin;
+    eta_ = f.eta;
     const Roadmap& rm = cell_.roadmap;
     hub_d_ = to_double(rm.hub);
     const int k = static_cast<int>(rm.spokes.size());
@@ -329,47 +411,21 @@ class Prover {
       out_.reason = "radius";
       return false;
     }
-    if (s_.ring().locate(rm.hub) < 0) {
-      fail("roadmap", rm.hub, rm.hub);
+    if (f.roadmap_fault) {
+      fail("roadmap", f.roadmap_fault->first, f.roadmap_fault->second);
       return false;
     }
-    for (const Spoke& sp : rm.spokes)
-      for (std::size_t i = 1; i < sp.path.points.size(); ++i) {
-        const Point &a = sp.path.points[i - 1], &b = sp.path.points[i];
-        if (!s_.ring().contains_segment(a, to_double(a), b, to_double(b))) {
-          fail("roadmap", b, a);
-          return false;
-        }
-      }
     for (int j = 0; j < k; ++j) {
-      const Shadow& sh = s_.shadows()[j];
-      SpokeData d;
-      d.c = frame(sh.corner);
-      d.e = frame(sh.end);
-      d.len = dist_d(d.c, d.e);
-      d.short_ray = d.len < 1e-4 * std::max(extent, magnitude);
+      SpokeData d = f.spokes[j];
       d.r = cell_.radii[j];
-      d.L = s_.spoke_length(j);
-      d.end = rm.spokes[j].path.points.back();
-      d.end_d = to_double(d.end);
       if (!(d.r > 0) || !std::isfinite(d.r)) {
-        fail("radius", sh.corner, d.end);
+        fail("radius", s_.shadows()[j].corner, d.end);
         return false;
-      }
-      if (!s_.pocket(j).empty()) {
-        d.has_pocket = true;
-        d.pocket_box = {1e300, 1e300, -1e300, -1e300};
-        for (const Point& p : sh.pocket) {
-          const PointD f = frame(p);
-          d.pocket_d.push_back(f);
-          d.pocket_box = {std::min(d.pocket_box.x0, f.x), std::min(d.pocket_box.y0, f.y),
-                          std::max(d.pocket_box.x1, f.x), std::max(d.pocket_box.y1, f.y)};
-        }
       }
       // The exact spoke length, rounded up: the speed bound below has no slack.
       d.bound = s_.spoke_ratio_bound(j, d.r);
       out_.lipschitz = std::max(out_.lipschitz, d.bound);
-      spokes_.push_back(d);
+      spokes_.push_back(std::move(d));
     }
     // Speed: in zone j the guard's arc length is d_j (1 - delta / r_j), and delta is
     // 1-Lipschitz, so the map moves at most d_j / r_j times as fast as the intruder; d_j / r_j is
@@ -381,29 +437,17 @@ class Prover {
       fail("speed", s_.shadows()[worst].corner, spokes_[worst].end);
       return false;
     }
-    // Continuity. Pockets map to their spoke ends: two pockets that meet make g jump there.
-    for (int a = 0; a < k; ++a)
-      for (int b = a + 1; b < k; ++b)
-        if (spokes_[a].has_pocket && spokes_[b].has_pocket)
-          if (auto p = rings_meet(s_.shadows()[a].pocket, s_.shadows()[b].pocket)) {
-            fail("jump", *p, spokes_[a].end);
-            return false;
-          }
+    if (f.pockets_meet) {
+      fail("jump", f.pockets_meet->first, f.pockets_meet->second);
+      return false;
+    }
     // Two zones within r_j + r_k of each other have a tie line where g jumps between spokes,
     // unless the overlap lies outside the cell or in pockets: exactly separated pairs are
     // done; the others are settled triangle by triangle.
+    std::size_t pair = 0;
     for (int a = 0; a < k; ++a)
       for (int b = a + 1; b < k; ++b) {
-        const Shadow &sa = s_.shadows()[a], &sb = s_.shadows()[b];
-        Rational d2;
-        if (segments_intersect(sa.corner, sa.end, sb.corner, sb.end)) {
-          d2 = 0;
-        } else {
-          d2 = std::min({squared_distance_to_segment(sb.corner, sb.end, sa.corner),
-                         squared_distance_to_segment(sb.corner, sb.end, sa.end),
-                         squared_distance_to_segment(sa.corner, sa.end, sb.corner),
-                         squared_distance_to_segment(sa.corner, sa.end, sb.end)});
-        }
+        const Rational& d2 = f.pair_distances[pair++];
         const Rational reach = Rational(spokes_[a].r) + Rational(spokes_[b].r);
         const bool overlapping = d2 < reach * reach;
         if (overlapping) overlapping_.emplace_back(a, b);
@@ -551,10 +595,8 @@ class Prover {
     const int a = e, b = (e + 1) % 3, c = (e + 2) % 3;
     midpoints_.emplace_back();
     Point& mp = midpoints_.back();
-    mpq_add(mp.x.get_mpq_t(), t.p[a]->x.get_mpq_t(), t.p[b]->x.get_mpq_t());
-    mpq_div_2exp(mp.x.get_mpq_t(), mp.x.get_mpq_t(), 1);
-    mpq_add(mp.y.get_mpq_t(), t.p[a]->y.get_mpq_t(), t.p[b]->y.get_mpq_t());
-    mpq_div_2exp(mp.y.get_mpq_t(), mp.y.get_mpq_t(), 1);
+    midpoint(mp.x, t.p[a]->x, t.p[b]->x);
+    midpoint(mp.y, t.p[a]->y, t.p[b]->y);
     const Point* m = &mp;
     const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
     const PointD ma = to_double(mp);

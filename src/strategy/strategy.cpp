@@ -1,5 +1,6 @@
 #include "strategy/strategy.h"
 
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -7,6 +8,7 @@
 #include <map>
 
 #include "error.h"
+#include "geometry/dyadic.h"
 #include "geometry/exact_geometry.h"
 #include "plan_types.h"
 
@@ -167,20 +169,9 @@ RoadmapPosition CellStrategy::position_of(const Point& x, const PointD& xd) cons
 }
 
 Point CellStrategy::point_at(const RoadmapPosition& p) const {
-  if (cell_.kind != GuardKind::kMobile) return cell_.position;
-  if (p.spoke < 0 || p.along <= 0) return cell_.roadmap.hub;
-  const std::vector<Point>& pts = cell_.roadmap.spokes[p.spoke].path.points;
-  const std::vector<double>& cum = lengths_[p.spoke];
-  if (p.along >= cum.back()) return pts.back();
-  std::size_t k = 1;
-  while (k + 1 < cum.size() && cum[k] < p.along) ++k;
-  const double len = cum[k] - cum[k - 1];
-  const double f = len > 0 ? std::clamp((p.along - cum[k - 1]) / len, 0.0, 1.0) : 0.0;
-  if (f == 0) return pts[k - 1];
-  if (f == 1) return pts[k];
-  const Rational q(f);
-  const Point &a = pts[k - 1], &d = legs_[p.spoke][k];  // d = pts[k] - a
-  return Point{a.x + q * d.x, a.y + q * d.y};
+  Point out;
+  point_at(p, out);
+  return out;
 }
 
 void CellStrategy::point_at(const RoadmapPosition& p, Point& out) const {

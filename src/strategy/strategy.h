@@ -101,6 +101,14 @@ class CellStrategy {
     std::call_once(cover_->once, [&] { cover_->triangles = make(); });
     return cover_->triangles;
   }
+  /// The rest of what the prover works out that does not depend on the radii (its premises'
+  /// roadmap, pocket and ray-distance tests), built once per cell by `make`, of the prover's
+  /// own type T (always the same one), and shared like the first triangles.
+  template <typename T, typename Make>
+  const T& radius_free_cache(Make&& make) const {
+    std::call_once(cover_->radius_free_once, [&] { cover_->radius_free = std::make_shared<T>(make()); });
+    return *static_cast<const T*>(cover_->radius_free.get());
+  }
   /// Sight checks the prover passed that do not depend on the radii either (a triangle of its
   /// subdivision, by key, seen whole from the hub or from a spoke's end): remembered across
   /// proofs of this cell at other radii.
@@ -119,6 +127,8 @@ class CellStrategy {
     std::vector<CoverTriangle> triangles;
     std::mutex mutex;
     std::unordered_set<std::uint64_t> passed;
+    std::once_flag radius_free_once;
+    std::shared_ptr<const void> radius_free;
     std::once_flag lengths_once;
     std::vector<PathLengthBounds> lengths;  // per spoke
   };
