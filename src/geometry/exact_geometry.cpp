@@ -275,7 +275,14 @@ int locate_cached(const std::vector<Point>& ring, const std::vector<PointD>& rin
 /// orientation(a, b, c) with the doubles given: the filter, exact only where it cannot decide.
 int orient_cached(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& c, const PointD& cd) {
   const int o = orientation_filter(ad, bd, cd);
-  return o != 2 ? o : exact_orientation(a, b, c);
+  if (o != 2) return o;
+  // Two of the points the same (a segment's end against itself, the commonest case the filter
+  // leaves open): 0, from an equality test instead of the exact determinant.
+  const auto same = [](const Point& p, const PointD& pd, const Point& q, const PointD& qd) {
+    return pd.x == qd.x && pd.y == qd.y && p == q;
+  };
+  if (same(c, cd, a, ad) || same(c, cd, b, bd) || same(a, ad, b, bd)) return 0;
+  return exact_orientation(a, b, c);
 }
 
 }  // namespace
