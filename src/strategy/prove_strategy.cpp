@@ -6,6 +6,7 @@
 #include <deque>
 #include <map>
 #include <numeric>
+#include <unordered_map>
 
 #include "geometry/dyadic.h"
 #include "geometry/exact_geometry.h"
@@ -113,6 +114,7 @@ std::optional<Point> rings_meet(const std::vector<Point>& a, const std::vector<P
 struct PointWithD {
   const Point* p;
   PointD d;
+  bool stable = false;  // p stays where it is for the whole proof (not a leaf's scratch point)
   bool operator<(const PointWithD& o) const { return *p < *o.p; }
   bool operator==(const PointWithD& o) const { return *p == *o.p; }
 };
@@ -246,10 +248,17 @@ struct RadiusFree {
   std::vector<Rational> pair_distances;  // squared distance of rays a < b, pair by pair
 };
 
+struct PairHash {
+  std::size_t operator()(const std::pair<const Point*, const Point*>& k) const {
+    return std::hash<const void*>()(k.first) * 31 + std::hash<const void*>()(k.second);
+  }
+};
+
 /// A point of a guard set (not copied) with its doubles (to_double).
 struct GuardPoint {
   const Point* p;
   PointD d;
+  bool stable = true;  // false for a leaf's scratch point (a stretch end)
 };
 
 /// One group of a leaf's guard set: a single point, or the two ends of a straight stretch.
@@ -282,6 +291,20 @@ class Prover {
   std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
   std::vector<PointWithD> hull_in_, hull_;  // scratch for the hulls of cover()
   std::deque<Point> midpoints_;  // the corners split() makes (a deque: they do not move)
+  // Hull sides between points that stay put (triangle corners, the hub, spoke ends and bends)
+  // tested in this proof: neighbouring triangles share them. Keyed by the two addresses.
+  std::unordered_map<std::pair<const Point*, const Point*>, bool, PairHash> sides_;
+
+  /// Exact: the closed segment ab lies in the cell (remembered for sides between stable points).
+  bool side_inside(const PointWithD& a, const PointWithD& b) {
+    if (!a.stable || !b.stable) return s_.ring().contains_segment(*a.p, a.d, *b.p, b.d);
+    const auto key = a.p < b.p ? std::make_pair(a.p, b.p) : std::make_pair(b.p, a.p);
+    const auto found = sides_.find(key);
+    if (found != sides_.end()) return found->second;
+    const bool in = s_.ring().contains_segment(*a.p, a.d, *b.p, b.d);
+    sides_.emplace(key, in);
+    return in;
+  }
   std::deque<Point> stretch_;    // the stretch ends of the current leaf, reused leaf after leaf
   std::size_t stretch_used_ = 0;
   PointD hub_d_;                 // to_double of the hub
@@ -559,7 +582,7 @@ class Prover {
     if (stretch_used_ == stretch_.size()) stretch_.emplace_back();
     Point& p = stretch_[stretch_used_++];
     s_.point_at({j, a}, p);
-    return {&p, to_double(p)};
+    return {&p, to_double(p), false};
   }
 
   /// Exact check of one intruder position; true (and the proof failed) when it is hidden.
@@ -744,14 +767,15 @@ class Prover {
         const std::uint64_t key = kinds[g] >= -1 ? cover_key(t, kinds[g]) : 0;
         if (key && s_.cover_check_passed(key)) continue;  // passed in a proof at other radii
         hull_in_.clear();
-        for (int q = 0; q < guard[g].size; ++q) hull_in_.push_back({guard[g].p[q].p, guard[g].p[q].d});
-        for (int e = 0; e < 3; ++e) hull_in_.push_back({t.p[e], t.a[e]});
+        for (int q = 0; q < guard[g].size; ++q)
+          hull_in_.push_back({guard[g].p[q].p, guard[g].p[q].d, guard[g].p[q].stable});
+        for (int e = 0; e < 3; ++e) hull_in_.push_back({t.p[e], t.a[e], true});
         convex_hull(hull_in_, hull_);
         for (std::size_t i = 0; i < hull_.size() && ok; ++i) {
           const PointWithD &a = hull_[i], &b = hull_[(i + 1) % hull_.size()];
           bool own = false;  // a side of the triangle itself: inside the cell by construction
           for (int e = 0; e < 3 && !own; ++e) own = (*a.p == *t.p[e] && *b.p == *t.p[(e + 1) % 3]);
-          if (!own) ok = s_.ring().contains_segment(*a.p, a.d, *b.p, b.d);
+          if (!own) ok = side_inside(a, b);
         }
         if (ok && key) s_.note_cover_check_passed(key);
       }
