@@ -468,5 +468,61 @@ TEST(Prove, MoreGuardsWhereNoZoneRadiusIsProved) {
   EXPECT_GT(more, 0);
 }
 
+
+/// A strategy remembers the stretches of a leg a triangle was seen whole from as the union of the
+/// intervals that passed: a stretch within it passes, one reaching past it does not.
+TEST(Strategy, StretchChecksRememberTheUnionOfWhatPassed) {
+  const Report r = solve_polygon(h1(), {});
+  const CellStrategy s(guard_cells(r)[0]);
+  EXPECT_FALSE(s.stretch_check_passed(5, 0, 0.2, 0.25));
+  s.note_stretch_check_passed(5, 0, 0.1, 0.3);
+  s.note_stretch_check_passed(5, 0, 0.5, 0.7);
+  EXPECT_TRUE(s.stretch_check_passed(5, 0, 0.15, 0.25));
+  EXPECT_TRUE(s.stretch_check_passed(5, 0, 0.5, 0.7));
+  EXPECT_FALSE(s.stretch_check_passed(5, 0, 0.25, 0.55));  // across the gap
+  EXPECT_FALSE(s.stretch_check_passed(5, 0, 0.05, 0.2));   // below the first
+  EXPECT_FALSE(s.stretch_check_passed(5, 1, 0.15, 0.25));  // another leg
+  EXPECT_FALSE(s.stretch_check_passed(6, 0, 0.15, 0.25));  // another triangle
+  s.note_stretch_check_passed(5, 0, 0.3, 0.5);  // touches both: one interval
+  EXPECT_TRUE(s.stretch_check_passed(5, 0, 0.1, 0.7));
+  EXPECT_FALSE(s.stretch_check_passed(5, 0, 0.1, 0.71));
+  const CellStrategy copy = s;  // copies share what was remembered
+  EXPECT_TRUE(copy.stretch_check_passed(5, 0, 0.2, 0.6));
+}
+
+/// What a strategy remembers across proofs at other radii (first triangles, radius-free premises,
+/// sight checks of the hub, spoke ends and stretches) changes no proof: on one strategy whose radii
+/// go down and up again, every proof's verdict, reason, counterexample, leaves and triangles tested
+/// are those of a proof on a fresh strategy.
+TEST(Prove, ProofsOnOneStrategyAtManyRadiiAreThoseOfFreshOnes) {
+  const Report r = solve_file(test::data_path("agplib/randsimple-500-1.pol"), {});
+  int mobile = 0, compared = 0, failed = 0;
+  for (const GuardCell& c : guard_cells(r)) {
+    if (c.kind != GuardKind::kMobile || mobile++ >= 12) continue;
+    CellStrategy shared(c);
+    for (double s : {1.0, 1.5, 1.3, 1.2, 1.1, 0.6, 1.25, 1.05, 2.0, 1.0}) {
+      std::vector<double> radii = c.radii;
+      for (double& x : radii) x *= s;
+      GuardCell d = c;
+      d.radii = radii;
+      d.speed_ratio = proved_speed_ratio(d.roadmap, radii);
+      shared.set_radii(radii, d.speed_ratio);
+      EXPECT_EQ(shared.proved_speed_ratio(radii), d.speed_ratio);
+      const CellProof a = prove_cell(shared, {}), b = prove_cell(CellStrategy(d), {});
+      ASSERT_EQ(a.verdict, b.verdict) << "scale " << s;
+      EXPECT_EQ(a.reason, b.reason);
+      EXPECT_EQ(a.subcells, b.subcells);
+      EXPECT_EQ(a.tested, b.tested);
+      ASSERT_EQ(a.counterexample.has_value(), b.counterexample.has_value());
+      if (a.counterexample) EXPECT_EQ(*a.counterexample, *b.counterexample);
+      ++compared;
+      failed += a.verdict == ProofVerdict::kFailed;
+    }
+  }
+  EXPECT_GE(mobile, 3);
+  EXPECT_GT(failed, 0);                // larger zones were refuted
+  EXPECT_GT(compared - failed, 0);     // and some proved
+}
+
 }  // namespace
 }  // namespace guardspeed

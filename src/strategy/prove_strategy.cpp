@@ -265,6 +265,9 @@ struct GuardPoint {
 struct GuardGroup {
   std::array<GuardPoint, 2> p;
   int size = 0;
+  // A straight stretch of leg `leg` of spoke `spoke` between arc lengths u0 <= u1 (leg -1: not one).
+  int spoke = -1, leg = -1;
+  double u0 = 0, u1 = 0;
   static GuardGroup one(const GuardPoint& a) { return {{a, a}, 1}; }
   static GuardGroup two(const GuardPoint& a, const GuardPoint& b) { return {{a, b}, 2}; }
 };
@@ -571,7 +574,13 @@ class Prover {
       const GuardPoint from = cum[i - 1] >= a0 ? GuardPoint{&pts[i - 1], to_double(pts[i - 1])} : stretch_point(j, a0);
       const bool last = cum[i] >= a1 || i + 1 == cum.size();
       const GuardPoint to = last ? stretch_point(j, a1) : GuardPoint{&pts[i], to_double(pts[i])};
-      out.push_back(GuardGroup::two(from, to));
+      GuardGroup group = GuardGroup::two(from, to);
+      // Its ends are the leg's points at these arc lengths (CellStrategy::point_at on leg i).
+      group.spoke = j;
+      group.leg = static_cast<int>(i) - 1;
+      group.u0 = std::max(a0, cum[i - 1]);
+      group.u1 = last ? a1 : cum[i];
+      out.push_back(group);
       tags.push_back({GuardSetTag::kStretch, j, static_cast<int>(i) - 1});
       if (last) break;
     }
@@ -766,6 +775,9 @@ class Prover {
       for (std::size_t g = 0; g < guard.size() && ok; ++g) {
         const std::uint64_t key = kinds[g] >= -1 ? cover_key(t, kinds[g]) : 0;
         if (key && s_.cover_check_passed(key)) continue;  // passed in a proof at other radii
+        const GuardGroup& group = guard[g];
+        const std::uint64_t stretch_key = group.leg >= 0 ? cover_key(t, group.spoke) : 0;
+        if (stretch_key && s_.stretch_check_passed(stretch_key, group.leg, group.u0, group.u1)) continue;
         hull_in_.clear();
         for (int q = 0; q < guard[g].size; ++q)
           hull_in_.push_back({guard[g].p[q].p, guard[g].p[q].d, guard[g].p[q].stable});
@@ -778,6 +790,7 @@ class Prover {
           if (!own) ok = side_inside(a, b);
         }
         if (ok && key) s_.note_cover_check_passed(key);
+        if (ok && stretch_key) s_.note_stretch_check_passed(stretch_key, group.leg, group.u0, group.u1);
       }
       if (ok) {
         ++out_.subcells;

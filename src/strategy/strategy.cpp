@@ -225,6 +225,35 @@ RoadmapPosition CellStrategy::advance(const RoadmapPosition& from, const Roadmap
   return {to.spoke, step - lf};
 }
 
+bool CellStrategy::stretch_check_passed(std::uint64_t key, int leg, double u0, double u1) const {
+  const std::lock_guard<std::mutex> lock(cover_->mutex);
+  const auto found = cover_->stretches.find({key, leg});
+  if (found == cover_->stretches.end()) return false;
+  const std::vector<std::pair<double, double>>& v = found->second;
+  // The last interval starting at or before u0 must reach u1.
+  auto it = std::upper_bound(v.begin(), v.end(), std::make_pair(u0, HUGE_VAL));
+  return it != v.begin() && std::prev(it)->second >= u1;
+}
+
+void CellStrategy::note_stretch_check_passed(std::uint64_t key, int leg, double u0, double u1) const {
+  const std::lock_guard<std::mutex> lock(cover_->mutex);
+  std::vector<std::pair<double, double>>& v = cover_->stretches[{key, leg}];
+  // Merge [u0, u1] with the intervals it meets (touching ones too: their union is one stretch).
+  std::vector<std::pair<double, double>> out;
+  out.reserve(v.size() + 1);
+  std::size_t i = 0;
+  while (i < v.size() && v[i].second < u0) out.push_back(v[i++]);
+  double lo = u0, hi = u1;
+  while (i < v.size() && v[i].first <= hi) {
+    lo = std::min(lo, v[i].first);
+    hi = std::max(hi, v[i].second);
+    ++i;
+  }
+  out.emplace_back(lo, hi);
+  while (i < v.size()) out.push_back(v[i++]);
+  v = std::move(out);
+}
+
 double CellStrategy::spoke_ratio_bound(int j, double r) const {
   std::call_once(cover_->lengths_once, [this] {
     for (const Spoke& spoke : cell_.roadmap.spokes) cover_->lengths.emplace_back(spoke.path.points);

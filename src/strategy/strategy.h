@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -120,6 +121,13 @@ class CellStrategy {
     const std::lock_guard<std::mutex> lock(cover_->mutex);
     cover_->passed.insert(key);
   }
+  /// The same for a triangle (key) seen whole from straight stretches of one leg of a spoke,
+  /// given by their arc-length ends u0 <= u1 on that leg (the stretch's points depend on them
+  /// alone, monotonically). The hull of a triangle and a segment is the union of the hulls of the
+  /// triangle and the segment's parts, so a stretch within the union of stretches that passed
+  /// passes too, at any radii.
+  bool stretch_check_passed(std::uint64_t key, int leg, double u0, double u1) const;
+  void note_stretch_check_passed(std::uint64_t key, int leg, double u0, double u1) const;
 
  private:
   struct CoverCache {
@@ -127,6 +135,17 @@ class CellStrategy {
     std::vector<CoverTriangle> triangles;
     std::mutex mutex;
     std::unordered_set<std::uint64_t> passed;
+    struct LegKey {
+      std::uint64_t key;
+      int leg;
+      bool operator==(const LegKey& o) const { return key == o.key && leg == o.leg; }
+    };
+    struct LegHash {
+      std::size_t operator()(const LegKey& k) const { return std::hash<std::uint64_t>()(k.key * 64 + k.leg); }
+    };
+    /// Per triangle and leg: disjoint arc-length intervals, sorted, each a union of stretches
+    /// that passed.
+    std::unordered_map<LegKey, std::vector<std::pair<double, double>>, LegHash> stretches;
     std::once_flag radius_free_once;
     std::shared_ptr<const void> radius_free;
     std::once_flag lengths_once;
