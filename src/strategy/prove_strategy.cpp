@@ -256,7 +256,7 @@ struct PairHash {
 
 /// A point of a guard set (not copied) with its doubles (to_double).
 struct GuardPoint {
-  const Point* p;
+  const Point* p = nullptr;  // null: not built yet (Prover::materialize)
   PointD d;
   bool stable = true;  // false for a leaf's scratch point (a stretch end)
 };
@@ -571,9 +571,10 @@ class Prover {
     }
     for (std::size_t i = 1; i < cum.size(); ++i) {
       if (cum[i] < a0 && i + 1 < cum.size()) continue;
-      const GuardPoint from = cum[i - 1] >= a0 ? GuardPoint{&pts[i - 1], to_double(pts[i - 1])} : stretch_point(j, a0);
+      // An end inside the leg is built only if its sight check is not already known (materialize).
+      const GuardPoint from = cum[i - 1] >= a0 ? GuardPoint{&pts[i - 1], to_double(pts[i - 1])} : GuardPoint{};
       const bool last = cum[i] >= a1 || i + 1 == cum.size();
-      const GuardPoint to = last ? stretch_point(j, a1) : GuardPoint{&pts[i], to_double(pts[i])};
+      const GuardPoint to = last ? GuardPoint{} : GuardPoint{&pts[i], to_double(pts[i])};
       GuardGroup group = GuardGroup::two(from, to);
       // Its ends are the leg's points at these arc lengths (CellStrategy::point_at on leg i).
       group.spoke = j;
@@ -584,6 +585,12 @@ class Prover {
       tags.push_back({GuardSetTag::kStretch, j, static_cast<int>(i) - 1});
       if (last) break;
     }
+  }
+
+  /// Builds the ends of a stretch that spoke_stretch left to build (at its arc lengths u0, u1).
+  void materialize(GuardGroup& group) {
+    if (group.size == 2 && !group.p[0].p) group.p[0] = stretch_point(group.spoke, group.u0);
+    if (group.size == 2 && !group.p[1].p) group.p[1] = stretch_point(group.spoke, group.u1);
   }
 
   /// The exact point at arc length a of spoke j, in this leaf's scratch.
@@ -775,9 +782,10 @@ class Prover {
       for (std::size_t g = 0; g < guard.size() && ok; ++g) {
         const std::uint64_t key = kinds[g] >= -1 ? cover_key(t, kinds[g]) : 0;
         if (key && s_.cover_check_passed(key)) continue;  // passed in a proof at other radii
-        const GuardGroup& group = guard[g];
+        GuardGroup& group = guard[g];
         const std::uint64_t stretch_key = group.leg >= 0 ? cover_key(t, group.spoke) : 0;
         if (stretch_key && s_.stretch_check_passed(stretch_key, group.leg, group.u0, group.u1)) continue;
+        materialize(group);
         hull_in_.clear();
         for (int q = 0; q < guard[g].size; ++q)
           hull_in_.push_back({guard[g].p[q].p, guard[g].p[q].d, guard[g].p[q].stable});
@@ -797,7 +805,8 @@ class Prover {
         if (o_.keep_certificate) {
           ProofSubcell leaf;
           leaf.triangle = {*t.p[0], *t.p[1], *t.p[2]};
-          for (const GuardGroup& group : guard) {
+          for (GuardGroup& group : guard) {
+            materialize(group);
             leaf.guard.emplace_back();
             for (int q = 0; q < group.size; ++q) leaf.guard.back().push_back(*group.p[q].p);
           }
