@@ -1,6 +1,5 @@
 #include "strategy/prove_strategy.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -294,6 +293,9 @@ class Prover {
   std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
   std::vector<PointWithD> hull_in_, hull_;  // scratch for the hulls of cover()
   std::deque<Point> midpoints_;  // the corners split() makes (a deque: they do not move)
+  std::deque<Point> stretch_;    // the stretch ends of the current leaf, reused leaf after leaf
+  std::size_t stretch_used_ = 0;
+  PointD hub_d_;                 // to_double of the hub
   // Hull sides between points that stay put (triangle corners, the hub, spoke ends and bends)
   // tested in this proof: neighbouring triangles share them. Keyed by the two addresses.
   std::unordered_map<std::pair<const Point*, const Point*>, bool, PairHash> sides_;
@@ -308,9 +310,6 @@ class Prover {
     sides_.emplace(key, in);
     return in;
   }
-  std::deque<Point> stretch_;    // the stretch ends of the current leaf, reused leaf after leaf
-  std::size_t stretch_used_ = 0;
-  PointD hub_d_;                 // to_double of the hub
 
   static Point centroid(const Tri& t) {
     Point c;
@@ -602,8 +601,8 @@ class Prover {
   }
 
   /// Exact check of one intruder position; true (and the proof failed) when it is hidden.
-  bool hidden(const Point& x) {
-    if (!guard_misses(s_, x)) return false;
+  bool hidden(const Point& x, const PointD& xd) {
+    if (!guard_misses(s_, x, xd)) return false;
     fail("visibility", x, s_.point_at(s_.position_of(x)));
     return true;
   }
@@ -818,9 +817,9 @@ class Prover {
         continue;
       }
       const Point centre = centroid(t);
-      if (hidden(centre)) return;
+      if (hidden(centre, to_double(centre))) return;
       for (int i = 0; i < 3; ++i)  // a corner shared with a triangle probed before is not probed again
-        if (!((t.checked >> i) & 1u) && hidden(*t.p[i])) return;
+        if (!((t.checked >> i) & 1u) && hidden(*t.p[i], t.a[i])) return;
       t.checked = 7;
       split(t, queue);
     }
@@ -834,8 +833,9 @@ CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options) 
   return Prover(strategy, options).run();
 }
 
-bool guard_misses(const CellStrategy& strategy, const Point& x) {
-  const PointD xd = to_double(x);
+bool guard_misses(const CellStrategy& strategy, const Point& x) { return guard_misses(strategy, x, to_double(x)); }
+
+bool guard_misses(const CellStrategy& strategy, const Point& x, const PointD& xd) {
   thread_local Point g;
   strategy.point_at(strategy.position_of(x, xd), g);
   return !strategy.ring().contains_segment(x, xd, g, to_double(g));

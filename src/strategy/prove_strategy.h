@@ -91,6 +91,8 @@ CellProof prove_cell(const CellStrategy& strategy, const ProofOptions& options);
 /// counterexample, as prove_cell would report it). Cheap: one map evaluation and one sight line,
 /// so a counterexample found at one zone scale is tried first at the next.
 bool guard_misses(const CellStrategy& strategy, const Point& x);
+/// The same with x's doubles given (`xd` is to_double(x)).
+bool guard_misses(const CellStrategy& strategy, const Point& x, const PointD& xd);
 
 /// Exact: x lies in the cell, outside every pocket, strictly inside two zones or more. The map
 /// jumps there, and so on a neighbourhood of x: no proof at these radii can pass (prove_cell
