@@ -1,5 +1,6 @@
 #include "report/write_geojson.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/exact_geometry.h"
@@ -71,6 +72,7 @@ json report_to_geojson(const Report& r) {
                                           {"source", r.path},
                                           {"n", r.cut ? r.cut->input_vertices() : r.polygon.size()},
                                           {"holes", r.holes},
+                                          {"plan_kind", r.plan_kind()},
                                           {"guards", r.guards_total},
                                           {"speed_ratio", r.speed_ratio},
                                           {"guard_speed", mul_up(r.speed_ratio, r.evader_speed)},
@@ -86,6 +88,14 @@ json report_to_geojson(const Report& r) {
          {"speed_ratio", piece_speed_ratio(r.mobile[k])},
          {"verification", verified ? verify_status_name(r.verification[k].status) : std::string("skipped")}}));
   }
+  // The guards are the delivered plan's: a cell plan's guards, or a static cover's (or mixed
+  // plan's) static guards, patrols and the mobile guards of its mobile cells. Every cell is
+  // written, `in_plan` saying whether its own guards are the plan's.
+  const cover::StaticCover* delivered_cover = r.cover_delivered && r.static_cover ? &*r.static_cover : nullptr;
+  const auto in_plan = [&](std::size_t cell) {
+    return !delivered_cover || std::find(r.cover_mobile_cells.begin(), r.cover_mobile_cells.end(),
+                                         static_cast<int>(cell)) != r.cover_mobile_cells.end();
+  };
   int guard_id = 0;
   for (std::size_t i = 0; i < r.cells.size(); ++i) {
     const MergedCell& c = r.cells[i];
@@ -95,7 +105,9 @@ json report_to_geojson(const Report& r) {
                                 {"pieces", list_text(c.pieces)},
                                 {"guards", c.guards.size()},
                                 {"speed_ratio", c.speed_ratio},
-                                {"verification", verify_status_name(verify_status_of(c.check.proof))}}));
+                                {"verification", verify_status_name(verify_status_of(c.check.proof))},
+                                {"in_plan", in_plan(i)}}));
+    if (!in_plan(i)) continue;
     for (const GuardCell& g : c.guards) {
       const int id = guard_id++;
       if (g.kind == GuardKind::kStatic) {
@@ -129,6 +141,33 @@ json report_to_geojson(const Report& r) {
                                     {"note", "the band round the shadow ray; the zone is its part in the cell, outside the pocket"}}));
       }
     }
+  }
+  if (delivered_cover) {
+    // The cover's static guards and patrols, then the pieces of its proof, each with the guard
+    // (the feature's `guard`) that sees it whole.
+    const int first = guard_id;
+    const cover::StaticCover& s = *delivered_cover;
+    std::vector<int> pieces(s.guards.size() + s.patrols.size(), 0);
+    for (const cover::CoverPiece& p : s.pieces) ++pieces[p.patrol >= 0 ? s.guards.size() + p.patrol : p.guard];
+    for (std::size_t i = 0; i < s.guards.size(); ++i)
+      features.push_back(feature({{"type", "Point"}, {"coordinates", position(s.guards[i])}},
+                                 {{"kind", "static_guard"},
+                                  {"guard", guard_id++},
+                                  {"speed_ratio", 0.0},
+                                  {"cover_pieces", pieces[i]}}));
+    for (std::size_t i = 0; i < s.patrols.size(); ++i)
+      features.push_back(feature({{"type", "LineString"},
+                                  {"coordinates", json::array({position(s.patrols[i].a), position(s.patrols[i].b)})}},
+                                 {{"kind", "patrol"},
+                                  {"guard", guard_id++},
+                                  {"speed_ratio", s.patrols[i].speed_ratio},
+                                  {"cover_pieces", pieces[s.guards.size() + i]},
+                                  {"note", "a guard at the point of the segment nearest to the intruder"}}));
+    for (const cover::CoverPiece& p : s.pieces)
+      features.push_back(feature(polygon(p.polygon),
+                                 {{"kind", "cover_piece"},
+                                  {"guard", first + (p.patrol >= 0 ? static_cast<int>(s.guards.size()) + p.patrol : p.guard)},
+                                  {"triangle", p.triangle}}));
   }
   if (r.frame_exponent != 0)  // the stages' frame back to the input's: coordinates and lengths
     for (json& f : features) {

@@ -2,7 +2,9 @@
 /// @file write_geojson.h
 /// Stage 9, report: the plan as GeoJSON for GIS tools (QGIS, GeoPandas): one FeatureCollection
 /// whose features carry a "kind" property: "floor_plan", "piece", "cell", "static_guard",
-/// "hub", "spoke", "pocket", "zone". Coordinates are the input's, rounded to the nearest double.
+/// "hub", "spoke", "pocket", "zone", and for a delivered static cover or mixed plan "patrol" and
+/// "cover_piece". The guards are the delivered plan's. Coordinates are the input's, rounded to the
+/// nearest double.
 #include <nlohmann/json.hpp>
 #include <ostream>
 

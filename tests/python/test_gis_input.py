@@ -236,11 +236,14 @@ def test_multipolygon_parts_and_wkt_parts_are_plans(tmp_path):
     assert json.loads(run(CLI, "solve", mp, "--feature", "wing.2", "--json", "-", "-q").stdout)["input"]["n"] == 3
 
 
-def test_gpkg_output_round_trips_through_gdal_and_geopandas(tmp_path, written):
+# The cell plan, and a delivered static cover (its guards, patrols and proof pieces as layers).
+@pytest.mark.parametrize("extra", [[], ["--max-speed-ratio", "0"]], ids=["cells", "static-cover"])
+def test_gpkg_output_round_trips_through_gdal_and_geopandas(tmp_path, written, extra):
     geopandas = pytest.importorskip("geopandas")
     out, gj = tmp_path / "plan_out.gpkg", tmp_path / "plan_out.geojson"
-    run(CLI, "solve", written["gpkg"], "-q", "--gpkg", out, "--geojson", gj)
+    run(CLI, "solve", written["gpkg"], "-q", "--gpkg", out, "--geojson", gj, *extra)
     g = json.load(open(gj))
+    assert ("cover_piece" in {f["properties"]["kind"] for f in g["features"]}) == bool(extra)
     layers = run("ogrinfo", "-q", out).stdout
     kinds = []
     for f in g["features"]:
@@ -260,6 +263,9 @@ def test_gpkg_output_round_trips_through_gdal_and_geopandas(tmp_path, written):
             assert json.loads(json.dumps(geom["coordinates"])) == f["geometry"]["coordinates"]  # exact doubles
             if kind == "cell":
                 assert row["pieces"] == f["properties"]["pieces"]
+                assert bool(row["in_plan"]) == f["properties"]["in_plan"]
+            if kind in ("static_guard", "patrol", "cover_piece"):
+                assert row["guard"] == f["properties"]["guard"]
     # The GeoPackage converts on to Shapefile and FlatGeobuf.
     run("ogr2ogr", "-f", "ESRI Shapefile", tmp_path / "cells.shp", out, "cells")
     run("ogr2ogr", "-f", "FlatGeobuf", tmp_path / "cells.fgb", out, "cells")

@@ -71,6 +71,51 @@ def test_geojson_features_and_floor_plan_read_back():
         assert again["guards_total"] == r["guards_total"]
 
 
+# A delivered static cover (office at cap 0) and a mixed plan with patrols and mobile cells
+# (randsimple-200-1): the GeoJSON's guards are the delivered plan's, not the cell plan's.
+@pytest.mark.parametrize("path,extra", [
+    (OFFICE, ["--max-speed-ratio", "0"]),
+    (os.path.join(DATA, "agplib/randsimple-200-1.pol"), ["--max-speed-ratio", "1e12", "--plan", "fewest"])],
+    ids=["static-cover", "mixed"])
+def test_geojson_of_a_delivered_cover_has_the_covers_guards(path, extra):
+    with tempfile.TemporaryDirectory() as tmp:
+        out = os.path.join(tmp, "plan.geojson")
+        subprocess.run([CLI, "solve", path, "--geojson", out, "--json", os.path.join(tmp, "r.json"), "-q"] + extra,
+                       check=True)
+        g = json.load(open(out))
+        r = json.load(open(os.path.join(tmp, "r.json")))
+        c = r["static_cover"]
+        assert c["delivered"] and r["plan_kind"] in ("static-cover", "mixed")
+        by_kind = {}
+        for f in g["features"]:
+            by_kind.setdefault(f["properties"]["kind"], []).append(f)
+        assert by_kind["floor_plan"][0]["properties"]["plan_kind"] == r["plan_kind"]
+        statics = by_kind.get("static_guard", [])
+        hubs = by_kind.get("hub", [])
+        patrols = by_kind.get("patrol", [])
+        assert len(statics) + len(hubs) + len(patrols) == r["guards_total"]
+        assert len(statics) == len(c["guards"]) and len(patrols) == len(c["patrols"])
+        assert len(hubs) == len(c["mobile_cells"])
+        # The static guards stand where the cover's do; the hubs are those of its mobile cells.
+        assert [f["geometry"]["coordinates"] for f in statics] == [guard["position"] for guard in c["guards"]]
+        assert sorted(f["properties"]["cell"] for f in hubs) == sorted(c["mobile_cells"])
+        in_plan = [f["properties"]["cell"] for f in by_kind["cell"] if f["properties"]["in_plan"]]
+        assert sorted(in_plan) == sorted(c["mobile_cells"])
+        # Every piece of the proof, each seen by one of the plan's static guards or patrols.
+        pieces = by_kind["cover_piece"]
+        assert len(pieces) == c["proof_pieces"]
+        ids = {f["properties"]["guard"]: f for f in statics + patrols}
+        assert len(ids) == len(statics) + len(patrols)
+        held = {}
+        for f in pieces:
+            assert f["properties"]["guard"] in ids
+            held[f["properties"]["guard"]] = held.get(f["properties"]["guard"], 0) + 1
+        for gid, f in ids.items():
+            assert f["properties"]["cover_pieces"] == held.get(gid, 0) > 0
+        if "mixed" in r["plan_kind"]:
+            assert patrols and hubs  # this plan has both: the test sees each kind
+
+
 def test_decimals_round_trip():
     # 9.8 is 49/5 exactly; the report prints the nearest double, 9.8, not 9.799999999999999.
     with tempfile.TemporaryDirectory() as tmp:
