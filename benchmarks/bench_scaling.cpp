@@ -8,9 +8,11 @@
 // generated stars (`guardspeed generate star --seed 1`) read from a WKT file, against a process
 // that reads, validates and runs CGAL's constrained triangulation of the same file, in CPU time,
 // 10^3 up to --solve-max vertices, and the growth exponent fitted from 10^4 up (issue 24).
+// `--family comb` takes generated combs (`guardspeed generate comb --teeth n/4`) instead: their
+// teeth keep one shape at every size, where a star's spikes get thinner as n grows.
 //
 // usage: bench_scaling [--quick] [--csv FILE]
-//        bench_scaling --solve [--solve-max N]
+//        bench_scaling --solve [--solve-max N] [--family star|comb]
 //   --quick   fewer repetitions and no 100,000-vertex fixtures (a smoke run)
 //   --solve-max N   the largest star (default 100000; 1000000 takes about 5 minutes)
 #include <algorithm>
@@ -145,7 +147,7 @@ double fitted_exponent(const std::vector<double>& x, const std::vector<double>& 
 }
 
 /// The --solve table: default solve against read + validate + CDT, CPU seconds, one run each.
-int solve_table(int max_n) {
+int solve_table(int max_n, const std::string& family) {
   const std::string dir = "/tmp/guardspeed-bench-scaling-" + std::to_string(::getpid());
   std::filesystem::create_directories(dir);
   struct SolveRow {
@@ -155,14 +157,14 @@ int solve_table(int max_n) {
   };
   std::vector<SolveRow> rows;
   for (int n = 1000; n <= max_n; n *= 10) {
-    const std::string path = dir + "/star-" + std::to_string(n) + ".wkt";
+    const std::string path = dir + "/" + family + "-" + std::to_string(n) + ".wkt";
     {
       std::ofstream out(path);
-      out << polygon_wkt(star_polygon(n, 1));
+      out << polygon_wkt(family == "comb" ? random_comb_polygon(n / 4, 1) : star_polygon(n, 1));
     }
     std::cerr << "bench_scaling --solve: " << n << " vertices\n";
     SolveRow row;
-    row.n = n;
+    row.n = validate_polygon(read_polygon(path)).size();
     double t0 = cpu_seconds();
     {
       const Polygon polygon = validate_polygon(read_polygon(path));
@@ -194,6 +196,7 @@ int solve_table(int max_n) {
     worst = std::max(worst, r.solve / r.cdt);
     if (r.n >= 10000) xs.push_back(r.n), ys.push_back(r.solve);
   }
+  std::printf("%s, ", family == "comb" ? "generated combs (n/4 teeth)" : "generated stars");
   std::printf("CPU seconds, one run each, one thread; cdt = read + validate + CGAL CDT of the same WKT file; "
               "ratio = solve / cdt (goal <= 10: worst %.1f)\n", worst);
   if (xs.size() >= 2)
@@ -207,7 +210,7 @@ int main(int argc, char** argv) {
   guardspeed::bench::require_data("bench_scaling");
   bool quick = false, solve = false;
   int solve_max = 100000;
-  std::string csv_path;
+  std::string csv_path, family = "star";
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--quick")) {
       quick = true;
@@ -215,14 +218,17 @@ int main(int argc, char** argv) {
       solve = true;
     } else if (!std::strcmp(argv[i], "--solve-max") && i + 1 < argc) {
       solve_max = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--family") && i + 1 < argc &&
+               (!std::strcmp(argv[i + 1], "star") || !std::strcmp(argv[i + 1], "comb"))) {
+      family = argv[++i];
     } else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) {
       csv_path = argv[++i];
     } else {
-      std::cerr << "usage: bench_scaling [--quick] [--csv FILE] | --solve [--solve-max N]\n";
+      std::cerr << "usage: bench_scaling [--quick] [--csv FILE] | --solve [--solve-max N] [--family star|comb]\n";
       return 1;
     }
   }
-  if (solve) return solve_table(std::min(solve_max, 1000000));
+  if (solve) return solve_table(std::min(solve_max, 1000000), family);
   const std::string data = GUARDSPEED_DATA_DIR;
   std::vector<Fixture> fixtures;
   for (const char* f : {"randsimple-20-1", "randsimple-60-1", "randsimple-200-1", "randsimple-500-1",
