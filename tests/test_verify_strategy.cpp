@@ -490,34 +490,8 @@ TEST(Strategy, StretchChecksRememberTheUnionOfWhatPassed) {
   EXPECT_TRUE(copy.stretch_check_passed(5, 0, 0.2, 0.6));
 }
 
-/// A subdivision point is built once per key and kept at one address, shared by copies.
-TEST(Strategy, SubdivisionPointsAreBuiltOncePerKey) {
-  const Report r = solve_file(test::data_path("agplib/randsimple-200-1.pol"), {});
-  const CellStrategy s(guard_cells(r).front());
-  int built = 0;
-  const auto make = [&built](int v) {
-    return [&built, v](CellStrategy::SubdivisionPoint& p) {
-      ++built;
-      p.p = Point{Rational(v), Rational(v, 3)};
-      p.d = to_double(p.p);
-    };
-  };
-  const CellStrategy::SubdivisionPoint& a = s.subdivision_point(7, make(1));
-  const CellStrategy::SubdivisionPoint& b = s.subdivision_point(8, make(2));
-  EXPECT_EQ(built, 2);
-  EXPECT_EQ(&s.subdivision_point(7, make(5)), &a);  // not built again
-  EXPECT_EQ(built, 2);
-  EXPECT_EQ(a.p, (Point{Rational(1), Rational(1, 3)}));
-  EXPECT_EQ(b.p, (Point{Rational(2), Rational(2, 3)}));
-  EXPECT_EQ(a.d.y, to_double(Rational(1, 3)));
-  for (int k = 0; k < 1000; ++k) s.subdivision_point(100 + k, make(k));  // rehashes: a stays put
-  const CellStrategy copy = s;
-  EXPECT_EQ(&copy.subdivision_point(7, make(9)), &a);
-  EXPECT_EQ(built, 1002);
-}
-
 /// What a strategy remembers across proofs at other radii (first triangles, radius-free premises,
-/// sight checks of the hub, spoke ends and stretches, the subdivision's points) changes no proof: on one strategy whose radii
+/// sight checks of the hub, spoke ends and stretches) changes no proof: on one strategy whose radii
 /// go down and up again, every proof's verdict, reason, counterexample, leaves and triangles tested
 /// are those of a proof on a fresh strategy.
 TEST(Prove, ProofsOnOneStrategyAtManyRadiiAreThoseOfFreshOnes) {

@@ -166,13 +166,6 @@ std::uint64_t cover_key(const Tri& t, int group) {
   return t.path | std::uint64_t{t.root} << 49 | std::uint64_t(group + 1) << 59;
 }
 
-/// The key of a point of the subdivision below triangle t (CellStrategy::subdivision_point):
-/// `what` 0 the midpoint t is bisected at, 1 t's centroid; 0 when it would not fit.
-std::uint64_t point_key(const Tri& t, int what) {
-  if (t.root >= (1u << 10) || t.path >= (std::uint64_t{1} << 49)) return 0;
-  return t.path | std::uint64_t{t.root} << 49 | std::uint64_t(what + 1) << 59;
-}
-
 /// Cuts the pocket `pocket` (corner, then its side of the ray, then the ray's end, or corner,
 /// end, then its side) off the ring `rest` along its ray. False when it is not a side of it.
 bool cut_pocket(std::vector<Point>& rest, const std::vector<Point>& pocket, const Point& corner, const Point& end) {
@@ -299,8 +292,7 @@ class Prover {
   std::vector<SpokeData> spokes_;
   std::vector<std::pair<int, int>> overlapping_;  // zone pairs that may meet outside the pockets
   std::vector<PointWithD> hull_in_, hull_;  // scratch for the hulls of cover()
-  std::deque<Point> midpoints_;  // the corners split() makes past the strategy's keys (a deque: they do not move)
-  CellStrategy::SubdivisionPoint centre_;  // a centroid past the strategy's keys
+  std::deque<Point> midpoints_;  // the corners split() makes (a deque: they do not move)
   std::deque<Point> stretch_;    // the stretch ends of the current leaf, reused leaf after leaf
   std::size_t stretch_used_ = 0;
   PointD hub_d_;                 // to_double of the hub
@@ -319,16 +311,11 @@ class Prover {
     return in;
   }
 
-  /// t's centroid, exact, with its to_double (kept by the strategy for proofs at other radii).
-  const CellStrategy::SubdivisionPoint& centroid(const Tri& t) {
-    const auto make = [&t](CellStrategy::SubdivisionPoint& c) {
-      mean3(c.p.x, t.p[0]->x, t.p[1]->x, t.p[2]->x);
-      mean3(c.p.y, t.p[0]->y, t.p[1]->y, t.p[2]->y);
-      c.d = to_double(c.p);
-    };
-    if (const std::uint64_t key = point_key(t, 1)) return s_.subdivision_point(key, make);
-    make(centre_);
-    return centre_;
+  static Point centroid(const Tri& t) {
+    Point c;
+    mean3(c.x, t.p[0]->x, t.p[1]->x, t.p[2]->x);
+    mean3(c.y, t.p[0]->y, t.p[1]->y, t.p[2]->y);
+    return c;
   }
 
   PointD frame(const Point& p) const { return frame_double(p, origin_); }
@@ -644,23 +631,13 @@ class Prover {
       if (l > best) best = l, e = i;
     }
     const int a = e, b = (e + 1) % 3, c = (e + 2) % 3;
-    const auto make = [&](CellStrategy::SubdivisionPoint& mp) {
-      midpoint(mp.p.x, t.p[a]->x, t.p[b]->x);
-      midpoint(mp.p.y, t.p[a]->y, t.p[b]->y);
-      mp.d = to_double(mp.p);
-    };
-    const Point* m = nullptr;
-    PointD ma;
-    if (const std::uint64_t key = point_key(t, 0)) {
-      const CellStrategy::SubdivisionPoint& mp = s_.subdivision_point(key, make);
-      m = &mp.p, ma = mp.d;
-    } else {
-      CellStrategy::SubdivisionPoint mp;
-      make(mp);
-      midpoints_.push_back(std::move(mp.p));
-      m = &midpoints_.back(), ma = mp.d;
-    }
+    midpoints_.emplace_back();
+    Point& mp = midpoints_.back();
+    midpoint(mp.x, t.p[a]->x, t.p[b]->x);
+    midpoint(mp.y, t.p[a]->y, t.p[b]->y);
+    const Point* m = &mp;
     const PointD md{(t.d[a].x + t.d[b].x) / 2, (t.d[a].y + t.d[b].y) / 2};
+    const PointD ma = to_double(mp);
     const auto bit = [&t](int i, int to) { return ((t.checked >> i) & 1u) << to; };
     queue.push_back(Tri{{t.p[a], m, t.p[c]}, {t.d[a], md, t.d[c]}, {t.a[a], ma, t.a[c]}, t.depth + 1, t.pocket,
                         bit(a, 0) | bit(c, 2), t.root, t.path << 1});
@@ -791,7 +768,7 @@ class Prover {
         for (const auto& [a, b] : overlapping_)
           if (active[a] && active[b]) ambiguous = true;
         if (ambiguous) {
-          const Point& x = centroid(t).p;
+          const Point x = centroid(t);
           for (const auto& [a, b] : overlapping_)
             if (active[a] && active[b] && tie_witness(x, a, b)) return;
           split(t, queue);
@@ -839,8 +816,8 @@ class Prover {
         }
         continue;
       }
-      const CellStrategy::SubdivisionPoint& centre = centroid(t);
-      if (hidden(centre.p, centre.d)) return;
+      const Point centre = centroid(t);
+      if (hidden(centre, to_double(centre))) return;
       for (int i = 0; i < 3; ++i)  // a corner shared with a triangle probed before is not probed again
         if (!((t.checked >> i) & 1u) && hidden(*t.p[i], t.a[i])) return;
       t.checked = 7;

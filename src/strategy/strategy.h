@@ -128,26 +128,6 @@ class CellStrategy {
   /// passes too, at any radii.
   bool stretch_check_passed(std::uint64_t key, int leg, double u0, double u1) const;
   void note_stretch_check_passed(std::uint64_t key, int leg, double u0, double u1) const;
-  /// A point of the prover's subdivision (a midpoint it bisects at, a triangle's centroid it
-  /// probes), exact, with its to_double: the subdivision does not depend on the radii, so each is
-  /// built once per cell by `make(point)`, by key, and kept (at a fixed address while this
-  /// strategy or a copy lives) for proofs at other radii.
-  struct SubdivisionPoint {
-    Point p;
-    PointD d;
-  };
-  template <typename Make>
-  const SubdivisionPoint& subdivision_point(std::uint64_t key, Make&& make) const {
-    {
-      const std::lock_guard<std::mutex> lock(cover_->mutex);
-      const auto found = cover_->points.find(key);
-      if (found != cover_->points.end()) return found->second;
-    }
-    SubdivisionPoint built;
-    make(built);
-    const std::lock_guard<std::mutex> lock(cover_->mutex);
-    return cover_->points.emplace(key, std::move(built)).first->second;  // a copy's equal one if it came first
-  }
 
  private:
   struct CoverCache {
@@ -166,7 +146,6 @@ class CellStrategy {
     /// Per triangle and leg: disjoint arc-length intervals, sorted, each a union of stretches
     /// that passed.
     std::unordered_map<LegKey, std::vector<std::pair<double, double>>, LegHash> stretches;
-    std::unordered_map<std::uint64_t, SubdivisionPoint> points;  // node-based: addresses stay put
     std::once_flag radius_free_once;
     std::shared_ptr<const void> radius_free;
     std::once_flag lengths_once;
