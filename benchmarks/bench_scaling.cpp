@@ -158,13 +158,14 @@ int solve_table(int max_n, const std::string& family) {
   std::vector<SolveRow> rows;
   for (int n = 1000; n <= max_n; n *= 10) {
     const std::string path = dir + "/" + family + "-" + std::to_string(n) + ".wkt";
-    {
-      std::ofstream out(path);
-      out << polygon_wkt(family == "comb" ? random_comb_polygon(n / 4, 1) : star_polygon(n, 1));
-    }
-    std::cerr << "bench_scaling --solve: " << n << " vertices\n";
     SolveRow row;
-    row.n = validate_polygon(read_polygon(path)).size();
+    {
+      const Polygon generated = family == "comb" ? random_comb_polygon(n / 4, 1) : star_polygon(n, 1);
+      row.n = generated.size();
+      std::ofstream out(path);
+      out << polygon_wkt(generated);
+    }
+    std::cerr << "bench_scaling --solve: " << row.n << " vertices\n";
     double t0 = cpu_seconds();
     {
       const Polygon polygon = validate_polygon(read_polygon(path));

@@ -3,6 +3,7 @@
 /// The plain data the stages hand on: the options of a run (SolveOptions) and everything it
 /// computed (Report), with their small helpers. The orchestrator (pipeline.h) fills a Report
 /// stage by stage; the stages and the writers read it.
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <limits>
@@ -230,6 +231,12 @@ struct Report {
   /// "cells", "static-cover" or "mixed" (a delivered cover with mobile cells or patrols).
   const char* plan_kind() const;
   /// Patrols of the delivered cover (0 for a cell plan).
+  /// Whether cell `cell`'s own guards are the delivered plan's: every cell of a cell plan, only
+  /// the mobile cells of a delivered cover.
+  bool cell_in_plan(int cell) const {
+    return !cover_delivered ||
+           std::find(cover_mobile_cells.begin(), cover_mobile_cells.end(), cell) != cover_mobile_cells.end();
+  }
   int cover_patrols() const { return cover_delivered && static_cover ? static_cast<int>(static_cover->patrols.size()) : 0; }
   /// True when the delivered plan is proved: every cell (and the hand-over premises), or the
   /// static cover and its independent check.

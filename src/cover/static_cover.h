@@ -83,6 +83,8 @@ struct StaticCover {
   std::vector<Patrol> patrols;
   /// Every guard of the plan: static, mobile cells and patrols.
   int total_guards() const { return static_cast<int>(guards.size() + mobile_cells.size() + patrols.size()); }
+  /// Who sees piece p whole, numbering the static guards first, then the patrols.
+  int holder(const CoverPiece& p) const { return p.patrol >= 0 ? static_cast<int>(guards.size()) + p.patrol : p.guard; }
   /// The floor's triangulation the pieces refer to (indices into the outer ring's vertices, then
   /// each hole's), so that a checker can see the pieces fill the floor.
   std::vector<std::array<int, 3>> triangles;

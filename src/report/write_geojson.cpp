@@ -1,6 +1,5 @@
 #include "report/write_geojson.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "geometry/exact_geometry.h"
@@ -91,11 +90,6 @@ json report_to_geojson(const Report& r) {
   // The guards are the delivered plan's: a cell plan's guards, or a static cover's (or mixed
   // plan's) static guards, patrols and the mobile guards of its mobile cells. Every cell is
   // written, `in_plan` saying whether its own guards are the plan's.
-  const cover::StaticCover* delivered_cover = r.cover_delivered && r.static_cover ? &*r.static_cover : nullptr;
-  const auto in_plan = [&](std::size_t cell) {
-    return !delivered_cover || std::find(r.cover_mobile_cells.begin(), r.cover_mobile_cells.end(),
-                                         static_cast<int>(cell)) != r.cover_mobile_cells.end();
-  };
   int guard_id = 0;
   for (std::size_t i = 0; i < r.cells.size(); ++i) {
     const MergedCell& c = r.cells[i];
@@ -106,8 +100,8 @@ json report_to_geojson(const Report& r) {
                                 {"guards", c.guards.size()},
                                 {"speed_ratio", c.speed_ratio},
                                 {"verification", verify_status_name(verify_status_of(c.check.proof))},
-                                {"in_plan", in_plan(i)}}));
-    if (!in_plan(i)) continue;
+                                {"in_plan", r.cell_in_plan(static_cast<int>(i))}}));
+    if (!r.cell_in_plan(static_cast<int>(i))) continue;
     for (const GuardCell& g : c.guards) {
       const int id = guard_id++;
       if (g.kind == GuardKind::kStatic) {
@@ -142,13 +136,13 @@ json report_to_geojson(const Report& r) {
       }
     }
   }
-  if (delivered_cover) {
+  if (r.cover_delivered && r.static_cover) {
     // The cover's static guards and patrols, then the pieces of its proof, each with the guard
     // (the feature's `guard`) that sees it whole.
     const int first = guard_id;
-    const cover::StaticCover& s = *delivered_cover;
+    const cover::StaticCover& s = *r.static_cover;
     std::vector<int> pieces(s.guards.size() + s.patrols.size(), 0);
-    for (const cover::CoverPiece& p : s.pieces) ++pieces[p.patrol >= 0 ? s.guards.size() + p.patrol : p.guard];
+    for (const cover::CoverPiece& p : s.pieces) ++pieces[s.holder(p)];
     for (std::size_t i = 0; i < s.guards.size(); ++i)
       features.push_back(feature({{"type", "Point"}, {"coordinates", position(s.guards[i])}},
                                  {{"kind", "static_guard"},
@@ -166,7 +160,7 @@ json report_to_geojson(const Report& r) {
     for (const cover::CoverPiece& p : s.pieces)
       features.push_back(feature(polygon(p.polygon),
                                  {{"kind", "cover_piece"},
-                                  {"guard", first + (p.patrol >= 0 ? static_cast<int>(s.guards.size()) + p.patrol : p.guard)},
+                                  {"guard", first + s.holder(p)},
                                   {"triangle", p.triangle}}));
   }
   if (r.frame_exponent != 0)  // the stages' frame back to the input's: coordinates and lengths

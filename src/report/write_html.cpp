@@ -145,9 +145,7 @@ json viewer_data(const Report& r, const SimulationResult* run) {
     const cover::StaticCover& c = *r.static_cover;
     json cp = json::array();
     // A patrol's pieces take colour ids after the static guards'.
-    const int g = static_cast<int>(c.guards.size());
-    for (const cover::CoverPiece& p : c.pieces)
-      cp.push_back({{"ring", u.ring(p.polygon)}, {"guard", p.patrol >= 0 ? g + p.patrol : p.guard}});
+    for (const cover::CoverPiece& p : c.pieces) cp.push_back({{"ring", u.ring(p.polygon)}, {"guard", c.holder(p)}});
     json patrols = json::array();
     for (const cover::Patrol& q : c.patrols) patrols.push_back(u.ring(std::vector<Point>{q.a, q.b}));
     d["cover"] = {{"guards", u.ring(c.guards)},
@@ -164,12 +162,8 @@ json viewer_data(const Report& r, const SimulationResult* run) {
     // Only guards that move are stored per frame; at most 1500 frames, evenly kept.
     // (In a static cover or mixed plan only the plan's mobile cells' guards move.)
     std::vector<int> moving;
-    const auto in_plan = [&](int cell) {
-      return !r.cover_delivered || std::find(r.cover_mobile_cells.begin(), r.cover_mobile_cells.end(), cell) !=
-                                       r.cover_mobile_cells.end();
-    };
     for (std::size_t i = 0; i < guards.size(); ++i)
-      if (guards[i]["kind"] == "mobile" && in_plan(guards[i]["cell"].get<int>())) moving.push_back(static_cast<int>(i));
+      if (guards[i]["kind"] == "mobile" && r.cell_in_plan(guards[i]["cell"].get<int>())) moving.push_back(static_cast<int>(i));
     const std::size_t total = run->frames.size(), keep = std::min<std::size_t>(total, 1500);
     json times = json::array(), intruder = json::array(), state = json::array(), positions = json::array();
     for (std::size_t f = 0; f < keep; ++f) {

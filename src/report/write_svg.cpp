@@ -116,7 +116,7 @@ void write_cover_svg(const Report& r, std::ostream& picture) {
   out << "<g id=\"cover-pieces\" stroke=\"none\">\n";
   for (const cover::CoverPiece& p : c.pieces)
     draw_ring(out, f, p.polygon,
-              "fill=\"" + piece_colour(p.patrol >= 0 ? g + p.patrol : p.guard) + "\" fill-opacity=\"0.55\"");
+              "fill=\"" + piece_colour(c.holder(p)) + "\" fill-opacity=\"0.55\"");
   // Patrols: the segment its guard keeps to, nearest the intruder.
   out << "</g>\n<g id=\"patrols\">\n";
   for (const cover::Patrol& q : c.patrols) {
