@@ -258,5 +258,40 @@ TEST(ExactGeometry, DyadicArithmeticIsGmpsArithmetic) {
   }
 }
 
+// Denominators whose odd parts are 1 or one same odd number (a shadow point's coordinate and the
+// midpoints of it with dyadic corners) take the fast path, others GMP's; both must give GMP's
+// canonical rational, also where the sum shares factors with the odd part (they cancel).
+TEST(ExactGeometry, MeansOverOneOddDenominatorAreGmpsArithmetic) {
+  std::mt19937_64 rng(12);
+  std::uniform_int_distribution<long> num(-3000, 3000);
+  std::uniform_int_distribution<int> shift(0, 90), pick(0, 4);
+  const mpz_class big("1208925819614629174706189");  // odd, 80 bits (= 2^80 + 13)
+  const mpz_class odds[] = {1, 3, 45, 1155, big, big * 3};
+  for (int k = 0; k < 30000; ++k) {
+    const int family = k % 3;  // per triple: odd parts from {1, O} for one O, or any
+    const int o = 1 + static_cast<int>(rng() % 5);
+    const auto value = [&] {
+      mpz_class n = num(rng);
+      if (k % 5 == 0) n *= odds[o];  // numerators sharing the odd part's factors
+      mpz_class d = mpz_class(1) << shift(rng);
+      const int which = family == 2 ? pick(rng) : (rng() % 2 ? o : 0);
+      d *= odds[which];
+      Rational q(n, d);
+      q.canonicalize();
+      return q;
+    };
+    const Rational a = value(), b = value(), c = value();
+    Rational m;
+    midpoint(m, a, b);
+    Rational g = (a + b) / 2;
+    ASSERT_EQ(mpz_cmp(mpq_numref(m.get_mpq_t()), mpq_numref(g.get_mpq_t())), 0) << a << " " << b;
+    ASSERT_EQ(mpz_cmp(mpq_denref(m.get_mpq_t()), mpq_denref(g.get_mpq_t())), 0) << a << " " << b;
+    mean3(m, a, b, c);
+    g = (a + b + c) / 3;
+    ASSERT_EQ(mpz_cmp(mpq_numref(m.get_mpq_t()), mpq_numref(g.get_mpq_t())), 0) << a << " " << b << " " << c;
+    ASSERT_EQ(mpz_cmp(mpq_denref(m.get_mpq_t()), mpq_denref(g.get_mpq_t())), 0) << a << " " << b << " " << c;
+  }
+}
+
 }  // namespace
 }  // namespace guardspeed
