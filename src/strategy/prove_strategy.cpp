@@ -72,8 +72,9 @@ double dist_d(const PointD& a, const PointD& b) { return std::hypot(a.x - b.x, a
 /// M the largest magnitude involved, the inputs' rounding moves the distance by less than
 /// 3 * 2^-52 M and its evaluation adds less than 25 * 2^-52 M (see roadmap/geodesic.cpp); 64
 /// leaves a factor 2.
-bool closer_than(const Point& a, const Point& b, const Point& x, double r) {
-  const PointD ad = to_double(a), bd = to_double(b), xd = to_double(x);
+/// (ad, bd, xd are to_double of a, b, x.)
+bool closer_than(const Point& a, const PointD& ad, const Point& b, const PointD& bd, const Point& x, const PointD& xd,
+                 double r) {
   const double m = std::max({std::fabs(ad.x), std::fabs(ad.y), std::fabs(bd.x), std::fabs(bd.y), std::fabs(xd.x),
                              std::fabs(xd.y)});
   if (m > 1e-100 && m < 1e100) {
@@ -83,6 +84,10 @@ bool closer_than(const Point& a, const Point& b, const Point& x, double r) {
   }
   const Rational rr(r);
   return squared_distance_to_segment(a, b, x) < rr * rr;
+}
+
+bool closer_than(const Point& a, const Point& b, const Point& x, double r) {
+  return closer_than(a, to_double(a), b, to_double(b), x, to_double(x), r);
 }
 
 /// A point common to two closed segments that intersect (exact).
@@ -225,6 +230,7 @@ double segment_segment_d(const PointD& a, const PointD& b, const PointD& c, cons
 /// What the proof knows of one spoke: its shadow ray, zone and pocket, in the cell's frame.
 struct SpokeData {
   PointD c, e;          // the ray's corner and end
+  PointD corner_a, end_a;  // to_double of them (absolute)
   double len = 0;       // the ray's length
   bool short_ray = false;  // under 1e-4 of the cell's scale: distances bounded through the corner
   double r = 0;         // the zone's radius
@@ -384,6 +390,8 @@ class Prover {
       SpokeData d;
       d.c = frame(sh.corner);
       d.e = frame(sh.end);
+      d.corner_a = to_double(sh.corner);
+      d.end_a = to_double(sh.end);
       d.len = dist_d(d.c, d.e);
       d.short_ray = d.len < 1e-4 * std::max(extent, magnitude);
       d.L = s.spoke_length(j);
@@ -518,8 +526,10 @@ class Prover {
       const int f = (e + 1) % 3;
       const Point &a = *t.p[e], &b = *t.p[f];
       if (segments_intersect(a, t.d[e], b, t.d[f], sh.corner, d.c, sh.end, d.e)) return false;
-      if (closer_than(sh.corner, sh.end, a, r)) return false;
-      if (closer_than(a, b, sh.corner, r) || closer_than(a, b, sh.end, r)) return false;
+      const PointD &ad = t.a[e], &bd = t.a[f];
+      if (closer_than(sh.corner, d.corner_a, sh.end, d.end_a, a, ad, r)) return false;
+      if (closer_than(a, ad, b, bd, sh.corner, d.corner_a, r) || closer_than(a, ad, b, bd, sh.end, d.end_a, r))
+        return false;
     }
     return true;
   }
@@ -608,13 +618,14 @@ class Prover {
   }
 
   /// Exact: x in the cell, outside every pocket, strictly inside zones a and b.
-  bool tie_witness(const Point& x, int a, int b) {
-    if (s_.ring().locate(x) < 0) return false;
+  bool tie_witness(const Point& x, const PointD& xd, int a, int b) {
+    if (s_.ring().locate(x, xd) < 0) return false;
     for (std::size_t j = 0; j < spokes_.size(); ++j)
-      if (spokes_[j].has_pocket && s_.pocket(static_cast<int>(j)).locate(x) >= 0) return false;
+      if (spokes_[j].has_pocket && s_.pocket(static_cast<int>(j)).locate(x, xd) >= 0) return false;
     for (int j : {a, b}) {
       const Shadow& sh = s_.shadows()[j];
-      if (!closer_than(sh.corner, sh.end, x, spokes_[j].r)) return false;
+      const SpokeData& d = spokes_[j];
+      if (!closer_than(sh.corner, d.corner_a, sh.end, d.end_a, x, xd, d.r)) return false;
     }
     out_.verdict = ProofVerdict::kFailed;
     out_.reason = "jump";
@@ -769,8 +780,9 @@ class Prover {
           if (active[a] && active[b]) ambiguous = true;
         if (ambiguous) {
           const Point x = centroid(t);
+          const PointD xd = to_double(x);
           for (const auto& [a, b] : overlapping_)
-            if (active[a] && active[b] && tie_witness(x, a, b)) return;
+            if (active[a] && active[b] && tie_witness(x, xd, a, b)) return;
           split(t, queue);
           continue;
         }
