@@ -375,6 +375,43 @@ def sq_triangle_segment(tri, a, b):
     return min(sq_segments(tri[i], tri[(i + 1) % 3], a, b) for i in range(3))
 
 
+def clip_halfplane(poly, p, q, side):
+    """The convex polygon `poly` cut to the closed half-plane side * cross(q - p, x - p) >= 0 (exact)."""
+    def f(x):
+        return side * cross(sub(q, p), sub(x, p))
+    out = []
+    n = len(poly)
+    for i in range(n):
+        a, b = poly[i], poly[(i + 1) % n]
+        fa, fb = f(a), f(b)
+        if fa >= 0:
+            out.append(a)
+        if (fa > 0 and fb < 0) or (fa < 0 and fb > 0):
+            t = fa / (fa - fb)
+            out.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+    dedup = []
+    for x in out:
+        if not dedup or dedup[-1] != x:
+            dedup.append(x)
+    while len(dedup) > 1 and dedup[0] == dedup[-1]:
+        dedup.pop()
+    return dedup
+
+
+def sq_polygon_segment(poly, a, b):
+    """The squared distance from the closed convex polygon (possibly a segment or a point) to the
+    segment ab; None for an empty polygon."""
+    if not poly:
+        return None
+    if len(poly) == 1:
+        return sq_point_segment(poly[0], a, b)
+    if len(poly) == 2:
+        return sq_segments(poly[0], poly[1], a, b)
+    if area2(poly) != 0 and (locate(a, poly) >= 0 or locate(b, poly) >= 0):
+        return F(0)
+    return min(sq_segments(poly[i], poly[(i + 1) % len(poly)], a, b) for i in range(len(poly)))
+
+
 PREC = 1 << 100
 
 
@@ -401,6 +438,7 @@ def sqrt_bounds(q):
 class Counts:
     def __init__(self):
         self.cells = self.mobile = self.leaves = self.guard_sets = self.hull_sides = self.spokes = self.patrols = 0
+        self.separations = 0
 
 
 def simple_ring(ring, what):
@@ -650,9 +688,25 @@ def check_leaf(t, groups, spokes, overlapping, hub, ring, counts, record=None):
         return
     lo2 = [sq_triangle_segment(t, *s["ray"]) for s in spokes]
     hi2 = [max(sq_point_segment(p, *s["ray"]) for p in t) for s in spokes]
-    for a, b in overlapping:  # two zones that may overlap never both reach one leaf
-        if lo2[a] < spokes[a]["r"] ** 2 and lo2[b] < spokes[b]["r"] ** 2:
-            raise Refuted("zones %d and %d both reach a leaf: the map may jump there" % (a, b))
+    separations = {}
+    for z in (record.get("separations", []) if record is not None else []):
+        separations[tuple(z["zones"])] = (P(z["line"][0]), P(z["line"][1]))
+    for a, b in overlapping:  # two zones that may overlap never both reach one leaf's point
+        ra2, rb2 = spokes[a]["r"] ** 2, spokes[b]["r"] ** 2
+        if lo2[a] < ra2 and lo2[b] < rb2:
+            # Both reach it: its recorded line must split it into a part clear of zone a (on
+            # the left) and one clear of zone b (on the right), so that no point is in both.
+            if (a, b) not in separations:
+                raise Refuted("zones %d and %d both reach a leaf: the map may jump there" % (a, b))
+            p, q = separations[(a, b)]
+            if p == q:
+                raise Refuted("zones %d and %d: a leaf's separating line is a point" % (a, b))
+            left, right = clip_halfplane(t, p, q, 1), clip_halfplane(t, p, q, -1)
+            d_left, d_right = sq_polygon_segment(left, *spokes[a]["ray"]), sq_polygon_segment(right, *spokes[b]["ray"])
+            if (d_left is not None and d_left < ra2) or (d_right is not None and d_right < rb2):
+                raise Refuted("zones %d and %d both reach a leaf, and its line does not keep them apart: "
+                              "the map may jump there" % (a, b))
+            counts.separations += 1
     zones = {z["spoke"]: z for z in record.get("zones", [])} if record is not None else {}
     for j, z in zones.items():  # the recorded distance bounds bound the exact distances
         lo, hi = F(z["delta"][0]), F(z["delta"][1])
@@ -1077,8 +1131,9 @@ def main(argv):
     problems, beyond = [], []
     counts = Counts()
     try:
-        if cert.get("schema") != "guardspeed-certificate/2":
-            raise Refuted("not a guardspeed-certificate/2")
+        # /3 added a leaf's zone separations; a /2 certificate has none and reads the same.
+        if cert.get("schema") not in ("guardspeed-certificate/2", "guardspeed-certificate/3"):
+            raise Refuted("not a guardspeed-certificate/3 (or /2)")
         digest, outer, holes = read_plan(args[1], cert["input"]["format"], cert["input"].get("plan"),
                                          cert["input"].get("name_field"))
         if digest != cert["input"]["sha256"]:
@@ -1177,9 +1232,10 @@ def main(argv):
         problems.append(str(e))
     except (KeyError, IndexError, TypeError, ValueError) as e:
         problems.append("malformed certificate or plan: %s" % e)
-    summary = ("%d cells (%d mobile), %s%d leaves, %d guard sets, %d hull sides, %d spokes checked"
+    summary = ("%d cells (%d mobile), %s%d leaves, %d guard sets, %d hull sides, %d spokes%s checked"
                % (counts.cells, counts.mobile, "%d patrols, " % counts.patrols if counts.patrols else "", counts.leaves,
-                  counts.guard_sets, counts.hull_sides, counts.spokes))
+                  counts.guard_sets, counts.hull_sides, counts.spokes,
+                  ", %d zone separations" % counts.separations if counts.separations else ""))
     if problems:
         print("REFUTED: %s; %s" % (problems[0], summary))
         return 1

@@ -114,7 +114,7 @@ guardspeed_cli_exit(orthogonal_hint 0 "floor\\(n/3\\) = 33\\)\n  \\(an orthogona
 guardspeed_cli_exit(orthogonal_rule_json 0 "\"bounds\": {[^}]*\"orthogonal\": 25"
                     solve ${GUARDSPEED_DATA_DIR}/agplib/random-100-1.pol --partition-rule orthogonal --json -)
 guardspeed_cli_exit(verify_replans 0 "verification: 47 of 47 pieces proved \\(2 re-planned\\), 0 failed, 0 unproved; [0-9]+ proof sub-cells; hand-over proved" verify ${RS200})
-guardspeed_cli_exit(verify_certificate 0 "\"schema\": \"guardspeed-certificate/2\".*\"subcells\": \\[.*\"triangle\""
+guardspeed_cli_exit(verify_certificate 0 "\"schema\": \"guardspeed-certificate/3\".*\"subcells\": \\[.*\"triangle\""
                     verify ${RS200} --certificate -)
 guardspeed_cli_exit(no_merge 0 "guards: 47 .*47 cells merged none" solve ${RS200} --no-merge)
 guardspeed_cli_exit(merge_office 0 "guards: (1[01]|[0-9]) .*from 16 pieces, which need 17"

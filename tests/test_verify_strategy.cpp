@@ -526,5 +526,47 @@ TEST(Prove, ProofsOnOneStrategyAtManyRadiiAreThoseOfFreshOnes) {
   EXPECT_GT(compared - failed, 0);     // and some proved
 }
 
+// A triangle that two overlapping zones both reach is a leaf where a line keeps the zones
+// apart in it, instead of being subdivided until one zone no longer reaches it. Such a leaf
+// has no hidden point and no jump, so the first failure in the subdivision's order is the
+// same: the same verdicts, reasons and counterexamples, with fewer triangles (near the scales
+// where two zones start to overlap, which the merge's zone search approaches).
+TEST(Prove, LeavesWhereALineKeepsTwoZonesApartChangeNoVerdict) {
+  const Report r = solve_file(test::data_path("agplib/randsimple-1000-1.pol"), {});
+  ProofOptions off;
+  off.separate_zones = false;
+  int compared = 0, fewer = 0, failed = 0, proved = 0;
+  long tested_on = 0, tested_off = 0;
+  for (const GuardCell& c : guard_cells(r)) {
+    if (c.kind != GuardKind::kMobile) continue;
+    for (double s : {1.0, 1.6, 1.4, 1.25, 1.15, 1.08, 1.04, 1.02}) {
+      GuardCell d = c;
+      for (double& x : d.radii) x *= s;
+      d.speed_ratio = proved_speed_ratio(d.roadmap, d.radii);
+      const CellProof a = prove_cell(CellStrategy(d), {}), b = prove_cell(CellStrategy(d), off);
+      if (a.verdict == ProofVerdict::kUnproved || b.verdict == ProofVerdict::kUnproved) continue;  // a limit
+      ASSERT_EQ(a.verdict, b.verdict) << "scale " << s;
+      EXPECT_EQ(a.reason, b.reason);
+      ASSERT_EQ(a.counterexample.has_value(), b.counterexample.has_value());
+      if (a.counterexample) {
+        EXPECT_EQ(*a.counterexample, *b.counterexample);
+        EXPECT_EQ(*a.counterexample_guard, *b.counterexample_guard);
+      }
+      EXPECT_LE(a.tested, b.tested);
+      fewer += a.tested < b.tested;
+      tested_on += a.tested;
+      tested_off += b.tested;
+      ++compared;
+      failed += a.verdict == ProofVerdict::kFailed;
+      proved += a.verdict == ProofVerdict::kProved;
+    }
+  }
+  EXPECT_GT(failed, 0);
+  EXPECT_GT(proved, 0);
+  EXPECT_GT(fewer, 0) << "no proof used a separated leaf";
+  std::printf("%d proofs compared: %d with fewer triangles; %ld triangles against %ld\n", compared, fewer, tested_on,
+              tested_off);
+}
+
 }  // namespace
 }  // namespace guardspeed

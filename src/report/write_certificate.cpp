@@ -114,11 +114,18 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
           const double to = z.along1 >= s.spoke_length(z.spoke) ? upper.at(z.spoke) : z.along1;
           zones.push_back({{"spoke", z.spoke}, {"delta", {z.delta_lo, z.delta_hi}}, {"along", {z.along0, to}}});
         }
-        leaves.push_back({{"triangle", exact_ring({leaf.triangle.begin(), leaf.triangle.end()})},
-                          {"guard", groups},
-                          {"tags", tags},
-                          {"region", leaf.region},
-                          {"zones", zones}});
+        json record = {{"triangle", exact_ring({leaf.triangle.begin(), leaf.triangle.end()})},
+                       {"guard", groups},
+                       {"tags", tags},
+                       {"region", leaf.region},
+                       {"zones", zones}};
+        if (!leaf.separations.empty()) {
+          json separations = json::array();
+          for (const ZoneSeparation& z : leaf.separations)
+            separations.push_back({{"zones", {z.a, z.b}}, {"line", exact_ring({z.p, z.q})}});
+          record["separations"] = separations;
+        }
+        leaves.push_back(std::move(record));
       }
       cell["subcells"] = leaves;
     }
@@ -130,7 +137,7 @@ json certificate_to_json(const Report& report, const ProofOptions& options_in) {
   }
   std::error_code ec;
   const std::string name = std::filesystem::path(report.path).filename().string();
-  json out = {{"schema", "guardspeed-certificate/2"},
+  json out = {{"schema", "guardspeed-certificate/3"},
               {"version", GUARDSPEED_VERSION},
               {"input", {{"path", report.path}, {"name", name}, {"format", format_name(report.format)},
                          {"sha256", report.polygon.sha256}}},

@@ -1,7 +1,7 @@
 #pragma once
 /// @file write_certificate.h
 /// Stage 7, report: the proofs of every guard cell as a certificate (JSON, schema
-/// "guardspeed-certificate/2"), exact coordinates as rational strings, for an independent
+/// "guardspeed-certificate/3"), exact coordinates as rational strings, for an independent
 /// program to re-check.
 #include <nlohmann/json.hpp>
 #include <ostream>

@@ -489,6 +489,90 @@ class Prover {
     return true;
   }
 
+  /// The distance from x to ray j (doubles, in the cell's frame).
+  double ray_distance(const PointD& x, int j) const {
+    const SpokeData& d = spokes_[j];
+    return d.short_ray ? dist_d(x, d.c) : distance_to_segment(d.c, d.e, x);
+  }
+
+  /// Whether x is closer to zone a than to zone b, relatively: (delta_a - r_a) - (delta_b - r_b),
+  /// negative in zone a and outside zone b, positive the other way round.
+  double zone_balance(const PointD& x, int a, int b) const {
+    return (ray_distance(x, a) - spokes_[a].r) - (ray_distance(x, b) - spokes_[b].r);
+  }
+
+  /// Floating-point distance from the convex polygon `poly` (counter-clockwise, 3 or 4
+  /// vertices) to ray j; 0 where they meet.
+  double polygon_ray_distance(const std::array<PointD, 4>& poly, int m, int j) const {
+    const SpokeData& d = spokes_[j];
+    const PointD& c = d.c;
+    const PointD e = d.short_ray ? d.c : d.e;
+    bool inside = true;
+    double best = 1e300;
+    for (int i = 0; i < m; ++i) {
+      const PointD &u = poly[i], &v = poly[(i + 1) % m];
+      inside = inside && (v.x - u.x) * (c.y - u.y) - (v.y - u.y) * (c.x - u.x) >= 0;
+      best = std::min(best, segment_segment_d(u, v, c, e));
+    }
+    return inside ? 0 : best;
+  }
+
+  /// A line that splits t into a part clear of zone a and a part clear of zone b (both reach t,
+  /// their rays are closer than r_a + r_b): where the balance of the two zones changes sign on
+  /// two sides of t, the chord between those points, if the part on each side lies, in
+  /// floating point and by the proof's margin, at least r from the other zone's ray. Only a
+  /// leaf may use it, and only to be a leaf where the subdivision would go on: the certificate
+  /// records the line, and the checker clips the triangle by it exactly.
+  bool separation(const Tri& t, int a, int b, ZoneSeparation* out) const {
+    double g[3];
+    for (int i = 0; i < 3; ++i) g[i] = zone_balance(t.d[i], a, b);
+    int lone = -1;  // the corner whose balance has the other sign
+    for (int i = 0; i < 3 && lone < 0; ++i)
+      if ((g[i] < 0) != (g[(i + 1) % 3] < 0) && (g[i] < 0) != (g[(i + 2) % 3] < 0)) lone = i;
+    if (lone < 0) return false;
+    const int before = (lone + 2) % 3, after = (lone + 1) % 3;
+    // Where the balance changes sign on the sides (before, lone) and (lone, after), by bisection.
+    const auto crossing = [&](int from, int to) {
+      double lo = 0, hi = 1;
+      const bool negative_at_lo = g[from] < 0;
+      const PointD &u = t.d[from], &v = t.d[to];
+      for (int k = 0; k < 40; ++k) {
+        const double mid = (lo + hi) / 2;
+        const PointD x{u.x + mid * (v.x - u.x), u.y + mid * (v.y - u.y)};
+        ((zone_balance(x, a, b) < 0) == negative_at_lo ? lo : hi) = mid;
+      }
+      return (lo + hi) / 2;
+    };
+    const double t1 = crossing(before, lone), t2 = crossing(lone, after);
+    if (!(t1 > 0 && t1 < 1 && t2 > 0 && t2 < 1)) return false;
+    const auto along = [&t](int from, int to, double f) {
+      return PointD{t.d[from].x + f * (t.d[to].x - t.d[from].x), t.d[from].y + f * (t.d[to].y - t.d[from].y)};
+    };
+    const PointD p = along(before, lone, t1), q = along(lone, after, t2);
+    // The corner's part [p, lone, q] and the rest [q, after, before, p], counter-clockwise.
+    const std::array<PointD, 4> corner_part{p, t.d[lone], q, q}, rest{q, t.d[after], t.d[before], p};
+    // The corner's part must be clear of the zone its corner is not in (balance < 0: in a's side).
+    const int clear_of_corner = g[lone] < 0 ? b : a, clear_of_rest = g[lone] < 0 ? a : b;
+    const auto margin = [this](int j) { return spokes_[j].short_ray ? spokes_[j].len + 2 * eta_ : 2 * eta_; };
+    if (polygon_ray_distance(corner_part, 3, clear_of_corner) < spokes_[clear_of_corner].r + margin(clear_of_corner))
+      return false;
+    if (polygon_ray_distance(rest, 4, clear_of_rest) < spokes_[clear_of_rest].r + margin(clear_of_rest)) return false;
+    if (out) {
+      // The line's exact points: at the same fractions of the exact sides. Left of p -> q lies
+      // the rest, right of it the corner's part.
+      const auto exact_along = [&t](int from, int to, double f) {
+        const Rational ff(f);
+        const Point &u = *t.p[from], &v = *t.p[to];
+        return Point{u.x + ff * (v.x - u.x), u.y + ff * (v.y - u.y)};
+      };
+      const Point pe = exact_along(before, lone, t1), qe = exact_along(lone, after, t2);
+      // The record's left side is clear of zone `a` of the record.
+      if (clear_of_rest == a) *out = {a, b, pe, qe};
+      else *out = {a, b, qe, pe};
+    }
+    return true;
+  }
+
   /// [lo, hi] bounds on the distance from points of t to ray j (margins included).
   std::pair<double, double> distance_range(const Tri& t, const SpokeData& d) const {
     const bool point = d.short_ray;
@@ -702,6 +786,7 @@ class Prover {
     std::vector<int> kinds;
     std::vector<GuardSetTag> tags;    // per group, for the certificate
     std::vector<LeafZone> zones;      // per zone that may reach the leaf, for the certificate
+    std::vector<ZoneSeparation> separations;  // per pair of overlapping zones reaching it (certificate)
     std::vector<std::pair<double, double>> range(k);
     while (!queue.empty()) {
       check_stop();
@@ -783,8 +868,23 @@ class Prover {
           const PointD xd = to_double(x);
           for (const auto& [a, b] : overlapping_)
             if (active[a] && active[b] && tie_witness(x, xd, a, b)) return;
-          split(t, queue);
-          continue;
+          // Both zones of a pair reach t: a leaf only if a line splits t into parts clear of
+          // one zone each (no point of t is in both: the map cannot jump in t) and t sees its
+          // guard sets. Else subdivided as before, without probing t: a triangle that passes
+          // here has no hidden point and no jump, so the first failure in the subdivision's
+          // order, and the counterexample, are those of subdividing it.
+          separations.clear();
+          bool separated = o_.separate_zones;
+          for (const auto& [a, b] : overlapping_)
+            if (separated && active[a] && active[b]) {
+              ZoneSeparation z;
+              separated = separation(t, a, b, o_.keep_certificate ? &z : nullptr);
+              if (separated && o_.keep_certificate) separations.push_back(std::move(z));
+            }
+          if (!separated) {
+            split(t, queue);
+            continue;
+          }
         }
       }
       // For each group of the guard set, the hull of the triangle and the group, side by side
@@ -811,6 +911,10 @@ class Prover {
         if (ok && key) s_.note_cover_check_passed(key);
         if (ok && stretch_key) s_.note_stretch_check_passed(stretch_key, group.leg, group.u0, group.u1);
       }
+      if (!ok && ambiguous) {  // separated zones, but t does not see its guard sets: as before
+        split(t, queue);
+        continue;
+      }
       if (ok) {
         ++out_.subcells;
         if (o_.keep_certificate) {
@@ -824,6 +928,7 @@ class Prover {
           leaf.tags = tags;
           leaf.region = region;
           leaf.zones = zones;
+          if (ambiguous) leaf.separations = std::move(separations);
           out_.certificate.push_back(std::move(leaf));
         }
         continue;

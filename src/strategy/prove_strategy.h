@@ -25,6 +25,10 @@ struct ProofOptions {
   int max_depth = 48;        ///< bisections of one triangle before the proof gives up there
   int max_subcells = 40000;  ///< triangles tested per cell before the proof gives up
   bool keep_certificate = false;  ///< record every leaf triangle and its guard set
+  /// A triangle two overlapping zones both reach is a leaf when a line splits it into parts
+  /// clear of one zone each (and it sees its guard sets); false: subdivided until one zone no
+  /// longer reaches it (the same verdicts and counterexamples, with more triangles; for tests).
+  bool separate_zones = true;
 };
 
 enum class ProofVerdict {
@@ -60,6 +64,14 @@ struct ZonePair {
   bool overlapping = false;
 };
 
+/// How a leaf that zones a and b both reach holds no point of both (so the map cannot jump
+/// there): the line through p and q, where the leaf's part on its left (closed) lies at least
+/// r_a from ray a, and its part on the right at least r_b from ray b.
+struct ZoneSeparation {
+  int a = -1, b = -1;
+  Point p, q;
+};
+
 struct ProofSubcell {
   std::array<Point, 3> triangle;  ///< counter-clockwise
   /// Sets whose union holds g(x) for every x of the triangle; the hull of the triangle and each
@@ -68,6 +80,7 @@ struct ProofSubcell {
   std::vector<GuardSetTag> tags;  ///< one per guard set
   std::string region;             ///< "pocket j", "hub", "zone j", or a combination
   std::vector<LeafZone> zones;    ///< every zone that may reach it
+  std::vector<ZoneSeparation> separations;  ///< one per pair of overlapping zones that both reach it
 };
 
 /// The outcome of prove_cell.

@@ -181,6 +181,42 @@ def test_every_tamper_is_refused(name, mobile_certificate, tmp_path):
     print(name, "->", out.split(";")[0])
 
 
+@pytest.fixture(scope="module")
+def separated_certificate(tmp_path_factory):
+    """A plan whose proofs have leaves that two overlapping zones both reach, kept apart by a line."""
+    plan = os.path.join(DATA, "agplib", "randsimple-1000-1.pol")
+    cert = certificate(plan, tmp_path_factory.mktemp("cert"))
+    leaves = [l for c in cert["cells"] for l in c.get("subcells", []) if l.get("separations")]
+    assert leaves
+    return plan, cert
+
+
+def separated_leaf(c):
+    return next(l for x in c["cells"] for l in x.get("subcells", []) if l.get("separations"))
+
+
+def swap_line(c):
+    line = separated_leaf(c)["separations"][0]["line"]
+    line.reverse()
+
+
+SEPARATION_TAMPERS = {
+    "separation dropped": (lambda c: separated_leaf(c).pop("separations"), "both reach a leaf: the map may jump"),
+    "separating line reversed": (swap_line, "does not keep them apart"),
+    "separating line a point": (lambda c: separated_leaf(c)["separations"][0].__setitem__(
+        "line", [separated_leaf(c)["separations"][0]["line"][0]] * 2), "is a point"),
+}
+
+
+def test_leaves_kept_apart_by_a_line_are_verified_and_tampers_refused(separated_certificate, tmp_path):
+    plan, cert = separated_certificate
+    rc, out = check(cert, plan, tmp_path)
+    assert rc == 0 and "zone separations checked" in out, out
+    for name, (change, reason) in sorted(SEPARATION_TAMPERS.items()):
+        rc, out = check(tampered(cert, change), plan, tmp_path)
+        assert rc == 1 and out.startswith("REFUTED: ") and reason in out, (name, out)
+
+
 def test_a_wrong_loop_flag_is_refused(tmp_path):
     plan = os.path.join(DATA, "with_holes", "gB_simple-simple_25_100v-10h_1.pol")
     cert = certificate(plan, tmp_path)
