@@ -368,13 +368,6 @@ def sq_segments(a, b, c, d):
                sq_point_segment(d, a, b))
 
 
-def sq_triangle_segment(tri, a, b):
-    """The squared distance from the closed triangle to the segment ab (min over the triangle)."""
-    if locate(a, tri) >= 0 or locate(b, tri) >= 0:
-        return F(0)
-    return min(sq_segments(tri[i], tri[(i + 1) % 3], a, b) for i in range(3))
-
-
 def clip_halfplane(poly, p, q, side):
     """The convex polygon `poly` cut to the closed half-plane side * cross(q - p, x - p) >= 0 (exact)."""
     def f(x):
@@ -686,7 +679,7 @@ def check_leaf(t, groups, spokes, overlapping, hub, ring, counts, record=None):
             in_pocket = in_pocket or o == tri2
     if in_pocket:
         return
-    lo2 = [sq_triangle_segment(t, *s["ray"]) for s in spokes]
+    lo2 = [sq_polygon_segment(t, *s["ray"]) for s in spokes]  # t is not degenerate (checked)
     hi2 = [max(sq_point_segment(p, *s["ray"]) for p in t) for s in spokes]
     separations = {}
     for z in (record.get("separations", []) if record is not None else []):

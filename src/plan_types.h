@@ -230,13 +230,13 @@ struct Report {
   double cell_speed_ratio = 0;
   /// "cells", "static-cover" or "mixed" (a delivered cover with mobile cells or patrols).
   const char* plan_kind() const;
-  /// Patrols of the delivered cover (0 for a cell plan).
   /// Whether cell `cell`'s own guards are the delivered plan's: every cell of a cell plan, only
   /// the mobile cells of a delivered cover.
   bool cell_in_plan(int cell) const {
     return !cover_delivered ||
            std::find(cover_mobile_cells.begin(), cover_mobile_cells.end(), cell) != cover_mobile_cells.end();
   }
+  /// Patrols of the delivered cover (0 for a cell plan).
   int cover_patrols() const { return cover_delivered && static_cover ? static_cast<int>(static_cover->patrols.size()) : 0; }
   /// True when the delivered plan is proved: every cell (and the hand-over premises), or the
   /// static cover and its independent check.

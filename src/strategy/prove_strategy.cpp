@@ -241,6 +241,8 @@ struct SpokeData {
   BoxD pocket_box{0, 0, -1, -1};
   bool has_pocket = false;
   std::vector<PointD> pocket_d;  // the pocket's vertices in the cell's frame
+  /// The distance from x (the cell's frame) to the ray; to its corner for a short ray.
+  double distance(const PointD& x) const { return short_ray ? dist_d(x, c) : distance_to_segment(c, e, x); }
 };
 
 /// What a cell's proofs share whatever the radii (Prover::radius_free).
@@ -489,16 +491,10 @@ class Prover {
     return true;
   }
 
-  /// The distance from x to ray j (doubles, in the cell's frame).
-  double ray_distance(const PointD& x, int j) const {
-    const SpokeData& d = spokes_[j];
-    return d.short_ray ? dist_d(x, d.c) : distance_to_segment(d.c, d.e, x);
-  }
-
   /// Whether x is closer to zone a than to zone b, relatively: (delta_a - r_a) - (delta_b - r_b),
   /// negative in zone a and outside zone b, positive the other way round.
   double zone_balance(const PointD& x, int a, int b) const {
-    return (ray_distance(x, a) - spokes_[a].r) - (ray_distance(x, b) - spokes_[b].r);
+    return (spokes_[a].distance(x) - spokes_[a].r) - (spokes_[b].distance(x) - spokes_[b].r);
   }
 
   /// Floating-point distance from the convex polygon `poly` (counter-clockwise, 3 or 4
@@ -578,7 +574,7 @@ class Prover {
     const bool point = d.short_ray;
     const double margin = point ? d.len + eta_ : eta_;
     double hi = 0;
-    for (const PointD& v : t.d) hi = std::max(hi, point ? dist_d(v, d.c) : distance_to_segment(d.c, d.e, v));
+    for (const PointD& v : t.d) hi = std::max(hi, d.distance(v));
     double lo;
     if (inside_tri_d(t.d, d.c) || (!point && inside_tri_d(t.d, d.e))) {
       lo = 0;
